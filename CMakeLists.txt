@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.25)
+project(glyphscan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GLYPHSCAN_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(GLYPHSCAN_TESTS "Build the doctest test suite" ON)
+
+include(GNUInstallDirs)
+find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(GLYPHSCAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+endif()
+
+# ---- the library ------------------------------------------------------------
+add_library(glyphscan
+  src/geometry.cpp
+  src/bezier.cpp
+  src/outline.cpp
+  src/font.cpp
+  src/flatten.cpp
+  src/raster.cpp
+  src/image.cpp
+  src/png.cpp
+  src/freetype_raster.cpp
+  src/default_font.cpp
+  src/file_io.cpp
+  src/utf8.cpp)
+add_library(glyphscan::glyphscan ALIAS glyphscan)
+target_include_directories(glyphscan PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(glyphscan PUBLIC Freetype::Freetype PRIVATE PNG::PNG)
+# The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
+set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
+set_source_files_properties(src/default_font.cpp PROPERTIES
+  COMPILE_DEFINITIONS "GLYPHSCAN_DEFAULT_FONT_PATH=\"${GLYPHSCAN_DEFAULT_FONT}\""
+  OBJECT_DEPENDS ${GLYPHSCAN_DEFAULT_FONT})
+
+# ---- the command-line tool ---------------------------------------------------
+add_executable(glyphscan_cli
+  src/cli/main.cpp
+  src/cli/args.cpp
+  src/cli/cmd_glyph.cpp
+  src/cli/cmd_bench.cpp)
+set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
+target_include_directories(glyphscan_cli PRIVATE src/cli)
+target_link_libraries(glyphscan_cli PRIVATE glyphscan)
+target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}")
+
+# ---- install and package config ----------------------------------------------
+install(TARGETS glyphscan EXPORT glyphscanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glyphscan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/glyphscan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT glyphscanTargets NAMESPACE glyphscan::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
+include(CMakePackageConfigHelpers)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in [=[
+@PACKAGE_INIT@
+include(CMakeFindDependencyMacro)
+find_dependency(Freetype)
+find_dependency(PNG)
+include("${CMAKE_CURRENT_LIST_DIR}/glyphscanTargets.cmake")
+]=])
+configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
+
+# ---- tests ---------------------------------------------------------------------
+if(GLYPHSCAN_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

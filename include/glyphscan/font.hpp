@@ -1,0 +1,118 @@
+#pragma once
+// Font: one FreeType face (and its own FT_Library, so that Fonts on different threads never share state),
+// opened from a file or from memory, with a face index for collections. It maps characters to glyph
+// indices, sets the pixel size, loads glyph outlines (unhinted by default) and reports metrics.
+//
+// convert_outline() is the one place in glyphscan that knows FreeType's 26.6 fixed point and its y-up
+// axis: it turns FreeType's outline into our Outline in pixel space (y down), placed at a GlyphOrigin.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_OUTLINE_H
+
+#include "glyphscan/geometry.hpp"
+#include "glyphscan/outline.hpp"
+
+namespace glyphscan {
+
+enum class Hinting { None, Light, Normal };
+
+inline constexpr double kMinPixelSize = 0.25;
+inline constexpr double kMaxPixelSize = 20000;
+
+// The bytes of the bundled DejaVu Sans, embedded in the library.
+std::span<const std::uint8_t> default_font_bytes();
+inline constexpr const char* kDefaultFontName = "DejaVu Sans (built in)";
+
+// Where the pen sits on a canvas: pixels, y down, quantised to 1/64 px, FreeType's precision, so that
+// our filler and FreeType's rasterizer receive exactly the same outline.
+struct GlyphOrigin {
+  std::int64_t x64 = 0;
+  std::int64_t y64 = 0;
+  static GlyphOrigin from_pixels(Vec2 p);
+  Vec2 pixels() const { return {x64 / 64.0, y64 / 64.0}; }
+};
+
+struct FaceMetrics {
+  int units_per_em = 0;
+  int ascender = 0;   // font units, y up
+  int descender = 0;  // font units, y up (negative below the baseline)
+  int line_gap = 0;   // font units: height - ascender + descender
+  int num_glyphs = 0;
+  bool scalable = false;
+};
+
+struct GlyphMetrics {
+  double advance_px = 0;  // horizontal advance at the current size (unrounded unless hinted)
+  Rect bbox_px;           // control box of the outline relative to the pen, pixels, y down
+};
+
+class Font {
+ public:
+  static Font open(const std::string& path, int face_index = 0);
+  // `name` is used in messages. The bytes are shared, not copied, between clones.
+  static Font from_memory(std::shared_ptr<const std::vector<std::uint8_t>> bytes, const std::string& name,
+                          int face_index = 0);
+  static Font open_default();
+  // The same face on its own FT_Library, for another thread.
+  Font clone() const;
+
+  Font(Font&&) noexcept;
+  Font& operator=(Font&&) noexcept;
+  ~Font();
+
+  const std::string& name() const;
+  int face_index() const;
+  int face_count() const;
+  int num_glyphs() const;
+  FaceMetrics metrics() const;
+  // 0 (.notdef) when the font has no glyph for the character.
+  unsigned glyph_index(char32_t codepoint) const;
+  // Throws Error naming the valid range when `glyph` is not a glyph of this font.
+  void check_glyph_index(long glyph) const;
+  std::string glyph_name(unsigned glyph) const;  // empty when the font has no names
+
+  // Throws Error for a size outside [kMinPixelSize, kMaxPixelSize] or one the font refuses.
+  void set_pixel_size(double px);
+  double pixel_size() const;
+
+  // Loads `glyph` at the current size into FreeType's glyph slot and returns its outline (26.6, y up,
+  // relative to the pen). Valid until the next load. Throws Error naming the glyph when it cannot be
+  // loaded or has no outline.
+  FT_Outline& load_outline(unsigned glyph, Hinting hinting = Hinting::None);
+  GlyphMetrics loaded_metrics() const;
+
+  FT_Library library() const;
+  FT_Face face() const;
+
+ private:
+  struct Impl;
+  explicit Font(std::unique_ptr<Impl> impl);
+  static std::unique_ptr<Impl> open_face(std::shared_ptr<const std::vector<std::uint8_t>> owned,
+                                         std::span<const std::uint8_t> bytes, const std::string& name, int face_index);
+  std::unique_ptr<Impl> impl_;
+};
+
+// FreeType outline (26.6, y up, relative to the pen) -> our Outline in pixels, y down, with the pen at
+// `origin`; the fill rule follows FT_OUTLINE_EVEN_ODD_FILL. `out` is cleared first and its storage reused.
+void convert_outline(const FT_Outline& ft, GlyphOrigin origin, Outline& out);
+
+// Control box of a FreeType outline in pixels relative to the pen, y down.
+Rect outline_box_px(const FT_Outline& ft);
+
+// A canvas that holds a glyph: its size and where the pen goes on it.
+struct Placement {
+  int width = 0;
+  int height = 0;
+  GlyphOrigin origin;
+};
+// The glyph's pixel box (its control box rounded out to whole pixels, the pen at a whole pixel) with
+// `margin_px` blank pixels around it; an empty outline gives a margin-only canvas with the pen in it.
+Placement fit_canvas(const FT_Outline& ft, int margin_px);
+
+}  // namespace glyphscan

@@ -1,0 +1,70 @@
+#pragma once
+// glyphscan's own outline: closed contours made of Line / Quad / Cubic segments, in pixel space (y down),
+// with the fill rule that decides which regions are inside. Every contour is implicitly closed: the
+// flattener joins its last point back to its first. Storage is flat (one segment array plus the end index
+// of each contour) so that re-filling an Outline for the next glyph allocates nothing once warm.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "glyphscan/bezier.hpp"
+#include "glyphscan/geometry.hpp"
+
+namespace glyphscan {
+
+enum class FillRule : std::uint8_t { NonZero, EvenOdd };
+
+enum class SegmentKind : std::uint8_t { Line = 1, Quad = 2, Cubic = 3 };  // value = degree
+
+struct Segment {
+  SegmentKind kind = SegmentKind::Line;
+  Vec2 p[4] = {};  // p[0] is the start; p[degree] the end; unused points are zero
+
+  int degree() const { return static_cast<int>(kind); }
+  Vec2 start() const { return p[0]; }
+  Vec2 end() const { return p[degree()]; }
+  QuadBezier quad() const { return {p[0], p[1], p[2]}; }
+  CubicBezier cubic() const { return {p[0], p[1], p[2], p[3]}; }
+};
+
+// Limits that keep hostile outlines bounded in memory and time; Outline::validate enforces them.
+inline constexpr std::size_t kMaxOutlineSegments = 1u << 20;
+// Beyond this FreeType's own 26.6 coordinates (32-bit) would overflow; well past any canvas.
+inline constexpr double kMaxCoordinatePx = 1 << 24;
+
+class Outline {
+ public:
+  FillRule fill_rule = FillRule::NonZero;
+
+  // Builder: move_to starts a contour; each *_to appends a segment from the current point.
+  void move_to(Vec2 p);
+  void line_to(Vec2 p);
+  void quad_to(Vec2 c, Vec2 p);
+  void cubic_to(Vec2 c1, Vec2 c2, Vec2 p);
+
+  void clear();
+  bool empty() const { return segments_.empty(); }
+  std::size_t contour_count() const { return contour_ends_.size(); }
+  // The segments of contour i; a contour with a single point (move_to only) has none.
+  std::span<const Segment> contour(std::size_t i) const;
+  std::span<const Segment> segments() const { return segments_; }
+  // Start point of contour i (meaningful even when it has no segments).
+  Vec2 contour_start(std::size_t i) const { return starts_[i]; }
+
+  // Bounding box of every control point: contains the outline by the convex-hull property.
+  Rect control_box() const;
+  void translate(Vec2 d);
+  // Throws Error when a coordinate is not finite or beyond kMaxCoordinatePx, or the outline is too large.
+  void validate() const;
+
+ private:
+  void append(SegmentKind kind, Vec2 a, Vec2 b, Vec2 c);
+
+  std::vector<Segment> segments_;
+  std::vector<std::uint32_t> contour_ends_;  // one past the last segment of each contour
+  std::vector<Vec2> starts_;
+  Vec2 current_{};
+};
+
+}  // namespace glyphscan

@@ -1,0 +1,16 @@
+#pragma once
+// PNG files through libpng: 8-bit gray and 8-bit RGBA out, anything libpng reads in (expanded to RGBA).
+// Writing is atomic: the image goes to a temporary file beside the target, which is renamed into place
+// only when every byte reached the disk, so a failed write never leaves a half-written or empty file.
+// A target that exists and is not a regular file (a device such as /dev/full, a pipe) is written directly.
+#include <string>
+
+#include "glyphscan/image.hpp"
+
+namespace glyphscan {
+
+void write_png(const std::string& path, const GrayImage& image);
+void write_png(const std::string& path, const RgbaImage& image);
+RgbaImage read_png(const std::string& path);
+
+}  // namespace glyphscan

@@ -1,0 +1,163 @@
+#include "args.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace glyphscan::cli {
+namespace {
+
+// "--output,-o" -> matches "--output" or "-o"; returns the canonical (first) name.
+bool matches(const OptionSpec& o, const std::string& arg, std::string& canonical) {
+  std::string names = o.name;
+  const std::size_t comma = names.find(',');
+  canonical = names.substr(0, comma);
+  if (arg == canonical) return true;
+  return comma != std::string::npos && arg == names.substr(comma + 1);
+}
+
+}  // namespace
+
+bool Args::flag(const std::string& name) const {
+  for (const auto& [n, v] : given_)
+    if (n == name) return true;
+  return false;
+}
+
+std::optional<std::string> Args::value(const std::string& name) const {
+  std::optional<std::string> last;
+  for (const auto& [n, v] : given_)
+    if (n == name) last = v;
+  return last;
+}
+
+std::vector<std::string> Args::values(const std::string& name) const {
+  std::vector<std::string> all;
+  for (const auto& [n, v] : given_)
+    if (n == name) all.push_back(v);
+  return all;
+}
+
+Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
+  Args args;
+  bool options_done = false;
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    std::string arg = argv[i];
+    if (options_done || arg == "-" || arg.empty() || arg[0] != '-') {
+      args.positional.push_back(arg);
+      continue;
+    }
+    if (arg == "--") {
+      options_done = true;
+      continue;
+    }
+    if (arg == "--help" || arg == "-h") {
+      args.help = true;
+      continue;
+    }
+    std::optional<std::string> inline_value;
+    if (const std::size_t eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+      inline_value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+    }
+    const OptionSpec* found = nullptr;
+    std::string canonical;
+    for (const OptionSpec& o : spec.options)
+      if (matches(o, arg, canonical)) {
+        found = &o;
+        break;
+      }
+    if (!found) throw Error(std::string(spec.name) + ": unknown option '" + arg + "' (see glyphscan " + spec.name + " --help)");
+    if (!found->value_name) {
+      if (inline_value) throw Error(std::string(spec.name) + ": option " + canonical + " takes no value");
+      args.given_.emplace_back(canonical, "");
+      continue;
+    }
+    if (!inline_value) {
+      if (i + 1 >= argv.size()) throw Error(std::string(spec.name) + ": option " + canonical + " needs a value (" + found->value_name + ")");
+      inline_value = argv[++i];
+    }
+    args.given_.emplace_back(canonical, *inline_value);
+  }
+  return args;
+}
+
+std::string help_text(const CommandSpec& spec) {
+  std::ostringstream out;
+  out << "usage: " << spec.usage << "\n\n" << spec.summary << "\n\noptions:\n";
+  for (const OptionSpec& o : spec.options) {
+    std::string left = std::string("  ") + o.name;
+    if (o.value_name) left += std::string(" ") + o.value_name;
+    out << left;
+    out << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ') << o.help << "\n";
+  }
+  out << "  --help, -h                  this text\n";
+  return out.str();
+}
+
+double parse_number(const std::string& option, const std::string& text, double min, double max) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw Error(option + ": '" + text + "' is not a number");
+  if (v < min || v > max) {
+    std::ostringstream m;
+    m << option << ": " << text << " is out of range (valid: " << min << " to " << max << ")";
+    throw Error(m.str());
+  }
+  return v;
+}
+
+long parse_integer(const std::string& option, const std::string& text, long min, long max) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE) throw Error(option + ": '" + text + "' is not a whole number");
+  if (v < min || v > max)
+    throw Error(option + ": " + text + " is out of range (valid: " + std::to_string(min) + " to " + std::to_string(max) + ")");
+  return v;
+}
+
+std::pair<int, int> parse_dimensions(const std::string& option, const std::string& text) {
+  const std::size_t x = text.find('x');
+  if (x == std::string::npos) throw Error(option + ": '" + text + "' is not of the form WxH");
+  const long w = parse_integer(option + " width", text.substr(0, x), 1, kMaxCanvasPixels);
+  const long h = parse_integer(option + " height", text.substr(x + 1), 1, kMaxCanvasPixels);
+  check_canvas_size(w, h);
+  return {static_cast<int>(w), static_cast<int>(h)};
+}
+
+Vec2 parse_point(const std::string& option, const std::string& text) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos) throw Error(option + ": '" + text + "' is not of the form X,Y");
+  return {parse_number(option + " x", text.substr(0, comma), -kMaxCoordinatePx, kMaxCoordinatePx),
+          parse_number(option + " y", text.substr(comma + 1), -kMaxCoordinatePx, kMaxCoordinatePx)};
+}
+
+Hinting parse_hinting(const std::string& text) {
+  if (text == "none") return Hinting::None;
+  if (text == "light") return Hinting::Light;
+  if (text == "normal") return Hinting::Normal;
+  throw Error("--hinting: '" + text + "' is not one of none, light, normal");
+}
+
+double number_option(const Args& args, const std::string& name, double fallback, double min, double max) {
+  const auto v = args.value(name);
+  return v ? parse_number(name, *v, min, max) : fallback;
+}
+
+long integer_option(const Args& args, const std::string& name, long fallback, long min, long max) {
+  const auto v = args.value(name);
+  return v ? parse_integer(name, *v, min, max) : fallback;
+}
+
+Font open_font_option(const Args& args) {
+  const int face = static_cast<int>(integer_option(args, "--face-index", 0, 0, 65535));
+  if (const auto path = args.value("--font")) return Font::open(*path, face);
+  if (face != 0) throw Error("--face-index: the bundled font has only face 0");
+  return Font::open_default();
+}
+
+}  // namespace glyphscan::cli

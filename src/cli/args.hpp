@@ -1,0 +1,67 @@
+#pragma once
+// A small, strict command-line parser shared by every subcommand: each command declares its options
+// (name, value or flag, help line), gets --help for free, and any unknown option or malformed value is a
+// usage error (exit status 2) whose message names the option and the value.
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "glyphscan/error.hpp"
+#include "glyphscan/font.hpp"
+#include "glyphscan/geometry.hpp"
+#include "glyphscan/image.hpp"
+
+namespace glyphscan::cli {
+
+struct OptionSpec {
+  const char* name;        // "--size"; a short alias may follow after a comma: "--output,-o"
+  const char* value_name;  // nullptr for a flag
+  const char* help;
+};
+
+struct CommandSpec {
+  const char* name;
+  const char* summary;
+  const char* usage;
+  std::span<const OptionSpec> options;
+};
+
+class Args {
+ public:
+  std::vector<std::string> positional;
+
+  bool flag(const std::string& name) const;
+  std::optional<std::string> value(const std::string& name) const;  // the last one given
+  std::vector<std::string> values(const std::string& name) const;  // every one, in order
+  bool help = false;
+
+ private:
+  friend Args parse_args(std::span<const std::string>, const CommandSpec&);
+  std::vector<std::pair<std::string, std::string>> given_;  // canonical name, value ("" for flags)
+};
+
+Args parse_args(std::span<const std::string> argv, const CommandSpec& spec);
+std::string help_text(const CommandSpec& spec);
+
+// Typed values; each throws Error naming the option and the text.
+double parse_number(const std::string& option, const std::string& text, double min, double max);
+long parse_integer(const std::string& option, const std::string& text, long min, long max);
+std::pair<int, int> parse_dimensions(const std::string& option, const std::string& text);  // "WxH"
+Vec2 parse_point(const std::string& option, const std::string& text);                      // "X,Y"
+Hinting parse_hinting(const std::string& text);
+// The option's value parsed, or `fallback` when it is not given.
+double number_option(const Args& args, const std::string& name, double fallback, double min, double max);
+long integer_option(const Args& args, const std::string& name, long fallback, long min, long max);
+
+// The --font / --face-index pair every font-reading command takes; the bundled font when no --font.
+Font open_font_option(const Args& args);
+
+// Options shared by the font-reading commands, for their option tables.
+#define GLYPHSCAN_FONT_OPTIONS                                                                 \
+  OptionSpec{"--font", "PATH", "font file (default: the bundled DejaVu Sans)"},                \
+      OptionSpec{"--face-index", "N", "face in a collection (default 0)"},                     \
+      OptionSpec{"--hinting", "MODE", "none (default), light or normal: FreeType's hinted outline"}
+
+}  // namespace glyphscan::cli

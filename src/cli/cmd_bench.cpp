@@ -1,0 +1,126 @@
+// glyphscan bench: our convert + flatten + fill against FreeType's FT_Outline_Render on the same, already
+// loaded outlines of every glyph of a font, single-threaded, per pixel size; median of interleaved runs.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "glyphscan/file_io.hpp"
+#include "glyphscan/flatten.hpp"
+#include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/raster.hpp"
+
+namespace glyphscan::cli {
+namespace {
+
+constexpr OptionSpec kOptions[] = {
+    GLYPHSCAN_FONT_OPTIONS,
+    {"--sizes", "LIST", "pixel sizes, comma-separated (default 8,12,16,24,32,48,64,128,256)"},
+    {"--reps", "N", "interleaved repetitions per size; the median is reported (default 5)"},
+    {"--tolerance", "PX", "flattening tolerance in pixels (default 0.02)"},
+    {"--json", "FILE", "also write the figures as JSON"},
+};
+
+constexpr CommandSpec kSpec = {
+    "bench",
+    "Times our pipeline (outline conversion, flattening, filling into a reused buffer) against FreeType's\n"
+    "FT_Outline_Render (anti-aliased, into a preallocated cleared buffer of the same size) on the same\n"
+    "already-loaded outlines of every glyph, and prints ns per glyph and the ratio ours / FreeType.",
+    "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--json FILE]",
+    kOptions,
+};
+
+// An owned copy of a glyph's FreeType outline with its canvas.
+struct LoadedGlyph {
+  FT_Outline outline{};
+  Placement place;
+};
+
+std::vector<double> parse_sizes(const std::string& text) {
+  std::vector<double> sizes;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) sizes.push_back(parse_number("--sizes", item, kMinPixelSize, kMaxPixelSize));
+  if (sizes.empty()) throw Error("--sizes: no sizes given");
+  return sizes;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int run_bench(std::span<const std::string> argv) {
+  const Args args = parse_args(argv, kSpec);
+  if (args.help) {
+    std::fputs(help_text(kSpec).c_str(), stdout);
+    return 0;
+  }
+  const std::vector<double> sizes = parse_sizes(args.value("--sizes").value_or("8,12,16,24,32,48,64,128,256"));
+  const int reps = static_cast<int>(integer_option(args, "--reps", 5, 1, 1000));
+  const double tolerance = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
+  const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
+  Font font = open_font_option(args);
+
+  using Clock = std::chrono::steady_clock;
+  std::printf("font %s, %d glyphs, %d reps, tolerance %g px\n", font.name().c_str(), font.num_glyphs(), reps, tolerance);
+  std::printf("%6s %8s %14s %14s %8s\n", "px", "glyphs", "ours ns/glyph", "FT ns/glyph", "ratio");
+  std::ostringstream json;
+  json << "[";
+  for (std::size_t si = 0; si < sizes.size(); ++si) {
+    font.set_pixel_size(sizes[si]);
+    std::vector<LoadedGlyph> glyphs;
+    for (int g = 0; g < font.num_glyphs(); ++g) {
+      FT_Outline* src = nullptr;
+      try {
+        src = &font.load_outline(static_cast<unsigned>(g), hinting);
+      } catch (const Error&) {
+        continue;  // a glyph FreeType cannot load is left out of both timings
+      }
+      if (src->n_points == 0) continue;
+      LoadedGlyph lg;
+      FT_Outline_New(font.library(), static_cast<FT_UInt>(src->n_points), src->n_contours, &lg.outline);
+      FT_Outline_Copy(src, &lg.outline);
+      lg.place = fit_canvas(lg.outline, 0);
+      glyphs.push_back(lg);
+    }
+    Outline outline;
+    Renderer renderer;
+    GrayImage canvas;
+    std::vector<double> ours_ns, ft_ns;
+    for (int r = 0; r < reps; ++r) {
+      auto t0 = Clock::now();
+      for (LoadedGlyph& g : glyphs) {
+        canvas.reset(g.place.width, g.place.height);
+        convert_outline(g.outline, g.place.origin, outline);
+        renderer.render(outline, tolerance, canvas);
+      }
+      auto t1 = Clock::now();
+      for (LoadedGlyph& g : glyphs) {
+        canvas.reset(g.place.width, g.place.height);
+        freetype_render(font.library(), g.outline, g.place.origin, std::nullopt, canvas);
+      }
+      auto t2 = Clock::now();
+      const double n = static_cast<double>(std::max<std::size_t>(glyphs.size(), 1));
+      ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / n);
+      ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / n);
+    }
+    for (LoadedGlyph& g : glyphs) FT_Outline_Done(font.library(), &g.outline);
+    const double ours = median(ours_ns), ft = median(ft_ns), ratio = ours / ft;
+    std::printf("%6g %8zu %14.0f %14.0f %8.2f\n", sizes[si], glyphs.size(), ours, ft, ratio);
+    std::fflush(stdout);
+    json << (si ? ",\n " : "\n ") << "{\"font\": \"" << font.name() << "\", \"px\": " << sizes[si]
+         << ", \"glyphs\": " << glyphs.size() << ", \"ours_ns_per_glyph\": " << ours
+         << ", \"freetype_ns_per_glyph\": " << ft << ", \"ratio\": " << ratio << "}";
+  }
+  json << "\n]\n";
+  if (const auto path = args.value("--json")) write_text_file(*path, json.str());
+  return 0;
+}
+
+}  // namespace glyphscan::cli

@@ -1,0 +1,116 @@
+// glyphscan glyph: one glyph through our pipeline (or FreeType's rasterizer) to an 8-bit gray PNG.
+#include <cstdio>
+#include <optional>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "glyphscan/flatten.hpp"
+#include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/png.hpp"
+#include "glyphscan/raster.hpp"
+#include "glyphscan/utf8.hpp"
+
+namespace glyphscan::cli {
+namespace {
+
+constexpr int kGlyphMarginPx = 2;
+constexpr double kDefaultGlyphSizePx = 64;
+
+constexpr OptionSpec kOptions[] = {
+    {"--index", "N", "glyph index instead of a character"},
+    GLYPHSCAN_FONT_OPTIONS,
+    {"--size", "PX", "pixel size (em height), default 64"},
+    {"--engine", "NAME", "ours (default) or freetype: FreeType's smooth rasterizer on the same outline"},
+    {"--fill", "RULE", "auto (the outline's own, default), nonzero or evenodd"},
+    {"--tolerance", "PX", "flattening tolerance in pixels (default 0.02)"},
+    {"--canvas", "WxH", "canvas size; default: the glyph's pixel box plus a 2 px margin"},
+    {"--origin", "X,Y", "pen position on the canvas in pixels, y down (with --canvas; fractions allowed)"},
+    {"--scale", "K", "enlarge the result K times, nearest neighbour, for viewing"},
+    {"--invert", nullptr, "dark ink on white instead of coverage (0 = no ink)"},
+    {"--output,-o", "FILE", "the PNG to write (required)"},
+};
+
+constexpr CommandSpec kSpec = {
+    "glyph",
+    "Renders one glyph (a character, or --index) to an 8-bit gray PNG: 0 = no ink, 255 = full coverage.",
+    "glyphscan glyph [CHAR] [--index N] [--font PATH] [--size PX] [--engine ours|freetype] -o FILE.png",
+    kOptions,
+};
+
+unsigned resolve_glyph(const Args& args, const Font& font) {
+  if (const auto index = args.value("--index")) {
+    if (!args.positional.empty()) throw Error("give either a character or --index, not both");
+    const long g = parse_integer("--index", *index, 0, 0xFFFFFF);
+    font.check_glyph_index(g);
+    return static_cast<unsigned>(g);
+  }
+  if (args.positional.size() != 1) throw Error("name one character or give --index N (see glyphscan glyph --help)");
+  const Utf8Result text = decode_utf8(args.positional[0]);
+  if (text.invalid_count > 0) throw Error("character argument is not valid UTF-8");
+  if (text.text.size() != 1)
+    throw Error("'" + args.positional[0] + "' is not one character; use --index for a glyph index");
+  const unsigned g = font.glyph_index(text.text[0]);
+  if (g == 0)
+    throw Error("font '" + font.name() + "' has no glyph for '" + args.positional[0] + "'");
+  return g;
+}
+
+std::optional<FillRule> parse_fill(const std::string& text) {
+  if (text == "auto") return std::nullopt;
+  if (text == "nonzero") return FillRule::NonZero;
+  if (text == "evenodd") return FillRule::EvenOdd;
+  throw Error("--fill: '" + text + "' is not one of auto, nonzero, evenodd");
+}
+
+}  // namespace
+
+int run_glyph(std::span<const std::string> argv) {
+  const Args args = parse_args(argv, kSpec);
+  if (args.help) {
+    std::fputs(help_text(kSpec).c_str(), stdout);
+    return 0;
+  }
+  const auto output = args.value("--output");
+  if (!output) throw Error("an output file is required: -o FILE.png");
+  const std::string engine = args.value("--engine").value_or("ours");
+  if (engine != "ours" && engine != "freetype") throw Error("--engine: '" + engine + "' is not one of ours, freetype");
+  const std::optional<FillRule> fill = parse_fill(args.value("--fill").value_or("auto"));
+  const double tolerance = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
+  const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
+  const int scale = static_cast<int>(integer_option(args, "--scale", 1, 1, 64));
+  const double size = number_option(args, "--size", kDefaultGlyphSizePx, kMinPixelSize, kMaxPixelSize);
+
+  Font font = open_font_option(args);
+  const unsigned glyph = resolve_glyph(args, font);
+  font.set_pixel_size(size);
+  FT_Outline& ft = font.load_outline(glyph, hinting);
+
+  Placement place = fit_canvas(ft, kGlyphMarginPx);
+  if (const auto canvas = args.value("--canvas")) {
+    const auto [w, h] = parse_dimensions("--canvas", *canvas);
+    place.width = w;
+    place.height = h;
+    place.origin = GlyphOrigin::from_pixels(parse_point("--origin", args.value("--origin").value_or("0,0")));
+  } else if (args.value("--origin")) {
+    throw Error("--origin goes with --canvas WxH");
+  }
+
+  GrayImage image(place.width, place.height);
+  if (engine == "freetype") {
+    freetype_render(font.library(), ft, place.origin, fill, image);
+  } else {
+    Outline outline;
+    convert_outline(ft, place.origin, outline);
+    if (fill) outline.fill_rule = *fill;
+    Renderer renderer;
+    renderer.render(outline, tolerance, image);
+  }
+  if (scale > 1) image = scale_nearest(image, scale);
+  if (args.flag("--invert")) image = inverted(image);
+  write_png(*output, image);
+  std::printf("%s: glyph %u at %g px, %dx%d, engine %s\n", output->c_str(), glyph, size, image.width(), image.height(),
+              engine.c_str());
+  return 0;
+}
+
+}  // namespace glyphscan::cli

@@ -1,0 +1,12 @@
+#pragma once
+// One function per subcommand; each parses its own arguments and returns the process exit status
+// (0 success, 1 a check failed, 2 is reserved for errors, which are thrown as glyphscan::Error).
+#include <span>
+#include <string>
+
+namespace glyphscan::cli {
+
+int run_glyph(std::span<const std::string> args);
+int run_bench(std::span<const std::string> args);
+
+}  // namespace glyphscan::cli

@@ -1,0 +1,272 @@
+#include "glyphscan/font.hpp"
+
+#include <cmath>
+#include <string>
+
+#include FT_ERRORS_H
+#include FT_TRUETYPE_TABLES_H
+
+#include "glyphscan/error.hpp"
+#include "glyphscan/file_io.hpp"
+#include "glyphscan/image.hpp"
+
+namespace glyphscan {
+namespace {
+
+// FreeType's own table of error strings, expanded from FT_ERRORS_H (its documented idiom).
+struct FtErrorText {
+  int code;
+  const char* text;
+};
+#undef FTERRORS_H_
+#define FT_ERRORDEF(e, v, s) {e, s},
+#define FT_ERROR_START_LIST {
+#define FT_ERROR_END_LIST \
+  { 0, nullptr }          \
+  }                       \
+  ;
+const FtErrorText kFtErrors[] =
+#include FT_ERRORS_H
+
+std::string ft_error_text(FT_Error error) {
+  for (const FtErrorText& e : kFtErrors)
+    if (e.text && e.code == error) return e.text;
+  return "FreeType error " + std::to_string(error);
+}
+
+// Whether an SFNT face carries outlines at all (glyf, CFF or CFF2), as opposed to bitmaps only.
+bool sfnt_has_outline_table(FT_Face face) {
+  for (FT_ULong tag : {FT_MAKE_TAG('g', 'l', 'y', 'f'), FT_MAKE_TAG('C', 'F', 'F', ' '), FT_MAKE_TAG('C', 'F', 'F', '2')}) {
+    FT_ULong length = 0;
+    if (FT_Load_Sfnt_Table(face, tag, 0, nullptr, &length) == 0 && length > 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+GlyphOrigin GlyphOrigin::from_pixels(Vec2 p) {
+  if (!is_finite(p) || std::abs(p.x) > kMaxCoordinatePx || std::abs(p.y) > kMaxCoordinatePx)
+    throw Error("glyph origin (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") is out of range");
+  return {std::llround(p.x * 64), std::llround(p.y * 64)};
+}
+
+struct Font::Impl {
+  std::shared_ptr<const std::vector<std::uint8_t>> owned;  // null for the embedded font
+  std::span<const std::uint8_t> bytes;
+  std::string name;
+  int face_index = 0;
+  int face_count = 0;
+  double pixel_size = 0;
+  FT_Library library = nullptr;
+  FT_Face face = nullptr;
+
+  ~Impl() {
+    if (face) FT_Done_Face(face);
+    if (library) FT_Done_FreeType(library);
+  }
+};
+
+Font::Font(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Font::Font(Font&&) noexcept = default;
+Font& Font::operator=(Font&&) noexcept = default;
+Font::~Font() = default;
+
+std::unique_ptr<Font::Impl> Font::open_face(std::shared_ptr<const std::vector<std::uint8_t>> owned,
+                                       std::span<const std::uint8_t> bytes, const std::string& name,
+                                             int face_index) {
+  auto impl = std::make_unique<Font::Impl>();
+  impl->owned = std::move(owned);
+  impl->bytes = bytes;
+  impl->name = name;
+  if (bytes.empty()) throw Error("font file '" + name + "' is empty");
+  if (FT_Error e = FT_Init_FreeType(&impl->library)) throw Error("cannot start FreeType: " + ft_error_text(e));
+
+  FT_Face probe = nullptr;
+  const auto size = static_cast<FT_Long>(bytes.size());
+  if (FT_Error e = FT_New_Memory_Face(impl->library, bytes.data(), size, -1, &probe)) {
+    if (e == FT_Err_Unknown_File_Format) throw Error("'" + name + "' is not a font (unknown file format)");
+    throw Error("'" + name + "' is not a readable font: " + ft_error_text(e));
+  }
+  impl->face_count = static_cast<int>(probe->num_faces);
+  FT_Done_Face(probe);
+  if (face_index < 0 || face_index >= impl->face_count)
+    throw Error("font '" + name + "': face index " + std::to_string(face_index) + " is out of range (valid: 0.." +
+                std::to_string(impl->face_count - 1) + ")");
+  if (FT_Error e = FT_New_Memory_Face(impl->library, bytes.data(), size, face_index, &impl->face))
+    throw Error("'" + name + "' is not a readable font: " + ft_error_text(e));
+  impl->face_index = face_index;
+
+  FT_Face face = impl->face;
+  const bool colour = FT_HAS_COLOR(face);
+  if (!FT_IS_SCALABLE(face) || (FT_IS_SFNT(face) && !sfnt_has_outline_table(face)))
+    throw Error("font '" + name + "' has no outlines (" + (colour ? "colour-bitmap" : "bitmap-only") + " font)");
+  if (face->num_glyphs <= 0) throw Error("font '" + name + "' has no glyphs");
+  return impl;
+}
+
+Font Font::open(const std::string& path, int face_index) {
+  auto bytes = std::make_shared<const std::vector<std::uint8_t>>(read_file(path, "font"));
+  return from_memory(std::move(bytes), path, face_index);
+}
+
+Font Font::from_memory(std::shared_ptr<const std::vector<std::uint8_t>> bytes, const std::string& name,
+                       int face_index) {
+  if (!bytes) throw Error("font '" + name + "' has no data");
+  std::span<const std::uint8_t> view(*bytes);
+  return Font(open_face(std::move(bytes), view, name, face_index));
+}
+
+Font Font::open_default() { return Font(open_face(nullptr, default_font_bytes(), kDefaultFontName, 0)); }
+
+Font Font::clone() const {
+  Font copy(open_face(impl_->owned, impl_->bytes, impl_->name, impl_->face_index));
+  if (impl_->pixel_size > 0) copy.set_pixel_size(impl_->pixel_size);
+  return copy;
+}
+
+const std::string& Font::name() const { return impl_->name; }
+int Font::face_index() const { return impl_->face_index; }
+int Font::face_count() const { return impl_->face_count; }
+int Font::num_glyphs() const { return static_cast<int>(impl_->face->num_glyphs); }
+FT_Library Font::library() const { return impl_->library; }
+FT_Face Font::face() const { return impl_->face; }
+double Font::pixel_size() const { return impl_->pixel_size; }
+
+FaceMetrics Font::metrics() const {
+  const FT_Face f = impl_->face;
+  FaceMetrics m;
+  m.units_per_em = f->units_per_EM;
+  m.ascender = f->ascender;
+  m.descender = f->descender;
+  m.line_gap = f->height - f->ascender + f->descender;
+  m.num_glyphs = static_cast<int>(f->num_glyphs);
+  m.scalable = FT_IS_SCALABLE(f);
+  return m;
+}
+
+unsigned Font::glyph_index(char32_t codepoint) const {
+  return FT_Get_Char_Index(impl_->face, static_cast<FT_ULong>(codepoint));
+}
+
+void Font::check_glyph_index(long glyph) const {
+  if (glyph < 0 || glyph >= num_glyphs())
+    throw Error("glyph index " + std::to_string(glyph) + " is out of range for '" + impl_->name + "' (valid: 0.." +
+                std::to_string(num_glyphs() - 1) + ")");
+}
+
+std::string Font::glyph_name(unsigned glyph) const {
+  if (!FT_HAS_GLYPH_NAMES(impl_->face)) return {};
+  char buffer[128] = {};
+  if (FT_Get_Glyph_Name(impl_->face, glyph, buffer, sizeof buffer) != 0) return {};
+  return buffer;
+}
+
+void Font::set_pixel_size(double px) {
+  if (!std::isfinite(px) || px < kMinPixelSize || px > kMaxPixelSize)
+    throw Error("pixel size " + std::to_string(px) + " is out of range (valid: " + std::to_string(kMinPixelSize) +
+                " to " + std::to_string(static_cast<int>(kMaxPixelSize)) + ")");
+  const auto size64 = static_cast<FT_F26Dot6>(std::lround(px * 64));
+  if (FT_Error e = FT_Set_Char_Size(impl_->face, 0, size64, 72, 72))
+    throw Error("font '" + impl_->name + "' refuses pixel size " + std::to_string(px) + ": " + ft_error_text(e));
+  impl_->pixel_size = px;
+}
+
+FT_Outline& Font::load_outline(unsigned glyph, Hinting hinting) {
+  check_glyph_index(glyph);
+  if (impl_->pixel_size <= 0) set_pixel_size(64);
+  FT_Int32 flags = FT_LOAD_NO_BITMAP;
+  switch (hinting) {
+    case Hinting::None: flags |= FT_LOAD_NO_HINTING; break;
+    case Hinting::Light: flags |= FT_LOAD_TARGET_LIGHT; break;
+    case Hinting::Normal: flags |= FT_LOAD_TARGET_NORMAL; break;
+  }
+  if (FT_Error e = FT_Load_Glyph(impl_->face, glyph, flags))
+    throw Error("font '" + impl_->name + "': glyph " + std::to_string(glyph) + " cannot be loaded: " + ft_error_text(e));
+  FT_GlyphSlot slot = impl_->face->glyph;
+  if (slot->format != FT_GLYPH_FORMAT_OUTLINE)
+    throw Error("font '" + impl_->name + "': glyph " + std::to_string(glyph) + " has no outline");
+  return slot->outline;
+}
+
+GlyphMetrics Font::loaded_metrics() const {
+  const FT_GlyphSlot slot = impl_->face->glyph;
+  GlyphMetrics m;
+  m.advance_px = slot->linearHoriAdvance / 65536.0;
+  if (slot->format == FT_GLYPH_FORMAT_OUTLINE && slot->outline.n_points > 0) m.bbox_px = outline_box_px(slot->outline);
+  return m;
+}
+
+Rect outline_box_px(const FT_Outline& ft) {
+  FT_BBox box;
+  FT_Outline_Get_CBox(&ft, &box);
+  Rect r;
+  if (ft.n_points == 0) return r;
+  r.include(Vec2{box.xMin / 64.0, -box.yMax / 64.0});
+  r.include(Vec2{box.xMax / 64.0, -box.yMin / 64.0});
+  return r;
+}
+
+Placement fit_canvas(const FT_Outline& ft, int margin_px) {
+  Placement p;
+  const Rect box = outline_box_px(ft);
+  if (box.empty()) {
+    p.width = p.height = 2 * margin_px + 1;
+    p.origin = GlyphOrigin::from_pixels({static_cast<double>(margin_px), static_cast<double>(margin_px)});
+    return p;
+  }
+  const double x0 = std::floor(box.x0), y0 = std::floor(box.y0);
+  const std::int64_t w = static_cast<std::int64_t>(std::ceil(box.x1) - x0) + 2 * margin_px;
+  const std::int64_t h = static_cast<std::int64_t>(std::ceil(box.y1) - y0) + 2 * margin_px;
+  check_canvas_size(w, h);
+  p.width = static_cast<int>(w);
+  p.height = static_cast<int>(h);
+  p.origin = GlyphOrigin::from_pixels({margin_px - x0, margin_px - y0});
+  return p;
+}
+
+namespace {
+
+struct Decomposer {
+  Outline* out;
+  std::int64_t ox64, oy64;
+  // 26.6, y up, pen-relative -> pixels, y down, canvas-relative.
+  Vec2 pixel(const FT_Vector* v) const {
+    return {static_cast<double>(v->x + ox64) / 64.0, static_cast<double>(oy64 - v->y) / 64.0};
+  }
+};
+
+int on_move(const FT_Vector* to, void* user) {
+  auto* d = static_cast<Decomposer*>(user);
+  d->out->move_to(d->pixel(to));
+  return 0;
+}
+int on_line(const FT_Vector* to, void* user) {
+  auto* d = static_cast<Decomposer*>(user);
+  d->out->line_to(d->pixel(to));
+  return 0;
+}
+int on_conic(const FT_Vector* control, const FT_Vector* to, void* user) {
+  auto* d = static_cast<Decomposer*>(user);
+  d->out->quad_to(d->pixel(control), d->pixel(to));
+  return 0;
+}
+int on_cubic(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void* user) {
+  auto* d = static_cast<Decomposer*>(user);
+  d->out->cubic_to(d->pixel(c1), d->pixel(c2), d->pixel(to));
+  return 0;
+}
+
+}  // namespace
+
+void convert_outline(const FT_Outline& ft, GlyphOrigin origin, Outline& out) {
+  out.clear();
+  out.fill_rule = (ft.flags & FT_OUTLINE_EVEN_ODD_FILL) ? FillRule::EvenOdd : FillRule::NonZero;
+  if (ft.n_points == 0) return;
+  static const FT_Outline_Funcs funcs = {on_move, on_line, on_conic, on_cubic, 0, 0};
+  Decomposer d{&out, origin.x64, origin.y64};
+  if (FT_Error e = FT_Outline_Decompose(const_cast<FT_Outline*>(&ft), &funcs, &d))
+    throw Error("malformed glyph outline: " + ft_error_text(e));
+}
+
+}  // namespace glyphscan

@@ -1,0 +1,189 @@
+// The scanline filler.
+//
+// Algorithm. Exact area coverage by signed-area accumulation, the technique of FreeType's ftgrays,
+// stb_truetype v2 and font-rs. Every polygon edge is cut at pixel-row and pixel-column boundaries; a piece
+// inside the square of cell (x, row) with signed height dy (positive going down, negative going up) and mean
+// x offset f within the cell adds dy * (1 - f) to cell x (the part of the square to the right of the piece)
+// and dy * f to cell x + 1. A running sum along the row then turns these deltas into the signed winding-
+// weighted area of every pixel: a piece contributes its full height to every pixel right of it. Two phases,
+// kept apart: deposit (all edges) and resolve (the running sum and the fill rule, non-zero min(|a|, 1),
+// even-odd |a| folded mod 2), which also clears the cells for the next call.
+//
+// Invariants. The accumulator covers the polygons' bounding box clipped to the canvas, with two spare
+// columns per row so that the piece at the right edge has somewhere to put its remainder; it is all zeros
+// between calls. Edges are clipped, never dropped: the parts above or below the band touch no visible row;
+// the parts right of the region add nothing to any visible pixel; the parts left of it are moved onto its
+// left edge (x = 0), which keeps their full height, and so the winding, for every pixel to their right.
+// This is exact, because a pixel's coverage depends on an edge only through clamp(x, column, column + 1).
+// Boxes with more than kBandCells cells are filled in bands of rows, each band re-walking the edge list, so
+// memory stays bounded for any glyph size.
+//
+// Known limits. Coverage from overlapping contours inside one pixel is approximate under non-zero (area is
+// summed with sign, then clamped), as in FreeType and every accumulation rasterizer. Floats accumulate the
+// deltas: the error stays far below half a level of 255 for any glyph-sized row.
+#include "glyphscan/raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "glyphscan/error.hpp"
+
+namespace glyphscan {
+
+void Rasterizer::deposit_line(double x0, double y0, double x1, double y1) {
+  if (y0 == y1) return;  // horizontal edges add no height anywhere
+  double dir = 1;
+  if (y0 > y1) {
+    std::swap(x0, x1);
+    std::swap(y0, y1);
+    dir = -1;
+  }
+  const double h = rows_;
+  if (y1 <= 0 || y0 >= h) return;
+  const double dxdy = (x1 - x0) / (y1 - y0);
+  if (y0 < 0) {
+    x0 -= y0 * dxdy;
+    y0 = 0;
+  }
+  if (y1 > h) {
+    x1 -= (y1 - h) * dxdy;
+    y1 = h;
+  }
+  deposit_clipped(x0, y0, x1, y1, dir);
+}
+
+// y0 < y1, both within the band. Splits the edge where it crosses x = 0 or x = width and drops or clamps
+// the outside parts as the essay above says.
+void Rasterizer::deposit_clipped(double x0, double y0, double x1, double y1, double dir) {
+  const double w = width_;
+  if (x0 >= w && x1 >= w) return;
+  if (x0 <= 0 && x1 <= 0) {
+    deposit_rows(0, y0, 0, y1, dir);
+    return;
+  }
+  auto split_at = [&](double xc) {
+    const double yc = std::clamp(y0 + (xc - x0) * (y1 - y0) / (x1 - x0), y0, y1);
+    deposit_clipped(x0, y0, xc, yc, dir);
+    deposit_clipped(xc, yc, x1, y1, dir);
+  };
+  if ((x0 < 0) != (x1 < 0)) return split_at(0);
+  if ((x0 > w) != (x1 > w)) return split_at(w);
+  deposit_rows(x0, y0, x1, y1, dir);
+}
+
+// 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries.
+void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
+  const double dxdy = (x1 - x0) / (y1 - y0);
+  const double w = width_;
+  const int first = static_cast<int>(y0);
+  const int last = std::min(rows_ - 1, static_cast<int>(std::ceil(y1)) - 1);
+  double ya = y0, xa = x0;
+  for (int row = first; row <= last; ++row) {
+    const double yb = std::min(static_cast<double>(row + 1), y1);
+    const double xb = yb == y1 ? x1 : std::clamp(x0 + (yb - y0) * dxdy, 0.0, w);
+    deposit_row(row, xa, xb, (yb - ya) * dir);
+    ya = yb;
+    xa = xb;
+  }
+}
+
+// One straight piece inside a row, from x = xa to x = xb, with signed height dy: cut at column boundaries.
+void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
+  float* cell = cells_.data() + static_cast<std::size_t>(row) * (width_ + 2);
+  if (xa > xb) std::swap(xa, xb);  // the area right of a straight piece does not depend on its direction
+  const int c0 = static_cast<int>(xa);
+  const int c1 = static_cast<int>(xb);
+  if (c0 == c1) {
+    const double f = (xa + xb) * 0.5 - c0;
+    cell[c0] += static_cast<float>(dy * (1 - f));
+    cell[c0 + 1] += static_cast<float>(dy * f);
+    return;
+  }
+  const double dydx = dy / (xb - xa);
+  // First, partial cell: from xa to c0 + 1, mean offset ((xa - c0) + 1) / 2.
+  double part = (c0 + 1 - xa) * dydx;
+  double f = (xa - c0 + 1) * 0.5;
+  cell[c0] += static_cast<float>(part * (1 - f));
+  cell[c0 + 1] += static_cast<float>(part * f);
+  // Whole cells: mean offset 1/2.
+  const float half = static_cast<float>(dydx * 0.5);
+  for (int c = c0 + 1; c < c1; ++c) {
+    cell[c] += half;
+    cell[c + 1] += half;
+  }
+  // Last, partial cell: from c1 to xb.
+  part = (xb - c1) * dydx;
+  f = (xb - c1) * 0.5;
+  cell[c1] += static_cast<float>(part * (1 - f));
+  cell[c1 + 1] += static_cast<float>(part * f);
+}
+
+void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
+  const int stride = width_ + 2;
+  for (int row = 0; row < rows_; ++row) {
+    float* cell = cells_.data() + static_cast<std::size_t>(row) * stride;
+    std::uint8_t* out = canvas.row(y0 + row) + x0;
+    float sum = 0;
+    if (rule == FillRule::NonZero) {
+      for (int x = 0; x < width_; ++x) {
+        sum += cell[x];
+        cell[x] = 0;
+        out[x] = static_cast<std::uint8_t>(std::min(std::fabs(sum), 1.0f) * 255.0f + 0.5f);
+      }
+    } else {
+      for (int x = 0; x < width_; ++x) {
+        sum += cell[x];
+        cell[x] = 0;
+        float a = std::fabs(sum);
+        a -= 2.0f * std::floor(a * 0.5f);
+        out[x] = static_cast<std::uint8_t>((a > 1.0f ? 2.0f - a : a) * 255.0f + 0.5f);
+      }
+    }
+    cell[width_] = 0;
+    cell[width_ + 1] = 0;
+  }
+}
+
+void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas) {
+  Rect box;
+  for (Vec2 p : polygons.points) {
+    if (!is_finite(p) || std::abs(p.x) > kMaxCoordinatePx || std::abs(p.y) > kMaxCoordinatePx)
+      throw Error("polygon point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                  ") is not finite or beyond the limit of " + std::to_string(static_cast<long>(kMaxCoordinatePx)) +
+                  " px");
+    box.include(p);
+  }
+  if (box.empty()) return;
+  const int rx0 = std::max(0, static_cast<int>(std::floor(box.x0)));
+  const int rx1 = std::min(canvas.width(), static_cast<int>(std::ceil(box.x1)));
+  const int ry0 = std::max(0, static_cast<int>(std::floor(box.y0)));
+  const int ry1 = std::min(canvas.height(), static_cast<int>(std::ceil(box.y1)));
+  if (rx0 >= rx1 || ry0 >= ry1) return;
+
+  width_ = rx1 - rx0;
+  const std::size_t stride = static_cast<std::size_t>(width_) + 2;
+  const int band_rows = static_cast<int>(std::clamp<std::size_t>(kBandCells / stride, 1, ry1 - ry0));
+  if (cells_.size() < band_rows * stride) cells_.resize(band_rows * stride, 0.0f);
+
+  for (int band_y = ry0; band_y < ry1; band_y += band_rows) {
+    rows_ = std::min(band_rows, ry1 - band_y);
+    for (std::size_t i = 0; i < polygons.count(); ++i) {
+      const std::span<const Vec2> poly = polygons.polygon(i);
+      if (poly.size() < 2) continue;
+      Vec2 prev = poly.back();
+      for (Vec2 p : poly) {
+        deposit_line(prev.x - rx0, prev.y - band_y, p.x - rx0, p.y - band_y);
+        prev = p;
+      }
+    }
+    resolve(rule, canvas, rx0, band_y);
+  }
+}
+
+void Renderer::render(const Outline& outline, double tolerance_px, GrayImage& canvas) {
+  flatten(outline, tolerance_px, polygons_);
+  rasterizer_.fill(polygons_, outline.fill_rule, canvas);
+}
+
+}  // namespace glyphscan

@@ -1,0 +1,19 @@
+#pragma once
+// Brute-force oracles for the tests: slow, obviously right, independent of the code under test.
+#include <vector>
+
+#include "glyphscan/flatten.hpp"
+#include "glyphscan/outline.hpp"
+
+namespace glyphscan::reference {
+
+// Signed area of a closed polygon (shoelace); positive when counter-clockwise in y-down terms... the
+// sign only matters relative to the other polygons of the same set.
+double signed_area(const std::vector<Vec2>& poly);
+
+// Coverage of pixel (px, py) by the polygons: each polygon clipped to the pixel square (Sutherland-Hodgman
+// against the four half-planes), the signed areas summed to the integral of the winding number over the
+// square, then the fill rule: non-zero min(|w|, 1), even-odd |w| folded mod 2.
+double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py);
+
+}  // namespace glyphscan::reference
