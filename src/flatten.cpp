@@ -39,7 +39,8 @@ void flatten(const Outline& outline, double tol, Polygons& out) {
   out.clear();
   for (std::size_t c = 0; c < outline.contour_count(); ++c) {
     const std::span<const Segment> segments = outline.contour(c);
-    if (segments.empty()) continue;  // a lone point encloses nothing
+    if (segments.empty()) continue;
+    const std::size_t first = out.points.size();
     reserve_or_throw(out, 1);
     out.points.push_back(segments.front().start());
     for (const Segment& s : segments) {
@@ -76,6 +77,10 @@ void flatten(const Outline& outline, double tol, Polygons& out) {
           break;
         }
       }
+    }
+    if (out.points.size() - first < 3) {  // a point or a back-and-forth line encloses nothing
+      out.points.resize(first);
+      continue;
     }
     out.ends.push_back(static_cast<std::uint32_t>(out.points.size()));
   }

@@ -85,8 +85,8 @@ std::unique_ptr<Font::Impl> Font::open_face(std::shared_ptr<const std::vector<st
   FT_Face probe = nullptr;
   const auto size = static_cast<FT_Long>(bytes.size());
   if (FT_Error e = FT_New_Memory_Face(impl->library, bytes.data(), size, -1, &probe)) {
-    if (e == FT_Err_Unknown_File_Format) throw Error("'" + name + "' is not a font (unknown file format)");
-    throw Error("'" + name + "' is not a readable font: " + ft_error_text(e));
+    const std::string why = e == FT_Err_Unknown_File_Format ? "unknown file format" : "FreeType: " + ft_error_text(e);
+    throw Error("'" + name + "' is not a font (" + why + ")");
   }
   impl->face_count = static_cast<int>(probe->num_faces);
   FT_Done_Face(probe);

@@ -21,7 +21,7 @@ namespace glyphscan {
 
 // Default tolerance: flattening finer than this changes no pixel by more than one level of 255 on the
 // bundled fonts at 8-256 px (measured by tests/test_flatten.cpp "default tolerance is converged").
-inline constexpr double kDefaultTolerancePx = 0.02;
+inline constexpr double kDefaultTolerancePx = 0.003;
 inline constexpr double kMinTolerancePx = 1e-4;
 inline constexpr double kMaxTolerancePx = 100;
 // At most this many pieces per curve; only a curve whose second difference exceeds

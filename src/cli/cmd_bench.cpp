@@ -20,7 +20,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     {"--sizes", "LIST", "pixel sizes, comma-separated (default 8,12,16,24,32,48,64,128,256)"},
     {"--reps", "N", "interleaved repetitions per size; the median is reported (default 5)"},
-    {"--tolerance", "PX", "flattening tolerance in pixels (default 0.02)"},
+    {"--tolerance", "PX", "flattening tolerance in pixels (default 0.003)"},
     {"--json", "FILE", "also write the figures as JSON"},
 };
 

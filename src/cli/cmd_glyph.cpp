@@ -22,7 +22,7 @@ constexpr OptionSpec kOptions[] = {
     {"--size", "PX", "pixel size (em height), default 64"},
     {"--engine", "NAME", "ours (default) or freetype: FreeType's smooth rasterizer on the same outline"},
     {"--fill", "RULE", "auto (the outline's own, default), nonzero or evenodd"},
-    {"--tolerance", "PX", "flattening tolerance in pixels (default 0.02)"},
+    {"--tolerance", "PX", "flattening tolerance in pixels (default 0.003)"},
     {"--canvas", "WxH", "canvas size; default: the glyph's pixel box plus a 2 px margin"},
     {"--origin", "X,Y", "pen position on the canvas in pixels, y down (with --canvas; fractions allowed)"},
     {"--scale", "K", "enlarge the result K times, nearest neighbour, for viewing"},
