@@ -35,7 +35,8 @@ add_library(glyphscan
   src/freetype_raster.cpp
   src/default_font.cpp
   src/file_io.cpp
-  src/utf8.cpp)
+  src/utf8.cpp
+  src/compare.cpp)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

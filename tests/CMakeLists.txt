@@ -6,7 +6,19 @@ add_executable(glyphscan_tests
   test_raster.cpp
   test_flatten.cpp
   test_font.cpp
+  test_pipeline.cpp
+  test_image.cpp
+  test_cli.cpp
+  test_formats.cpp
   test_support.cpp)
-target_link_libraries(glyphscan_tests PRIVATE glyphscan doctest::doctest)
-target_compile_definitions(glyphscan_tests PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(ZLIB REQUIRED)
+target_link_libraries(glyphscan_tests PRIVATE glyphscan doctest::doctest ZLIB::ZLIB)
+target_compile_definitions(glyphscan_tests PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GLYPHSCAN_EXE="$<TARGET_FILE:glyphscan_cli>")
+add_dependencies(glyphscan_tests glyphscan_cli)
 doctest_discover_tests(glyphscan_tests)
+
+# The installed library and its CMake package config work for another project.
+add_test(NAME install_and_find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

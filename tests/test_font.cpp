@@ -166,3 +166,16 @@ TEST_CASE("hinted outlines differ from unhinted ones and land on the pixel grid 
   CHECK(hinted.y0 == std::floor(hinted.y0));  // cap height snapped to a whole pixel
   CHECK(unhinted.y0 != hinted.y0);
 }
+
+TEST_CASE("fonts without outlines are refused: bitmap-only (BDF) and colour-bitmap (CBDT)") {
+  test::TempDir tmp;
+  std::ofstream(tmp.path("tiny.bdf")) << "STARTFONT 2.1\nFONT -test-tiny-medium-r-normal--8-80-75-75-c-80-iso10646-1\n"
+                                          "SIZE 8 75 75\nFONTBOUNDINGBOX 8 8 0 0\nSTARTPROPERTIES 2\nFONT_ASCENT 8\n"
+                                          "FONT_DESCENT 0\nENDPROPERTIES\nCHARS 1\nSTARTCHAR A\nENCODING 65\n"
+                                          "SWIDTH 1000 0\nDWIDTH 8 0\nBBX 8 8 0 0\nBITMAP\nFF\n81\n81\n81\n81\n81\n81\nFF\n"
+                                          "ENDCHAR\nENDFONT\n";
+  CHECK(contains(error_of([&] { Font::open(tmp.path("tiny.bdf")); }), "tiny.bdf' has no outlines (bitmap-only font)"));
+  // From Debian's fonts-noto-color-emoji, which .ci/install-deps installs.
+  CHECK(contains(error_of([&] { Font::open("/usr/share/fonts/truetype/noto/NotoColorEmoji.ttf"); }),
+                 "has no outlines (colour-bitmap font)"));
+}

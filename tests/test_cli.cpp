@@ -1,0 +1,100 @@
+// The glyphscan executable end to end: outputs, exit statuses and one-line errors.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+
+#include "glyphscan/png.hpp"
+#include "test_support.hpp"
+
+using namespace glyphscan;
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(GLYPHSCAN_EXE) + " " + args + " 2>&1";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  Run r{-1, {}};
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
+  const int raw = ::pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST_CASE("glyphscan glyph renders with both engines onto the same grid") {
+  test::TempDir tmp;
+  const Run ours = run("glyph g -o " + tmp.path("g.png"));
+  CHECK(ours.status == 0);
+  const Run ft = run("glyph g --engine freetype -o " + tmp.path("g-ft.png"));
+  CHECK(ft.status == 0);
+  const RgbaImage a = read_png(tmp.path("g.png")), b = read_png(tmp.path("g-ft.png"));
+  CHECK(a.width() == b.width());
+  CHECK(a.height() == b.height());
+  CHECK(run("glyph --index 68 --size 12 --font " + test::font_path(test::kCantarell) + " -o " + tmp.path("a.png")).status == 0);
+  const Run placed = run("glyph A --canvas 40x30 --origin 3.5,25.25 --scale 2 --invert -o " + tmp.path("p.png"));
+  CHECK(placed.status == 0);
+  const RgbaImage p = read_png(tmp.path("p.png"));
+  CHECK(p.width() == 80);
+  CHECK(p.height() == 60);
+  CHECK(p.at(0, 0).r == 255);  // inverted: no ink is white
+}
+
+TEST_CASE("bad input exits 2 with one line naming the value, and writes nothing") {
+  test::TempDir tmp;
+  const std::string out = " -o " + tmp.path("x.png");
+  for (const std::string& args : {
+           std::string("glyph g --font ") + tmp.path("missing.ttf") + out,
+           std::string("glyph g --size 0") + out,
+           std::string("glyph g --size abc") + out,
+           std::string("glyph --index 999999") + out,
+           std::string("glyph g --engine magic") + out,
+           std::string("glyph g --fill wobbly") + out,
+           std::string("glyph g --hinting max") + out,
+           std::string("glyph g --canvas 10") + out,
+           std::string("glyph g --canvas 100000x100000") + out,
+           std::string("glyph g --bogus") + out,
+           std::string("glyph gg") + out,
+           std::string("glyph g -o ") + tmp.path("nodir/x.png"),
+           std::string("glyph g -o /dev/full"),
+           std::string("glyph g --face-index 2") + out,
+       }) {
+    CAPTURE(args);
+    const Run r = run(args);
+    CHECK(r.status == 2);
+    CHECK(lines(r.out) == 1);
+    CHECK(r.out.rfind("glyphscan glyph: ", 0) == 0);
+  }
+  CHECK(tmp.entries() == 0);
+  CHECK(run("nonsense").status == 2);
+  CHECK(run("").status == 2);
+}
+
+TEST_CASE("--help and --version") {
+  CHECK(run("--help").status == 0);
+  CHECK(run("--version").out.rfind("glyphscan ", 0) == 0);
+  const Run h = run("glyph --help");
+  CHECK(h.status == 0);
+  CHECK(h.out.find("--engine") != std::string::npos);
+  CHECK(run("bench --help").status == 0);
+}
+
+TEST_CASE("an empty glyph renders a blank canvas") {
+  test::TempDir tmp;
+  CHECK(run("glyph ' ' -o " + tmp.path("space.png")).status == 0);
+  const RgbaImage s = read_png(tmp.path("space.png"));
+  for (const Rgba& p : s.pixels()) CHECK(p.r == 0);
+}

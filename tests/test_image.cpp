@@ -1,0 +1,67 @@
+// Images, PNG round trips, and the atomic-write discipline: failures leave nothing behind.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+#include "glyphscan/error.hpp"
+#include "glyphscan/file_io.hpp"
+#include "glyphscan/png.hpp"
+#include "test_support.hpp"
+
+using namespace glyphscan;
+
+TEST_CASE("gray and RGBA PNGs round-trip through libpng") {
+  test::TempDir tmp;
+  GrayImage g(7, 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x) g.at(x, y) = static_cast<std::uint8_t>(x * 37 + y * 11);
+  write_png(tmp.path("g.png"), g);
+  const RgbaImage back = read_png(tmp.path("g.png"));
+  REQUIRE(back.width() == 7);
+  REQUIRE(back.height() == 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x) CHECK(back.at(x, y) == Rgba{g.at(x, y), g.at(x, y), g.at(x, y), 255});
+
+  RgbaImage c(3, 2, Rgba{10, 20, 30, 40});
+  c.at(2, 1) = Rgba{255, 0, 128, 0};
+  write_png(tmp.path("c.png"), c);
+  const RgbaImage cb = read_png(tmp.path("c.png"));
+  CHECK(cb.at(0, 0) == Rgba{10, 20, 30, 40});
+  CHECK(cb.at(2, 1).a == 0);
+  CHECK(tmp.entries() == 2);  // no temporaries left
+}
+
+TEST_CASE("unwritable outputs give a clear error and leave no file behind") {
+  test::TempDir tmp;
+  const GrayImage g(4, 4);
+  CHECK_THROWS_WITH_AS(write_png(tmp.path("no/such/dir/x.png"), g), doctest::Contains("does not exist"), Error);
+  CHECK_THROWS_WITH_AS(write_png(tmp.dir().string(), g), doctest::Contains("is a directory"), Error);
+  CHECK_THROWS_WITH_AS(write_png("/dev/full", g), doctest::Contains("No space left"), Error);
+  CHECK_THROWS_WITH_AS(write_text_file("/dev/full", "hello"), doctest::Contains("/dev/full"), Error);
+  CHECK(tmp.entries() == 0);
+  CHECK(std::filesystem::is_character_file("/dev/full"));  // the device is still a device
+}
+
+TEST_CASE("a failed write keeps the previous file intact") {
+  test::TempDir tmp;
+  write_text_file(tmp.path("out.txt"), "old");
+  CHECK_THROWS(write_file_atomically(tmp.path("out.txt"), [](std::FILE* f) {
+    std::fputs("half", f);
+    throw Error("stopped halfway");
+  }));
+  CHECK(read_file(tmp.path("out.txt"), "text") == std::vector<std::uint8_t>{'o', 'l', 'd'});
+  CHECK(tmp.entries() == 1);
+}
+
+TEST_CASE("canvas sizes are checked against the pixel budget") {
+  CHECK_THROWS_WITH_AS(GrayImage(100000, 100000), doctest::Contains("pixel budget"), Error);
+  CHECK_THROWS_AS(GrayImage(0, 5), Error);
+  CHECK_THROWS_AS(RgbaImage(-1, 5), Error);
+  CHECK_NOTHROW(GrayImage(1, 1));
+}
+
+TEST_CASE("reading a non-PNG names the file") {
+  test::TempDir tmp;
+  write_text_file(tmp.path("fake.png"), "not a png");
+  CHECK_THROWS_WITH_AS(read_png(tmp.path("fake.png")), doctest::Contains("fake.png' is not a readable PNG"), Error);
+}

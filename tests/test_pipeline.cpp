@@ -1,0 +1,105 @@
+// The whole pipeline against FreeType's rasterizer: every glyph of both bundled fonts, same outline, same
+// grid. Differences on curves come from FreeType's coarse flattening (conics to 1/16 px, cubics to about
+// 1/6 px), not from our filler; on straight edges the two agree within a level or so.
+#include <doctest/doctest.h>
+
+#include "glyphscan/compare.hpp"
+#include "glyphscan/flatten.hpp"
+#include "glyphscan/font.hpp"
+#include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/raster.hpp"
+#include "test_support.hpp"
+
+using namespace glyphscan;
+
+namespace {
+
+struct FontAgreement {
+  int max_diff = 0;
+  double mean_diff = 0;  // over inked pixels of all glyphs
+  int glyphs = 0;
+};
+
+FontAgreement agreement(Font& font, double px, Hinting hinting = Hinting::None) {
+  font.set_pixel_size(px);
+  Outline outline;
+  Renderer renderer;
+  GrayImage ours, theirs;
+  FontAgreement a;
+  double sum = 0;
+  std::int64_t inked = 0;
+  for (int g = 0; g < font.num_glyphs(); ++g) {
+    FT_Outline& ft = font.load_outline(static_cast<unsigned>(g), hinting);
+    if (ft.n_points == 0) continue;
+    // A fractional origin exercises the sub-pixel placement both engines must share.
+    Placement place = fit_canvas(ft, 2);
+    place.origin.x64 += 21;
+    place.origin.y64 += 13;
+    ours.reset(place.width, place.height);
+    theirs.reset(place.width, place.height);
+    convert_outline(ft, place.origin, outline);
+    renderer.render(outline, kDefaultTolerancePx, ours);
+    freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);
+    const DiffStats s = diff_stats(ours, theirs);
+    a.max_diff = std::max(a.max_diff, s.max_diff);
+    sum += s.mean_diff * s.inked;
+    inked += s.inked;
+    ++a.glyphs;
+  }
+  a.mean_diff = inked ? sum / inked : 0;
+  return a;
+}
+
+}  // namespace
+
+// Thresholds: what we achieve (FreeType 2.12.1), plus one level of max and 0.02 of mean.
+struct Limit {
+  double px;
+  int max_diff;
+  double mean_diff;
+};
+
+void check_font(const char* file, std::initializer_list<Limit> limits) {
+  Font font = Font::open(test::font_path(file));
+  for (const Limit& l : limits) {
+    const FontAgreement a = agreement(font, l.px);
+    MESSAGE(file << " " << l.px << " px: " << a.glyphs << " glyphs, max " << a.max_diff << ", mean " << a.mean_diff);
+    CHECK(a.max_diff <= l.max_diff);
+    CHECK(a.mean_diff <= l.mean_diff);
+  }
+}
+
+TEST_CASE("every glyph of DejaVu Sans (quadratic) agrees with FreeType at 8, 16, 32, 64 px") {
+  check_font(test::kDejaVu, {{8, 26, 1.91}, {16, 23, 1.80}, {32, 29, 1.29}, {64, 28, 0.76}});
+}
+
+TEST_CASE("every glyph of Cantarell (cubic) agrees with FreeType at 8, 16, 32, 64 px") {
+  check_font(test::kCantarell, {{8, 68, 4.51}, {16, 41, 4.51}, {32, 47, 3.39}, {64, 53, 1.92}});
+}
+
+TEST_CASE("straight edges agree within one level") {
+  Font font = Font::open(test::font_path(test::kDejaVu));
+  Outline outline;
+  Renderer renderer;
+  for (double px : {8.0, 13.0, 32.0}) {
+    font.set_pixel_size(px);
+    for (char32_t c : {U'H', U'T', U'l', U'E', U'L', U'I', U'-'}) {
+      FT_Outline& ft = font.load_outline(font.glyph_index(c));
+      Placement place = fit_canvas(ft, 2);
+      place.origin.x64 += 37;
+      place.origin.y64 += 5;
+      GrayImage ours(place.width, place.height), theirs(place.width, place.height);
+      convert_outline(ft, place.origin, outline);
+      renderer.render(outline, kDefaultTolerancePx, ours);
+      freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);
+      CHECK(diff_stats(ours, theirs).max_diff <= 1);
+    }
+  }
+}
+
+TEST_CASE("hinted outlines reach both engines alike") {
+  Font font = Font::open(test::font_path(test::kDejaVu));
+  const FontAgreement a = agreement(font, 12, Hinting::Normal);
+  MESSAGE("DejaVu Sans hinted 12 px: max " << a.max_diff << ", mean " << a.mean_diff);
+  CHECK(a.max_diff <= 34);
+}
