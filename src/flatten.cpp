@@ -20,6 +20,93 @@ void reserve_or_throw(const Polygons& out, std::size_t more) {
     throw Error("flattened outline exceeds the limit of " + std::to_string(kMaxPolygonPoints) + " points");
 }
 
+// FreeType's smooth rasterizer works in integers of 1/256 px ("UPSCALE"d 26.6) with y up; these helpers
+// emulate its arithmetic exactly. Our y is down, so y is negated on the way in and out: floors in FreeType's
+// frame stay floors (a constant shift of the frame commutes with every average FreeType takes).
+constexpr double kFtOnePixel = 256;
+constexpr int kFtMaxCubicDepth = 16;  // FreeType's bisection stack holds 16 levels
+
+struct FtPoint {
+  std::int64_t x, y;  // 1/256 px, y up
+};
+FtPoint to_ft(Vec2 p) { return {std::llround(p.x * kFtOnePixel), std::llround(-p.y * kFtOnePixel)}; }
+Vec2 from_ft(FtPoint p) { return {p.x / kFtOnePixel, -p.y / kFtOnePixel}; }
+
+// Conic: 2^k equal pieces, k the smallest with max(|Ax|, |Ay|) / 4^k <= ONE_PIXEL / 4; FreeType's
+// forward differencing yields the exact curve points rounded down.
+void flatten_quad_like_freetype(const Segment& s, Polygons& out) {
+  const FtPoint p0 = to_ft(s.p[0]), p1 = to_ft(s.p[1]), p2 = to_ft(s.p[2]);
+  const std::int64_t ax = p0.x - 2 * p1.x + p2.x, ay = p0.y - 2 * p1.y + p2.y;
+  std::int64_t d = std::max(std::abs(ax), std::abs(ay));
+  int n = 1;
+  while (d > kFtOnePixel / 4 && n < kMaxPiecesPerCurve) {
+    d >>= 2;
+    n *= 2;
+  }
+  reserve_or_throw(out, n);
+  const double bx = 2.0 * (p1.x - p0.x), by = 2.0 * (p1.y - p0.y);
+  for (int i = 1; i < n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    out.points.push_back(from_ft({p0.x + static_cast<std::int64_t>(std::floor(t * (bx + t * ax))),
+                                  p0.y + static_cast<std::int64_t>(std::floor(t * (by + t * ay)))}));
+  }
+  out.points.push_back(s.p[2]);
+}
+
+// Cubic: bisect (FreeType's integer split, one rounding per point) until the control points are within
+// half a pixel of the chord's trisection points.
+void flatten_cubic_like_freetype(const Segment& s, Polygons& out) {
+  FtPoint stack[kFtMaxCubicDepth * 3 + 4];  // arcs stored end first, as in FreeType: [end, c2, c1, start]
+  FtPoint* arc = stack;
+  arc[0] = to_ft(s.p[3]);
+  arc[1] = to_ft(s.p[2]);
+  arc[2] = to_ft(s.p[1]);
+  arc[3] = to_ft(s.p[0]);
+  const std::int64_t limit = static_cast<std::int64_t>(kFtOnePixel / 2);
+  auto split = [](FtPoint* base) {
+    auto one = [](std::int64_t* v) {  // v[k] is the coordinate of base[k]
+      std::int64_t a = v[0] + v[1], b = v[1] + v[2], c = v[2] + v[3];
+      v[6] = v[3];
+      v[5] = c >> 1;
+      c += b;
+      v[4] = c >> 2;
+      v[1] = a >> 1;
+      a += b;
+      v[2] = a >> 2;
+      v[3] = (a + c) >> 3;
+    };
+    std::int64_t xs[7], ys[7];
+    for (int k = 0; k < 4; ++k) {
+      xs[k] = base[k].x;
+      ys[k] = base[k].y;
+    }
+    one(xs);
+    one(ys);
+    for (int k = 0; k < 7; ++k) base[k] = {xs[k], ys[k]};
+  };
+  for (;;) {
+    const bool flat = std::abs(2 * arc[0].x - 3 * arc[1].x + arc[3].x) <= limit &&
+                      std::abs(2 * arc[0].y - 3 * arc[1].y + arc[3].y) <= limit &&
+                      std::abs(arc[0].x - 3 * arc[2].x + 2 * arc[3].x) <= limit &&
+                      std::abs(arc[0].y - 3 * arc[2].y + 2 * arc[3].y) <= limit;
+    if (flat || arc == stack + 3 * kFtMaxCubicDepth) {
+      reserve_or_throw(out, 1);
+      out.points.push_back(from_ft(arc[0]));
+      if (arc == stack) return;
+      arc -= 3;
+      continue;
+    }
+    split(arc);
+    arc += 3;
+  }
+}
+
+void check_tolerance(double tol) {
+  if (!(tol >= kMinTolerancePx && tol <= kMaxTolerancePx))
+    throw Error("flattening tolerance " + std::to_string(tol) + " px is out of range (valid: " +
+                std::to_string(kMinTolerancePx) + " to " + std::to_string(kMaxTolerancePx) + ")");
+}
+
 }  // namespace
 
 int pieces_for(const QuadBezier& q, double tol) {
@@ -32,10 +119,12 @@ int pieces_for(const CubicBezier& c, double tol) {
   return clamp_pieces(std::sqrt(3 * std::max(d1, d2) / (4 * tol)));
 }
 
-void flatten(const Outline& outline, double tol, Polygons& out) {
-  if (!(tol >= kMinTolerancePx && tol <= kMaxTolerancePx))
-    throw Error("flattening tolerance " + std::to_string(tol) + " px is out of range (valid: " +
-                std::to_string(kMinTolerancePx) + " to " + std::to_string(kMaxTolerancePx) + ")");
+void flatten(const Outline& outline, double tol, Polygons& out) { flatten(outline, Flattening{FlattenMode::Exact, tol}, out); }
+
+void flatten(const Outline& outline, const Flattening& how, Polygons& out) {
+  const bool like_freetype = how.mode == FlattenMode::FreeType;
+  const double tol = how.tolerance_px;
+  if (!like_freetype) check_tolerance(tol);
   out.clear();
   for (std::size_t c = 0; c < outline.contour_count(); ++c) {
     const std::span<const Segment> segments = outline.contour(c);
@@ -50,6 +139,10 @@ void flatten(const Outline& outline, double tol, Polygons& out) {
           out.points.push_back(s.p[1]);
           break;
         case SegmentKind::Quad: {
+          if (like_freetype) {
+            flatten_quad_like_freetype(s, out);
+            break;
+          }
           // Power basis P(t) = P0 + t (B + t A), A = P0 - 2 P1 + P2, B = 2 (P1 - P0).
           const int n = pieces_for(s.quad(), tol);
           reserve_or_throw(out, n);
@@ -63,6 +156,10 @@ void flatten(const Outline& outline, double tol, Polygons& out) {
           break;
         }
         case SegmentKind::Cubic: {
+          if (like_freetype) {
+            flatten_cubic_like_freetype(s, out);
+            break;
+          }
           // Power basis P(t) = P0 + t (C + t (B + t A)).
           const int n = pieces_for(s.cubic(), tol);
           reserve_or_throw(out, n);

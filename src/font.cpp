@@ -229,10 +229,10 @@ namespace {
 
 struct Decomposer {
   Outline* out;
-  std::int64_t ox64, oy64;
-  // 26.6, y up, pen-relative -> pixels, y down, canvas-relative.
+  std::int64_t height64;
+  // Canvas frame (26.6, y up from the bottom) -> pixels, y down.
   Vec2 pixel(const FT_Vector* v) const {
-    return {static_cast<double>(v->x + ox64) / 64.0, static_cast<double>(oy64 - v->y) / 64.0};
+    return {static_cast<double>(v->x) / 64.0, static_cast<double>(height64 - v->y) / 64.0};
   }
 };
 
@@ -259,14 +259,21 @@ int on_cubic(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void
 
 }  // namespace
 
-void convert_outline(const FT_Outline& ft, GlyphOrigin origin, Outline& out) {
+FT_Vector canvas_frame_offset(GlyphOrigin origin, int canvas_height) {
+  return {static_cast<FT_Pos>(origin.x64), static_cast<FT_Pos>(std::int64_t{canvas_height} * 64 - origin.y64)};
+}
+
+void convert_outline(FT_Outline& ft, const Placement& place, Outline& out) {
   out.clear();
   out.fill_rule = (ft.flags & FT_OUTLINE_EVEN_ODD_FILL) ? FillRule::EvenOdd : FillRule::NonZero;
   if (ft.n_points == 0) return;
   static const FT_Outline_Funcs funcs = {on_move, on_line, on_conic, on_cubic, 0, 0};
-  Decomposer d{&out, origin.x64, origin.y64};
-  if (FT_Error e = FT_Outline_Decompose(const_cast<FT_Outline*>(&ft), &funcs, &d))
-    throw Error("malformed glyph outline: " + ft_error_text(e));
+  const FT_Vector offset = canvas_frame_offset(place.origin, place.height);
+  Decomposer d{&out, std::int64_t{place.height} * 64};
+  FT_Outline_Translate(&ft, offset.x, offset.y);
+  const FT_Error e = FT_Outline_Decompose(&ft, &funcs, &d);
+  FT_Outline_Translate(&ft, -offset.x, -offset.y);
+  if (e) throw Error("malformed glyph outline: " + ft_error_text(e));
 }
 
 }  // namespace glyphscan

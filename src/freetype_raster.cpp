@@ -20,9 +20,9 @@ void freetype_render(FT_Library library, FT_Outline& outline, GlyphOrigin origin
   target.num_grays = 256;
   target.pixel_mode = FT_PIXEL_MODE_GRAY;
 
-  // FreeType's bitmap has y up from its bottom row: pen at (ox, H - oy) in its terms.
-  const FT_Pos dx = static_cast<FT_Pos>(origin.x64);
-  const FT_Pos dy = static_cast<FT_Pos>(std::int64_t{canvas.height()} * 64 - origin.y64);
+  // FreeType's bitmap has y up from its bottom row: the canvas frame of convert_outline.
+  const FT_Vector offset = canvas_frame_offset(origin, canvas.height());
+  const FT_Pos dx = offset.x, dy = offset.y;
   const int saved_flags = outline.flags;
   if (fill) {
     if (*fill == FillRule::EvenOdd)

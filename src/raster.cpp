@@ -181,8 +181,8 @@ void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas
   }
 }
 
-void Renderer::render(const Outline& outline, double tolerance_px, GrayImage& canvas) {
-  flatten(outline, tolerance_px, polygons_);
+void Renderer::render(const Outline& outline, const Flattening& how, GrayImage& canvas) {
+  flatten(outline, how, polygons_);
   rasterizer_.fill(polygons_, outline.fill_rule, canvas);
 }
 

@@ -91,7 +91,7 @@ TEST_CASE("the default tolerance is converged: flattening 8x finer changes no pi
       for (int g = 0; g < font.num_glyphs(); g += 7) {
         FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
         const Placement place = fit_canvas(ft, 1);
-        convert_outline(ft, place.origin, outline);
+        convert_outline(ft, place, outline);
         a.reset(place.width, place.height);
         b.reset(place.width, place.height);
         coarse.render(outline, kDefaultTolerancePx, a);

@@ -84,7 +84,7 @@ TEST_CASE("bad font files give one-line errors naming the file") {
 TEST_CASE("26.6 outlines become pixel-space segments placed at the origin, y down") {
   HandOutline h({{0, 0, kOn}, {640, 0, kOn}, {640, 1280, kOn}}, {2});
   Outline o;
-  convert_outline(h.ft, GlyphOrigin::from_pixels({10.5, 20.25}), o);
+  convert_outline(h.ft, Placement{40, 30, GlyphOrigin::from_pixels({10.5, 20.25})}, o);
   REQUIRE(o.contour_count() == 1);
   const auto c = o.contour(0);
   REQUIRE(c.size() == 3);  // two lines and the closing one FreeType emits
@@ -94,14 +94,14 @@ TEST_CASE("26.6 outlines become pixel-space segments placed at the origin, y dow
   CHECK(c[2].end() == Vec2{10.5, 20.25});
   CHECK(o.fill_rule == FillRule::NonZero);
   h.ft.flags = FT_OUTLINE_EVEN_ODD_FILL;
-  convert_outline(h.ft, {}, o);
+  convert_outline(h.ft, Placement{}, o);
   CHECK(o.fill_rule == FillRule::EvenOdd);
 }
 
 TEST_CASE("a contour that starts off-curve starts at its last on-curve point") {
   HandOutline h({{0, 0, kConic}, {640, 0, kOn}, {640, 640, kOn}}, {2});
   Outline o;
-  convert_outline(h.ft, {}, o);
+  convert_outline(h.ft, Placement{}, o);
   REQUIRE(o.contour_count() == 1);
   const auto c = o.contour(0);
   CHECK(c.front().start() == Vec2{10, -10});
@@ -113,7 +113,7 @@ TEST_CASE("a contour that starts off-curve starts at its last on-curve point") {
 TEST_CASE("an all-off-curve quadratic contour gets implied on-curve midpoints") {
   HandOutline h({{0, 0, kConic}, {640, 0, kConic}, {640, 640, kConic}, {0, 640, kConic}}, {3});
   Outline o;
-  convert_outline(h.ft, {}, o);
+  convert_outline(h.ft, Placement{}, o);
   const auto c = o.contour(0);
   REQUIRE(c.size() == 4);
   for (const Segment& s : c) CHECK(s.kind == SegmentKind::Quad);
@@ -124,7 +124,7 @@ TEST_CASE("an all-off-curve quadratic contour gets implied on-curve midpoints") 
 TEST_CASE("cubic points become cubic segments") {
   HandOutline h({{0, 0, kOn}, {0, 640, kCubic}, {640, 640, kCubic}, {640, 0, kOn}}, {3});
   Outline o;
-  convert_outline(h.ft, {}, o);
+  convert_outline(h.ft, Placement{}, o);
   const auto c = o.contour(0);
   REQUIRE(c.size() == 2);
   CHECK(c[0].kind == SegmentKind::Cubic);
@@ -135,7 +135,7 @@ TEST_CASE("cubic points become cubic segments") {
 TEST_CASE("a single-point contour keeps its place but encloses nothing") {
   HandOutline h({{64, 64, kOn}, {0, 0, kOn}, {640, 0, kOn}, {640, 640, kOn}}, {0, 3});
   Outline o;
-  convert_outline(h.ft, {}, o);
+  convert_outline(h.ft, Placement{}, o);
   REQUIRE(o.contour_count() == 2);
   // FreeType closes it with one zero-length line.
   for (const Segment& s : o.contour(0)) CHECK(s.start() == s.end());
@@ -151,7 +151,7 @@ TEST_CASE("an empty glyph (space) is an empty outline, not an error") {
   FT_Outline& ft = f.load_outline(f.glyph_index(U' '));
   CHECK(ft.n_points == 0);
   Outline o;
-  convert_outline(ft, {}, o);
+  convert_outline(ft, Placement{}, o);
   CHECK(o.empty());
   CHECK(f.loaded_metrics().advance_px > 5);
   CHECK(f.loaded_metrics().bbox_px.empty());

@@ -125,7 +125,7 @@ Rendered render_both(Font& font, char32_t c, double px) {
   FT_Outline& ft = font.load_outline(g);
   const Placement place = fit_canvas(ft, 2);
   Outline o;
-  convert_outline(ft, place.origin, o);
+  convert_outline(ft, place, o);
   GrayImage ours(place.width, place.height), theirs(place.width, place.height);
   Renderer().render(o, kDefaultTolerancePx, ours);
   freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);

@@ -37,7 +37,7 @@ FontAgreement agreement(Font& font, double px, Hinting hinting = Hinting::None) 
     place.origin.y64 += 13;
     ours.reset(place.width, place.height);
     theirs.reset(place.width, place.height);
-    convert_outline(ft, place.origin, outline);
+    convert_outline(ft, place, outline);
     renderer.render(outline, kDefaultTolerancePx, ours);
     freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);
     const DiffStats s = diff_stats(ours, theirs);
@@ -63,7 +63,7 @@ void check_font(const char* file, std::initializer_list<Limit> limits) {
   Font font = Font::open(test::font_path(file));
   for (const Limit& l : limits) {
     const FontAgreement a = agreement(font, l.px);
-    MESSAGE(file << " " << l.px << " px: " << a.glyphs << " glyphs, max " << a.max_diff << ", mean " << a.mean_diff);
+    MESSAGE(std::string(file) << " " << l.px << " px: " << a.glyphs << " glyphs, max " << a.max_diff << ", mean " << a.mean_diff);
     CHECK(a.max_diff <= l.max_diff);
     CHECK(a.mean_diff <= l.mean_diff);
   }
@@ -89,7 +89,7 @@ TEST_CASE("straight edges agree within one level") {
       place.origin.x64 += 37;
       place.origin.y64 += 5;
       GrayImage ours(place.width, place.height), theirs(place.width, place.height);
-      convert_outline(ft, place.origin, outline);
+      convert_outline(ft, place, outline);
       renderer.render(outline, kDefaultTolerancePx, ours);
       freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);
       CHECK(diff_stats(ours, theirs).max_diff <= 1);
@@ -102,4 +102,32 @@ TEST_CASE("hinted outlines reach both engines alike") {
   const FontAgreement a = agreement(font, 12, Hinting::Normal);
   MESSAGE("DejaVu Sans hinted 12 px: max " << a.max_diff << ", mean " << a.mean_diff);
   CHECK(a.max_diff <= 34);
+}
+
+TEST_CASE("FreeType-matching flattening reproduces FreeType within 2 levels on every pixel") {
+  for (const char* file : {test::kDejaVu, test::kCantarell}) {
+    Font font = Font::open(test::font_path(file));
+    Outline outline;
+    Renderer renderer;
+    GrayImage ours, theirs;
+    for (double px : {8.0, 16.0, 32.0, 64.0, 128.0}) {
+      font.set_pixel_size(px);
+      int worst = 0;
+      for (int g = 0; g < font.num_glyphs(); ++g) {
+        FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
+        if (ft.n_points == 0) continue;
+        Placement place = fit_canvas(ft, 2);
+        place.origin.x64 += 21;
+        place.origin.y64 += 13;
+        ours.reset(place.width, place.height);
+        theirs.reset(place.width, place.height);
+        convert_outline(ft, place, outline);
+        renderer.render(outline, Flattening{FlattenMode::FreeType}, ours);
+        freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);
+        worst = std::max(worst, diff_stats(ours, theirs).max_diff);
+      }
+      MESSAGE(std::string(file) << " " << px << " px, --flatten freetype: max " << worst);
+      CHECK(worst <= 2);
+    }
+  }
 }

@@ -47,11 +47,24 @@ struct Polygons {
   }
 };
 
+// How curves become chords. Exact (the default) follows the bound above at `tolerance_px`. FreeType
+// reproduces FreeType 2.12's own smooth-rasterizer flattening, so that our filler can reproduce its
+// pixels: conics in 2^k equal pieces until |P0 - 2 P1 + P2| / 4^k <= 1/4 px (deviation 1/16 px), cubics
+// bisected until |2 P3 - 3 P2 + P0| and |P3 - 3 P1 + 2 P0| are within 1/2 px in x and y, vertices on
+// FreeType's 1/256 px grid. The tolerance is ignored there.
+enum class FlattenMode { Exact, FreeType };
+
+struct Flattening {
+  FlattenMode mode = FlattenMode::Exact;
+  double tolerance_px = kDefaultTolerancePx;
+};
+
 int pieces_for(const QuadBezier& q, double tolerance_px);
 int pieces_for(const CubicBezier& c, double tolerance_px);
 
 // Clears `out` and fills it with the flattened outline. Throws Error when the tolerance is outside
 // [kMinTolerancePx, kMaxTolerancePx] or the result would exceed kMaxPolygonPoints.
 void flatten(const Outline& outline, double tolerance_px, Polygons& out);
+void flatten(const Outline& outline, const Flattening& how, Polygons& out);
 
 }  // namespace glyphscan

@@ -98,19 +98,26 @@ class Font {
   std::unique_ptr<Impl> impl_;
 };
 
-// FreeType outline (26.6, y up, relative to the pen) -> our Outline in pixels, y down, with the pen at
-// `origin`; the fill rule follows FT_OUTLINE_EVEN_ODD_FILL. `out` is cleared first and its storage reused.
-void convert_outline(const FT_Outline& ft, GlyphOrigin origin, Outline& out);
-
-// Control box of a FreeType outline in pixels relative to the pen, y down.
-Rect outline_box_px(const FT_Outline& ft);
-
 // A canvas that holds a glyph: its size and where the pen goes on it.
 struct Placement {
   int width = 0;
   int height = 0;
   GlyphOrigin origin;
 };
+
+// The canvas frame both engines work in: 26.6, y up from the canvas's bottom edge, so a FreeType outline
+// is translated by this offset before it is decomposed or rasterized. Decomposing in one frame matters:
+// FreeType computes implied on-curve points as integer halves truncated toward zero, which depends on
+// the sign of the coordinates, and a 1/64 px difference there can change FreeType's flattening.
+FT_Vector canvas_frame_offset(GlyphOrigin origin, int canvas_height);
+
+// FreeType outline (26.6, y up, relative to the pen) -> our Outline in pixels, y down, on the canvas
+// `place` (pen at place.origin); the fill rule follows FT_OUTLINE_EVEN_ODD_FILL. `out` is cleared first
+// and its storage reused. `ft` is translated into the canvas frame for the call and restored exactly.
+void convert_outline(FT_Outline& ft, const Placement& place, Outline& out);
+
+// Control box of a FreeType outline in pixels relative to the pen, y down.
+Rect outline_box_px(const FT_Outline& ft);
 // The glyph's pixel box (its control box rounded out to whole pixels, the pen at a whole pixel) with
 // `margin_px` blank pixels around it; an empty outline gives a margin-only canvas with the pen in it.
 Placement fit_canvas(const FT_Outline& ft, int margin_px);

@@ -38,7 +38,10 @@ class Rasterizer {
 // outline conversion. Not thread-safe; use one per thread.
 class Renderer {
  public:
-  void render(const Outline& outline, double tolerance_px, GrayImage& canvas);
+  void render(const Outline& outline, const Flattening& how, GrayImage& canvas);
+  void render(const Outline& outline, double tolerance_px, GrayImage& canvas) {
+    render(outline, Flattening{FlattenMode::Exact, tolerance_px}, canvas);
+  }
   const Polygons& polygons() const { return polygons_; }
 
  private:

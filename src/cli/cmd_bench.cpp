@@ -97,7 +97,7 @@ int run_bench(std::span<const std::string> argv) {
       auto t0 = Clock::now();
       for (LoadedGlyph& g : glyphs) {
         canvas.reset(g.place.width, g.place.height);
-        convert_outline(g.outline, g.place.origin, outline);
+        convert_outline(g.outline, g.place, outline);
         renderer.render(outline, tolerance, canvas);
       }
       auto t1 = Clock::now();

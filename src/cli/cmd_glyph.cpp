@@ -100,7 +100,7 @@ int run_glyph(std::span<const std::string> argv) {
     freetype_render(font.library(), ft, place.origin, fill, image);
   } else {
     Outline outline;
-    convert_outline(ft, place.origin, outline);
+    convert_outline(ft, place, outline);
     if (fill) outline.fill_rule = *fill;
     Renderer renderer;
     renderer.render(outline, tolerance, image);

@@ -8,7 +8,7 @@ int main() {
   FT_Outline& ft = font.load_outline(font.glyph_index(U'g'));
   const glyphscan::Placement place = glyphscan::fit_canvas(ft, 1);
   glyphscan::Outline outline;
-  glyphscan::convert_outline(ft, place.origin, outline);
+  glyphscan::convert_outline(ft, place, outline);
   glyphscan::GrayImage image(place.width, place.height);
   glyphscan::Renderer().render(outline, 0.01, image);
   int ink = 0;
