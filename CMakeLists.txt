@@ -36,12 +36,14 @@ add_library(glyphscan
   src/default_font.cpp
   src/file_io.cpp
   src/utf8.cpp
-  src/compare.cpp)
+  src/compare.cpp
+  src/json.cpp)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(glyphscan PUBLIC Freetype::Freetype PRIVATE PNG::PNG)
+find_package(Threads REQUIRED)
+target_link_libraries(glyphscan PUBLIC Freetype::Freetype Threads::Threads PRIVATE PNG::PNG)
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
 set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
 set_source_files_properties(src/default_font.cpp PROPERTIES
@@ -53,9 +55,12 @@ add_executable(glyphscan_cli
   src/cli/main.cpp
   src/cli/args.cpp
   src/cli/cmd_glyph.cpp
-  src/cli/cmd_bench.cpp)
+  src/cli/cmd_bench.cpp
+  src/cli/cmd_compare.cpp
+  src/cli/progress.cpp)
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)
+find_package(Threads REQUIRED)
 target_link_libraries(glyphscan_cli PRIVATE glyphscan)
 target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}")
 
@@ -73,6 +78,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in [=[
 include(CMakeFindDependencyMacro)
 find_dependency(Freetype)
 find_dependency(PNG)
+find_dependency(Threads)
 include("${CMAKE_CURRENT_LIST_DIR}/glyphscanTargets.cmake")
 ]=])
 configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in

@@ -1,20 +1,52 @@
 #include "glyphscan/compare.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <thread>
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/raster.hpp"
 
 namespace glyphscan {
+namespace {
+
+void derive(DiffStats& s) {
+  s.mean_diff = s.inked ? static_cast<double>(s.sum_abs) / s.inked : 0;
+  s.rms = s.inked ? std::sqrt(static_cast<double>(s.sum_sq) / s.inked) : 0;
+  s.psnr = s.rms > 0 ? 20 * std::log10(255.0 / s.rms) : std::numeric_limits<double>::infinity();
+}
+
+constexpr int kCompareMarginPx = 2;
+
+}  // namespace
+
+void DiffStats::merge(const DiffStats& o) {
+  max_diff = std::max(max_diff, o.max_diff);
+  pixels += o.pixels;
+  inked += o.inked;
+  within2 += o.within2;
+  over2 += o.over2;
+  over8 += o.over8;
+  over32 += o.over32;
+  ink_a += o.ink_a;
+  ink_b += o.ink_b;
+  sum_abs += o.sum_abs;
+  sum_sq += o.sum_sq;
+  derive(*this);
+}
 
 DiffStats diff_stats(const GrayImage& a, const GrayImage& b) {
   if (a.width() != b.width() || a.height() != b.height())
     throw Error("images differ in size: " + std::to_string(a.width()) + "x" + std::to_string(a.height()) + " and " +
                 std::to_string(b.width()) + "x" + std::to_string(b.height()));
   DiffStats s;
-  std::int64_t sum_abs = 0, sum_sq = 0, ink_a = 0, ink_b = 0;
+  std::int64_t ink_a = 0, ink_b = 0;
   const auto pa = a.pixels(), pb = b.pixels();
   for (std::size_t i = 0; i < pa.size(); ++i) {
     const int va = pa[i], vb = pb[i];
@@ -23,8 +55,8 @@ DiffStats diff_stats(const GrayImage& a, const GrayImage& b) {
     if (va == 0 && vb == 0) continue;
     const int d = std::abs(va - vb);
     ++s.inked;
-    sum_abs += d;
-    sum_sq += d * d;
+    s.sum_abs += d;
+    s.sum_sq += d * d;
     s.max_diff = std::max(s.max_diff, d);
     s.within2 += d <= 2;
     s.over2 += d > 2;
@@ -34,12 +66,189 @@ DiffStats diff_stats(const GrayImage& a, const GrayImage& b) {
   s.pixels = static_cast<std::int64_t>(pa.size());
   s.ink_a = ink_a / 255.0;
   s.ink_b = ink_b / 255.0;
-  if (s.inked > 0) {
-    s.mean_diff = static_cast<double>(sum_abs) / s.inked;
-    s.rms = std::sqrt(static_cast<double>(sum_sq) / s.inked);
-  }
-  s.psnr = s.rms > 0 ? 20 * std::log10(255.0 / s.rms) : std::numeric_limits<double>::infinity();
+  derive(s);
   return s;
+}
+
+Placement compare_placement(const FT_Outline& ft, int phase, int phases) {
+  Placement place = fit_canvas(ft, kCompareMarginPx);
+  const std::int64_t shift = std::llround(64.0 * phase / phases);
+  place.origin.x64 += shift;
+  place.origin.y64 += shift;
+  return place;
+}
+
+void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const CompareOptions& options,
+                       GlyphRender& out) {
+  thread_local Outline outline;
+  thread_local Renderer renderer;
+  convert_outline(ft, place, outline);
+  if (options.fill) outline.fill_rule = *options.fill;
+  out.ours.reset(place.width, place.height);
+  renderer.render(outline, options.flattening, out.ours);
+  out.freetype.reset(place.width, place.height);
+  freetype_render(font.library(), ft, place.origin, options.fill, out.freetype);
+  if (options.truth) {
+    out.truth.reset(place.width, place.height);
+    renderer.render(outline, Flattening{FlattenMode::Exact, kTruthTolerancePx}, out.truth);
+  }
+}
+
+namespace {
+
+void compare_one(Font& font, unsigned glyph, const CompareOptions& options, GlyphComparison& result) {
+  thread_local GlyphRender r;
+  result.glyph = glyph;
+  int worst = -1;
+  FT_Outline& ft = font.load_outline(glyph, options.hinting);
+  for (int phase = 0; phase < options.phases; ++phase) {
+    const Placement place = compare_placement(ft, phase, options.phases);
+    render_glyph_both(font, ft, place, options, r);
+    const DiffStats s = diff_stats(r.ours, r.freetype);
+    if (s.max_diff > worst) {
+      worst = s.max_diff;
+      result.worst_phase = phase;
+    }
+    result.stats.merge(s);
+    if (options.truth) {
+      result.ours_truth.merge(diff_stats(r.ours, r.truth));
+      result.freetype_truth.merge(diff_stats(r.freetype, r.truth));
+    }
+  }
+}
+
+}  // namespace
+
+CompareReport compare_font(const Font& font, const CompareOptions& options,
+                           const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (options.sizes.empty()) throw Error("no sizes to compare");
+  if (options.phases < 1 || options.phases > 64) throw Error("phases " + std::to_string(options.phases) + " out of range (valid: 1 to 64)");
+  std::vector<unsigned> glyphs = options.glyphs;
+  if (glyphs.empty())
+    for (int g = 0; g < font.num_glyphs(); ++g) glyphs.push_back(static_cast<unsigned>(g));
+  for (unsigned g : glyphs) font.check_glyph_index(g);
+
+  CompareReport report;
+  report.glyphs.resize(options.sizes.size() * glyphs.size());
+  for (std::size_t s = 0; s < options.sizes.size(); ++s)
+    for (std::size_t i = 0; i < glyphs.size(); ++i) {
+      report.glyphs[s * glyphs.size() + i].glyph = glyphs[i];
+      report.glyphs[s * glyphs.size() + i].px = options.sizes[s];
+    }
+
+  // Work items are (size, glyph) pairs in size-major order, handed out one at a time; each worker owns a
+  // clone of the font (FreeType faces are not shareable between threads) and writes only its own results.
+  std::atomic<std::size_t> next{0}, done{0};
+  const std::size_t total = report.glyphs.size();
+  auto worker = [&] {
+    Font local = font.clone();
+    double current_px = -1;
+    for (std::size_t i; (i = next.fetch_add(1)) < total; done.fetch_add(1)) {
+      GlyphComparison& result = report.glyphs[i];
+      try {
+        if (result.px != current_px) {
+          local.set_pixel_size(result.px);
+          current_px = result.px;
+        }
+        compare_one(local, result.glyph, options, result);
+      } catch (const Error& e) {
+        result.error = e.what();
+      }
+    }
+  };
+  const int jobs = std::clamp(options.jobs, 1, 256);
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  while (done.load() < total) {
+    if (progress) progress(done.load(), total);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  for (std::thread& t : threads) t.join();
+  if (progress) progress(total, total);
+
+  for (std::size_t s = 0; s < options.sizes.size(); ++s) {
+    SizeSummary sum;
+    sum.px = options.sizes[s];
+    int worst = -1;
+    for (std::size_t i = 0; i < glyphs.size(); ++i) {
+      const GlyphComparison& g = report.glyphs[s * glyphs.size() + i];
+      if (!g.error.empty()) {
+        ++report.failed_glyphs;
+        continue;
+      }
+      ++sum.glyphs;
+      sum.stats.merge(g.stats);
+      if (options.truth) {
+        sum.ours_truth.merge(g.ours_truth);
+        sum.freetype_truth.merge(g.freetype_truth);
+      }
+      if (g.stats.max_diff > worst) {
+        worst = g.stats.max_diff;
+        sum.worst_glyph = g.glyph;
+      }
+    }
+    report.sizes.push_back(sum);
+  }
+  return report;
+}
+
+namespace {
+
+constexpr Rgba kWhite{255, 255, 255, 255};
+constexpr Rgba kGrid{205, 205, 215, 255};
+constexpr Rgba kSheetBackground{238, 238, 238, 255};
+constexpr int kPanelGapPx = 6;
+constexpr int kMinGridScale = 6;
+// Differences are amplified so that a few levels show: colour strength = min(255, 40 + 6 |d|).
+Rgba heat(int d) {
+  if (d == 0) return kWhite;
+  const int k = std::min(255, 40 + 6 * std::abs(d));
+  const auto fade = static_cast<std::uint8_t>(255 - k);
+  return d > 0 ? Rgba{255, fade, fade, 255} : Rgba{fade, fade, 255, 255};
+}
+
+}  // namespace
+
+RgbaImage diff_triptych(const GrayImage& ours, const GrayImage& freetype, int scale) {
+  if (ours.width() != freetype.width() || ours.height() != freetype.height()) throw Error("images differ in size");
+  const int w = ours.width() * scale, h = ours.height() * scale;
+  RgbaImage out(3 * w + 2 * kPanelGapPx, h, kSheetBackground);
+  for (int panel = 0; panel < 3; ++panel) {
+    const int x0 = panel * (w + kPanelGapPx);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const int sx = x / scale, sy = y / scale;
+        Rgba c;
+        if (panel == 2) {
+          c = heat(ours.at(sx, sy) - freetype.at(sx, sy));
+        } else {
+          const auto v = static_cast<std::uint8_t>(255 - (panel == 0 ? ours : freetype).at(sx, sy));
+          c = {v, v, v, 255};
+        }
+        if (scale >= kMinGridScale && (x % scale == 0 || y % scale == 0)) c = kGrid;
+        out.at(x0 + x, y) = c;
+      }
+  }
+  return out;
+}
+
+RgbaImage contact_sheet(const std::vector<RgbaImage>& tiles, int columns) {
+  if (tiles.empty()) return RgbaImage(1, 1, kSheetBackground);
+  int cw = 0, ch = 0;
+  for (const RgbaImage& t : tiles) {
+    cw = std::max(cw, t.width());
+    ch = std::max(ch, t.height());
+  }
+  columns = std::clamp(columns, 1, static_cast<int>(tiles.size()));
+  const int rows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
+  const int gap = 2 * kPanelGapPx;
+  RgbaImage sheet(columns * (cw + gap) + gap, rows * (ch + gap) + gap, kSheetBackground);
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const int x0 = gap + static_cast<int>(i % columns) * (cw + gap), y0 = gap + static_cast<int>(i / columns) * (ch + gap);
+    for (int y = 0; y < tiles[i].height(); ++y)
+      for (int x = 0; x < tiles[i].width(); ++x) sheet.at(x0 + x, y0 + y) = tiles[i].at(x, y);
+  }
+  return sheet;
 }
 
 }  // namespace glyphscan

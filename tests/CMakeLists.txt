@@ -10,6 +10,7 @@ add_executable(glyphscan_tests
   test_image.cpp
   test_cli.cpp
   test_formats.cpp
+  test_compare.cpp
   test_support.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(glyphscan_tests PRIVATE glyphscan doctest::doctest ZLIB::ZLIB)

@@ -98,3 +98,34 @@ TEST_CASE("an empty glyph renders a blank canvas") {
   const RgbaImage s = read_png(tmp.path("space.png"));
   for (const Rgba& p : s.pixels()) CHECK(p.r == 0);
 }
+
+TEST_CASE("glyphscan compare: table, JSON, pictures and thresholds") {
+  test::TempDir tmp;
+  const Run ok = run("compare --sizes 8,16 --glyphs 'Hello' --phases 2 --truth --json " + tmp.path("r.json") +
+                     " --diff-dir " + tmp.path("diffs") + " --worst 3");
+  CHECK(ok.status == 0);
+  CHECK(ok.out.find("within2") != std::string::npos);
+  CHECK(ok.out.find("closer") != std::string::npos);
+  const std::string json = [&] {
+    std::FILE* f = std::fopen(tmp.path("r.json").c_str(), "rb");
+    std::string s;
+    char buf[4096];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, f)) s.append(buf, n);
+    std::fclose(f);
+    return s;
+  }();
+  for (const char* key : {"\"sizes\"", "\"glyphs\"", "\"px\"", "\"max_diff\"", "\"mean_diff\"", "\"within2_share\"", "\"index\""})
+    CHECK(json.find(key) != std::string::npos);
+  CHECK(std::filesystem::exists(tmp.path("diffs/contact-sheet.png")));
+  int pictures = 0;
+  for (const auto& e : std::filesystem::directory_iterator(tmp.path("diffs"))) pictures += e.path().extension() == ".png";
+  CHECK(pictures == 4);  // three worst and the sheet
+
+  const Run fail = run("compare --sizes 16 --glyphs 0-40 --max-diff 3");
+  CHECK(fail.status == 1);
+  CHECK(fail.out.find("FAIL:") != std::string::npos);
+  CHECK(run("compare --sizes 16 --glyphs 0-40 --flatten freetype --max-diff 2").status == 0);
+  CHECK(run("compare --sizes 16 --glyphs 99999").status == 2);
+  CHECK(run("compare --sizes 0").status == 2);
+  CHECK(run("compare --flatten wobbly").status == 2);
+}

@@ -1,8 +1,15 @@
 #pragma once
-// Comparing two coverage images of the same grid (ours against FreeType's, or either against an exact
-// reference): per-glyph difference statistics in levels of 255.
+// Comparing rasterizations: two coverage images of the same grid (ours against FreeType's, or either
+// against an exact reference) give per-glyph difference statistics in levels of 255; compare_font sweeps a
+// whole font over sizes, sub-pixel phases and options, in parallel; the picture helpers draw what differs.
 #include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
 
+#include "glyphscan/flatten.hpp"
+#include "glyphscan/font.hpp"
 #include "glyphscan/image.hpp"
 
 namespace glyphscan {
@@ -17,9 +24,72 @@ struct DiffStats {
   std::int64_t within2 = 0;   // inked pixels with |a - b| <= 2
   std::int64_t over2 = 0, over8 = 0, over32 = 0;  // pixels with |a - b| > 2, 8, 32
   double ink_a = 0, ink_b = 0;  // total coverage of each, in pixels (sum / 255)
+  std::int64_t sum_abs = 0, sum_sq = 0;  // sums behind mean_diff and rms, kept so that stats merge
+
+  // Adds another comparison's pixels (another phase, another glyph) and recomputes the derived figures.
+  void merge(const DiffStats& other);
 };
 
 // Throws Error when the images differ in size.
 DiffStats diff_stats(const GrayImage& a, const GrayImage& b);
+
+// The exact reference of --truth: our filler on a flattening far finer than any pixel can show.
+inline constexpr double kTruthTolerancePx = 0.0002;
+
+struct CompareOptions {
+  std::vector<double> sizes = {8, 12, 16, 24, 32, 48, 64, 128};
+  int phases = 1;  // sub-pixel phases k/phases of the origin, in x and y together
+  Hinting hinting = Hinting::None;
+  std::vector<unsigned> glyphs;     // empty: every glyph
+  std::optional<FillRule> fill;     // overrides the outline's own rule in both engines
+  Flattening flattening;
+  bool truth = false;
+  int jobs = 1;
+};
+
+struct GlyphComparison {
+  unsigned glyph = 0;
+  double px = 0;
+  int worst_phase = 0;  // the phase whose max_diff is largest
+  DiffStats stats;      // ours (a) against FreeType (b), over all phases
+  DiffStats ours_truth, freetype_truth;  // with --truth: each engine (a) against the exact reference (b)
+  std::string error;    // non-empty when the glyph could not be loaded; it is then left out of the figures
+};
+
+struct SizeSummary {
+  double px = 0;
+  int glyphs = 0;
+  DiffStats stats;  // merged over every glyph of the size
+  unsigned worst_glyph = 0;
+  DiffStats ours_truth, freetype_truth;
+};
+
+struct CompareReport {
+  std::vector<GlyphComparison> glyphs;  // size-major, in the order of options.sizes then glyph index
+  std::vector<SizeSummary> sizes;
+  int failed_glyphs = 0;  // glyphs FreeType could not load
+};
+
+// The placement compare uses for a glyph at a phase: its pixel box with a 2 px margin, the origin moved
+// by (phase / phases) px in x and y.
+Placement compare_placement(const FT_Outline& ft, int phase, int phases);
+
+// Renders one loaded outline (Font::load_outline with options.hinting) at one placement through both
+// engines, and the exact reference when options.truth is set.
+struct GlyphRender {
+  GrayImage ours, freetype, truth;
+};
+void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const CompareOptions& options,
+                       GlyphRender& out);
+
+// Sweeps the font. `progress(done, total)` is called from the calling thread now and then.
+CompareReport compare_font(const Font& font, const CompareOptions& options,
+                           const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+// Pictures: ours | FreeType | signed difference (red where ours has more ink, blue where FreeType has),
+// enlarged `scale` times, with a pixel grid from scale 6 up.
+RgbaImage diff_triptych(const GrayImage& ours, const GrayImage& freetype, int scale);
+// Tiles in rows of `columns`, each cell as large as the largest tile, on a light background.
+RgbaImage contact_sheet(const std::vector<RgbaImage>& tiles, int columns);
 
 }  // namespace glyphscan

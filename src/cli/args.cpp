@@ -153,6 +153,33 @@ long integer_option(const Args& args, const std::string& name, long fallback, lo
   return v ? parse_integer(name, *v, min, max) : fallback;
 }
 
+std::vector<double> parse_number_list(const std::string& option, const std::string& text, double min, double max) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) values.push_back(parse_number(option, item, min, max));
+  if (values.empty()) throw Error(option + ": no values given");
+  return values;
+}
+
+std::optional<FillRule> parse_fill(const std::string& text) {
+  if (text == "auto") return std::nullopt;
+  if (text == "nonzero") return FillRule::NonZero;
+  if (text == "evenodd") return FillRule::EvenOdd;
+  throw Error("--fill: '" + text + "' is not one of auto, nonzero, evenodd");
+}
+
+Flattening flattening_option(const Args& args) {
+  Flattening f;
+  const std::string mode = args.value("--flatten").value_or("exact");
+  if (mode == "freetype")
+    f.mode = FlattenMode::FreeType;
+  else if (mode != "exact")
+    throw Error("--flatten: '" + mode + "' is not one of exact, freetype");
+  f.tolerance_px = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
+  return f;
+}
+
 Font open_font_option(const Args& args) {
   const int face = static_cast<int>(integer_option(args, "--face-index", 0, 0, 65535));
   if (const auto path = args.value("--font")) return Font::open(*path, face);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
 #include "glyphscan/geometry.hpp"
 #include "glyphscan/image.hpp"
@@ -55,6 +56,13 @@ Hinting parse_hinting(const std::string& text);
 double number_option(const Args& args, const std::string& name, double fallback, double min, double max);
 long integer_option(const Args& args, const std::string& name, long fallback, long min, long max);
 
+// "8,12,16": each a number in [min, max].
+std::vector<double> parse_number_list(const std::string& option, const std::string& text, double min, double max);
+// --fill auto|nonzero|evenodd (auto: nullopt, the outline's own rule).
+std::optional<FillRule> parse_fill(const std::string& text);
+// --flatten exact|freetype with --tolerance.
+Flattening flattening_option(const Args& args);
+
 // The --font / --face-index pair every font-reading command takes; the bundled font when no --font.
 Font open_font_option(const Args& args);
 
@@ -63,5 +71,9 @@ Font open_font_option(const Args& args);
   OptionSpec{"--font", "PATH", "font file (default: the bundled DejaVu Sans)"},                \
       OptionSpec{"--face-index", "N", "face in a collection (default 0)"},                     \
       OptionSpec{"--hinting", "MODE", "none (default), light or normal: FreeType's hinted outline"}
+
+#define GLYPHSCAN_FLATTEN_OPTIONS                                                                       \
+  OptionSpec{"--flatten", "MODE", "exact (default: adaptive, to --tolerance) or freetype (FreeType's rule)"}, \
+      OptionSpec{"--tolerance", "PX", "flattening tolerance in pixels for --flatten exact (default 0.003)"}
 
 }  // namespace glyphscan::cli

@@ -20,7 +20,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     {"--sizes", "LIST", "pixel sizes, comma-separated (default 8,12,16,24,32,48,64,128,256)"},
     {"--reps", "N", "interleaved repetitions per size; the median is reported (default 5)"},
-    {"--tolerance", "PX", "flattening tolerance in pixels (default 0.003)"},
+    GLYPHSCAN_FLATTEN_OPTIONS,
     {"--json", "FILE", "also write the figures as JSON"},
 };
 
@@ -39,15 +39,6 @@ struct LoadedGlyph {
   Placement place;
 };
 
-std::vector<double> parse_sizes(const std::string& text) {
-  std::vector<double> sizes;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) sizes.push_back(parse_number("--sizes", item, kMinPixelSize, kMaxPixelSize));
-  if (sizes.empty()) throw Error("--sizes: no sizes given");
-  return sizes;
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -61,14 +52,16 @@ int run_bench(std::span<const std::string> argv) {
     std::fputs(help_text(kSpec).c_str(), stdout);
     return 0;
   }
-  const std::vector<double> sizes = parse_sizes(args.value("--sizes").value_or("8,12,16,24,32,48,64,128,256"));
+  const std::vector<double> sizes =
+      parse_number_list("--sizes", args.value("--sizes").value_or("8,12,16,24,32,48,64,128,256"), kMinPixelSize, kMaxPixelSize);
   const int reps = static_cast<int>(integer_option(args, "--reps", 5, 1, 1000));
-  const double tolerance = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
+  const Flattening flattening = flattening_option(args);
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
   Font font = open_font_option(args);
 
   using Clock = std::chrono::steady_clock;
-  std::printf("font %s, %d glyphs, %d reps, tolerance %g px\n", font.name().c_str(), font.num_glyphs(), reps, tolerance);
+  std::printf("font %s, %d glyphs, %d reps, flattening %s\n", font.name().c_str(), font.num_glyphs(), reps,
+              flattening.mode == FlattenMode::FreeType ? "freetype" : ("exact to " + std::to_string(flattening.tolerance_px) + " px").c_str());
   std::printf("%6s %8s %14s %14s %8s\n", "px", "glyphs", "ours ns/glyph", "FT ns/glyph", "ratio");
   std::ostringstream json;
   json << "[";
@@ -98,7 +91,7 @@ int run_bench(std::span<const std::string> argv) {
       for (LoadedGlyph& g : glyphs) {
         canvas.reset(g.place.width, g.place.height);
         convert_outline(g.outline, g.place, outline);
-        renderer.render(outline, tolerance, canvas);
+        renderer.render(outline, flattening, canvas);
       }
       auto t1 = Clock::now();
       for (LoadedGlyph& g : glyphs) {

@@ -22,7 +22,7 @@ constexpr OptionSpec kOptions[] = {
     {"--size", "PX", "pixel size (em height), default 64"},
     {"--engine", "NAME", "ours (default) or freetype: FreeType's smooth rasterizer on the same outline"},
     {"--fill", "RULE", "auto (the outline's own, default), nonzero or evenodd"},
-    {"--tolerance", "PX", "flattening tolerance in pixels (default 0.003)"},
+    GLYPHSCAN_FLATTEN_OPTIONS,
     {"--canvas", "WxH", "canvas size; default: the glyph's pixel box plus a 2 px margin"},
     {"--origin", "X,Y", "pen position on the canvas in pixels, y down (with --canvas; fractions allowed)"},
     {"--scale", "K", "enlarge the result K times, nearest neighbour, for viewing"},
@@ -55,13 +55,6 @@ unsigned resolve_glyph(const Args& args, const Font& font) {
   return g;
 }
 
-std::optional<FillRule> parse_fill(const std::string& text) {
-  if (text == "auto") return std::nullopt;
-  if (text == "nonzero") return FillRule::NonZero;
-  if (text == "evenodd") return FillRule::EvenOdd;
-  throw Error("--fill: '" + text + "' is not one of auto, nonzero, evenodd");
-}
-
 }  // namespace
 
 int run_glyph(std::span<const std::string> argv) {
@@ -75,7 +68,7 @@ int run_glyph(std::span<const std::string> argv) {
   const std::string engine = args.value("--engine").value_or("ours");
   if (engine != "ours" && engine != "freetype") throw Error("--engine: '" + engine + "' is not one of ours, freetype");
   const std::optional<FillRule> fill = parse_fill(args.value("--fill").value_or("auto"));
-  const double tolerance = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
+  const Flattening flattening = flattening_option(args);
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
   const int scale = static_cast<int>(integer_option(args, "--scale", 1, 1, 64));
   const double size = number_option(args, "--size", kDefaultGlyphSizePx, kMinPixelSize, kMaxPixelSize);
@@ -103,7 +96,7 @@ int run_glyph(std::span<const std::string> argv) {
     convert_outline(ft, place, outline);
     if (fill) outline.fill_rule = *fill;
     Renderer renderer;
-    renderer.render(outline, tolerance, image);
+    renderer.render(outline, flattening, image);
   }
   if (scale > 1) image = scale_nearest(image, scale);
   if (args.flag("--invert")) image = inverted(image);

@@ -8,5 +8,6 @@ namespace glyphscan::cli {
 
 int run_glyph(std::span<const std::string> args);
 int run_bench(std::span<const std::string> args);
+int run_compare(std::span<const std::string> args);
 
 }  // namespace glyphscan::cli

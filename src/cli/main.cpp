@@ -17,6 +17,7 @@ struct Subcommand {
 
 constexpr Subcommand kCommands[] = {
     {"glyph", glyphscan::cli::run_glyph, "render one glyph to a PNG with our pipeline or FreeType's"},
+    {"compare", glyphscan::cli::run_compare, "compare our rasterization with FreeType's over whole fonts and sizes"},
     {"bench", glyphscan::cli::run_bench, "time our pipeline against FreeType's rasterizer per pixel size"},
 };
 

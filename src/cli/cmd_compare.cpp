@@ -1,0 +1,247 @@
+// glyphscan compare: our rasterization against FreeType's over a whole font, with numbers and pictures.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "glyphscan/compare.hpp"
+#include "glyphscan/file_io.hpp"
+#include "glyphscan/json.hpp"
+#include "glyphscan/png.hpp"
+#include "glyphscan/utf8.hpp"
+#include "progress.hpp"
+
+namespace glyphscan::cli {
+namespace {
+
+constexpr OptionSpec kOptions[] = {
+    GLYPHSCAN_FONT_OPTIONS,
+    {"--sizes", "LIST", "pixel sizes, comma-separated (default 8,12,16,24,32,48,64,128)"},
+    {"--phases", "N", "also shift the origin by k/N px in x and y, k = 0..N-1 (default 1)"},
+    {"--glyphs", "SEL", "all (default), index ranges like 0-99,200, or TEXT (its characters; text:TEXT forces)"},
+    {"--fill", "RULE", "auto (default), nonzero or evenodd, in both engines"},
+    GLYPHSCAN_FLATTEN_OPTIONS,
+    {"--truth", nullptr, "also measure both engines against the exact coverage"},
+    {"--jobs", "N", "threads (default: all cores)"},
+    {"--worst", "N", "list (and draw) the N worst glyphs (default 10)"},
+    {"--json", "FILE", "write the whole report as JSON"},
+    {"--diff-dir", "DIR", "write ours | FreeType | difference pictures of the worst glyphs, and a contact sheet"},
+    {"--max-diff", "N", "exit 1 when a glyph's max difference exceeds N levels"},
+    {"--mean-diff", "X", "exit 1 when a glyph's mean difference over inked pixels exceeds X levels"},
+};
+
+constexpr CommandSpec kSpec = {
+    "compare",
+    "Renders every selected glyph at every size through our pipeline and through FreeType's smooth\n"
+    "rasterizer on the same outline and pixel grid, and reports the differences (levels of 255).",
+    "glyphscan compare [--font F] [--sizes 8,16,...] [--phases N] [--json FILE] [--diff-dir DIR] [--max-diff N]",
+    kOptions,
+};
+
+std::vector<unsigned> parse_glyphs(const std::string& sel, const Font& font) {
+  std::vector<unsigned> glyphs;
+  if (sel == "all") return glyphs;
+  static const std::regex ranges(R"(\d+(-\d+)?(,\d+(-\d+)?)*)");
+  if (std::regex_match(sel, ranges)) {
+    std::stringstream in(sel);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      const std::size_t dash = item.find('-');
+      const long lo = parse_integer("--glyphs", item.substr(0, dash), 0, font.num_glyphs() - 1);
+      const long hi = dash == std::string::npos ? lo : parse_integer("--glyphs", item.substr(dash + 1), lo, font.num_glyphs() - 1);
+      for (long g = lo; g <= hi; ++g) glyphs.push_back(static_cast<unsigned>(g));
+    }
+    return glyphs;
+  }
+  const std::string text = sel.rfind("text:", 0) == 0 ? sel.substr(5) : sel;
+  const Utf8Result decoded = decode_utf8(text);
+  if (decoded.invalid_count) throw Error("--glyphs: the text is not valid UTF-8");
+  for (char32_t c : decoded.text) {
+    const unsigned g = font.glyph_index(c);
+    if (g == 0) throw Error("--glyphs: font '" + font.name() + "' has no glyph for U+" + [&] {
+                              char b[16];
+                              std::snprintf(b, sizeof b, "%04X", static_cast<unsigned>(c));
+                              return std::string(b);
+                            }());
+    if (std::find(glyphs.begin(), glyphs.end(), g) == glyphs.end()) glyphs.push_back(g);
+  }
+  if (glyphs.empty()) throw Error("--glyphs: no glyphs selected");
+  return glyphs;
+}
+
+std::string glyph_label(const Font& font, unsigned g) {
+  const std::string name = font.glyph_name(g);
+  return std::to_string(g) + (name.empty() ? "" : " (" + name + ")");
+}
+
+void write_json(const std::string& path, const Font& font, const CompareOptions& o, const CompareReport& r) {
+  JsonWriter j;
+  j.begin_object();
+  j.field("font", font.name());
+  j.field("flatten", o.flattening.mode == FlattenMode::FreeType ? "freetype" : "exact");
+  j.field("tolerance_px", o.flattening.tolerance_px);
+  j.field("hinting", o.hinting == Hinting::None ? "none" : o.hinting == Hinting::Light ? "light" : "normal");
+  j.field("phases", o.phases);
+  j.field("fill", !o.fill ? "auto" : *o.fill == FillRule::NonZero ? "nonzero" : "evenodd");
+  j.key("sizes").begin_array();
+  for (const SizeSummary& s : r.sizes) {
+    j.begin_object();
+    j.field("px", s.px).field("glyphs", s.glyphs).field("pixels", s.stats.pixels);
+    j.field("max_diff", s.stats.max_diff).field("mean_diff", s.stats.mean_diff);
+    j.field("within2_share", s.stats.inked ? static_cast<double>(s.stats.within2) / s.stats.inked : 1.0);
+    j.field("worst_glyph", s.worst_glyph);
+    if (o.truth) {
+      j.key("truth").begin_object();
+      j.field("ours_max_diff", s.ours_truth.max_diff).field("ours_mean_diff", s.ours_truth.mean_diff);
+      j.field("freetype_max_diff", s.freetype_truth.max_diff).field("freetype_mean_diff", s.freetype_truth.mean_diff);
+      j.field("closer", s.ours_truth.mean_diff <= s.freetype_truth.mean_diff ? "ours" : "freetype");
+      j.end_object();
+    }
+    j.end_object();
+  }
+  j.end_array();
+  j.key("glyphs").begin_array();
+  for (const GlyphComparison& g : r.glyphs) {
+    j.begin_object();
+    j.field("index", g.glyph).field("px", g.px);
+    if (!g.error.empty()) {
+      j.field("error", g.error).end_object();
+      continue;
+    }
+    j.field("max_diff", g.stats.max_diff).field("mean_diff", g.stats.mean_diff).field("rms", g.stats.rms);
+    j.field("psnr", g.stats.psnr).field("over2", g.stats.over2).field("over8", g.stats.over8);
+    j.field("over32", g.stats.over32).field("ink_ours", g.stats.ink_a / o.phases);
+    j.field("ink_freetype", g.stats.ink_b / o.phases).field("worst_phase", g.worst_phase);
+    if (o.truth) {
+      j.field("ours_truth_max_diff", g.ours_truth.max_diff).field("ours_truth_mean_diff", g.ours_truth.mean_diff);
+      j.field("freetype_truth_max_diff", g.freetype_truth.max_diff);
+      j.field("freetype_truth_mean_diff", g.freetype_truth.mean_diff);
+    }
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  write_text_file(path, j.str());
+}
+
+void write_pictures(const std::string& dir, Font& font, const CompareOptions& o,
+                    const std::vector<const GlyphComparison*>& worst) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) throw Error("--diff-dir: cannot create directory '" + dir + "'");
+  std::vector<RgbaImage> tiles;
+  GlyphRender r;
+  int rank = 0;
+  for (const GlyphComparison* g : worst) {
+    font.set_pixel_size(g->px);
+    FT_Outline& ft = font.load_outline(g->glyph, o.hinting);
+    const Placement place = compare_placement(ft, g->worst_phase, o.phases);
+    render_glyph_both(font, ft, place, o, r);
+    constexpr int kTargetPx = 240, kMaxScale = 24;
+    const int scale = std::clamp(kTargetPx / std::max(place.width, place.height), 1, kMaxScale);
+    RgbaImage picture = diff_triptych(r.ours, r.freetype, scale);
+    char name[96];
+    std::snprintf(name, sizeof name, "worst-%02d-glyph-%u-%gpx.png", ++rank, g->glyph, g->px);
+    write_png((std::filesystem::path(dir) / name).string(), picture);
+    tiles.push_back(std::move(picture));
+  }
+  constexpr int kSheetColumns = 4;
+  write_png((std::filesystem::path(dir) / "contact-sheet.png").string(), contact_sheet(tiles, kSheetColumns));
+}
+
+}  // namespace
+
+int run_compare(std::span<const std::string> argv) {
+  const Args args = parse_args(argv, kSpec);
+  if (args.help) {
+    std::fputs(help_text(kSpec).c_str(), stdout);
+    return 0;
+  }
+  if (!args.positional.empty()) throw Error("unexpected argument '" + args.positional[0] + "' (see glyphscan compare --help)");
+  CompareOptions o;
+  if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);
+  o.phases = static_cast<int>(integer_option(args, "--phases", 1, 1, 64));
+  o.hinting = parse_hinting(args.value("--hinting").value_or("none"));
+  o.fill = parse_fill(args.value("--fill").value_or("auto"));
+  o.flattening = flattening_option(args);
+  o.truth = args.flag("--truth");
+  const long cores = std::max(1u, std::thread::hardware_concurrency());
+  o.jobs = static_cast<int>(integer_option(args, "--jobs", cores, 1, 256));
+  const int worst_n = static_cast<int>(integer_option(args, "--worst", 10, 0, 100000));
+  // Thresholds; a glyph fails when it exceeds either (255 and above: never).
+  const bool thresholds = args.value("--max-diff") || args.value("--mean-diff");
+  const long max_diff = integer_option(args, "--max-diff", 255, 0, 255);
+  const double mean_diff = number_option(args, "--mean-diff", 255, 0, 255);
+
+  Font font = open_font_option(args);
+  o.glyphs = parse_glyphs(args.value("--glyphs").value_or("all"), font);
+
+  CompareReport report;
+  {
+    Progress progress("compare");
+    report = compare_font(font, o, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
+  }
+
+  std::printf("glyphscan compare: %s, flatten %s, %d phase%s, hinting %s\n\n", font.name().c_str(),
+              o.flattening.mode == FlattenMode::FreeType ? "freetype" : "exact", o.phases, o.phases == 1 ? "" : "s",
+              args.value("--hinting").value_or("none").c_str());
+  std::printf("%8s %8s %12s %5s %8s %9s  %s\n", "px", "glyphs", "pixels", "max", "mean", "within2", "worst glyph");
+  for (const SizeSummary& s : report.sizes)
+    std::printf("%8g %8d %12lld %5d %8.3f %8.2f%%  %s\n", s.px, s.glyphs, static_cast<long long>(s.stats.pixels),
+                s.stats.max_diff, s.stats.mean_diff, s.stats.inked ? 100.0 * s.stats.within2 / s.stats.inked : 100.0,
+                glyph_label(font, s.worst_glyph).c_str());
+  if (o.truth) {
+    std::printf("\nagainst the exact coverage (flattened to %g px):\n", kTruthTolerancePx);
+    std::printf("%8s %10s %10s %10s %10s  %s\n", "px", "ours max", "ours mean", "FT max", "FT mean", "closer");
+    for (const SizeSummary& s : report.sizes)
+      std::printf("%8g %10d %10.3f %10d %10.3f  %s\n", s.px, s.ours_truth.max_diff, s.ours_truth.mean_diff,
+                  s.freetype_truth.max_diff, s.freetype_truth.mean_diff,
+                  s.ours_truth.mean_diff <= s.freetype_truth.mean_diff ? "ours" : "FreeType");
+  }
+
+  std::vector<const GlyphComparison*> ranked;
+  for (const GlyphComparison& g : report.glyphs)
+    if (g.error.empty()) ranked.push_back(&g);
+  std::sort(ranked.begin(), ranked.end(), [](const GlyphComparison* a, const GlyphComparison* b) {
+    if (a->stats.max_diff != b->stats.max_diff) return a->stats.max_diff > b->stats.max_diff;
+    return a->stats.mean_diff > b->stats.mean_diff;
+  });
+  if (ranked.size() > static_cast<std::size_t>(worst_n)) ranked.resize(worst_n);
+  if (!ranked.empty()) {
+    std::printf("\nworst %zu:\n%8s %22s %5s %8s %8s %7s %7s %7s\n", ranked.size(), "px", "glyph", "max", "mean", "psnr",
+                ">2", ">8", ">32");
+    for (const GlyphComparison* g : ranked)
+      std::printf("%8g %22s %5d %8.3f %8.1f %7lld %7lld %7lld\n", g->px, glyph_label(font, g->glyph).c_str(),
+                  g->stats.max_diff, g->stats.mean_diff, g->stats.psnr, static_cast<long long>(g->stats.over2),
+                  static_cast<long long>(g->stats.over8), static_cast<long long>(g->stats.over32));
+  }
+  if (report.failed_glyphs)
+    std::printf("\n%d glyph renders could not be loaded by FreeType and were left out (see the JSON).\n", report.failed_glyphs);
+
+  if (const auto path = args.value("--json")) write_json(*path, font, o, report);
+  if (const auto dir = args.value("--diff-dir")) write_pictures(*dir, font, o, ranked);
+
+  std::vector<const GlyphComparison*> offenders;
+  for (const GlyphComparison& g : report.glyphs)
+    if (thresholds && g.error.empty() && (g.stats.max_diff > max_diff || g.stats.mean_diff > mean_diff))
+      offenders.push_back(&g);
+  if (!offenders.empty()) {
+    constexpr std::size_t kListed = 20;
+    std::printf("\nFAIL: %zu glyph render%s over the thresholds", offenders.size(), offenders.size() == 1 ? "" : "s");
+    if (args.value("--max-diff")) std::printf(" --max-diff %ld", max_diff);
+    if (args.value("--mean-diff")) std::printf(" --mean-diff %g", mean_diff);
+    std::printf(":\n");
+    for (std::size_t i = 0; i < std::min(kListed, offenders.size()); ++i)
+      std::printf("  glyph %s at %g px: max %d, mean %.3f\n", glyph_label(font, offenders[i]->glyph).c_str(),
+                  offenders[i]->px, offenders[i]->stats.max_diff, offenders[i]->stats.mean_diff);
+    if (offenders.size() > kListed) std::printf("  ... and %zu more\n", offenders.size() - kListed);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace glyphscan::cli

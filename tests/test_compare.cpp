@@ -1,0 +1,150 @@
+// Comparison statistics against hand-computed values, the sweep over whole fonts, and proof that the
+// comparison notices a wrong outline or a wrong fill rule (so that it cannot pass by accident).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "glyphscan/compare.hpp"
+#include "glyphscan/error.hpp"
+#include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/raster.hpp"
+#include "test_support.hpp"
+
+using namespace glyphscan;
+
+TEST_CASE("difference statistics on tiny images, by hand") {
+  GrayImage a(3, 2), b(3, 2);
+  // a: 0 10 255 / 0 0 100 ; b: 0 13 200 / 0 0 100
+  a.at(1, 0) = 10;
+  a.at(2, 0) = 255;
+  a.at(2, 1) = 100;
+  b.at(1, 0) = 13;
+  b.at(2, 0) = 200;
+  b.at(2, 1) = 100;
+  const DiffStats s = diff_stats(a, b);
+  CHECK(s.pixels == 6);
+  CHECK(s.inked == 3);  // pixels where either has ink
+  CHECK(s.max_diff == 55);
+  CHECK(s.mean_diff == doctest::Approx((3 + 55 + 0) / 3.0));
+  CHECK(s.rms == doctest::Approx(std::sqrt((9 + 3025 + 0) / 3.0)));
+  CHECK(s.psnr == doctest::Approx(20 * std::log10(255 / std::sqrt(3034 / 3.0))));
+  CHECK(s.within2 == 1);
+  CHECK(s.over2 == 2);
+  CHECK(s.over8 == 1);
+  CHECK(s.over32 == 1);
+  CHECK(s.ink_a == doctest::Approx(365 / 255.0));
+  CHECK(s.ink_b == doctest::Approx(313 / 255.0));
+  const DiffStats same = diff_stats(a, a);
+  CHECK(same.max_diff == 0);
+  CHECK(std::isinf(same.psnr));
+  DiffStats merged = s;
+  merged.merge(same);
+  CHECK(merged.inked == 6);
+  CHECK(merged.mean_diff == doctest::Approx(58 / 6.0));
+  CHECK_THROWS_AS(diff_stats(a, GrayImage(2, 2)), Error);
+}
+
+TEST_CASE("the comparison notices an outline shifted by a quarter pixel") {
+  Font font = Font::open(test::font_path(test::kDejaVu));
+  font.set_pixel_size(24);
+  int noticed = 0, tried = 0;
+  for (char32_t c : {U'H', U'o', U'g', U'E'}) {
+    FT_Outline& ft = font.load_outline(font.glyph_index(c));
+    const Placement place = compare_placement(ft, 0, 1);
+    Outline o;
+    convert_outline(ft, place, o);
+    o.translate({0.25, 0});
+    GrayImage ours(place.width, place.height), theirs(place.width, place.height);
+    Renderer().render(o, kDefaultTolerancePx, ours);
+    freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);
+    const DiffStats s = diff_stats(ours, theirs);
+    ++tried;
+    noticed += s.max_diff >= 60 && s.mean_diff > 10;  // a quarter of full coverage along every vertical edge
+  }
+  CHECK(noticed == tried);
+}
+
+TEST_CASE("the comparison notices a wrong fill rule") {
+  // Two overlapping squares in one outline: non-zero fills the overlap, even-odd leaves it empty.
+  std::vector<FT_Vector> pts = {{0, 0}, {640, 0}, {640, 640}, {0, 640}, {320, 320}, {960, 320}, {960, 960}, {320, 960}};
+  std::vector<char> tags(8, FT_CURVE_TAG_ON);
+  std::vector<short> ends = {3, 7};
+  FT_Outline ft{};
+  ft.n_points = 8;
+  ft.n_contours = 2;
+  ft.points = pts.data();
+  ft.tags = tags.data();
+  ft.contours = ends.data();
+  Font font = Font::open_default();
+  const Placement place = fit_canvas(ft, 2);
+  Outline o;
+  convert_outline(ft, place, o);
+  o.fill_rule = FillRule::EvenOdd;
+  GrayImage ours(place.width, place.height), theirs(place.width, place.height);
+  Renderer().render(o, kDefaultTolerancePx, ours);
+  freetype_render(font.library(), ft, place.origin, FillRule::NonZero, theirs);
+  const DiffStats wrong = diff_stats(ours, theirs);
+  CHECK(wrong.max_diff == 255);
+  CHECK(wrong.over32 == 25);  // the 5 x 5 px overlap
+  freetype_render(font.library(), ft, place.origin, FillRule::EvenOdd, theirs);
+  CHECK(diff_stats(ours, theirs).max_diff <= 1);
+}
+
+TEST_CASE("compare_font sweeps both bundled fonts at 8-128 px within the measured thresholds") {
+  struct Case {
+    const char* file;
+    int max_diff;
+    double mean_diff;
+  };
+  // Achieved with FreeType 2.12.1 (one level of max and 0.02 of mean above what we measured).
+  for (const Case& c : {Case{test::kDejaVu, 37, 2.10}, Case{test::kCantarell, 67, 4.55}}) {
+    Font font = Font::open(test::font_path(c.file));
+    CompareOptions o;
+    o.sizes = {8, 12, 16, 24, 32, 48, 64, 128};
+    o.jobs = 2;
+    o.truth = true;
+    const CompareReport r = compare_font(font, o);
+    CHECK(r.failed_glyphs == 0);
+    REQUIRE(r.sizes.size() == 8);
+    CHECK(r.glyphs.size() == 8 * static_cast<std::size_t>(font.num_glyphs()));
+    for (const SizeSummary& s : r.sizes) {
+      MESSAGE(std::string(c.file) << " " << s.px << " px: max " << s.stats.max_diff << ", mean " << s.stats.mean_diff
+                                  << "; truth: ours " << s.ours_truth.max_diff << "/" << s.ours_truth.mean_diff
+                                  << ", FreeType " << s.freetype_truth.max_diff << "/" << s.freetype_truth.mean_diff);
+      CHECK(s.stats.max_diff <= c.max_diff);
+      CHECK(s.stats.mean_diff <= c.mean_diff);
+      // We are closer to the exact coverage than FreeType at every size, and within a level of it.
+      CHECK(s.ours_truth.mean_diff < s.freetype_truth.mean_diff);
+      CHECK(s.ours_truth.max_diff <= 1);
+    }
+  }
+}
+
+TEST_CASE("compare_font with FreeType-matching flattening and phases stays within 2 levels") {
+  Font font = Font::open(test::font_path(test::kCantarell));
+  CompareOptions o;
+  o.sizes = {9, 20};
+  o.phases = 4;
+  o.jobs = 2;
+  o.flattening.mode = FlattenMode::FreeType;
+  const CompareReport r = compare_font(font, o);
+  for (const SizeSummary& s : r.sizes) CHECK(s.stats.max_diff <= 2);
+  CHECK(r.glyphs.front().stats.pixels > 0);
+}
+
+TEST_CASE("the picture helpers draw three panels and a sheet") {
+  GrayImage a(4, 3), b(4, 3);
+  a.at(1, 1) = 200;
+  b.at(2, 1) = 100;
+  const RgbaImage t = diff_triptych(a, b, 2);
+  CHECK(t.width() == 3 * 8 + 2 * 6);
+  CHECK(t.height() == 6);
+  const int third = 2 * (8 + 6);
+  CHECK(t.at(third + 2, 2).r == 255);  // ours has more ink: red
+  CHECK(t.at(third + 2, 2).b < 255);
+  CHECK(t.at(third + 4, 2).b == 255);  // FreeType has more ink: blue
+  CHECK(t.at(third + 4, 2).r < 255);
+  const RgbaImage sheet = contact_sheet({t, t, t}, 2);
+  CHECK(sheet.width() > 2 * t.width());
+  CHECK(sheet.height() > 2 * t.height());
+}
