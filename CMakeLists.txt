@@ -37,7 +37,9 @@ add_library(glyphscan
   src/file_io.cpp
   src/utf8.cpp
   src/compare.cpp
-  src/json.cpp)
+  src/json.cpp
+  src/spline.cpp
+  src/intersect.cpp)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
