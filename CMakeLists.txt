@@ -39,7 +39,8 @@ add_library(glyphscan
   src/compare.cpp
   src/json.cpp
   src/spline.cpp
-  src/intersect.cpp)
+  src/intersect.cpp
+  src/draw.cpp)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -59,6 +60,7 @@ add_executable(glyphscan_cli
   src/cli/cmd_glyph.cpp
   src/cli/cmd_bench.cpp
   src/cli/cmd_compare.cpp
+  src/cli/cmd_curve.cpp
   src/cli/progress.cpp)
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)

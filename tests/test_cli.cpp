@@ -129,3 +129,59 @@ TEST_CASE("glyphscan compare: table, JSON, pictures and thresholds") {
   CHECK(run("compare --sizes 0").status == 2);
   CHECK(run("compare --flatten wobbly").status == 2);
 }
+
+TEST_CASE("glyphscan curve draws every figure of the lecture") {
+  test::TempDir tmp;
+  const std::string b = "--bezier '0,0 30,100 70,100 100,0'";
+  for (const std::string& args : {
+           b + " --construction 0.5 -o " + tmp.path("pyramid.png"),
+           b + " --split 0.3 --hull -o " + tmp.path("split.svg"),
+           std::string("--catmull-rom '0,0 20,60 50,40 80,90 100,0' --show-tangents -o ") + tmp.path("cr.png"),
+           std::string("--catmull-rom '0,0 20,60 50,40' --closed --tension 0.3 -o ") + tmp.path("crc.svg"),
+           std::string("--hermite '0,0 100,0 0,150 0,-150' -o ") + tmp.path("h.png"),
+           b + " --extrapolate -0.5,1.5 --bounds -o " + tmp.path("ex.png"),
+           std::string("--chaikin 4 --polygon '0,0 50,100 100,0 150,100' -o ") + tmp.path("chaikin.png"),
+           b + " --bezier '0,80 50,-40 100,80' --intersect -o " + tmp.path("x.png"),
+           std::string("--bezier '0,0 150,100 -50,100 100,0' --intersect -o ") + tmp.path("self.png"),
+           std::string("--basis bernstein:3 -o ") + tmp.path("basis.png"),
+           std::string("--basis hermite -o ") + tmp.path("hermite.svg"),
+       }) {
+    CAPTURE(args);
+    CHECK(run("curve " + args).status == 0);
+  }
+  CHECK(tmp.entries() == 11);
+  CHECK(run("curve " + b + " --bezier '0,80 50,-40 100,80' --intersect -o " + tmp.path("x2.png")).out.find("2 intersections") !=
+        std::string::npos);
+  CHECK(run("curve --bezier '0,0 150,100 -50,100 100,0' --intersect -o " + tmp.path("s2.png")).out.find("1 intersection\n") !=
+        std::string::npos);
+}
+
+TEST_CASE("glyphscan curve refuses hostile curve lists with the token named") {
+  test::TempDir tmp;
+  const std::string out = " -o " + tmp.path("c.png");
+  for (const auto& [args, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"--bezier '0,0 abc 1,1'", "token 'abc'"},
+           {"--bezier '0,0 1,nan'", "'1,nan'"},
+           {"--bezier '0,0 1e400,1'", "'1e400,1'"},
+           {"--bezier '0,0 1,1,1'", "'1,1,1'"},
+           {"--bezier '0,0'", "at least 2 points"},
+           {"--bezier '0,0 1,1 2e9,0'", "out of range"},
+           {"--hermite '0,0 1,1'", "exactly 4"},
+           {"--chaikin 11 --polygon '0,0 1,1'", "--chaikin"},
+           {"--chaikin 2", "--polygon"},
+           {"--basis bernstein:0", "--basis"},
+           {"--basis wavelets", "wavelets"},
+           {"--bezier '0,0 1,1' --extrapolate -100,2", "--extrapolate"},
+           {"", "nothing to draw"},
+       }) {
+    CAPTURE(args);
+    const Run r = run("curve " + args + out);
+    CHECK(r.status == 2);
+    CHECK(r.out.find(expect) != std::string::npos);
+    CHECK(lines(r.out) == 1);
+  }
+  std::string many = "--bezier '";
+  for (int i = 0; i < 70; ++i) many += std::to_string(i) + ",0 ";
+  CHECK(run("curve " + many + "'" + out).status == 2);
+  CHECK(tmp.entries() == 0);
+}

@@ -9,5 +9,6 @@ namespace glyphscan::cli {
 int run_glyph(std::span<const std::string> args);
 int run_bench(std::span<const std::string> args);
 int run_compare(std::span<const std::string> args);
+int run_curve(std::span<const std::string> args);
 
 }  // namespace glyphscan::cli

@@ -18,6 +18,7 @@ struct Subcommand {
 constexpr Subcommand kCommands[] = {
     {"glyph", glyphscan::cli::run_glyph, "render one glyph to a PNG with our pipeline or FreeType's"},
     {"compare", glyphscan::cli::run_compare, "compare our rasterization with FreeType's over whole fonts and sizes"},
+    {"curve", glyphscan::cli::run_curve, "draw Bezier, Hermite, Catmull-Rom and Chaikin curves like the lecture's figures"},
     {"bench", glyphscan::cli::run_bench, "time our pipeline against FreeType's rasterizer per pixel size"},
 };
 

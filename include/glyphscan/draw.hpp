@@ -1,0 +1,61 @@
+#pragma once
+// Drawings: a Scene of primitives in pixel coordinates (y down) with colours, painted in order. It renders
+// to a PNG through glyphscan's own pipeline (a round-join stroker and dots built as polygons, filled by our
+// scanline filler, labels set in the bundled font through our outline pipeline) or writes the same
+// drawing as SVG. `glyphscan curve` and `glyphscan inspect` draw through it.
+#include <string>
+#include <vector>
+
+#include "glyphscan/flatten.hpp"
+#include "glyphscan/image.hpp"
+#include "glyphscan/outline.hpp"
+
+namespace glyphscan {
+
+// Polygon approximations: a circle of radius r as a regular polygon whose edges stay within
+// kDrawTolerancePx of the true circle; outlines are flattened to the same tolerance.
+inline constexpr double kDrawTolerancePx = 0.02;
+
+// The stroke of a polyline: every segment a capsule (a rectangle with half-discs on its ends), so joins
+// and caps are round. Returned as one polygon per capsule, all counter-clockwise.
+Polygons stroke_polyline(const std::vector<Vec2>& points, double width, bool closed);
+// A circle as a closed polygon (counter-clockwise in y-up terms).
+std::vector<Vec2> circle_polygon(Vec2 centre, double radius);
+// Dashes of a polyline: runs of `on` length separated by gaps of `off`.
+std::vector<std::vector<Vec2>> dash_polyline(const std::vector<Vec2>& points, double on, double off);
+
+class Scene {
+ public:
+  Scene(int width, int height, Rgba background);
+
+  void stroke(std::vector<Vec2> points, double width, Rgba color, bool closed = false, bool dashed = false);
+  void fill(Outline outline, Rgba color);
+  void dot(Vec2 centre, double radius, Rgba fill, Rgba ring = {}, double ring_width = 0);
+  void label(Vec2 baseline_start, std::string text, double size_px, Rgba color);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  RgbaImage render() const;
+  std::string svg() const;
+  // .svg writes SVG, anything else a PNG; atomically, like every output.
+  void write(const std::string& path) const;
+
+ private:
+  // One primitive; which fields mean something depends on the kind.
+  struct Item {
+    enum class Kind { Stroke, Fill, Dot, Label } kind;
+    std::vector<Vec2> points;  // Stroke
+    Outline outline;           // Fill
+    Vec2 at;                   // Dot centre, Label baseline start
+    double size = 0;           // Stroke width, Dot radius, Label pixel size
+    Rgba color, ring;          // ring: Dot outline colour
+    double ring_width = 0;
+    bool closed = false, dashed = false;
+    std::string text;
+  };
+  int width_, height_;
+  Rgba background_;
+  std::vector<Item> items_;
+};
+
+}  // namespace glyphscan
