@@ -109,14 +109,16 @@ void check_tolerance(double tol) {
 
 }  // namespace
 
+// sqrt of the dot product rather than hypot: the count needs no protection from overflow here (coordinates
+// are bounded by kMaxCoordinatePx) and hypot costs several times more.
 int pieces_for(const QuadBezier& q, double tol) {
-  return clamp_pieces(std::sqrt(length(q.p0 - 2.0 * q.p1 + q.p2) / (4 * tol)));
+  const Vec2 d = q.p0 - 2.0 * q.p1 + q.p2;
+  return clamp_pieces(std::sqrt(std::sqrt(dot(d, d)) / (4 * tol)));
 }
 
 int pieces_for(const CubicBezier& c, double tol) {
-  const double d1 = length(c.p0 - 2.0 * c.p1 + c.p2);
-  const double d2 = length(c.p1 - 2.0 * c.p2 + c.p3);
-  return clamp_pieces(std::sqrt(3 * std::max(d1, d2) / (4 * tol)));
+  const Vec2 d1 = c.p0 - 2.0 * c.p1 + c.p2, d2 = c.p1 - 2.0 * c.p2 + c.p3;
+  return clamp_pieces(std::sqrt(3 * std::sqrt(std::max(dot(d1, d1), dot(d2, d2))) / (4 * tol)));
 }
 
 void flatten(const Outline& outline, double tol, Polygons& out) { flatten(outline, Flattening{FlattenMode::Exact, tol}, out); }

@@ -25,7 +25,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "glyphscan/error.hpp"
 
@@ -74,10 +79,14 @@ void Rasterizer::deposit_clipped(double x0, double y0, double x1, double y1, dou
 
 // 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries.
 void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
-  const double dxdy = (x1 - x0) / (y1 - y0);
-  const double w = width_;
   const int first = static_cast<int>(y0);
   const int last = std::min(rows_ - 1, static_cast<int>(std::ceil(y1)) - 1);
+  if (first >= last) {  // most edges of a finely flattened outline stay within one row
+    deposit_row(first, x0, x1, (y1 - y0) * dir);
+    return;
+  }
+  const double dxdy = (x1 - x0) / (y1 - y0);
+  const double w = width_;
   double ya = y0, xa = x0;
   for (int row = first; row <= last; ++row) {
     const double yb = std::min(static_cast<double>(row + 1), y1);
@@ -119,26 +128,58 @@ void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
   cell[c1 + 1] += static_cast<float>(part * f);
 }
 
+// Coverage of a running sum a under the fill rule, as a level of 255 (the scalar reference of the SSE2 path).
+static inline std::uint8_t level_of(float sum, FillRule rule) {
+  float a = std::fabs(sum);
+  if (rule == FillRule::NonZero) {
+    a = std::min(a, 1.0f);
+  } else {
+    a -= 2.0f * std::floor(a * 0.5f);
+    a = std::min(a, 2.0f - a);
+  }
+  return static_cast<std::uint8_t>(a * 255.0f + 0.5f);
+}
+
+// Resolve, four pixels at a time with SSE2 (always there on x86-64): an in-register prefix sum (two
+// shifted adds) plus the running total of the row, then the fill rule and the conversion to levels. The
+// scalar loop finishes each row and is the whole path elsewhere.
 void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
   const int stride = width_ + 2;
   for (int row = 0; row < rows_; ++row) {
     float* cell = cells_.data() + static_cast<std::size_t>(row) * stride;
     std::uint8_t* out = canvas.row(y0 + row) + x0;
     float sum = 0;
-    if (rule == FillRule::NonZero) {
-      for (int x = 0; x < width_; ++x) {
-        sum += cell[x];
-        cell[x] = 0;
-        out[x] = static_cast<std::uint8_t>(std::min(std::fabs(sum), 1.0f) * 255.0f + 0.5f);
+    int x = 0;
+#if defined(__SSE2__)
+    const __m128 sign = _mm_set1_ps(-0.0f), one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f), half = _mm_set1_ps(0.5f),
+                 scale = _mm_set1_ps(255.0f), zero = _mm_setzero_ps();
+    __m128 running = zero;
+    for (; x + 4 <= width_; x += 4) {
+      __m128 v = _mm_loadu_ps(cell + x);
+      v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 4)));
+      v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
+      v = _mm_add_ps(v, running);
+      running = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
+      _mm_storeu_ps(cell + x, zero);
+      __m128 a = _mm_andnot_ps(sign, v);
+      if (rule == FillRule::NonZero) {
+        a = _mm_min_ps(a, one);
+      } else {  // a - 2 floor(a / 2), then fold above 1 (truncation is floor for a >= 0)
+        a = _mm_sub_ps(a, _mm_mul_ps(two, _mm_cvtepi32_ps(_mm_cvttps_epi32(_mm_mul_ps(a, half)))));
+        a = _mm_min_ps(a, _mm_sub_ps(two, a));
       }
-    } else {
-      for (int x = 0; x < width_; ++x) {
-        sum += cell[x];
-        cell[x] = 0;
-        float a = std::fabs(sum);
-        a -= 2.0f * std::floor(a * 0.5f);
-        out[x] = static_cast<std::uint8_t>((a > 1.0f ? 2.0f - a : a) * 255.0f + 0.5f);
-      }
+      __m128i q = _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(a, scale), half));
+      q = _mm_packs_epi32(q, q);
+      q = _mm_packus_epi16(q, q);
+      const int packed = _mm_cvtsi128_si32(q);
+      std::memcpy(out + x, &packed, 4);
+    }
+    sum = _mm_cvtss_f32(running);
+#endif
+    for (; x < width_; ++x) {
+      sum += cell[x];
+      cell[x] = 0;
+      out[x] = level_of(sum, rule);
     }
     cell[width_] = 0;
     cell[width_ + 1] = 0;
@@ -165,6 +206,27 @@ void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas
   const std::size_t stride = static_cast<std::size_t>(width_) + 2;
   const int band_rows = static_cast<int>(std::clamp<std::size_t>(kBandCells / stride, 1, ry1 - ry0));
   if (cells_.size() < band_rows * stride) cells_.resize(band_rows * stride, 0.0f);
+
+  // The common case, a glyph inside its canvas and one band: no edge needs clipping.
+  const bool inside = box.x0 >= 0 && box.y0 >= 0 && box.x1 <= canvas.width() && box.y1 <= canvas.height() &&
+                      band_rows == ry1 - ry0;
+  if (inside) {
+    rows_ = band_rows;
+    const double dx = rx0, dy = ry0;
+    for (std::size_t i = 0; i < polygons.count(); ++i) {
+      const std::span<const Vec2> poly = polygons.polygon(i);
+      Vec2 prev = poly.back();
+      for (Vec2 p : poly) {
+        if (prev.y < p.y)
+          deposit_rows(prev.x - dx, prev.y - dy, p.x - dx, p.y - dy, 1);
+        else if (prev.y > p.y)
+          deposit_rows(p.x - dx, p.y - dy, prev.x - dx, prev.y - dy, -1);
+        prev = p;
+      }
+    }
+    resolve(rule, canvas, rx0, ry0);
+    return;
+  }
 
   for (int band_y = ry0; band_y < ry1; band_y += band_rows) {
     rows_ = std::min(band_rows, ry1 - band_y);
