@@ -17,6 +17,10 @@ find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict for `"literal" + std::string` (a false positive, GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(GLYPHSCAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
@@ -40,7 +44,10 @@ add_library(glyphscan
   src/json.cpp
   src/spline.cpp
   src/intersect.cpp
-  src/draw.cpp)
+  src/draw.cpp
+  src/inspect.cpp
+  src/lint.cpp
+  src/parallel.cpp)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -61,6 +68,8 @@ add_executable(glyphscan_cli
   src/cli/cmd_bench.cpp
   src/cli/cmd_compare.cpp
   src/cli/cmd_curve.cpp
+  src/cli/cmd_inspect.cpp
+  src/cli/cmd_lint.cpp
   src/cli/progress.cpp)
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)

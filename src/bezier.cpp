@@ -154,13 +154,15 @@ std::vector<double> bernstein_roots(const std::vector<double>& coefficients, dou
   while (!stack.empty() && roots.size() < kMaxRoots) {
     Interval iv = std::move(stack.back());
     stack.pop_back();
-    bool pos = false, neg = false;
+    double lo = iv.c[0], hi = iv.c[0];
     for (double v : iv.c) {
-      pos |= v > 0;
-      neg |= v < 0;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
     }
-    const bool all_zero = !pos && !neg;
-    if (!all_zero && !(pos && neg)) continue;  // the hull stays on one side of zero: no root here
+    // The hull stays strictly on one side of zero: no root here. A zero coefficient keeps the interval,
+    // since a root may sit exactly on its end (a split point).
+    if (lo > 0 || hi < 0) continue;
+    const bool all_zero = lo == 0 && hi == 0;
     if (iv.t1 - iv.t0 <= tolerance || iv.depth == kMaxDepth || all_zero) {
       const double t = (iv.t0 + iv.t1) / 2;
       if (roots.empty() || t - roots.back() > 10 * tolerance) roots.push_back(t);

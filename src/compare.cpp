@@ -1,16 +1,14 @@
 #include "glyphscan/compare.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <string>
-#include <thread>
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/parallel.hpp"
 #include "glyphscan/raster.hpp"
 
 namespace glyphscan {
@@ -136,35 +134,19 @@ CompareReport compare_font(const Font& font, const CompareOptions& options,
       report.glyphs[s * glyphs.size() + i].px = options.sizes[s];
     }
 
-  // Work items are (size, glyph) pairs in size-major order, handed out one at a time; each worker owns a
-  // clone of the font (FreeType faces are not shareable between threads) and writes only its own results.
-  std::atomic<std::size_t> next{0}, done{0};
-  const std::size_t total = report.glyphs.size();
-  auto worker = [&] {
-    Font local = font.clone();
-    double current_px = -1;
-    for (std::size_t i; (i = next.fetch_add(1)) < total; done.fetch_add(1)) {
-      GlyphComparison& result = report.glyphs[i];
-      try {
-        if (result.px != current_px) {
-          local.set_pixel_size(result.px);
-          current_px = result.px;
+  // Work items are (size, glyph) pairs in size-major order, so a worker mostly keeps its font's size.
+  parallel_for_glyphs(
+      font, report.glyphs.size(), options.jobs,
+      [&](Font& local, std::size_t i) {
+        GlyphComparison& result = report.glyphs[i];
+        try {
+          if (local.pixel_size() != result.px) local.set_pixel_size(result.px);
+          compare_one(local, result.glyph, options, result);
+        } catch (const Error& e) {
+          result.error = e.what();
         }
-        compare_one(local, result.glyph, options, result);
-      } catch (const Error& e) {
-        result.error = e.what();
-      }
-    }
-  };
-  const int jobs = std::clamp(options.jobs, 1, 256);
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  while (done.load() < total) {
-    if (progress) progress(done.load(), total);
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  for (std::thread& t : threads) t.join();
-  if (progress) progress(total, total);
+      },
+      progress);
 
   for (std::size_t s = 0; s < options.sizes.size(); ++s) {
     SizeSummary sum;

@@ -5,6 +5,7 @@
 
 #include FT_ERRORS_H
 #include FT_TRUETYPE_TABLES_H
+#include FT_FONT_FORMATS_H
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/file_io.hpp"
@@ -187,6 +188,47 @@ FT_Outline& Font::load_outline(unsigned glyph, Hinting hinting) {
   if (slot->format != FT_GLYPH_FORMAT_OUTLINE)
     throw Error("font '" + impl_->name + "': glyph " + std::to_string(glyph) + " has no outline");
   return slot->outline;
+}
+
+FT_Outline& Font::load_unscaled(unsigned glyph) {
+  check_glyph_index(glyph);
+  if (FT_Error e = FT_Load_Glyph(impl_->face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_BITMAP))
+    throw Error("font '" + impl_->name + "': glyph " + std::to_string(glyph) + " cannot be loaded: " + ft_error_text(e));
+  if (impl_->face->glyph->format != FT_GLYPH_FORMAT_OUTLINE)
+    throw Error("font '" + impl_->name + "': glyph " + std::to_string(glyph) + " has no outline");
+  return impl_->face->glyph->outline;
+}
+
+std::pair<double, double> Font::unscaled_advance_lsb() const {
+  const FT_Glyph_Metrics& m = impl_->face->glyph->metrics;
+  return {static_cast<double>(m.horiAdvance), static_cast<double>(m.horiBearingX)};
+}
+
+std::vector<unsigned> Font::components(unsigned glyph) {
+  check_glyph_index(glyph);
+  std::vector<unsigned> out;
+  if (FT_Load_Glyph(impl_->face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_BITMAP | FT_LOAD_NO_RECURSE) != 0) return out;
+  const FT_GlyphSlot slot = impl_->face->glyph;
+  if (slot->format != FT_GLYPH_FORMAT_COMPOSITE) return out;
+  for (FT_UInt i = 0; i < slot->num_subglyphs; ++i) {
+    FT_Int index = 0, arg1 = 0, arg2 = 0;
+    FT_UInt flags = 0;
+    FT_Matrix transform;
+    if (FT_Get_SubGlyph_Info(slot, i, &index, &flags, &arg1, &arg2, &transform) == 0) out.push_back(static_cast<unsigned>(index));
+  }
+  return out;
+}
+
+std::optional<char32_t> Font::unicode_of(unsigned glyph) const {
+  FT_UInt g = 0;
+  for (FT_ULong c = FT_Get_First_Char(impl_->face, &g); g != 0; c = FT_Get_Next_Char(impl_->face, c, &g))
+    if (g == glyph) return static_cast<char32_t>(c);
+  return std::nullopt;
+}
+
+std::string Font::format() const {
+  const char* f = FT_Get_Font_Format(impl_->face);
+  return f ? f : "unknown";
 }
 
 GlyphMetrics Font::loaded_metrics() const {

@@ -13,6 +13,7 @@ add_executable(glyphscan_tests
   test_compare.cpp
   test_curves.cpp
   test_draw.cpp
+  test_inspect.cpp
   test_support.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(glyphscan_tests PRIVATE glyphscan doctest::doctest ZLIB::ZLIB)

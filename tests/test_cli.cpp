@@ -185,3 +185,33 @@ TEST_CASE("glyphscan curve refuses hostile curve lists with the token named") {
   CHECK(run("curve " + many + "'" + out).status == 2);
   CHECK(tmp.entries() == 0);
 }
+
+TEST_CASE("glyphscan inspect lists, writes JSON and draws") {
+  test::TempDir tmp;
+  const Run text = run("inspect g");
+  CHECK(text.status == 0);
+  CHECK(text.out.find("point    0 on") != std::string::npos);
+  const Run json = run("inspect g --format json");
+  CHECK(json.status == 0);
+  CHECK(json.out.find("\"contours\"") != std::string::npos);
+  CHECK(json.out.find("\"tag\": \"conic\"") != std::string::npos);
+  CHECK(run("inspect g --size 200 -o " + tmp.path("g.svg")).status == 0);
+  CHECK(run("inspect --index 100 --font " + test::font_path(test::kCantarell) +
+            " --show points,handles,numbers,polyline,hull,grid,metrics -o " + tmp.path("x.png")).status == 0);
+  CHECK(run("inspect g -o " + tmp.path("g.json")).status == 0);
+  CHECK(tmp.entries() == 3);
+  CHECK(run("inspect g --show sparkles").status == 2);
+  CHECK(run("inspect --index 99999").status == 2);
+}
+
+TEST_CASE("glyphscan lint: one glyph, a whole font, JSON, exit status") {
+  test::TempDir tmp;
+  CHECK(run("lint o").status == 0);
+  const Run font = run("lint --font " + test::font_path(test::kCantarell) + " --json " + tmp.path("lint.json"));
+  CHECK(font.status == 0);  // warnings only
+  CHECK(font.out.find("missing-extremum") != std::string::npos);
+  CHECK(std::filesystem::exists(tmp.path("lint.json")));
+  // DejaVu Sans has single-point contours (short-contour, an error): exit 1.
+  CHECK(run("lint --checks short-contour").status == 1);
+  CHECK(run("lint --checks nonsense").status == 2);
+}

@@ -121,6 +121,15 @@ TEST_CASE("degree elevation leaves every point unchanged") {
   for (int k = 0; k <= 10; ++k) CHECK(near(eval(c, k / 10.0), eval(q, k / 10.0)));
 }
 
+TEST_CASE("Bernstein roots, including one exactly at a subdivision point") {
+  const auto r = bernstein_roots({200, -200});
+  REQUIRE(r.size() == 1);
+  CHECK(r[0] == doctest::Approx(0.5));
+  CHECK(bernstein_roots({1, 0, 1}).empty());      // touches zero nowhere: (1-t)^2 + t^2 > 0
+  CHECK(bernstein_roots({1, -1, 1}).size() == 1);  // (1 - 2t)^2: a double root at 1/2
+  CHECK(bernstein_roots({1, -2, 1}).size() == 2);  // 1 - 6t + 6t^2: two roots
+}
+
 TEST_CASE("tight boxes touch the curve and sit inside the control box") {
   for (int n = 2; n <= 7; ++n)
     for (int trial = 0; trial < 30; ++trial) {

@@ -7,6 +7,7 @@
 // axis: it turns FreeType's outline into our Outline in pixel space (y down), placed at a GlyphOrigin.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -86,6 +87,16 @@ class Font {
   // loaded or has no outline.
   FT_Outline& load_outline(unsigned glyph, Hinting hinting = Hinting::None);
   GlyphMetrics loaded_metrics() const;
+  // The glyph in font units (FT_LOAD_NO_SCALE), valid until the next load; for inspection.
+  FT_Outline& load_unscaled(unsigned glyph);
+  // Font-unit metrics of the glyph last loaded with load_unscaled: advance and left side bearing.
+  std::pair<double, double> unscaled_advance_lsb() const;
+  // The glyph indices a composite glyph is built from (empty for a simple glyph).
+  std::vector<unsigned> components(unsigned glyph);
+  // The first character that maps to the glyph, if any (a reverse cmap lookup).
+  std::optional<char32_t> unicode_of(unsigned glyph) const;
+  // FreeType's name of the font format ("TrueType", "CFF", "Type 1", ...).
+  std::string format() const;
 
   FT_Library library() const;
   FT_Face face() const;

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "glyphscan/utf8.hpp"
+
 namespace glyphscan::cli {
 namespace {
 
@@ -178,6 +180,24 @@ Flattening flattening_option(const Args& args) {
     throw Error("--flatten: '" + mode + "' is not one of exact, freetype");
   f.tolerance_px = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
   return f;
+}
+
+unsigned glyph_option(const Args& args, const Font& font) {
+  if (const auto index = args.value("--index")) {
+    if (!args.positional.empty()) throw Error("give either a character or --index, not both");
+    const long g = parse_integer("--index", *index, 0, 0xFFFFFF);
+    font.check_glyph_index(g);
+    return static_cast<unsigned>(g);
+  }
+  if (args.positional.size() != 1) throw Error("name one character or give --index N (see --help)");
+  const Utf8Result text = decode_utf8(args.positional[0]);
+  if (text.invalid_count > 0) throw Error("character argument is not valid UTF-8");
+  if (text.text.size() != 1)
+    throw Error("'" + args.positional[0] + "' is not one character; use --index for a glyph index");
+  const unsigned g = font.glyph_index(text.text[0]);
+  if (g == 0)
+    throw Error("font '" + font.name() + "' has no glyph for '" + args.positional[0] + "'");
+  return g;
 }
 
 Font open_font_option(const Args& args) {

@@ -65,6 +65,8 @@ Flattening flattening_option(const Args& args);
 
 // The --font / --face-index pair every font-reading command takes; the bundled font when no --font.
 Font open_font_option(const Args& args);
+// The glyph named by a positional CHAR (one code point) or by --index N; throws naming the value.
+unsigned glyph_option(const Args& args, const Font& font);
 
 // Options shared by the font-reading commands, for their option tables.
 #define GLYPHSCAN_FONT_OPTIONS                                                                 \

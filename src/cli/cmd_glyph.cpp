@@ -8,7 +8,6 @@
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/png.hpp"
 #include "glyphscan/raster.hpp"
-#include "glyphscan/utf8.hpp"
 
 namespace glyphscan::cli {
 namespace {
@@ -37,24 +36,6 @@ constexpr CommandSpec kSpec = {
     kOptions,
 };
 
-unsigned resolve_glyph(const Args& args, const Font& font) {
-  if (const auto index = args.value("--index")) {
-    if (!args.positional.empty()) throw Error("give either a character or --index, not both");
-    const long g = parse_integer("--index", *index, 0, 0xFFFFFF);
-    font.check_glyph_index(g);
-    return static_cast<unsigned>(g);
-  }
-  if (args.positional.size() != 1) throw Error("name one character or give --index N (see glyphscan glyph --help)");
-  const Utf8Result text = decode_utf8(args.positional[0]);
-  if (text.invalid_count > 0) throw Error("character argument is not valid UTF-8");
-  if (text.text.size() != 1)
-    throw Error("'" + args.positional[0] + "' is not one character; use --index for a glyph index");
-  const unsigned g = font.glyph_index(text.text[0]);
-  if (g == 0)
-    throw Error("font '" + font.name() + "' has no glyph for '" + args.positional[0] + "'");
-  return g;
-}
-
 }  // namespace
 
 int run_glyph(std::span<const std::string> argv) {
@@ -74,7 +55,7 @@ int run_glyph(std::span<const std::string> argv) {
   const double size = number_option(args, "--size", kDefaultGlyphSizePx, kMinPixelSize, kMaxPixelSize);
 
   Font font = open_font_option(args);
-  const unsigned glyph = resolve_glyph(args, font);
+  const unsigned glyph = glyph_option(args, font);
   font.set_pixel_size(size);
   FT_Outline& ft = font.load_outline(glyph, hinting);
 

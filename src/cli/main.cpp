@@ -18,6 +18,8 @@ struct Subcommand {
 constexpr Subcommand kCommands[] = {
     {"glyph", glyphscan::cli::run_glyph, "render one glyph to a PNG with our pipeline or FreeType's"},
     {"compare", glyphscan::cli::run_compare, "compare our rasterization with FreeType's over whole fonts and sizes"},
+    {"inspect", glyphscan::cli::run_inspect, "list or draw a glyph's control points, segments and metrics"},
+    {"lint", glyphscan::cli::run_lint, "check outlines: direction, kinks, self-intersections, overlaps, extrema, degenerate parts"},
     {"curve", glyphscan::cli::run_curve, "draw Bezier, Hermite, Catmull-Rom and Chaikin curves like the lecture's figures"},
     {"bench", glyphscan::cli::run_bench, "time our pipeline against FreeType's rasterizer per pixel size"},
 };

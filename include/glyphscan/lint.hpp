@@ -1,0 +1,64 @@
+#pragma once
+// Outline checks for font designers, each with a name, a severity and a place (glyph, contour, point,
+// coordinates in font units). Geometry comes from the curve toolkit: continuity classes at joins
+// (spline.hpp), intersection by subdivision (intersect.hpp), derivative roots for extrema (bezier.hpp).
+//
+// checks (severity):
+//   direction (warning)          outer contours against the format's convention (TrueType clockwise, CFF and
+//                                Type 1 counter-clockwise, y up), holes the other way; mixed outer directions
+//   kink (warning)               a join whose tangents differ by more than kink_min_deg but less than
+//                                kink_max_deg: meant smooth, not quite
+//   self-intersection (error)    a contour crossing itself
+//   overlap (warning)            two contours crossing each other
+//   missing-extremum (warning)   a curve whose x or y extreme lies strictly inside it, with no point there
+//   zero-length (warning)        a segment that starts and ends at one place
+//   duplicate-point (warning)    two consecutive points at the same coordinates
+//   tiny-contour (warning)       a contour enclosing almost nothing
+//   short-contour (error)        a contour with fewer than 3 points
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "glyphscan/font.hpp"
+#include "glyphscan/inspect.hpp"
+
+namespace glyphscan {
+
+inline const std::set<std::string> kLintChecks = {"direction",   "kink",         "self-intersection", "overlap",
+                                                  "missing-extremum", "zero-length", "duplicate-point", "tiny-contour",
+                                                  "short-contour"};
+
+struct LintOptions {
+  std::set<std::string> checks = kLintChecks;
+  double kink_min_deg = 0.5;   // joins within this angle count as smooth (G1): integer coordinates wobble
+  double kink_max_deg = 10;    // beyond this a corner is meant
+  double extremum_slack = 0.5;  // font units an extreme must pass the segment's ends by to count
+  double tiny_area_per_em2 = 1e-6;  // of the em square's area
+};
+
+struct LintIssue {
+  std::string check;
+  std::string severity;  // "error" or "warning"
+  unsigned glyph = 0;
+  int contour = -1;
+  int point = -1;  // FreeType point index, when the issue is at a point
+  Vec2 at;         // font units, y up
+  std::string message;
+};
+
+struct LintResult {
+  std::vector<LintIssue> issues;
+  int joins_c0 = 0, joins_g1 = 0, joins_c1 = 0;  // continuity classes at on-curve joins (C1 includes C2)
+  bool has_error() const;
+};
+
+// `outer_clockwise`: the convention of the format (true for TrueType).
+LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_clockwise, int units_per_em,
+                         const LintOptions& options, unsigned glyph);
+LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options);
+// Every glyph, in parallel; one result per glyph index.
+std::vector<LintResult> lint_font(const Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs,
+                                  const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+}  // namespace glyphscan

@@ -1,0 +1,88 @@
+// glyphscan inspect: a glyph's control points listed (text, JSON) or drawn (SVG, PNG through our filler).
+#include <cstdio>
+#include <sstream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "glyphscan/file_io.hpp"
+#include "glyphscan/inspect.hpp"
+
+namespace glyphscan::cli {
+namespace {
+
+constexpr OptionSpec kOptions[] = {
+    {"--index", "N", "glyph index instead of a character"},
+    GLYPHSCAN_FONT_OPTIONS,
+    {"--size", "PX", "pixel size for pixel coordinates, the polyline and the grid (default 64)"},
+    {"--tolerance", "PX", "flattening tolerance for the polyline vertex counts (default 0.003)"},
+    {"--format", "FMT", "text (default) or json, for the listing"},
+    {"--show", "LAYERS", "drawing layers, comma-separated: fill,outline,points,handles,numbers,start,grid,metrics,polyline,hull,legend (or all)"},
+    {"--zoom", "Z", "drawing pixels per glyph pixel (default: about 600 px tall)"},
+    {"--output,-o", "FILE", ".svg or .png: a drawing; .json or .txt: the listing; default: the listing on stdout"},
+};
+
+constexpr CommandSpec kSpec = {
+    "inspect",
+    "Lists a glyph's raw FreeType points (font units, tags, indices), implied on-curve points, our segments,\n"
+    "contour directions and areas, metrics and components; or draws them like FreeType's ftgrid.",
+    "glyphscan inspect [CHAR] [--index N] [--font F] [--format text|json] [--show LAYERS] [-o FILE.svg|.png]",
+    kOptions,
+};
+
+constexpr double kDefaultDrawingHeightPx = 600;
+
+bool ends_with(const std::string& s, const char* suffix) {
+  const std::string x = suffix;
+  return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
+}
+
+}  // namespace
+
+int run_inspect(std::span<const std::string> argv) {
+  const Args args = parse_args(argv, kSpec);
+  if (args.help) {
+    std::fputs(help_text(kSpec).c_str(), stdout);
+    return 0;
+  }
+  const double size = number_option(args, "--size", 64, kMinPixelSize, kMaxPixelSize);
+  const double tolerance = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
+  const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
+  const std::string format = args.value("--format").value_or("text");
+  if (format != "text" && format != "json") throw Error("--format: '" + format + "' is not one of text, json");
+  std::set<std::string> layers = kDefaultInspectLayers;
+  if (const auto show = args.value("--show")) {
+    layers.clear();
+    std::stringstream in(*show);
+    std::string layer;
+    while (std::getline(in, layer, ',')) {
+      if (layer == "all") {
+        layers = kInspectLayers;
+        continue;
+      }
+      if (!kInspectLayers.count(layer)) throw Error("--show: '" + layer + "' is not a layer (see glyphscan inspect --help)");
+      layers.insert(layer);
+    }
+  }
+  Font font = open_font_option(args);
+  const unsigned glyph = glyph_option(args, font);
+  const GlyphInfo info = inspect_glyph(font, glyph, size, hinting, tolerance);
+
+  const auto output = args.value("--output");
+  if (output && (ends_with(*output, ".svg") || ends_with(*output, ".png"))) {
+    const double extent = std::max({info.bbox_px.height(), info.px, 1.0});
+    const double zoom = number_option(args, "--zoom", std::max(1.0, kDefaultDrawingHeightPx / extent), 0.01, 1000);
+    const Scene scene = draw_glyph(font, info, layers, zoom);
+    scene.write(*output);
+    std::printf("%s: glyph %u, %dx%d\n", output->c_str(), glyph, scene.width(), scene.height());
+    return 0;
+  }
+  const bool json = format == "json" || (output && ends_with(*output, ".json"));
+  const std::string text = json ? inspect_json(info) : inspect_text(info);
+  if (output)
+    write_text_file(*output, text);
+  else
+    std::fputs(text.c_str(), stdout);
+  return 0;
+}
+
+}  // namespace glyphscan::cli

@@ -1,0 +1,130 @@
+// glyphscan lint: outline checks for one glyph or a whole font.
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "glyphscan/file_io.hpp"
+#include "glyphscan/json.hpp"
+#include "glyphscan/lint.hpp"
+#include "progress.hpp"
+
+namespace glyphscan::cli {
+namespace {
+
+constexpr OptionSpec kOptions[] = {
+    {"--index", "N", "glyph index instead of a character (without either: the whole font)"},
+    {"--font", "PATH", "font file (default: the bundled DejaVu Sans)"},
+    {"--face-index", "N", "face in a collection (default 0)"},
+    {"--checks", "LIST", "comma-separated checks (default: all; see below)"},
+    {"--kink-angle", "DEG", "joins whose tangents differ by less than this (and more than 0.5) are kinks (default 10)"},
+    {"--jobs", "N", "threads for a whole font (default: all cores)"},
+    {"--json", "FILE", "write every issue as JSON"},
+    {"--max-issues", "N", "issues listed on stdout (default 50; all go to --json)"},
+};
+
+constexpr CommandSpec kSpec = {
+    "lint",
+    "Checks outlines and reports each issue with its check, severity and place. Checks: direction, kink,\n"
+    "self-intersection, overlap, missing-extremum, zero-length, duplicate-point, tiny-contour, short-contour.\n"
+    "Exit status 1 when a check of error severity fires (self-intersection, short-contour).",
+    "glyphscan lint [CHAR | --index N] [--font F] [--checks LIST] [--json FILE]",
+    kOptions,
+};
+
+}  // namespace
+
+int run_lint(std::span<const std::string> argv) {
+  const Args args = parse_args(argv, kSpec);
+  if (args.help) {
+    std::fputs(help_text(kSpec).c_str(), stdout);
+    return 0;
+  }
+  LintOptions options;
+  if (const auto list = args.value("--checks")) {
+    options.checks.clear();
+    std::stringstream in(*list);
+    std::string check;
+    while (std::getline(in, check, ',')) {
+      if (!kLintChecks.count(check)) throw Error("--checks: '" + check + "' is not a check (see glyphscan lint --help)");
+      options.checks.insert(check);
+    }
+  }
+  options.kink_max_deg = number_option(args, "--kink-angle", options.kink_max_deg, options.kink_min_deg, 90);
+  const long cores = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = static_cast<int>(integer_option(args, "--jobs", cores, 1, 256));
+  const long max_listed = integer_option(args, "--max-issues", 50, 0, 1000000000);
+  Font font = open_font_option(args);
+
+  std::vector<unsigned> glyphs;
+  if (!args.positional.empty() || args.value("--index"))
+    glyphs.push_back(glyph_option(args, font));
+  else
+    for (int g = 0; g < font.num_glyphs(); ++g) glyphs.push_back(static_cast<unsigned>(g));
+
+  std::vector<LintResult> results;
+  {
+    Progress progress("lint");
+    results = lint_font(font, glyphs, options, jobs, [&](std::size_t d, std::size_t t) { progress.update(d, t); });
+  }
+
+  std::map<std::string, int> per_check;
+  int errors = 0, warnings = 0, c0 = 0, g1 = 0, c1 = 0;
+  std::vector<std::pair<int, unsigned>> per_glyph;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    for (const LintIssue& issue : results[i].issues) {
+      ++per_check[issue.check];
+      (issue.severity == "error" ? errors : warnings)++;
+    }
+    if (!results[i].issues.empty()) per_glyph.emplace_back(static_cast<int>(results[i].issues.size()), glyphs[i]);
+    c0 += results[i].joins_c0;
+    g1 += results[i].joins_g1;
+    c1 += results[i].joins_c1;
+  }
+  std::printf("glyphscan lint: %s, %zu glyph%s, %d error%s, %d warning%s\n", font.name().c_str(), glyphs.size(),
+              glyphs.size() == 1 ? "" : "s", errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s");
+  std::printf("joins at on-curve points: %d C0 (corners), %d G1, %d C1\n", c0, g1, c1);
+  for (const std::string& check : kLintChecks)
+    if (options.checks.count(check)) std::printf("  %-18s %d\n", check.c_str(), per_check[check]);
+  std::sort(per_glyph.rbegin(), per_glyph.rend());
+  if (per_glyph.size() > 1) {
+    std::printf("most issues:");
+    for (std::size_t i = 0; i < std::min<std::size_t>(10, per_glyph.size()); ++i)
+      std::printf(" %u (%s) %d;", per_glyph[i].second, font.glyph_name(per_glyph[i].second).c_str(), per_glyph[i].first);
+    std::printf("\n");
+  }
+  long listed = 0;
+  for (const LintResult& r : results)
+    for (const LintIssue& i : r.issues) {
+      if (listed++ >= max_listed) continue;
+      std::printf("%-7s %-18s glyph %u contour %d point %d at (%g, %g): %s\n", i.severity.c_str(), i.check.c_str(), i.glyph,
+                  i.contour, i.point, i.at.x, i.at.y, i.message.c_str());
+    }
+  if (listed > max_listed) std::printf("... %ld more (see --json)\n", listed - max_listed);
+
+  if (const auto path = args.value("--json")) {
+    JsonWriter j;
+    j.begin_object().field("font", font.name()).field("glyphs_checked", static_cast<std::int64_t>(glyphs.size()));
+    j.field("errors", errors).field("warnings", warnings);
+    j.key("joins").begin_object().field("C0", c0).field("G1", g1).field("C1", c1).end_object();
+    j.key("summary").begin_object();
+    for (const std::string& check : kLintChecks)
+      if (options.checks.count(check)) j.field(check, per_check[check]);
+    j.end_object();
+    j.key("issues").begin_array();
+    for (const LintResult& r : results)
+      for (const LintIssue& i : r.issues) {
+        j.begin_object().field("glyph", i.glyph).field("name", font.glyph_name(i.glyph)).field("check", i.check);
+        j.field("severity", i.severity).field("contour", i.contour).field("point", i.point);
+        j.field("x", i.at.x).field("y", i.at.y).field("message", i.message).end_object();
+      }
+    j.end_array().end_object();
+    write_text_file(*path, j.str());
+  }
+  return errors > 0 ? 1 : 0;
+}
+
+}  // namespace glyphscan::cli

@@ -1,0 +1,265 @@
+#include "glyphscan/lint.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "glyphscan/bezier.hpp"
+#include "glyphscan/error.hpp"
+#include "glyphscan/flatten.hpp"
+#include "glyphscan/intersect.hpp"
+#include "glyphscan/parallel.hpp"
+#include "glyphscan/spline.hpp"
+
+namespace glyphscan {
+
+bool LintResult::has_error() const {
+  for (const LintIssue& i : issues)
+    if (i.severity == "error") return true;
+  return false;
+}
+
+namespace {
+
+Bezier bezier_of(const Segment& s) {
+  Bezier b;
+  for (int k = 0; k <= s.degree(); ++k) b.points.push_back(s.p[k]);
+  return b;
+}
+
+std::string coords(Vec2 p) {
+  char b[64];
+  std::snprintf(b, sizeof b, "(%g, %g)", p.x, p.y);
+  return b;
+}
+
+// Winding number of p around a contour (flattened finely in font units).
+int winding(const std::vector<Segment>& contour, Vec2 p) {
+  Outline o;
+  if (contour.empty()) return 0;
+  o.move_to(contour.front().p[0]);
+  for (const Segment& s : contour) {
+    if (s.kind == SegmentKind::Line) o.line_to(s.p[1]);
+    if (s.kind == SegmentKind::Quad) o.quad_to(s.p[1], s.p[2]);
+    if (s.kind == SegmentKind::Cubic) o.cubic_to(s.p[1], s.p[2], s.p[3]);
+  }
+  Polygons poly;
+  constexpr double kWindingTolerance = 0.05;  // font units
+  flatten(o, kWindingTolerance, poly);
+  int w = 0;
+  for (std::size_t i = 0; i < poly.count(); ++i) {
+    const auto pts = poly.polygon(i);
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const Vec2 a = pts[k], b = pts[(k + 1) % pts.size()];
+      if (a.y <= p.y && b.y > p.y && cross(b - a, p - a) > 0) ++w;
+      if (a.y > p.y && b.y <= p.y && cross(b - a, p - a) < 0) --w;
+    }
+  }
+  return w;
+}
+
+// The raw point index nearest to a position on the contour, for reporting.
+int point_at(const ContourInfo& c, Vec2 at) {
+  int best = -1;
+  double d = 1e300;
+  for (const RawPoint& p : c.points) {
+    const double e = distance(Vec2{double(p.x), double(p.y)}, at);
+    if (e < d) {
+      d = e;
+      best = p.index;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_clockwise, int units_per_em,
+                         const LintOptions& o, unsigned glyph) {
+  LintResult r;
+  auto on = [&](const char* check) { return o.checks.count(check) > 0; };
+  auto report = [&](const char* check, const char* severity, int contour, int point, Vec2 at, std::string message) {
+    r.issues.push_back({check, severity, glyph, contour, point, at, std::move(message)});
+  };
+  const double em = std::max(1, units_per_em);
+
+  for (std::size_t ci = 0; ci < contours.size(); ++ci) {
+    const ContourInfo& c = contours[ci];
+    const int cn = static_cast<int>(ci);
+    if (on("short-contour") && c.points.size() < 3)
+      report("short-contour", "error", cn, c.points.empty() ? -1 : c.points[0].index,
+             c.points.empty() ? Vec2{} : Vec2{double(c.points[0].x), double(c.points[0].y)},
+             "contour has " + std::to_string(c.points.size()) + " point" + (c.points.size() == 1 ? "" : "s"));
+    if (on("duplicate-point") && c.points.size() > 1)
+      for (std::size_t i = 0; i < c.points.size(); ++i) {
+        const RawPoint& a = c.points[i];
+        const RawPoint& b = c.points[(i + 1) % c.points.size()];
+        if (a.x == b.x && a.y == b.y)
+          report("duplicate-point", "warning", cn, b.index, {double(b.x), double(b.y)},
+                 "points " + std::to_string(a.index) + " and " + std::to_string(b.index) + " coincide at " + coords({double(b.x), double(b.y)}));
+      }
+    if (on("zero-length"))
+      for (std::size_t i = 0; i < c.segments.size(); ++i) {
+        const Segment& s = c.segments[i];
+        // FreeType closes every contour with a line back to its start: zero-length when the last point
+        // repeats the first, which duplicate-point reports already.
+        if (i + 1 == c.segments.size() && s.kind == SegmentKind::Line) continue;
+        bool degenerate = true;
+        for (int k = 1; k <= s.degree(); ++k) degenerate &= s.p[k] == s.p[0];
+        if (degenerate) report("zero-length", "warning", cn, point_at(c, s.p[0]), s.p[0], "zero-length segment at " + coords(s.p[0]));
+      }
+    // Tiny: little net area and a small box too (a bow-tie nets zero but is not tiny).
+    const double tiny = o.tiny_area_per_em2 * em * em;
+    Rect box;
+    for (const RawPoint& p : c.points) box.include(Vec2{double(p.x), double(p.y)});
+    constexpr double kTinyBoxFactor = 1000;
+    if (on("tiny-contour") && c.points.size() >= 3 && std::fabs(c.signed_area) < tiny && box.width() * box.height() < kTinyBoxFactor * tiny)
+      report("tiny-contour", "warning", cn, c.points[0].index, {double(c.points[0].x), double(c.points[0].y)},
+             "contour encloses only " + std::to_string(std::fabs(c.signed_area)) + " units^2");
+
+    // Joins at on-curve points between consecutive segments (the contour is closed).
+    const std::size_t n = c.segments.size();
+    for (std::size_t i = 0; i < n && n >= 2; ++i) {
+      const Segment& a = c.segments[i];
+      const Segment& b = c.segments[(i + 1) % n];
+      if (a.start() == a.end() || b.start() == b.end()) continue;
+      ContinuityTolerance tol;
+      tol.angle_deg = o.kink_min_deg;
+      tol.relative = 1e-3;
+      const JoinReport j = join_continuity(bezier_of(a), bezier_of(b), tol);
+      if (j.level == Continuity::None) continue;
+      (j.level == Continuity::C0 ? r.joins_c0 : j.level == Continuity::G1 ? r.joins_g1 : r.joins_c1)++;
+      // A join off by no more than the rounding of the handles to whole font units is smooth by intent:
+      // the tip of either handle lies within kRoundingUnits of the other's tangent line.
+      constexpr double kRoundingUnits = 1;
+      const Vec2 ha = a.end() - a.p[a.degree() - 1], hb = b.p[1] - b.start();
+      const double off = std::min(length(ha) > 0 ? std::fabs(cross(ha / length(ha), hb)) : 1e300,
+                                  length(hb) > 0 ? std::fabs(cross(hb / length(hb), ha)) : 1e300);
+      if (on("kink") && j.level == Continuity::C0 && j.angle_deg < o.kink_max_deg && off > kRoundingUnits) {
+        char m[96];
+        std::snprintf(m, sizeof m, "the tangents differ by %.2f degrees: nearly smooth", j.angle_deg);
+        report("kink", "warning", cn, point_at(c, a.end()), a.end(), m);
+      }
+    }
+
+    if (on("missing-extremum"))
+      for (const Segment& s : c.segments) {
+        if (s.kind == SegmentKind::Line) continue;
+        const Bezier b = bezier_of(s);
+        const Bezier d = derivative(b);
+        for (int axis = 0; axis < 2; ++axis) {
+          std::vector<double> coef;
+          for (Vec2 p : d.points) coef.push_back(axis ? p.y : p.x);
+          constexpr double kInside = 0.02;  // parameter margin: an extreme at an end point is fine
+          for (double t : bernstein_roots(coef, 1e-9)) {
+            if (t < kInside || t > 1 - kInside) continue;
+            const Vec2 p = eval(b, t);
+            const double v = axis ? p.y : p.x, e0 = axis ? s.start().y : s.start().x, e1 = axis ? s.end().y : s.end().x;
+            if (v > std::max(e0, e1) + o.extremum_slack || v < std::min(e0, e1) - o.extremum_slack)
+              report("missing-extremum", "warning", cn, point_at(c, p), p,
+                     std::string(axis ? "y" : "x") + " extreme at " + coords(p) + " has no on-curve point");
+          }
+        }
+      }
+
+    if (on("self-intersection") && c.points.size() >= 3) {  // shorter ones are short-contour errors
+      // Zero-length segments (from duplicate points) would make true neighbours look apart.
+      std::vector<Segment> segs;
+      for (const Segment& seg : c.segments) {
+        bool degenerate = true;
+        for (int k = 1; k <= seg.degree(); ++k) degenerate &= seg.p[k] == seg.p[0];
+        if (!degenerate) segs.push_back(seg);
+      }
+      const std::size_t n = segs.size();
+      bool found = false;
+      for (std::size_t i = 0; i < n && !found; ++i) {
+        const Bezier bi = bezier_of(segs[i]);
+        if (bi.degree() == 3)
+          for (const Intersection& x : self_intersections(bi)) {
+            report("self-intersection", "error", cn, point_at(c, x.point), x.point, "segment crosses itself at " + coords(x.point));
+            found = true;
+          }
+        for (std::size_t k = i + 1; k < n && !found; ++k) {
+          const bool neighbours = k == i + 1 || (i == 0 && k == n - 1);
+          for (const Intersection& x : intersect(bi, bezier_of(segs[k]), 1e-7)) {
+            // Neighbours meet at their shared end points; only a crossing elsewhere counts.
+            const double near = 1e-3 * em;
+            const bool at_shared = (distance(x.point, segs[i].end()) < near && distance(x.point, segs[k].start()) < near) ||
+                                   (distance(x.point, segs[i].start()) < near && distance(x.point, segs[k].end()) < near);
+            if (neighbours && at_shared) continue;
+            report("self-intersection", "error", cn, point_at(c, x.point), x.point, "contour crosses itself at " + coords(x.point));
+            found = true;
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  if (on("overlap"))
+    for (std::size_t a = 0; a < contours.size(); ++a)
+      for (std::size_t b = a + 1; b < contours.size(); ++b) {
+        bool found = false;
+        for (const Segment& sa : contours[a].segments) {
+          for (const Segment& sb : contours[b].segments) {
+            const auto hits = intersect(bezier_of(sa), bezier_of(sb), 1e-7);
+            if (hits.empty()) continue;
+            report("overlap", "warning", static_cast<int>(a), point_at(contours[a], hits[0].point), hits[0].point,
+                   "contours " + std::to_string(a) + " and " + std::to_string(b) + " cross at " + coords(hits[0].point));
+            found = true;
+            break;
+          }
+          if (found) break;
+        }
+      }
+
+  if (on("direction")) {
+    // Depth: how many other contours enclose this one (tested at a point of it); even depth is outer.
+    int outer_cw = 0, outer_ccw = 0;
+    for (std::size_t a = 0; a < contours.size(); ++a) {
+      if (contours[a].segments.empty() || contours[a].signed_area == 0) continue;
+      const Vec2 probe = eval(bezier_of(contours[a].segments.front()), 0.5);
+      int depth = 0;
+      for (std::size_t b = 0; b < contours.size(); ++b)
+        if (b != a && winding(contours[b].segments, probe) != 0) ++depth;
+      const bool clockwise = contours[a].signed_area < 0;
+      const bool outer = depth % 2 == 0;
+      if (outer) (clockwise ? outer_cw : outer_ccw)++;
+      const bool expected_clockwise = outer == outer_clockwise;
+      if (clockwise != expected_clockwise)
+        report("direction", "warning", static_cast<int>(a), contours[a].points.empty() ? -1 : contours[a].points[0].index,
+               contours[a].segments.front().p[0],
+               std::string(outer ? "outer" : "inner") + " contour runs " + (clockwise ? "clockwise" : "counter-clockwise") +
+                   "; the convention here is " + (expected_clockwise ? "clockwise" : "counter-clockwise"));
+    }
+    if (outer_cw && outer_ccw)
+      report("direction", "warning", -1, -1, {}, "outer contours run in both directions (" + std::to_string(outer_cw) +
+                                                     " clockwise, " + std::to_string(outer_ccw) + " counter-clockwise)");
+  }
+  return r;
+}
+
+LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options) {
+  FT_Outline& raw = font.load_unscaled(glyph);
+  // TrueType outlines run clockwise outside; PostScript-derived ones (CFF, Type 1) counter-clockwise.
+  // FreeType marks the second kind with FT_OUTLINE_REVERSE_FILL.
+  const bool outer_clockwise = !(raw.flags & FT_OUTLINE_REVERSE_FILL);
+  return lint_contours(contours_of(raw), outer_clockwise, font.metrics().units_per_em, options, glyph);
+}
+
+std::vector<LintResult> lint_font(const Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs,
+                                  const std::function<void(std::size_t, std::size_t)>& progress) {
+  std::vector<LintResult> results(glyphs.size());
+  parallel_for_glyphs(
+      font, glyphs.size(), jobs,
+      [&](Font& local, std::size_t i) {
+        try {
+          results[i] = lint_glyph(local, glyphs[i], options);
+        } catch (const Error& e) {
+          results[i].issues.push_back({"load", "error", glyphs[i], -1, -1, {}, e.what()});
+        }
+      },
+      progress);
+  return results;
+}
+
+}  // namespace glyphscan

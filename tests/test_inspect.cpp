@@ -1,0 +1,172 @@
+// inspect (listing, JSON, drawing) and lint (each check fired by a small outline made for it).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+#include "glyphscan/inspect.hpp"
+#include "glyphscan/lint.hpp"
+#include "test_support.hpp"
+
+using namespace glyphscan;
+
+namespace {
+
+constexpr char kOn = FT_CURVE_TAG_ON, kConic = FT_CURVE_TAG_CONIC;
+
+// A font-unit outline made by hand (as FT_LOAD_NO_SCALE would give it).
+struct Hand {
+  std::vector<FT_Vector> points;
+  std::vector<char> tags;
+  std::vector<short> ends;
+  FT_Outline ft{};
+  Hand(std::initializer_list<std::initializer_list<std::tuple<long, long, char>>> contours) {
+    for (const auto& c : contours) {
+      for (auto [x, y, t] : c) {
+        points.push_back({x, y});
+        tags.push_back(t);
+      }
+      ends.push_back(static_cast<short>(points.size() - 1));
+    }
+    ft.n_points = static_cast<short>(points.size());
+    ft.n_contours = static_cast<short>(ends.size());
+    ft.points = points.data();
+    ft.tags = tags.data();
+    ft.contours = ends.data();
+  }
+};
+
+std::vector<std::string> checks_fired(Hand& h, LintOptions o = {}) {
+  const LintResult r = lint_contours(contours_of(h.ft), true, 1000, o, 0);
+  std::vector<std::string> names;
+  for (const LintIssue& i : r.issues) names.push_back(i.check);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+using Names = std::vector<std::string>;
+
+}  // namespace
+
+TEST_CASE("signed areas of Bezier contours are exact") {
+  Outline square;
+  square.move_to({0, 0});
+  square.line_to({10, 0});
+  square.line_to({10, 10});
+  square.line_to({0, 10});
+  CHECK(signed_area(square.segments()) == doctest::Approx(100));  // counter-clockwise (y up)
+  // The region under a parabola y = 4x(1-x) scaled: quad (0,0) (50,100) (100,0) and the chord: 2/3 * 100 * 50.
+  Outline bump;
+  bump.move_to({0, 0});
+  bump.quad_to({50, 100}, {100, 0});
+  CHECK(signed_area(bump.segments()) == doctest::Approx(-2.0 / 3 * 100 * 50));
+  Outline cubic;
+  cubic.move_to({0, 0});
+  cubic.cubic_to({0, 100}, {100, 100}, {100, 0});  // 3/5 of width times control height, by the Bernstein integral
+  CHECK(std::fabs(signed_area(cubic.segments())) == doctest::Approx(0.6 * 100 * 100));
+}
+
+TEST_CASE("inspect lists points with tags, implied points, segments and metrics") {
+  Font font = Font::open(test::font_path(test::kDejaVu));
+  const GlyphInfo g = inspect_glyph(font, font.glyph_index(U'o'), 32, Hinting::None, kDefaultTolerancePx);
+  CHECK(g.name == "o");
+  CHECK(g.unicode == U'o');
+  CHECK(g.format == "TrueType");
+  REQUIRE(g.contours.size() == 2);
+  int conic = 0;
+  for (const RawPoint& p : g.contours[0].points) conic += p.tag == "conic";
+  CHECK(conic > 0);
+  CHECK(!g.contours[0].implied.empty());
+  CHECK(g.contours[0].polyline_vertices > static_cast<int>(g.contours[0].segments.size()));
+  // Outer contour clockwise, hole counter-clockwise (TrueType), in font units.
+  CHECK((g.contours[0].signed_area < 0) != (g.contours[1].signed_area < 0));
+  CHECK(g.advance > 0);
+  CHECK(g.advance_px == doctest::Approx(g.advance * 32 / g.units_per_em).epsilon(1e-6));
+  // Pixel coordinates are the font units scaled, y flipped.
+  const RawPoint& p = g.contours[0].points[0];
+  CHECK(p.px.x == doctest::Approx(p.x * 32.0 / g.units_per_em).epsilon(0.02));
+  CHECK(p.px.y == doctest::Approx(-p.y * 32.0 / g.units_per_em).epsilon(0.02));
+  const std::string json = inspect_json(g);
+  for (const char* key : {"\"contours\"", "\"points\"", "\"index\"", "\"x\"", "\"y\"", "\"tag\"", "\"conic\"", "\"segments\""})
+    CHECK(json.find(key) != std::string::npos);
+  CHECK(inspect_text(g).find("implied on-curve") != std::string::npos);
+}
+
+TEST_CASE("inspect handles cubic, composite and empty glyphs") {
+  Font cff = Font::open(test::font_path(test::kCantarell));
+  const GlyphInfo c = inspect_glyph(cff, cff.glyph_index(U'S'), 40, Hinting::None, kDefaultTolerancePx);
+  bool cubic = false;
+  for (const ContourInfo& ci : c.contours)
+    for (const RawPoint& p : ci.points) cubic |= p.tag == "cubic";
+  CHECK(cubic);
+  Font tt = Font::open(test::font_path(test::kDejaVu));
+  const GlyphInfo e_acute = inspect_glyph(tt, tt.glyph_index(U'\u00e9'), 40, Hinting::None, kDefaultTolerancePx);
+  CHECK(e_acute.components.size() == 2);  // e + acute
+  const GlyphInfo space = inspect_glyph(tt, tt.glyph_index(U' '), 40, Hinting::None, kDefaultTolerancePx);
+  CHECK(space.contours.empty());
+  CHECK(space.advance > 0);
+  CHECK(inspect_text(space).find("no contours") != std::string::npos);
+  const GlyphInfo hinted = inspect_glyph(tt, tt.glyph_index(U'H'), 12, Hinting::Normal, kDefaultTolerancePx);
+  CHECK(hinted.hinted);
+}
+
+TEST_CASE("the drawing has every layer and renders") {
+  Font font = Font::open(test::font_path(test::kDejaVu));
+  const GlyphInfo g = inspect_glyph(font, font.glyph_index(U'g'), 20, Hinting::None, kDefaultTolerancePx);
+  const Scene s = draw_glyph(font, g, kInspectLayers, 10);
+  const std::string svg = s.svg();
+  CHECK(svg.find("<path") != std::string::npos);    // fill
+  CHECK(svg.find("<circle") != std::string::npos);  // points
+  CHECK(svg.find(">12</text>") != std::string::npos);  // point numbers
+  const RgbaImage png = s.render();
+  CHECK(png.width() == s.width());
+}
+
+TEST_CASE("clean outlines trigger no check") {
+  Hand square({{{0, 0, kOn}, {0, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});
+  CHECK(checks_fired(square).empty());
+  // A circle of four conics with points at the extremes, clockwise: smooth everywhere.
+  Hand circle({{{50, 0, kOn}, {0, 0, kConic}, {0, 50, kOn}, {0, 100, kConic}, {50, 100, kOn}, {100, 100, kConic}, {100, 50, kOn}, {100, 0, kConic}}});
+  CHECK(checks_fired(circle).empty());
+  const LintResult r = lint_contours(contours_of(circle.ft), true, 1000, {}, 0);
+  CHECK(r.joins_c1 == 4);
+}
+
+TEST_CASE("each bad outline triggers exactly its check") {
+  Hand ccw({{{0, 0, kOn}, {100, 0, kOn}, {100, 100, kOn}, {0, 100, kOn}}});
+  CHECK(checks_fired(ccw) == Names{"direction"});
+  Hand kink({{{0, 0, kOn}, {0, 100, kOn}, {100, 100, kOn}, {200, 109, kOn}, {200, 0, kOn}}});
+  CHECK(checks_fired(kink) == Names{"kink"});
+  Hand bowtie({{{0, 0, kOn}, {100, 100, kOn}, {100, 0, kOn}, {0, 100, kOn}}});
+  CHECK(checks_fired(bowtie) == Names{"self-intersection"});
+  Hand overlap({{{0, 0, kOn}, {0, 60, kOn}, {60, 60, kOn}, {60, 0, kOn}}, {{90, 80, kOn}, {90, 20, kOn}, {30, 20, kOn}, {30, 80, kOn}}});
+  CHECK(checks_fired(overlap) == Names{"overlap"});
+  Hand bump({{{0, 0, kOn}, {50, 100, kConic}, {100, 0, kOn}}});
+  CHECK(checks_fired(bump) == Names{"missing-extremum"});
+  Hand tiny({{{0, 0, kOn}, {0, 1, kOn}, {1, 0, kOn}}});
+  CHECK(checks_fired(tiny) == Names{"tiny-contour"});
+  Hand two({{{0, 0, kOn}, {10, 10, kOn}}});
+  CHECK(checks_fired(two) == Names{"short-contour"});
+  Hand dup({{{0, 0, kOn}, {0, 100, kOn}, {0, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});
+  CHECK(checks_fired(dup) == Names{"duplicate-point", "zero-length"});  // a repeated point is a zero-length segment
+  LintOptions only;
+  only.checks = {"zero-length"};
+  CHECK(checks_fired(dup, only) == Names{"zero-length"});
+  const LintResult severe = lint_contours(contours_of(bowtie.ft), true, 1000, {}, 0);
+  CHECK(severe.has_error());
+  CHECK(severe.issues[0].severity == "error");
+  CHECK(!lint_contours(contours_of(kink.ft), true, 1000, {}, 0).has_error());
+}
+
+TEST_CASE("lint over both bundled fonts") {
+  for (const char* file : {test::kDejaVu, test::kCantarell}) {
+    Font font = Font::open(test::font_path(file));
+    std::vector<unsigned> glyphs;
+    for (int g = 0; g < font.num_glyphs(); g += 5) glyphs.push_back(static_cast<unsigned>(g));
+    const auto results = lint_font(font, glyphs, {}, 2);
+    CHECK(results.size() == glyphs.size());
+    int issues = 0;
+    for (const LintResult& r : results) issues += static_cast<int>(r.issues.size());
+    MESSAGE(file << ": " << issues << " issues in every 5th glyph");
+    CHECK(issues > 0);  // both fonts have a few nearly smooth joins
+  }
+}
