@@ -15,6 +15,9 @@ option(GLYPHSCAN_TESTS "Build the doctest test suite" ON)
 include(GNUInstallDirs)
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Text: HarfBuzz shaping, FriBiDi bidi, libunibreak line breaks, fontconfig family look-up (Debian packages).
+pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi libunibreak fontconfig)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports -Wrestrict for `"literal" + std::string` (a false positive, GCC bug 105329).
@@ -47,13 +50,14 @@ add_library(glyphscan
   src/draw.cpp
   src/inspect.cpp
   src/lint.cpp
-  src/parallel.cpp)
+  src/parallel.cpp
+  src/text.cpp)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
-target_link_libraries(glyphscan PUBLIC Freetype::Freetype Threads::Threads PRIVATE PNG::PNG)
+target_link_libraries(glyphscan PUBLIC Freetype::Freetype Threads::Threads PRIVATE PNG::PNG PkgConfig::TEXT_DEPS)
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
 set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
 set_source_files_properties(src/default_font.cpp PROPERTIES
@@ -70,6 +74,7 @@ add_executable(glyphscan_cli
   src/cli/cmd_curve.cpp
   src/cli/cmd_inspect.cpp
   src/cli/cmd_lint.cpp
+  src/cli/cmd_render.cpp
   src/cli/progress.cpp)
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)
@@ -92,6 +97,8 @@ include(CMakeFindDependencyMacro)
 find_dependency(Freetype)
 find_dependency(PNG)
 find_dependency(Threads)
+find_dependency(PkgConfig)
+pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi libunibreak fontconfig)
 include("${CMAKE_CURRENT_LIST_DIR}/glyphscanTargets.cmake")
 ]=])
 configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in

@@ -14,6 +14,7 @@ add_executable(glyphscan_tests
   test_curves.cpp
   test_draw.cpp
   test_inspect.cpp
+  test_text.cpp
   test_support.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(glyphscan_tests PRIVATE glyphscan doctest::doctest ZLIB::ZLIB)

@@ -215,3 +215,40 @@ TEST_CASE("glyphscan lint: one glyph, a whole font, JSON, exit status") {
   CHECK(run("lint --checks short-contour").status == 1);
   CHECK(run("lint --checks nonsense").status == 2);
 }
+
+TEST_CASE("glyphscan render: the README examples, stdin, invalid UTF-8, empty text and errors") {
+  test::TempDir tmp;
+  CHECK(run("render 'Hello, world!' -o " + tmp.path("hello.png")).status == 0);
+  CHECK(run("render --font " + test::font_path(test::kCantarell) + " --size 48 --fg '#1a1a80' --bg none 'Sphinx of black quartz' -o " +
+            tmp.path("s.png")).status == 0);
+  const RgbaImage s = read_png(tmp.path("s.png"));
+  CHECK(s.at(0, 0).a == 0);  // transparent background
+  {
+    std::FILE* f = std::fopen(tmp.path("poem.txt").c_str(), "w");
+    std::fputs("Roses are red,\nviolets are blue,\nsome lines are longer than others are, too.\n", f);
+    std::fclose(f);
+  }
+  CHECK(run("render --text-file " + tmp.path("poem.txt") + " --width 200 --align center --line-height 1.3 -o " + tmp.path("poem.png")).status == 0);
+  CHECK(run("render --gray --pt 12 --dpi 144 --margin '4 8' text -o " + tmp.path("g.png")).status == 0);
+  const Run piped = run("render --features '-liga,kern' - -o " + tmp.path("feat.png") + " < " + tmp.path("poem.txt"));
+  CHECK(piped.status == 0);
+  CHECK(piped.out.find("3 lines") != std::string::npos);
+  CHECK(run("render --font /usr/share/fonts/truetype/inter-vf/Inter-roman.var.ttf --variations wght=700 Bold -o " + tmp.path("b.png")).status == 0);
+  const Run bad = run("render \"$(printf 'a\\377b\\300')\" -o " + tmp.path("u.png"));  // two invalid bytes
+  CHECK(bad.status == 0);
+  CHECK(bad.out.find("2 invalid UTF-8 sequences") != std::string::npos);
+  CHECK(bad.out.find("first at byte 1") != std::string::npos);
+  const Run empty = run("render '' -o " + tmp.path("e.png"));
+  CHECK(empty.status == 0);
+  CHECK(empty.out.find("empty text") != std::string::npos);
+  for (const std::string& args : {std::string("render x --fg red"), std::string("render x --features '+'"),
+                                  std::string("render x --variations wght=700"), std::string("render x --font /nonexistent.ttf"),
+                                  std::string("render x --canvas 100000x100000"), std::string("render x --align middle"),
+                                  std::string("render x --margin '1 2 3 4 5'"), std::string("render x --font-family NoSuchFamilyAtAll")}) {
+    CAPTURE(args);
+    const Run r = run(args + " -o " + tmp.path("bad.png"));
+    CHECK(r.status == 2);
+    CHECK(lines(r.out) == 1);
+  }
+  CHECK(!std::filesystem::exists(tmp.path("bad.png")));
+}

@@ -12,5 +12,6 @@ int run_compare(std::span<const std::string> args);
 int run_curve(std::span<const std::string> args);
 int run_inspect(std::span<const std::string> args);
 int run_lint(std::span<const std::string> args);
+int run_render(std::span<const std::string> args);
 
 }  // namespace glyphscan::cli

@@ -16,6 +16,7 @@ struct Subcommand {
 };
 
 constexpr Subcommand kCommands[] = {
+    {"render", glyphscan::cli::run_render, "render text to a PNG: shaped, laid out, composited through our pipeline"},
     {"glyph", glyphscan::cli::run_glyph, "render one glyph to a PNG with our pipeline or FreeType's"},
     {"compare", glyphscan::cli::run_compare, "compare our rasterization with FreeType's over whole fonts and sizes"},
     {"inspect", glyphscan::cli::run_inspect, "list or draw a glyph's control points, segments and metrics"},

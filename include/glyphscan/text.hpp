@@ -1,0 +1,83 @@
+#pragma once
+// Text to images: UTF-8 in, glyphs shaped by HarfBuzz on our FreeType faces (kerning, ligatures, marks,
+// features), bidirectional lines ordered by FriBiDi, lines wrapped at Unicode line-break opportunities
+// (libunibreak), every glyph rasterized once per (font, glyph, sub-pixel phase) through our pipeline
+// (or FreeType's, for side-by-side checks) and composited in linear light.
+//
+// Coordinates: pixels, y down. The canvas is the logical box of the text (the pen advances and the
+// line spacing, not the ink) plus the margins, unless a canvas size is given.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glyphscan/flatten.hpp"
+#include "glyphscan/font.hpp"
+#include "glyphscan/image.hpp"
+
+namespace glyphscan {
+
+enum class Align { Left, Center, Right };
+enum class Blend { Linear, Srgb };
+enum class Engine { Ours, FreeType };
+
+// "#rgb", "#rrggbb", "#rrggbbaa" or "none" (transparent); throws Error naming the value.
+Rgba parse_color(const std::string& text);
+
+// A font of the fallback chain, with its variation settings applied (FreeType and HarfBuzz alike).
+// "wght=700,wdth=80": axis tags and design values; throws Error naming an unknown axis or bad value.
+void set_variations(Font& font, const std::string& variations);
+void set_named_instance(Font& font, int instance);  // 1-based, as FreeType counts them
+// The font file fontconfig picks for a family name, with its face index.
+std::pair<std::string, int> find_font_family(const std::string& family);
+
+struct TextOptions {
+  double size_px = 32;
+  std::string features;   // HarfBuzz syntax: "-liga,kern,+smcp"
+  std::string script;     // ISO 15924, e.g. "Arab"; empty: guessed per run
+  std::string direction;  // "ltr", "rtl", "ttb", "btt"; empty: from the text (bidi)
+  std::string language;   // BCP 47; empty: HarfBuzz's default
+  std::optional<double> width;  // wrap lines to this many pixels
+  Align align = Align::Left;
+  double line_height = 1.0;     // factor of the font's line spacing
+  double margin[4] = {16, 16, 16, 16};  // top, right, bottom, left
+  std::optional<std::pair<int, int>> canvas;
+  int subpixel = 4;             // phases per pixel for glyph origins (1: whole pixels)
+  Hinting hinting = Hinting::None;
+  Engine engine = Engine::Ours;
+  Flattening flattening;
+  Rgba fg{0, 0, 0, 255}, bg{255, 255, 255, 255};
+  Blend blend = Blend::Linear;
+};
+
+struct PlacedGlyph {
+  int font = 0;        // index in the fallback chain
+  unsigned glyph = 0;
+  double x = 0, y = 0;  // pen position of the glyph on the canvas, pixels, y down
+  std::uint32_t cluster = 0;  // index of its first character in the text
+};
+
+struct TextLayout {
+  std::vector<PlacedGlyph> glyphs;  // in visual order, line by line
+  std::vector<double> line_widths;  // advance sum of each line
+  std::vector<double> line_x;       // where each line starts (after alignment)
+  int width = 0, height = 0;        // canvas
+  int missing = 0;                  // characters no font has (drawn as .notdef)
+  double line_spacing = 0;
+};
+
+// Shapes and lays out `text` with the fonts (the first one that has a character draws it).
+TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, const TextOptions& options);
+
+struct TextImage {
+  RgbaImage rgba;
+  GrayImage coverage;       // the ink, 0 = none
+  std::size_t rasterized = 0;  // distinct (font, glyph, phase) rendered: the cache's misses
+};
+TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
+
+// sRGB <-> linear light (the sRGB transfer function), for compositing.
+double srgb_to_linear(double v);
+double linear_to_srgb(double v);
+
+}  // namespace glyphscan

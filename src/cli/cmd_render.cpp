@@ -1,0 +1,178 @@
+// glyphscan render: text to a PNG, shaped, laid out and composited through our own pipeline.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "glyphscan/file_io.hpp"
+#include "glyphscan/png.hpp"
+#include "glyphscan/text.hpp"
+#include "glyphscan/utf8.hpp"
+
+namespace glyphscan::cli {
+namespace {
+
+constexpr OptionSpec kOptions[] = {
+    {"--text-file", "FILE", "read the text from FILE (TEXT '-' reads standard input)"},
+    {"--font", "PATH", "font file; repeat for a fallback chain (default: the bundled DejaVu Sans)"},
+    {"--font-family", "NAME", "a family looked up through fontconfig (added to the chain)"},
+    {"--face-index", "N", "face in a collection, for every --font (default 0)"},
+    {"--variations", "AXES", "variable-font axes: \"wght=700,wdth=80\""},
+    {"--named-instance", "N", "a variable font's named instance (1-based)"},
+    {"--size", "PX", "pixel size (default 32)"},
+    {"--pt", "N", "point size, with --dpi"},
+    {"--dpi", "D", "resolution for --pt (default 96)"},
+    {"--features", "LIST", "OpenType features in HarfBuzz's syntax: \"-liga,kern,+smcp\""},
+    {"--script", "TAG", "ISO 15924 script (default: guessed)"},
+    {"--direction", "DIR", "ltr, rtl, ttb or btt (default: from the text)"},
+    {"--language", "LANG", "BCP 47 language (default: HarfBuzz's)"},
+    {"--width", "PX", "wrap lines to this width"},
+    {"--align", "WHERE", "left (default), center or right"},
+    {"--line-height", "K", "line spacing as a factor of the font's (default 1)"},
+    {"--margin", "M", "1 to 4 numbers, CSS order (top right bottom left), default 16"},
+    {"--canvas", "WxH", "canvas size (default: the text's logical box plus the margins)"},
+    {"--subpixel", "N", "sub-pixel phases per pixel for glyph origins (default 4; 1: whole pixels)"},
+    {"--hinting", "MODE", "none (default), light or normal"},
+    {"--engine", "NAME", "ours (default) or freetype: the same layout rasterized by FreeType"},
+    GLYPHSCAN_FLATTEN_OPTIONS,
+    {"--fg", "COLOR", "text colour: #rgb, #rrggbb, #rrggbbaa (default #000000)"},
+    {"--bg", "COLOR", "background colour or none (default #ffffff)"},
+    {"--blend", "MODE", "linear (default: blend in linear light) or srgb (naive)"},
+    {"--gray", nullptr, "write an 8-bit gray PNG instead of RGBA"},
+    {"--output,-o", "FILE", "the PNG to write (required)"},
+};
+
+constexpr CommandSpec kSpec = {
+    "render",
+    "Renders text to a PNG: shaped by HarfBuzz (kerning, ligatures, marks, features), bidirectional lines\n"
+    "ordered by FriBiDi, wrapped at Unicode line breaks, every glyph through glyphscan's own filler.",
+    "glyphscan render [TEXT | -] [--text-file FILE] [--font F]... [--size PX] [--width PX] -o FILE.png",
+    kOptions,
+};
+
+std::string read_stdin() {
+  std::string s;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(0, buf, sizeof buf);
+    if (n <= 0) break;
+    s.append(buf, static_cast<std::size_t>(n));
+    if (s.size() > kMaxInputFileBytes) throw Error("standard input is over the limit of " + std::to_string(kMaxInputFileBytes) + " bytes");
+  }
+  return s;
+}
+
+}  // namespace
+
+int run_render(std::span<const std::string> argv) {
+  const Args args = parse_args(argv, kSpec);
+  if (args.help) {
+    std::fputs(help_text(kSpec).c_str(), stdout);
+    return 0;
+  }
+  const auto output = args.value("--output");
+  if (!output) throw Error("an output file is required: -o FILE.png");
+  TextOptions o;
+  if (args.value("--pt")) {
+    const double pt = parse_number("--pt", *args.value("--pt"), 0.1, 10000);
+    const double dpi = number_option(args, "--dpi", 96, 1, 10000);
+    o.size_px = pt * dpi / 72;
+    if (args.value("--size")) throw Error("give either --size or --pt, not both");
+  } else {
+    o.size_px = number_option(args, "--size", 32, kMinPixelSize, kMaxPixelSize);
+  }
+  o.features = args.value("--features").value_or("");
+  o.script = args.value("--script").value_or("");
+  o.direction = args.value("--direction").value_or("");
+  o.language = args.value("--language").value_or("");
+  if (const auto w = args.value("--width")) o.width = parse_number("--width", *w, 1, kMaxCanvasPixels);
+  const std::string align = args.value("--align").value_or("left");
+  if (align == "center") o.align = Align::Center;
+  else if (align == "right") o.align = Align::Right;
+  else if (align != "left") throw Error("--align: '" + align + "' is not one of left, center, right");
+  o.line_height = number_option(args, "--line-height", 1, 0.01, 100);
+  if (const auto m = args.value("--margin")) {
+    std::vector<double> v;
+    std::istringstream in(*m);
+    std::string tok;
+    while (in >> tok) v.push_back(parse_number("--margin", tok, 0, 100000));
+    if (v.empty() || v.size() > 4) throw Error("--margin: '" + *m + "' needs 1 to 4 numbers");
+    const double top = v[0], right = v.size() > 1 ? v[1] : top, bottom = v.size() > 2 ? v[2] : top, left = v.size() > 3 ? v[3] : right;
+    o.margin[0] = top;
+    o.margin[1] = right;
+    o.margin[2] = bottom;
+    o.margin[3] = left;
+  }
+  if (const auto c = args.value("--canvas")) o.canvas = parse_dimensions("--canvas", *c);
+  o.subpixel = static_cast<int>(integer_option(args, "--subpixel", 4, 1, 64));
+  o.hinting = parse_hinting(args.value("--hinting").value_or("none"));
+  const std::string engine = args.value("--engine").value_or("ours");
+  if (engine == "freetype") o.engine = Engine::FreeType;
+  else if (engine != "ours") throw Error("--engine: '" + engine + "' is not one of ours, freetype");
+  o.flattening = flattening_option(args);
+  o.fg = parse_color(args.value("--fg").value_or("#000000"));
+  o.bg = parse_color(args.value("--bg").value_or("#ffffff"));
+  const std::string blend = args.value("--blend").value_or("linear");
+  if (blend == "srgb") o.blend = Blend::Srgb;
+  else if (blend != "linear") throw Error("--blend: '" + blend + "' is not one of linear, srgb");
+
+  // The text.
+  std::string bytes;
+  if (const auto file = args.value("--text-file")) {
+    if (!args.positional.empty()) throw Error("give the text or --text-file, not both");
+    const auto data = read_file(*file, "text");
+    bytes.assign(data.begin(), data.end());
+  } else if (args.positional.size() == 1) {
+    bytes = args.positional[0] == "-" ? read_stdin() : args.positional[0];
+  } else if (args.positional.empty()) {
+    throw Error("no text: give TEXT, '-' for standard input, or --text-file FILE");
+  } else {
+    throw Error("give the text as one argument (quote it)");
+  }
+  const Utf8Result text = decode_utf8(bytes);
+  if (text.invalid_count)
+    std::fprintf(stderr, "glyphscan render: warning: %zu invalid UTF-8 sequence%s replaced by U+FFFD (the first at byte %zu)\n",
+                 text.invalid_count, text.invalid_count == 1 ? "" : "s", text.first_invalid_offset);
+  std::u32string chars = text.text;
+  while (!chars.empty() && (chars.back() == U'\n' || chars.back() == U'\r')) chars.pop_back();  // a final newline adds no line
+
+  // The fonts.
+  std::vector<Font> fonts;
+  const int face = static_cast<int>(integer_option(args, "--face-index", 0, 0, 65535));
+  for (const std::string& path : args.values("--font")) fonts.push_back(Font::open(path, face));
+  for (const std::string& family : args.values("--font-family")) {
+    const auto [path, index] = find_font_family(family);
+    fonts.push_back(Font::open(path, index));
+  }
+  if (fonts.empty()) fonts.push_back(Font::open_default());
+  if (const auto v = args.value("--named-instance")) set_named_instance(fonts[0], static_cast<int>(parse_integer("--named-instance", *v, 1, 65535)));
+  if (const auto v = args.value("--variations")) set_variations(fonts[0], *v);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const TextLayout layout = layout_text(fonts, chars, o);
+  const TextImage image = render_text(fonts, layout, o);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (layout.missing)
+    std::fprintf(stderr, "glyphscan render: warning: %d character%s in no font, drawn as .notdef\n", layout.missing,
+                 layout.missing == 1 ? "" : "s");
+  if (args.flag("--gray")) {
+    GrayImage gray(layout.width, layout.height);
+    const auto src = image.rgba.pixels();
+    for (std::size_t i = 0; i < src.size(); ++i)  // Rec. 709 luma of the blended colour, in linear light
+      gray.pixels()[i] = static_cast<std::uint8_t>(std::lround(
+          255 * linear_to_srgb(0.2126 * srgb_to_linear(src[i].r / 255.0) + 0.7152 * srgb_to_linear(src[i].g / 255.0) +
+                               0.0722 * srgb_to_linear(src[i].b / 255.0))));
+    write_png(*output, gray);
+  } else {
+    write_png(*output, image.rgba);
+  }
+  std::printf("%s: %dx%d, %zu line%s, %zu glyphs (%zu rasterized), %.1f ms%s\n", output->c_str(), layout.width, layout.height,
+              layout.line_widths.size(), layout.line_widths.size() == 1 ? "" : "s", layout.glyphs.size(), image.rasterized, ms,
+              chars.empty() ? " (empty text: a blank canvas)" : "");
+  return 0;
+}
+
+}  // namespace glyphscan::cli

@@ -1,0 +1,444 @@
+#include "glyphscan/text.hpp"
+
+#include <fribidi.h>
+#include <fontconfig/fontconfig.h>
+#include <hb-ft.h>
+#include <hb.h>
+#include <linebreak.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+#include <unordered_map>
+
+#include FT_MULTIPLE_MASTERS_H
+
+#include "glyphscan/error.hpp"
+#include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/raster.hpp"
+#include "glyphscan/utf8.hpp"
+
+namespace glyphscan {
+
+Rgba parse_color(const std::string& text) {
+  if (text == "none") return {0, 0, 0, 0};
+  auto bad = [&] { return Error("colour '" + text + "' is not #rgb, #rrggbb, #rrggbbaa or none"); };
+  if (text.empty() || text[0] != '#') throw bad();
+  std::string hex = text.substr(1);
+  for (char c : hex)
+    if (!std::isxdigit(static_cast<unsigned char>(c))) throw bad();
+  if (hex.size() == 3) hex = {hex[0], hex[0], hex[1], hex[1], hex[2], hex[2]};
+  if (hex.size() == 6) hex += "ff";
+  if (hex.size() != 8) throw bad();
+  auto byte = [&](int i) { return static_cast<std::uint8_t>(std::stoi(hex.substr(2 * i, 2), nullptr, 16)); };
+  return {byte(0), byte(1), byte(2), byte(3)};
+}
+
+double srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+double linear_to_srgb(double v) { return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
+
+void set_variations(Font& font, const std::string& variations) {
+  FT_MM_Var* mm = nullptr;
+  if (!FT_HAS_MULTIPLE_MASTERS(font.face()) || FT_Get_MM_Var(font.face(), &mm) != 0)
+    throw Error("--variations: font '" + font.name() + "' is not a variable font");
+  std::vector<FT_Fixed> coords(mm->num_axis);
+  for (FT_UInt a = 0; a < mm->num_axis; ++a) coords[a] = mm->axis[a].def;
+  std::stringstream in(variations);
+  std::string item;
+  std::string error;
+  while (error.empty() && std::getline(in, item, ',')) {
+    const std::size_t eq = item.find('=');
+    const std::string tag = item.substr(0, eq);
+    if (eq == std::string::npos || tag.size() != 4) {
+      error = "--variations: '" + item + "' is not of the form tag=value (like wght=700)";
+      break;
+    }
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str() + eq + 1, &end);
+    if (*end != '\0' || end == item.c_str() + eq + 1 || !std::isfinite(v)) {
+      error = "--variations: '" + item + "' has no number after '='";
+      break;
+    }
+    const FT_ULong t = FT_MAKE_TAG(tag[0], tag[1], tag[2], tag[3]);
+    bool found = false;
+    for (FT_UInt a = 0; a < mm->num_axis; ++a) {
+      if (mm->axis[a].tag != t) continue;
+      found = true;
+      const double lo = mm->axis[a].minimum / 65536.0, hi = mm->axis[a].maximum / 65536.0;
+      if (v < lo || v > hi) {
+        std::ostringstream m;
+        m << "--variations: " << tag << "=" << v << " is out of the axis range " << lo << " to " << hi;
+        error = m.str();
+      }
+      coords[a] = static_cast<FT_Fixed>(std::lround(v * 65536));
+    }
+    if (!found) error = "--variations: font '" + font.name() + "' has no axis '" + tag + "'";
+  }
+  FT_Done_MM_Var(font.library(), mm);
+  if (!error.empty()) throw Error(error);
+  if (FT_Set_Var_Design_Coordinates(font.face(), static_cast<FT_UInt>(coords.size()), coords.data()) != 0)
+    throw Error("--variations: FreeType refused '" + variations + "'");
+}
+
+void set_named_instance(Font& font, int instance) {
+  FT_MM_Var* mm = nullptr;
+  if (!FT_HAS_MULTIPLE_MASTERS(font.face()) || FT_Get_MM_Var(font.face(), &mm) != 0)
+    throw Error("--named-instance: font '" + font.name() + "' is not a variable font");
+  const int count = static_cast<int>(mm->num_namedstyles);
+  FT_Done_MM_Var(font.library(), mm);
+  if (instance < 1 || instance > count)
+    throw Error("--named-instance: " + std::to_string(instance) + " is out of range (valid: 1.." + std::to_string(count) + ")");
+  if (FT_Set_Named_Instance(font.face(), static_cast<FT_UInt>(instance)) != 0) throw Error("--named-instance: FreeType refused it");
+}
+
+std::pair<std::string, int> find_font_family(const std::string& family) {
+  FcConfig* config = FcInitLoadConfigAndFonts();
+  if (!config) throw Error("--font-family: fontconfig is not available");
+  FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(family.c_str()));
+  FcConfigSubstitute(config, pattern, FcMatchPattern);
+  FcDefaultSubstitute(pattern);
+  FcResult result = FcResultNoMatch;
+  FcPattern* match = FcFontMatch(config, pattern, &result);
+  std::string path, matched_family;
+  int index = 0;
+  if (match) {
+    FcChar8* file = nullptr;
+    FcChar8* fam = nullptr;
+    if (FcPatternGetString(match, FC_FILE, 0, &file) == FcResultMatch) path = reinterpret_cast<const char*>(file);
+    if (FcPatternGetString(match, FC_FAMILY, 0, &fam) == FcResultMatch) matched_family = reinterpret_cast<const char*>(fam);
+    FcPatternGetInteger(match, FC_INDEX, 0, &index);
+    FcPatternDestroy(match);
+  }
+  FcPatternDestroy(pattern);
+  FcConfigDestroy(config);
+  if (path.empty()) throw Error("--font-family: no font found for '" + family + "'");
+  auto lower = [](std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
+  const std::string wanted = lower(family.substr(0, family.find(':')));
+  if (lower(matched_family).find(wanted) == std::string::npos)
+    throw Error("--font-family: no font of family '" + family + "' (fontconfig would substitute '" + matched_family + "')");
+  return {path, index};
+}
+
+namespace {
+
+constexpr int kMaxFonts = 255;
+
+struct HbFont {
+  hb_font_t* font = nullptr;
+  explicit HbFont(Font& f, Hinting hinting) {
+    font = hb_ft_font_create_referenced(f.face());
+    hb_ft_font_set_load_flags(font, FT_LOAD_NO_BITMAP | (hinting == Hinting::None ? FT_LOAD_NO_HINTING
+                                                          : hinting == Hinting::Light ? FT_LOAD_TARGET_LIGHT
+                                                                                      : FT_LOAD_TARGET_NORMAL));
+  }
+  ~HbFont() { hb_font_destroy(font); }
+  HbFont(const HbFont&) = delete;
+  HbFont& operator=(const HbFont&) = delete;
+};
+
+std::vector<hb_feature_t> parse_features(const std::string& text) {
+  std::vector<hb_feature_t> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) continue;
+    hb_feature_t f;
+    if (!hb_feature_from_string(item.c_str(), static_cast<int>(item.size()), &f))
+      throw Error("--features: '" + item + "' is not a HarfBuzz feature (like -liga, kern, +smcp or ss01=1)");
+    out.push_back(f);
+  }
+  return out;
+}
+
+struct ShapedGlyph {
+  int font;
+  unsigned glyph;
+  double advance, x_offset, y_offset;  // pixels; y offset up
+  std::uint32_t cluster;
+};
+
+struct Shaper {
+  std::vector<Font>& fonts;
+  std::vector<std::unique_ptr<HbFont>> hb;
+  const TextOptions& options;
+  std::vector<hb_feature_t> features;
+  int missing = 0;
+
+  Shaper(std::vector<Font>& f, const TextOptions& o) : fonts(f), options(o), features(parse_features(o.features)) {
+    if (fonts.empty()) throw Error("no font to set the text in");
+    if (fonts.size() > static_cast<std::size_t>(kMaxFonts)) throw Error("too many fonts (the limit is 255)");
+    for (Font& font : fonts) {
+      font.set_pixel_size(o.size_px);
+      hb.push_back(std::make_unique<HbFont>(font, o.hinting));
+    }
+    for (const std::string& d : {o.direction})
+      if (!d.empty() && hb_direction_from_string(d.c_str(), -1) == HB_DIRECTION_INVALID)
+        throw Error("--direction: '" + d + "' is not one of ltr, rtl, ttb, btt");
+    if (!o.script.empty() && hb_script_from_string(o.script.c_str(), -1) == HB_SCRIPT_UNKNOWN)
+      throw Error("--script: '" + o.script + "' is not an ISO 15924 script tag (like Latn, Arab, Hebr)");
+  }
+
+  // The glyphs of text[begin, end) in visual order: bidi levels from FriBiDi, runs of one level and one
+  // font shaped by HarfBuzz, runs reordered by rule L2. Clusters are indices into text.
+  std::vector<ShapedGlyph> shape(const std::u32string& text, std::size_t begin, std::size_t end, bool count_missing) {
+    const std::size_t n = end - begin;
+    std::vector<ShapedGlyph> out;
+    if (n == 0) return out;
+    std::vector<FriBidiCharType> types(n);
+    std::vector<FriBidiBracketType> brackets(n);
+    std::vector<FriBidiLevel> levels(n);
+    const FriBidiChar* chars = reinterpret_cast<const FriBidiChar*>(text.data() + begin);
+    fribidi_get_bidi_types(chars, static_cast<FriBidiStrIndex>(n), types.data());
+    fribidi_get_bracket_types(chars, static_cast<FriBidiStrIndex>(n), types.data(), brackets.data());
+    FriBidiParType base = options.direction == "rtl" ? FRIBIDI_PAR_RTL : options.direction == "ltr" ? FRIBIDI_PAR_LTR : FRIBIDI_PAR_ON;
+    if (!fribidi_get_par_embedding_levels_ex(types.data(), brackets.data(), static_cast<FriBidiStrIndex>(n), &base, levels.data()))
+      std::fill(levels.begin(), levels.end(), 0);
+    std::vector<int> font_of(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const char32_t c = text[begin + i];
+      int chosen = -1;
+      for (std::size_t f = 0; f < fonts.size() && chosen < 0; ++f)
+        if (fonts[f].glyph_index(c) != 0) chosen = static_cast<int>(f);
+      // Controls and marks that no font has stay with the previous character's font.
+      if (chosen < 0) {
+        const bool invisible = c < 0x20 || (c >= 0x200B && c <= 0x200F) || c == 0xFEFF;
+        if (!invisible && count_missing) ++missing;
+        chosen = i ? font_of[i - 1] : 0;
+      }
+      font_of[i] = chosen;
+    }
+    struct Run {
+      std::size_t a, b;
+      FriBidiLevel level;
+    };
+    std::vector<Run> runs;
+    for (std::size_t i = 0; i < n;) {
+      std::size_t j = i + 1;
+      while (j < n && levels[j] == levels[i] && font_of[j] == font_of[i]) ++j;
+      runs.push_back({i, j, levels[i]});
+      i = j;
+    }
+    // L2: from the highest level down to the lowest odd one, reverse every maximal sequence at or above it.
+    int hi = 0, lo_odd = 255;
+    for (const Run& r : runs) {
+      hi = std::max<int>(hi, r.level);
+      if (r.level % 2) lo_odd = std::min<int>(lo_odd, r.level);
+    }
+    for (int level = hi; level >= lo_odd && level > 0; --level)
+      for (std::size_t i = 0; i < runs.size();) {
+        if (runs[i].level < level) {
+          ++i;
+          continue;
+        }
+        std::size_t j = i;
+        while (j < runs.size() && runs[j].level >= level) ++j;
+        std::reverse(runs.begin() + static_cast<long>(i), runs.begin() + static_cast<long>(j));
+        i = j;
+      }
+    hb_buffer_t* buf = hb_buffer_create();
+    for (const Run& r : runs) {
+      hb_buffer_clear_contents(buf);
+      hb_buffer_add_utf32(buf, reinterpret_cast<const std::uint32_t*>(text.data()), static_cast<int>(text.size()),
+                          static_cast<unsigned>(begin + r.a), static_cast<int>(r.b - r.a));
+      hb_buffer_set_direction(buf, options.direction == "ttb" || options.direction == "btt"
+                                       ? hb_direction_from_string(options.direction.c_str(), -1)
+                                       : (r.level % 2 ? HB_DIRECTION_RTL : HB_DIRECTION_LTR));
+      if (!options.script.empty()) hb_buffer_set_script(buf, hb_script_from_string(options.script.c_str(), -1));
+      if (!options.language.empty()) hb_buffer_set_language(buf, hb_language_from_string(options.language.c_str(), -1));
+      hb_buffer_guess_segment_properties(buf);
+      const int f = font_of[r.a];
+      hb_shape(hb[f]->font, buf, features.data(), static_cast<unsigned>(features.size()));
+      unsigned count = 0;
+      const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &count);
+      const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &count);
+      for (unsigned g = 0; g < count; ++g)
+        out.push_back({f, info[g].codepoint, pos[g].x_advance / 64.0, pos[g].x_offset / 64.0, pos[g].y_offset / 64.0, info[g].cluster});
+    }
+    hb_buffer_destroy(buf);
+    return out;
+  }
+};
+
+double advance_sum(const std::vector<ShapedGlyph>& g) {
+  double w = 0;
+  for (const ShapedGlyph& s : g) w += s.advance;
+  return w;
+}
+
+bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == 0x3000 || c == 0xA0; }
+
+}  // namespace
+
+TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, const TextOptions& o) {
+  if (!(o.size_px >= kMinPixelSize && o.size_px <= kMaxPixelSize))
+    throw Error("text size " + std::to_string(o.size_px) + " px is out of range");
+  if (!(o.line_height > 0 && o.line_height <= 100)) throw Error("--line-height must be above 0 and at most 100");
+  if (o.width && !(*o.width >= 1)) throw Error("--width must be at least 1 px");
+  Shaper shaper(fonts, o);
+  const FT_Size_Metrics& m = fonts[0].face()->size->metrics;
+  const double ascender = m.ascender / 64.0, spacing = m.height / 64.0 * o.line_height;
+
+  // Lines: paragraphs from newlines, then wrapped at break opportunities.
+  std::vector<std::pair<std::size_t, std::size_t>> lines;
+  static std::once_flag once;
+  std::call_once(once, [] { init_linebreak(); });
+  std::size_t p = 0;
+  while (p <= text.size()) {
+    std::size_t e = text.find(U'\n', p);
+    if (e == std::u32string::npos) e = text.size();
+    std::size_t line_end = e > p && text[e - 1] == U'\r' ? e - 1 : e;
+    if (!o.width || line_end == p) {
+      lines.emplace_back(p, line_end);
+    } else {
+      // Advance of each character (a ligature's goes to its first), from shaping the paragraph.
+      const std::size_t n = line_end - p;
+      std::vector<double> adv(n, 0);
+      for (const ShapedGlyph& g : shaper.shape(text, p, line_end, false)) adv[g.cluster - p] += g.advance;
+      std::vector<char> brks(n);
+      set_linebreaks_utf32(reinterpret_cast<const utf32_t*>(text.data() + p), n, o.language.empty() ? nullptr : o.language.c_str(), brks.data());
+      std::size_t start = 0;
+      while (start < n) {
+        double w = 0;
+        std::size_t last_break = 0, i = start;
+        for (; i < n; ++i) {
+          if (!is_space(text[p + i]) && w + adv[i] > *o.width && i > start) break;
+          w += adv[i];
+          if (brks[i] == LINEBREAK_ALLOWBREAK) last_break = i + 1;
+        }
+        std::size_t cut = i;
+        if (i < n && last_break > start) cut = last_break;  // else a word longer than the width breaks where it must
+        std::size_t trimmed = cut;
+        while (trimmed > start && is_space(text[p + trimmed - 1])) --trimmed;
+        lines.emplace_back(p + start, p + trimmed);
+        start = cut;
+        while (start < n && is_space(text[p + start])) ++start;  // a wrapped line does not start with spaces
+      }
+    }
+    if (e == text.size()) break;
+    p = e + 1;
+  }
+
+  TextLayout layout;
+  layout.line_spacing = spacing;
+  std::vector<std::vector<ShapedGlyph>> shaped;
+  double box = o.width.value_or(0);
+  for (auto [a, b] : lines) {
+    shaped.push_back(shaper.shape(text, a, b, true));
+    layout.line_widths.push_back(advance_sum(shaped.back()));
+    if (!o.width) box = std::max(box, layout.line_widths.back());
+  }
+  layout.missing = shaper.missing;
+  const double left = o.margin[3], top = o.margin[0];
+  if (o.canvas) {
+    layout.width = o.canvas->first;
+    layout.height = o.canvas->second;
+    if (!o.width) box = layout.width - o.margin[1] - o.margin[3];
+  } else {
+    const double w = std::ceil(box + o.margin[1] + o.margin[3]), h = std::ceil(lines.size() * spacing + o.margin[0] + o.margin[2]);
+    if (!(w <= static_cast<double>(kMaxCanvasPixels)) || !(h <= static_cast<double>(kMaxCanvasPixels))) check_canvas_size(kMaxCanvasPixels, 2);
+    layout.width = std::max(1, static_cast<int>(w));
+    layout.height = std::max(1, static_cast<int>(h));
+  }
+  check_canvas_size(layout.width, layout.height);
+  for (std::size_t l = 0; l < shaped.size(); ++l) {
+    const double slack = box - layout.line_widths[l];
+    const double x0 = left + (o.align == Align::Left ? 0 : o.align == Align::Center ? slack / 2 : slack);
+    layout.line_x.push_back(x0);
+    double x = x0;
+    const double baseline = top + ascender + l * spacing;
+    for (const ShapedGlyph& g : shaped[l]) {
+      layout.glyphs.push_back({g.font, g.glyph, x + g.x_offset, baseline - g.y_offset, g.cluster});
+      x += g.advance;
+    }
+  }
+  return layout;
+}
+
+TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& o) {
+  if (o.subpixel < 1 || o.subpixel > 64) throw Error("--subpixel must be 1 to 64");
+  TextImage out;
+  out.coverage = GrayImage(layout.width, layout.height);
+  struct Cached {
+    GrayImage bitmap;
+    int left = 0, top = 0;  // canvas offset of the bitmap from the glyph's whole-pixel pen position
+  };
+  std::unordered_map<std::uint64_t, Cached> cache;
+  Outline outline;
+  Renderer renderer;
+  for (Font& f : fonts) f.set_pixel_size(o.size_px);
+  const int n = o.subpixel;
+  for (const PlacedGlyph& g : layout.glyphs) {
+    // The pen's whole pixel and its sub-pixel phase (rounded to 1/n px) in x and y.
+    const double sx = std::round(g.x * n), sy = std::round(g.y * n);
+    if (!std::isfinite(sx) || std::fabs(sx) > kMaxCoordinatePx * n || std::fabs(sy) > kMaxCoordinatePx * n) continue;
+    const auto ix = static_cast<std::int64_t>(std::floor(sx / n)), iy = static_cast<std::int64_t>(std::floor(sy / n));
+    const int px = static_cast<int>(static_cast<std::int64_t>(sx) - ix * n), py = static_cast<int>(static_cast<std::int64_t>(sy) - iy * n);
+    const std::uint64_t key = (std::uint64_t(g.font) << 56) | (std::uint64_t(g.glyph) << 16) | (std::uint64_t(px) << 8) | std::uint64_t(py);
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+      Cached c;
+      FT_Outline& ft = fonts[g.font].load_outline(g.glyph, o.hinting);
+      if (ft.n_points > 0) {
+        Placement place = fit_canvas(ft, 1);
+        const std::int64_t ox = place.origin.x64 / 64, oy = place.origin.y64 / 64;
+        place.origin.x64 += std::llround(64.0 * px / n);
+        place.origin.y64 += std::llround(64.0 * py / n);
+        c.bitmap.reset(place.width + 1, place.height + 1);
+        place.width += 1;
+        place.height += 1;
+        if (o.engine == Engine::FreeType) {
+          freetype_render(fonts[g.font].library(), ft, place.origin, std::nullopt, c.bitmap);
+        } else {
+          convert_outline(ft, place, outline);
+          renderer.render(outline, o.flattening, c.bitmap);
+        }
+        c.left = static_cast<int>(-ox);
+        c.top = static_cast<int>(-oy);
+      }
+      it = cache.emplace(key, std::move(c)).first;
+      ++out.rasterized;
+    }
+    const Cached& c = it->second;
+    const std::int64_t x0 = ix + c.left, y0 = iy + c.top;
+    for (int y = 0; y < c.bitmap.height(); ++y) {
+      const std::int64_t cy = y0 + y;
+      if (cy < 0 || cy >= layout.height) continue;
+      const std::uint8_t* src = c.bitmap.row(y);
+      std::uint8_t* dst = out.coverage.row(static_cast<int>(cy));
+      const int xa = static_cast<int>(std::max<std::int64_t>(0, -x0)), xb = static_cast<int>(std::min<std::int64_t>(c.bitmap.width(), layout.width - x0));
+      for (int x = xa; x < xb; ++x) {
+        const int a = dst[x0 + x], b = src[x];
+        dst[x0 + x] = static_cast<std::uint8_t>(a + b - (a * b + 127) / 255);  // union of coverages
+      }
+    }
+  }
+
+  // Colour once per coverage level: a 256-entry table of fg over bg, blended in linear light (or sRGB).
+  Rgba table[256];
+  const bool linear = o.blend == Blend::Linear;
+  auto decode = [&](std::uint8_t v) { return linear ? srgb_to_linear(v / 255.0) : v / 255.0; };
+  auto encode = [&](double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(linear ? linear_to_srgb(v) : v, 0.0, 1.0) * 255)); };
+  const double fa = o.fg.a / 255.0, ba = o.bg.a / 255.0;
+  for (int cov = 0; cov < 256; ++cov) {
+    const double a = fa * cov / 255.0;
+    const double out_a = a + ba * (1 - a);
+    auto mix = [&](std::uint8_t f, std::uint8_t b) {
+      if (out_a <= 0) return std::uint8_t{0};
+      return encode((decode(f) * a + decode(b) * ba * (1 - a)) / out_a);
+    };
+    table[cov] = out_a <= 0 ? Rgba{o.fg.r, o.fg.g, o.fg.b, 0}
+                            : Rgba{mix(o.fg.r, o.bg.r), mix(o.fg.g, o.bg.g), mix(o.fg.b, o.bg.b), static_cast<std::uint8_t>(std::lround(out_a * 255))};
+  }
+  out.rgba = RgbaImage(layout.width, layout.height);
+  const auto cov = out.coverage.pixels();
+  const auto px = out.rgba.pixels();
+  for (std::size_t i = 0; i < cov.size(); ++i) px[i] = table[cov[i]];
+  return out;
+}
+
+}  // namespace glyphscan

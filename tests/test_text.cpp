@@ -1,0 +1,203 @@
+// Text: shaping, bidi, wrapping and alignment properties, colours and alpha, and agreement of the
+// rendered text with the same layout rasterized by FreeType.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "glyphscan/compare.hpp"
+#include "glyphscan/error.hpp"
+#include "glyphscan/text.hpp"
+#include "glyphscan/utf8.hpp"
+#include "test_support.hpp"
+
+using namespace glyphscan;
+
+namespace {
+
+std::vector<Font> bundled() {
+  std::vector<Font> f;
+  f.push_back(Font::open(test::font_path(test::kDejaVu)));
+  return f;
+}
+
+std::u32string u(const char* s) { return decode_utf8(s).text; }
+
+}  // namespace
+
+TEST_CASE("the advance sum equals the line width, and lines start at the left margin") {
+  auto fonts = bundled();
+  TextOptions o;
+  const TextLayout l = layout_text(fonts, u("Hamburgefonstiv"), o);
+  REQUIRE(l.line_widths.size() == 1);
+  CHECK(l.glyphs.front().x == doctest::Approx(o.margin[3]));
+  // The last glyph's pen plus its advance is the line's end.
+  fonts[0].set_pixel_size(o.size_px);
+  double sum = 0;
+  for (const PlacedGlyph& g : l.glyphs) {
+    fonts[0].load_outline(g.glyph);
+    sum += fonts[0].loaded_metrics().advance_px;
+  }
+  CHECK(l.line_widths[0] == doctest::Approx(sum).epsilon(0.01));
+  CHECK(l.width == static_cast<int>(std::ceil(l.line_widths[0] + o.margin[1] + o.margin[3])));
+}
+
+TEST_CASE("kerning makes AV narrower; ligatures make fi one glyph") {
+  auto fonts = bundled();
+  TextOptions kern, nokern;
+  nokern.features = "-kern";
+  CHECK(layout_text(fonts, u("AV"), kern).line_widths[0] < layout_text(fonts, u("AV"), nokern).line_widths[0] - 0.5);
+  std::vector<Font> cantarell;
+  cantarell.push_back(Font::open(test::font_path(test::kCantarell)));
+  TextOptions liga, noliga;
+  noliga.features = "-liga";
+  CHECK(layout_text(cantarell, u("fi"), liga).glyphs.size() == 1);
+  CHECK(layout_text(cantarell, u("fi"), noliga).glyphs.size() == 2);
+  CHECK_THROWS_AS(layout_text(fonts, u("x"), [] {
+                    TextOptions bad;
+                    bad.features = "+";
+                    return bad;
+                  }()),
+                  Error);
+}
+
+TEST_CASE("wrapped lines never exceed the width, and alignment offsets are right") {
+  auto fonts = bundled();
+  const std::u32string text = u("The quick brown fox jumps over the lazy dog and keeps running through the field, "
+                                "Pneumonoultramicroscopicsilicovolcanoconiosis included.");
+  for (double width : {80.0, 150.0, 333.0}) {
+    TextOptions o;
+    o.width = width;
+    o.size_px = 20;
+    const TextLayout l = layout_text(fonts, text, o);
+    CHECK(l.line_widths.size() > 1);
+    for (double w : l.line_widths) CHECK(w <= width + 1e-6);
+    for (Align a : {Align::Center, Align::Right}) {
+      o.align = a;
+      const TextLayout al = layout_text(fonts, text, o);
+      for (std::size_t i = 0; i < al.line_widths.size(); ++i) {
+        const double slack = width - al.line_widths[i];
+        CHECK(al.line_x[i] == doctest::Approx(o.margin[3] + (a == Align::Center ? slack / 2 : slack)));
+      }
+    }
+  }
+}
+
+TEST_CASE("a Hebrew line and an Arabic line are ordered right to left") {
+  auto fonts = bundled();
+  TextOptions o;
+  for (const char* line : {"\xd7\xa9\xd7\x9c\xd7\x95\xd7\x9d", "\xd9\x85\xd8\xb1\xd8\xad\xd8\xa8\xd8\xa7"}) {  // שלום, مرحبا
+    const TextLayout l = layout_text(fonts, u(line), o);
+    REQUIRE(l.glyphs.size() >= 2);
+    // Visual order left to right is the reverse of the logical order: clusters decrease.
+    CHECK(l.glyphs.front().cluster > l.glyphs.back().cluster);
+    CHECK(l.glyphs.front().x < l.glyphs.back().x);
+  }
+  // Mixed: Latin inside an RTL paragraph keeps its own left-to-right order.
+  const TextLayout mixed = layout_text(fonts, u("\xd7\xa9\xd7\x9c abc"), o);
+  std::vector<std::uint32_t> latin;
+  for (const PlacedGlyph& g : mixed.glyphs)
+    if (g.cluster >= 3) latin.push_back(g.cluster);
+  CHECK(std::is_sorted(latin.begin(), latin.end()));
+}
+
+TEST_CASE("the fallback chain draws missing characters from the next font, and counts the rest") {
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open(test::font_path(test::kCantarell)));
+  fonts.push_back(Font::open(test::font_path(test::kDejaVu)));
+  TextOptions o;
+  const TextLayout l = layout_text(fonts, u("a\xe2\x98\x83"), o);  // a, snowman (only DejaVu has it)
+  REQUIRE(l.glyphs.size() == 2);
+  CHECK(l.glyphs[0].font == 0);
+  CHECK(l.glyphs[1].font == 1);
+  CHECK(l.missing == 0);
+  auto one = bundled();
+  CHECK(layout_text(one, u("\xf0\x9f\x82\xa1\xf0\x9f\x82\xb1x"), o).missing == 0);  // playing cards: DejaVu has them
+  CHECK(layout_text(one, u("\xe4\xb8\xad"), o).missing == 1);                          // a Han character: no font has it
+}
+
+TEST_CASE("rendered text matches the same layout rasterized by FreeType") {
+  auto fonts = bundled();
+  TextOptions o;
+  o.size_px = 18;
+  const TextLayout l = layout_text(fonts, u("Sphinx of black quartz, judge my vow."), o);
+  const TextImage ours = render_text(fonts, l, o);
+  TextOptions ft = o;
+  ft.engine = Engine::FreeType;
+  const TextImage theirs = render_text(fonts, l, ft);
+  const DiffStats s = diff_stats(ours.coverage, theirs.coverage);
+  MESSAGE("text vs FreeType: max " << s.max_diff << ", mean " << s.mean_diff);
+  CHECK(s.max_diff <= 37);  // the compare thresholds for DejaVu Sans
+  CHECK(s.mean_diff <= 2.35);  // measured 2.30: curve-heavy lowercase at 18 px, FreeType's coarse flattening
+  TextOptions ftflat = o;
+  ftflat.flattening.mode = FlattenMode::FreeType;
+  CHECK(diff_stats(render_text(fonts, l, ftflat).coverage, theirs.coverage).max_diff <= 2);
+}
+
+TEST_CASE("solid colours are exact, transparent backgrounds carry coverage as alpha, and blending is linear") {
+  auto fonts = bundled();
+  TextOptions o;
+  o.size_px = 40;
+  o.fg = parse_color("#1a1a80");
+  o.bg = parse_color("#ffeedd");
+  const TextLayout l = layout_text(fonts, u("IH"), o);
+  const TextImage img = render_text(fonts, l, o);
+  int full = 0, empty = 0;
+  for (std::size_t i = 0; i < img.coverage.pixels().size(); ++i) {
+    const std::uint8_t c = img.coverage.pixels()[i];
+    const Rgba p = img.rgba.pixels()[i];
+    if (c == 255) {
+      CHECK(p == Rgba{0x1a, 0x1a, 0x80, 255});
+      ++full;
+    }
+    if (c == 0) {
+      CHECK(p == Rgba{0xff, 0xee, 0xdd, 255});
+      ++empty;
+    }
+  }
+  CHECK(full > 100);
+  CHECK(empty > 100);
+  o.bg = parse_color("none");
+  const TextImage clear = render_text(fonts, l, o);
+  for (std::size_t i = 0; i < clear.coverage.pixels().size(); ++i)
+    CHECK(std::abs(clear.rgba.pixels()[i].a - clear.coverage.pixels()[i]) <= 1);
+  // Half coverage of black on white: linear light gives sRGB 188, the naive blend 128.
+  CHECK(std::lround(255 * linear_to_srgb(0.5)) == 188);
+  CHECK(srgb_to_linear(linear_to_srgb(0.25)) == doctest::Approx(0.25));
+}
+
+TEST_CASE("colours parse, and bad ones are refused with the value named") {
+  CHECK(parse_color("#fff") == Rgba{255, 255, 255, 255});
+  CHECK(parse_color("#102030") == Rgba{0x10, 0x20, 0x30, 255});
+  CHECK(parse_color("#10203040") == Rgba{0x10, 0x20, 0x30, 0x40});
+  CHECK(parse_color("none").a == 0);
+  CHECK_THROWS_WITH_AS(parse_color("red"), doctest::Contains("'red'"), Error);
+  CHECK_THROWS_AS(parse_color("#12345"), Error);
+  CHECK_THROWS_AS(parse_color("#ggg"), Error);
+}
+
+TEST_CASE("empty text lays out as one empty line; the cache rasterizes each glyph and phase once") {
+  auto fonts = bundled();
+  TextOptions o;
+  const TextLayout empty = layout_text(fonts, U"", o);
+  CHECK(empty.glyphs.empty());
+  CHECK(empty.line_widths.size() == 1);
+  CHECK(empty.height > 0);
+  o.subpixel = 1;
+  const TextLayout l = layout_text(fonts, u("aaaa aaaa aaaa"), o);
+  CHECK(render_text(fonts, l, o).rasterized <= 3);  // a, space: whole-pixel positions may still differ... at most a few
+}
+
+TEST_CASE("variable fonts take variations and named instances, and refuse unknown axes") {
+  std::vector<Font> vf;
+  vf.push_back(Font::open("/usr/share/fonts/truetype/inter-vf/Inter-roman.var.ttf"));
+  TextOptions o;
+  const double regular = layout_text(vf, u("Bold"), o).line_widths[0];
+  set_variations(vf[0], "wght=900");
+  const double black = layout_text(vf, u("Bold"), o).line_widths[0];
+  CHECK(black > regular);
+  CHECK_THROWS_WITH_AS(set_variations(vf[0], "wxyz=1"), doctest::Contains("no axis 'wxyz'"), Error);
+  CHECK_THROWS_WITH_AS(set_variations(vf[0], "wght=5000"), doctest::Contains("out of the axis range"), Error);
+  CHECK_NOTHROW(set_named_instance(vf[0], 1));
+  auto plain = bundled();
+  CHECK_THROWS_WITH_AS(set_variations(plain[0], "wght=700"), doctest::Contains("not a variable font"), Error);
+}
