@@ -26,7 +26,7 @@ void png_warning_ignored(png_structp, png_const_charp) {}
 
 // Writes one PNG to f; returns false when libpng failed (its message is in `why`).
 bool write_png_stream(std::FILE* f, int width, int height, int color_type, const std::uint8_t* pixels,
-                      std::size_t stride, char* why) {
+                      std::size_t stride, char* why, const std::array<Rgba, 256>* palette) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, why, png_error_to_buffer, png_warning_ignored);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -41,7 +41,19 @@ bool write_png_stream(std::FILE* f, int width, int height, int color_type, const
   png_init_io(png, f);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, color_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
+  // Level 1 with the Sub filter: coverage images compress almost as well as at level 6, several times faster.
+  png_set_compression_level(png, 1);
+  if (palette) {
+    png_color colours[256];
+    png_byte alpha[256];
+    for (int i = 0; i < 256; ++i) {
+      colours[i] = {(*palette)[i].r, (*palette)[i].g, (*palette)[i].b};
+      alpha[i] = (*palette)[i].a;
+    }
+    png_set_PLTE(png, info, colours, 256);
+    png_set_tRNS(png, info, alpha, 256, nullptr);
+  }
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_write_info(png, info);
   for (int y = 0; y < height; ++y) png_write_row(png, pixels + static_cast<std::size_t>(y) * stride);
   png_write_end(png, info);
@@ -50,10 +62,10 @@ bool write_png_stream(std::FILE* f, int width, int height, int color_type, const
 }
 
 void write_png_file(const std::string& path, int width, int height, int color_type, const std::uint8_t* pixels,
-                    std::size_t stride) {
+                    std::size_t stride, const std::array<Rgba, 256>* palette = nullptr) {
   write_file_atomically(path, [&](std::FILE* f) {
     char why[kMessageSize] = "write error";
-    if (!write_png_stream(f, width, height, color_type, pixels, stride, why))
+    if (!write_png_stream(f, width, height, color_type, pixels, stride, why, palette))
       throw Error("cannot write '" + path + "': " + (std::ferror(f) ? std::strerror(errno) : why));
   });
 }
@@ -69,6 +81,11 @@ void write_png(const std::string& path, const RgbaImage& image) {
   write_png_file(path, image.width(), image.height(), PNG_COLOR_TYPE_RGBA,
                  reinterpret_cast<const std::uint8_t*>(image.pixels().data()),
                  static_cast<std::size_t>(image.width()) * 4);
+}
+
+void write_png(const std::string& path, const GrayImage& indices, const std::array<Rgba, 256>& palette) {
+  write_png_file(path, indices.width(), indices.height(), PNG_COLOR_TYPE_PALETTE, indices.pixels().data(),
+                 static_cast<std::size_t>(indices.width()), &palette);
 }
 
 RgbaImage read_png(const std::string& path) {

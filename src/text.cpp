@@ -419,7 +419,7 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
   }
 
   // Colour once per coverage level: a 256-entry table of fg over bg, blended in linear light (or sRGB).
-  Rgba table[256];
+  auto& table = out.palette;
   const bool linear = o.blend == Blend::Linear;
   auto decode = [&](std::uint8_t v) { return linear ? srgb_to_linear(v / 255.0) : v / 255.0; };
   auto encode = [&](double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(linear ? linear_to_srgb(v) : v, 0.0, 1.0) * 255)); };
@@ -434,11 +434,15 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
     table[cov] = out_a <= 0 ? Rgba{o.fg.r, o.fg.g, o.fg.b, 0}
                             : Rgba{mix(o.fg.r, o.bg.r), mix(o.fg.g, o.bg.g), mix(o.fg.b, o.bg.b), static_cast<std::uint8_t>(std::lround(out_a * 255))};
   }
-  out.rgba = RgbaImage(layout.width, layout.height);
-  const auto cov = out.coverage.pixels();
-  const auto px = out.rgba.pixels();
-  for (std::size_t i = 0; i < cov.size(); ++i) px[i] = table[cov[i]];
   return out;
+}
+
+RgbaImage TextImage::to_rgba() const {
+  RgbaImage rgba(coverage.width(), coverage.height());
+  const auto cov = coverage.pixels();
+  const auto px = rgba.pixels();
+  for (std::size_t i = 0; i < cov.size(); ++i) px[i] = palette[cov[i]];
+  return rgba;
 }
 
 }  // namespace glyphscan

@@ -141,10 +141,11 @@ TEST_CASE("solid colours are exact, transparent backgrounds carry coverage as al
   o.bg = parse_color("#ffeedd");
   const TextLayout l = layout_text(fonts, u("IH"), o);
   const TextImage img = render_text(fonts, l, o);
+  const RgbaImage rgba = img.to_rgba();
   int full = 0, empty = 0;
   for (std::size_t i = 0; i < img.coverage.pixels().size(); ++i) {
     const std::uint8_t c = img.coverage.pixels()[i];
-    const Rgba p = img.rgba.pixels()[i];
+    const Rgba p = rgba.pixels()[i];
     if (c == 255) {
       CHECK(p == Rgba{0x1a, 0x1a, 0x80, 255});
       ++full;
@@ -158,8 +159,9 @@ TEST_CASE("solid colours are exact, transparent backgrounds carry coverage as al
   CHECK(empty > 100);
   o.bg = parse_color("none");
   const TextImage clear = render_text(fonts, l, o);
+  const RgbaImage clear_rgba = clear.to_rgba();
   for (std::size_t i = 0; i < clear.coverage.pixels().size(); ++i)
-    CHECK(std::abs(clear.rgba.pixels()[i].a - clear.coverage.pixels()[i]) <= 1);
+    CHECK(std::abs(clear_rgba.pixels()[i].a - clear.coverage.pixels()[i]) <= 1);
   // Half coverage of black on white: linear light gives sRGB 188, the naive blend 128.
   CHECK(std::lround(255 * linear_to_srgb(0.5)) == 188);
   CHECK(srgb_to_linear(linear_to_srgb(0.25)) == doctest::Approx(0.25));

@@ -6,6 +6,7 @@
 //
 // Coordinates: pixels, y down. The canvas is the logical box of the text (the pen advances and the
 // line spacing, not the ink) plus the margins, unless a canvas size is given.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -69,10 +70,13 @@ struct TextLayout {
 // Shapes and lays out `text` with the fonts (the first one that has a character draws it).
 TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, const TextOptions& options);
 
+// The rendered text as coverage plus the colour of every coverage level: fg over bg, blended once per
+// level. That is exactly a 256-colour palette image, which is how the CLI writes it (1 byte per pixel).
 struct TextImage {
-  RgbaImage rgba;
-  GrayImage coverage;       // the ink, 0 = none
-  std::size_t rasterized = 0;  // distinct (font, glyph, phase) rendered: the cache's misses
+  GrayImage coverage;             // the ink, 0 = none
+  std::array<Rgba, 256> palette;  // colour of each coverage level
+  std::size_t rasterized = 0;     // distinct (font, glyph, phase) rendered: the cache's misses
+  RgbaImage to_rgba() const;
 };
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
 

@@ -159,15 +159,19 @@ int run_render(std::span<const std::string> argv) {
     std::fprintf(stderr, "glyphscan render: warning: %d character%s in no font, drawn as .notdef\n", layout.missing,
                  layout.missing == 1 ? "" : "s");
   if (args.flag("--gray")) {
-    GrayImage gray(layout.width, layout.height);
-    const auto src = image.rgba.pixels();
-    for (std::size_t i = 0; i < src.size(); ++i)  // Rec. 709 luma of the blended colour, in linear light
-      gray.pixels()[i] = static_cast<std::uint8_t>(std::lround(
-          255 * linear_to_srgb(0.2126 * srgb_to_linear(src[i].r / 255.0) + 0.7152 * srgb_to_linear(src[i].g / 255.0) +
-                               0.0722 * srgb_to_linear(src[i].b / 255.0))));
+    // Rec. 709 luma of each level's blended colour, in linear light; then one table look-up per pixel.
+    std::uint8_t luma[256];
+    for (int i = 0; i < 256; ++i) {
+      const Rgba c = image.palette[i];
+      luma[i] = static_cast<std::uint8_t>(std::lround(255 * linear_to_srgb(0.2126 * srgb_to_linear(c.r / 255.0) +
+                                                                           0.7152 * srgb_to_linear(c.g / 255.0) +
+                                                                           0.0722 * srgb_to_linear(c.b / 255.0))));
+    }
+    GrayImage gray = image.coverage;
+    for (std::uint8_t& v : gray.pixels()) v = luma[v];
     write_png(*output, gray);
   } else {
-    write_png(*output, image.rgba);
+    write_png(*output, image.coverage, image.palette);  // a palette PNG: exact colours, 1 byte per pixel
   }
   std::printf("%s: %dx%d, %zu line%s, %zu glyphs (%zu rasterized), %.1f ms%s\n", output->c_str(), layout.width, layout.height,
               layout.line_widths.size(), layout.line_widths.size() == 1 ? "" : "s", layout.glyphs.size(), image.rasterized, ms,
