@@ -15,6 +15,7 @@ add_executable(glyphscan_tests
   test_draw.cpp
   test_inspect.cpp
   test_text.cpp
+  test_hostile.cpp
   test_support.cpp)
 find_package(ZLIB REQUIRED)
 target_link_libraries(glyphscan_tests PRIVATE glyphscan doctest::doctest ZLIB::ZLIB)
@@ -23,7 +24,10 @@ target_compile_definitions(glyphscan_tests PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJE
 add_dependencies(glyphscan_tests glyphscan_cli)
 doctest_discover_tests(glyphscan_tests)
 
-# The installed library and its CMake package config work for another project.
+# The installed library and its CMake package config work for another project (a plain build only: the
+# consumer is not compiled with sanitizers).
+if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)
 add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+endif()

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -45,8 +44,10 @@ constexpr CommandSpec kSpec = {
 std::vector<unsigned> parse_glyphs(const std::string& sel, const Font& font) {
   std::vector<unsigned> glyphs;
   if (sel == "all") return glyphs;
-  static const std::regex ranges(R"(\d+(-\d+)?(,\d+(-\d+)?)*)");
-  if (std::regex_match(sel, ranges)) {
+  // Index ranges: digits, commas and dashes only ("0-99,200"); anything else is text.
+  const bool ranges = !sel.empty() && sel.find_first_not_of("0123456789,-") == std::string::npos &&
+                      std::isdigit(static_cast<unsigned char>(sel.front())) && std::isdigit(static_cast<unsigned char>(sel.back()));
+  if (ranges) {
     std::stringstream in(sel);
     std::string item;
     while (std::getline(in, item, ',')) {

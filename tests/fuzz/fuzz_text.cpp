@@ -1,0 +1,35 @@
+// Fuzz target (c): bytes -> UTF-8 text -> shaping, bidi, wrapping, layout, rendering.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "glyphscan/error.hpp"
+#include "glyphscan/text.hpp"
+#include "glyphscan/utf8.hpp"
+
+using namespace glyphscan;
+
+namespace {
+constexpr std::size_t kMaxTextBytes = 2048;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 2) return 0;
+  static std::vector<Font> fonts = [] {
+    std::vector<Font> f;
+    f.push_back(Font::open_default());
+    return f;
+  }();
+  TextOptions o;
+  o.size_px = 4 + data[0] % 40;
+  if (data[1] & 1) o.width = 20 + data[1] * 2;
+  o.align = static_cast<Align>(data[1] % 3);
+  o.subpixel = 1 + (data[1] >> 4);
+  const Utf8Result text = decode_utf8(std::string_view(reinterpret_cast<const char*>(data + 2), std::min(size - 2, kMaxTextBytes)));
+  try {
+    const TextLayout layout = layout_text(fonts, text.text, o);
+    (void)render_text(fonts, layout, o);
+  } catch (const Error&) {
+  }
+  return 0;
+}

@@ -1,0 +1,203 @@
+// Hostile input: malformed fonts, degenerate and extreme geometry, invalid UTF-8 of every kind, and the
+// named limits. Each case ends in a typed Error or a well-defined result, never a crash (the suite also
+// runs under AddressSanitizer and UndefinedBehaviorSanitizer in CI).
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <random>
+
+#include "glyphscan/compare.hpp"
+#include "glyphscan/error.hpp"
+#include "glyphscan/file_io.hpp"
+#include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/raster.hpp"
+#include "glyphscan/utf8.hpp"
+#include "test_support.hpp"
+
+using namespace glyphscan;
+using Bytes = std::vector<std::uint8_t>;
+
+namespace {
+
+Bytes dejavu() { return read_file(test::font_path(test::kDejaVu), "font"); }
+
+// Opens the bytes as a font and renders a few glyphs; returns whether it opened. Errors are expected.
+bool try_font(const Bytes& bytes) {
+  try {
+    Font f = Font::from_memory(std::make_shared<const Bytes>(bytes), "hostile");
+    f.set_pixel_size(16);
+    for (unsigned g = 0; g < std::min(20u, static_cast<unsigned>(f.num_glyphs())); ++g) {
+      try {
+        FT_Outline& ft = f.load_outline(g);
+        const Placement p = fit_canvas(ft, 1);
+        Outline o;
+        convert_outline(ft, p, o);
+        GrayImage img(p.width, p.height);
+        Renderer().render(o, kDefaultTolerancePx, img);
+        freetype_render(f.library(), ft, p.origin, std::nullopt, img);
+      } catch (const Error&) {
+      }
+    }
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+std::uint32_t be32(const Bytes& b, std::size_t at) {
+  return std::uint32_t{b[at]} << 24 | std::uint32_t{b[at + 1]} << 16 | std::uint32_t{b[at + 2]} << 8 | b[at + 3];
+}
+std::uint16_t be16(const Bytes& b, std::size_t at) { return static_cast<std::uint16_t>(b[at] << 8 | b[at + 1]); }
+
+std::size_t table_offset(const Bytes& font, const char* tag) {
+  for (int i = 0; i < be16(font, 4); ++i) {
+    const std::size_t rec = 12 + 16 * static_cast<std::size_t>(i);
+    if (std::memcmp(&font[rec], tag, 4) == 0) return be32(font, rec + 8);
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("truncated and random-byte font files give errors, not crashes") {
+  const Bytes full = dejavu();
+  for (std::size_t n : {std::size_t{1}, std::size_t{12}, std::size_t{100}, std::size_t{1000}, std::size_t{50000}, full.size() / 2,
+                        full.size() - 1}) {
+    CAPTURE(n);
+    try_font(Bytes(full.begin(), full.begin() + static_cast<long>(n)));
+  }
+  std::mt19937 rng(8);
+  for (int i = 0; i < 50; ++i) {
+    Bytes junk(1 + rng() % 4000);
+    for (auto& b : junk) b = static_cast<std::uint8_t>(rng());
+    CHECK_FALSE(try_font(junk));
+  }
+  // Random bytes after a genuine header and table directory.
+  for (int i = 0; i < 20; ++i) {
+    Bytes damaged = full;
+    for (int k = 0; k < 200; ++k) damaged[400 + rng() % (damaged.size() - 400)] = static_cast<std::uint8_t>(rng());
+    try_font(damaged);
+  }
+}
+
+TEST_CASE("a font with one corrupt glyph: the others still render, the bad one is reported") {
+  Bytes font = dejavu();
+  const std::size_t head = table_offset(font, "head"), loca = table_offset(font, "loca"), glyf = table_offset(font, "glyf");
+  REQUIRE((head && loca && glyf));
+  const bool long_loca = be16(font, head + 50) == 1;
+  Font clean = Font::open(test::font_path(test::kDejaVu));
+  const unsigned a = clean.glyph_index(U'A');
+  const std::size_t at = glyf + (long_loca ? be32(font, loca + 4 * a) : 2u * be16(font, loca + 2 * a));
+  font[at] = 0x7F;  // numberOfContours = 32767: far more contour ends than the glyph's data holds
+  font[at + 1] = 0xFF;
+  Font broken = Font::from_memory(std::make_shared<const Bytes>(font), "broken.ttf");
+  broken.set_pixel_size(24);
+  const std::string named = "glyph " + std::to_string(a);
+  CHECK_THROWS_WITH_AS(broken.load_outline(a), doctest::Contains(named.c_str()), Error);
+  CHECK_NOTHROW(broken.load_outline(broken.glyph_index(U'B')));
+  CompareOptions o;
+  o.sizes = {12};
+  o.glyphs = {a, broken.glyph_index(U'B'), broken.glyph_index(U'C')};
+  const CompareReport r = compare_font(broken, o);
+  CHECK(r.failed_glyphs == 1);
+  CHECK(r.sizes[0].glyphs == 2);
+}
+
+TEST_CASE("degenerate contours fill nothing and crash nothing") {
+  Rasterizer r;
+  GrayImage img(10, 10);
+  for (const std::vector<Vec2>& poly : std::vector<std::vector<Vec2>>{
+           {{5, 5}}, {{1, 1}, {8, 8}}, {{1, 1}, {4, 4}, {8, 8}}, {{3, 3}, {3, 3}, {3, 3}, {3, 3}}, {{0, 5}, {10, 5}, {0, 5}}}) {
+    Polygons p;
+    p.points = poly;
+    p.ends = {static_cast<std::uint32_t>(poly.size())};
+    img.fill(0);
+    r.fill(p, FillRule::NonZero, img);
+    int ink = 0;
+    for (auto v : img.pixels()) ink += v;
+    CHECK(ink == 0);
+  }
+}
+
+TEST_CASE("coordinates at and beyond FreeType's 26.6 limits") {
+  Font font = Font::open_default();
+  for (FT_Pos big : {FT_Pos{1} << 20, FT_Pos{1} << 30, FT_Pos{1} << 40, (FT_Pos{1} << 62)}) {
+    CAPTURE(big);
+    std::vector<FT_Vector> pts = {{-big, -big}, {-big, big}, {big, big}, {big, -big}};
+    std::vector<char> tags(4, FT_CURVE_TAG_ON);
+    std::vector<short> ends = {3};
+    FT_Outline ft{};
+    ft.n_points = 4;
+    ft.n_contours = 1;
+    ft.points = pts.data();
+    ft.tags = tags.data();
+    ft.contours = ends.data();
+    const Placement place{8, 8, {256, 256}};
+    Outline o;
+    GrayImage img(8, 8);
+    try {
+      convert_outline(ft, place, o);
+      o.validate();  // refuses beyond kMaxCoordinatePx
+      Renderer().render(o, kDefaultTolerancePx, img);
+      CHECK(img.at(4, 4) == 255);  // a huge square covers the canvas
+    } catch (const Error& e) {
+      CHECK(std::string(e.what()).find("limit") != std::string::npos);
+    }
+    try {
+      freetype_render(font.library(), ft, place.origin, std::nullopt, img);
+    } catch (const Error&) {
+    }
+  }
+}
+
+TEST_CASE("non-finite values in user-built outlines are refused") {
+  for (double bad : std::initializer_list<double>{NAN, INFINITY, -INFINITY, 1e300}) {
+    Outline o;
+    o.move_to({0, 0});
+    o.quad_to({bad, 1}, {2, 2});
+    CHECK_THROWS_AS(o.validate(), Error);
+  }
+}
+
+TEST_CASE("invalid UTF-8 of every kind becomes U+FFFD, counted, with the first offset") {
+  struct Case {
+    const char* bytes;
+    std::size_t invalid, first;
+    std::size_t chars;
+  };
+  for (const Case& c : {Case{"ok", 0, 0, 2}, Case{"\xc3\xa9", 0, 0, 1}, Case{"\xf0\x9f\x98\x80", 0, 0, 1},
+                        Case{"a\x80", 1, 1, 2},                  // stray continuation byte
+                        Case{"\xc0\x80", 2, 0, 2},               // overlong NUL (C0 is never valid, 80 stray)
+                        Case{"\xe0\x80\x80", 3, 0, 3},           // overlong 3-byte form: E0 then two stray bytes
+                        Case{"\xed\xa0\x80", 3, 0, 3},           // UTF-16 surrogate D800
+                        Case{"\xf4\x90\x80\x80", 4, 0, 4},       // above U+10FFFF
+                        Case{"\xf5\x80", 2, 0, 2},               // F5 never starts a sequence
+                        Case{"x\xe2\x82", 1, 1, 2},              // truncated at the end
+                        Case{"\xe2\x82x", 1, 0, 2},              // truncated in the middle
+                        Case{"\xff\xfe", 2, 0, 2}}) {
+    CAPTURE(c.bytes);
+    const Utf8Result r = decode_utf8(c.bytes);
+    CHECK(r.invalid_count == c.invalid);
+    if (c.invalid) CHECK(r.first_invalid_offset == c.first);
+    CHECK(r.text.size() == c.chars);
+    for (char32_t ch : r.text) CHECK(ch <= 0x10FFFF);
+  }
+  for (char32_t cp : {U'A', U'\u00e9', U'\u20ac', U'\U0001F600', U'\U0010FFFF'}) CHECK(decode_utf8(encode_utf8(cp)).text == std::u32string(1, cp));
+}
+
+TEST_CASE("the named limits refuse with the limit in the message") {
+  Font f = Font::open_default();
+  CHECK_THROWS_WITH_AS(f.set_pixel_size(25000), doctest::Contains("20000"), Error);
+  const std::string canvas_limit = std::to_string(kMaxCanvasPixels), segment_limit = std::to_string(kMaxOutlineSegments),
+                    point_limit = std::to_string(kMaxPolygonPoints);
+  CHECK_THROWS_WITH_AS(GrayImage(1 << 15, 1 << 15), doctest::Contains(canvas_limit.c_str()), Error);
+  Outline many;
+  many.move_to({0, 0});
+  for (std::size_t i = 0; i <= kMaxOutlineSegments; ++i) many.line_to({double(i % 7), double(i % 5)});
+  CHECK_THROWS_WITH_AS(many.validate(), doctest::Contains(segment_limit.c_str()), Error);
+  Outline wild;
+  wild.move_to({0, 0});
+  for (int i = 0; i < 3000; ++i) wild.quad_to({1e6, double(i) * 1e3}, {0, double(i + 1)});
+  Polygons p;
+  CHECK_THROWS_WITH_AS(flatten(wild, kMinTolerancePx, p), doctest::Contains(point_limit.c_str()), Error);
+}
