@@ -104,13 +104,17 @@ Bezier elevate(const Bezier& b) {
 }
 
 std::pair<Bezier, Bezier> split(const Bezier& b, double t) {
-  const auto levels = de_casteljau_pyramid(b, t);
+  // The pyramid's two edges, computed in one scratch row (subdivision is hot in intersection).
+  const std::size_t n = b.points.size();
   Bezier left, right;
-  for (const auto& level : levels) {
-    left.points.push_back(level.front());
-    right.points.push_back(level.back());
+  left.points.resize(n);
+  right.points.resize(n);
+  std::vector<Vec2> p = b.points;
+  for (std::size_t k = 0; k < n; ++k) {
+    left.points[k] = p[0];
+    right.points[n - 1 - k] = p[n - 1 - k];
+    for (std::size_t i = 0; i + 1 < n - k; ++i) p[i] = lerp(p[i], p[i + 1], t);
   }
-  std::reverse(right.points.begin(), right.points.end());
   return {left, right};
 }
 

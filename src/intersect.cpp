@@ -89,7 +89,7 @@ std::vector<Intersection> self_intersections(const Bezier& c, double tolerance) 
   // Cut the curve into pieces that cannot cross themselves, then intersect every pair of pieces;
   // neighbours share an end point, which is not a crossing and is dropped.
   std::vector<Piece> pieces, todo{{c, 0, 1}};
-  constexpr int kMaxPieces = 256;
+  constexpr int kMaxPieces = 16;  // a cubic turns back at most twice: a few pieces suffice; degenerate ones stop here
   while (!todo.empty()) {
     Piece p = std::move(todo.back());
     todo.pop_back();

@@ -10,7 +10,7 @@
 
 namespace glyphscan {
 
-inline constexpr int kMaxIntersectionPairs = 4096;
+inline constexpr int kMaxIntersectionPairs = 512;
 inline constexpr int kMaxIntersectionDepth = 48;
 // Hits closer than this in both parameters are one intersection (tangencies otherwise yield clusters).
 inline constexpr double kIntersectionMergeParam = 1e-5;
