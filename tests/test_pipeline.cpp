@@ -20,7 +20,7 @@ struct FontAgreement {
   int glyphs = 0;
 };
 
-FontAgreement agreement(Font& font, double px, Hinting hinting = Hinting::None) {
+FontAgreement agreement(Font& font, double px, Hinting hinting = Hinting::None, Flattening flattening = {}) {
   font.set_pixel_size(px);
   Outline outline;
   Renderer renderer;
@@ -38,7 +38,7 @@ FontAgreement agreement(Font& font, double px, Hinting hinting = Hinting::None) 
     ours.reset(place.width, place.height);
     theirs.reset(place.width, place.height);
     convert_outline(ft, place, outline);
-    renderer.render(outline, kDefaultTolerancePx, ours);
+    renderer.render(outline, flattening, ours);
     freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);
     const DiffStats s = diff_stats(ours, theirs);
     a.max_diff = std::max(a.max_diff, s.max_diff);
@@ -107,27 +107,10 @@ TEST_CASE("hinted outlines reach both engines alike") {
 TEST_CASE("FreeType-matching flattening reproduces FreeType within 2 levels on every pixel") {
   for (const char* file : {test::kDejaVu, test::kCantarell}) {
     Font font = Font::open(test::font_path(file));
-    Outline outline;
-    Renderer renderer;
-    GrayImage ours, theirs;
     for (double px : {8.0, 16.0, 32.0, 64.0, 128.0}) {
-      font.set_pixel_size(px);
-      int worst = 0;
-      for (int g = 0; g < font.num_glyphs(); ++g) {
-        FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
-        if (ft.n_points == 0) continue;
-        Placement place = fit_canvas(ft, 2);
-        place.origin.x64 += 21;
-        place.origin.y64 += 13;
-        ours.reset(place.width, place.height);
-        theirs.reset(place.width, place.height);
-        convert_outline(ft, place, outline);
-        renderer.render(outline, Flattening{FlattenMode::FreeType}, ours);
-        freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);
-        worst = std::max(worst, diff_stats(ours, theirs).max_diff);
-      }
-      MESSAGE(std::string(file) << " " << px << " px, --flatten freetype: max " << worst);
-      CHECK(worst <= 2);
+      const FontAgreement a = agreement(font, px, Hinting::None, Flattening{FlattenMode::FreeType});
+      MESSAGE(std::string(file) << " " << px << " px, --flatten freetype: max " << a.max_diff);
+      CHECK(a.max_diff <= 2);
     }
   }
 }

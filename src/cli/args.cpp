@@ -1,6 +1,7 @@
 #include "args.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -83,6 +84,13 @@ Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
     args.given_.emplace_back(canonical, *inline_value);
   }
   return args;
+}
+
+std::optional<Args> parse_command(std::span<const std::string> argv, const CommandSpec& spec) {
+  Args args = parse_args(argv, spec);
+  if (!args.help) return args;
+  std::fputs(help_text(spec).c_str(), stdout);
+  return std::nullopt;
 }
 
 std::string help_text(const CommandSpec& spec) {

@@ -44,6 +44,8 @@ class Args {
 };
 
 Args parse_args(std::span<const std::string> argv, const CommandSpec& spec);
+// parse_args, and for --help the help text on stdout and no Args (the command then returns 0).
+std::optional<Args> parse_command(std::span<const std::string> argv, const CommandSpec& spec);
 std::string help_text(const CommandSpec& spec);
 
 // Typed values; each throws Error naming the option and the text.

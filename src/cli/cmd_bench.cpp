@@ -47,11 +47,9 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int run_bench(std::span<const std::string> argv) {
-  const Args args = parse_args(argv, kSpec);
-  if (args.help) {
-    std::fputs(help_text(kSpec).c_str(), stdout);
-    return 0;
-  }
+  const std::optional<Args> parsed = parse_command(argv, kSpec);
+  if (!parsed) return 0;
+  const Args& args = *parsed;
   const std::vector<double> sizes =
       parse_number_list("--sizes", args.value("--sizes").value_or("8,12,16,24,32,48,64,128,256"), kMinPixelSize, kMaxPixelSize);
   const int reps = static_cast<int>(integer_option(args, "--reps", 5, 1, 1000));

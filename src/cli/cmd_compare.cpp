@@ -157,11 +157,9 @@ void write_pictures(const std::string& dir, Font& font, const CompareOptions& o,
 }  // namespace
 
 int run_compare(std::span<const std::string> argv) {
-  const Args args = parse_args(argv, kSpec);
-  if (args.help) {
-    std::fputs(help_text(kSpec).c_str(), stdout);
-    return 0;
-  }
+  const std::optional<Args> parsed = parse_command(argv, kSpec);
+  if (!parsed) return 0;
+  const Args& args = *parsed;
   if (!args.positional.empty()) throw Error("unexpected argument '" + args.positional[0] + "' (see glyphscan compare --help)");
   CompareOptions o;
   if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);

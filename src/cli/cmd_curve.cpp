@@ -148,11 +148,9 @@ void draw_basis(Scene& s, const std::string& kind, std::vector<std::string>& leg
 }  // namespace
 
 int run_curve(std::span<const std::string> argv) {
-  const Args args = parse_args(argv, kSpec);
-  if (args.help) {
-    std::fputs(help_text(kSpec).c_str(), stdout);
-    return 0;
-  }
+  const std::optional<Args> parsed = parse_command(argv, kSpec);
+  if (!parsed) return 0;
+  const Args& args = *parsed;
   const auto output = args.value("--output");
   if (!output) throw Error("an output file is required: -o FILE.png or FILE.svg");
   int w = 800, h = 600;

@@ -39,11 +39,9 @@ constexpr CommandSpec kSpec = {
 }  // namespace
 
 int run_glyph(std::span<const std::string> argv) {
-  const Args args = parse_args(argv, kSpec);
-  if (args.help) {
-    std::fputs(help_text(kSpec).c_str(), stdout);
-    return 0;
-  }
+  const std::optional<Args> parsed = parse_command(argv, kSpec);
+  if (!parsed) return 0;
+  const Args& args = *parsed;
   const auto output = args.value("--output");
   if (!output) throw Error("an output file is required: -o FILE.png");
   const std::string engine = args.value("--engine").value_or("ours");

@@ -39,11 +39,9 @@ bool ends_with(const std::string& s, const char* suffix) {
 }  // namespace
 
 int run_inspect(std::span<const std::string> argv) {
-  const Args args = parse_args(argv, kSpec);
-  if (args.help) {
-    std::fputs(help_text(kSpec).c_str(), stdout);
-    return 0;
-  }
+  const std::optional<Args> parsed = parse_command(argv, kSpec);
+  if (!parsed) return 0;
+  const Args& args = *parsed;
   const double size = number_option(args, "--size", 64, kMinPixelSize, kMaxPixelSize);
   const double tolerance = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));

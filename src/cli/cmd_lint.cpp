@@ -38,11 +38,9 @@ constexpr CommandSpec kSpec = {
 }  // namespace
 
 int run_lint(std::span<const std::string> argv) {
-  const Args args = parse_args(argv, kSpec);
-  if (args.help) {
-    std::fputs(help_text(kSpec).c_str(), stdout);
-    return 0;
-  }
+  const std::optional<Args> parsed = parse_command(argv, kSpec);
+  if (!parsed) return 0;
+  const Args& args = *parsed;
   LintOptions options;
   if (const auto list = args.value("--checks")) {
     options.checks.clear();
