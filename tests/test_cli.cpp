@@ -252,3 +252,52 @@ TEST_CASE("glyphscan render: the README examples, stdin, invalid UTF-8, empty te
   }
   CHECK(!std::filesystem::exists(tmp.path("bad.png")));
 }
+
+TEST_CASE("hostile fonts and values at the CLI: exit 2, one line naming the file or value, no output") {
+  test::TempDir tmp;
+  auto write = [&](const std::string& name, const std::string& bytes) {
+    std::FILE* f = std::fopen(tmp.path(name).c_str(), "wb");
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+    return tmp.path(name);
+  };
+  std::string dejavu;
+  {
+    std::FILE* f = std::fopen(test::font_path(test::kDejaVu).c_str(), "rb");
+    char buf[65536];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, f)) dejavu.append(buf, n);
+    std::fclose(f);
+  }
+  std::string random(5000, '\0');
+  for (std::size_t i = 0; i < random.size(); ++i) random[i] = static_cast<char>((i * 2654435761u) >> 13);
+  std::filesystem::create_directory(tmp.path("adir"));
+  const std::string out = " -o " + tmp.path("out.png");
+  for (const auto& [args, named] : std::vector<std::pair<std::string, std::string>>{
+           {"glyph g --font " + write("empty.ttf", ""), "empty.ttf"},
+           {"glyph g --font " + tmp.path("adir"), "adir"},
+           {"glyph g --font " + write("cut.ttf", dejavu.substr(0, 1000)), "cut.ttf"},
+           {"glyph g --font " + write("noise.ttf", random), "noise.ttf"},
+           {"glyph g --font /usr/share/fonts/truetype/noto/NotoColorEmoji.ttf", "no outlines"},
+           {"glyph g --size nan", "nan"},
+           {"glyph g --size -4", "-4"},
+           {"glyph g --size 1e9", "1e9"},
+           {"compare --font " + write("cut2.ttf", dejavu.substr(0, 40000)) + " --sizes 8", "cut2.ttf"},
+           {"inspect g --font " + tmp.path("cut.ttf"), "cut.ttf"},
+           {"lint --font " + tmp.path("noise.ttf"), "noise.ttf"},
+           {"render x --font " + tmp.path("empty.ttf"), "empty.ttf"},
+           {"render --text-file " + tmp.path("missing.txt"), "missing.txt"},
+       }) {
+    CAPTURE(args);
+    const bool writes = args.rfind("compare", 0) != 0 && args.rfind("lint", 0) != 0;
+    const Run r = run(args + (writes ? out : std::string()));
+    CHECK(r.status == 2);
+    CHECK(lines(r.out) == 1);
+    CHECK(r.out.find(named) != std::string::npos);
+  }
+  CHECK(!std::filesystem::exists(tmp.path("out.png")));
+}
+
+TEST_CASE("glyphscan render finds a family through fontconfig") {
+  test::TempDir tmp;
+  CHECK(run("render --font-family 'DejaVu Sans' hello -o " + tmp.path("f.png")).status == 0);
+}

@@ -3,6 +3,7 @@
 // here from the bundled fonts; Type 1 and the variable font come from Debian packages that
 // .ci/install-deps installs (fonts-urw-base35, fonts-inter-variable).
 #include <doctest/doctest.h>
+#include <brotli/encode.h>
 #include <zlib.h>
 
 #include <ft2build.h>
@@ -112,6 +113,46 @@ Bytes make_woff(const Bytes& sfnt) {
   return out;
 }
 
+// WOFF 2.0 of a CFF font (no glyf/loca, so every table takes the null transform): a 48-byte header, one
+// directory entry per table (flags 63 = explicit tag, transform version 0; the length as UIntBase128),
+// then every table concatenated and Brotli-compressed as one stream.
+Bytes make_woff2(const Bytes& sfnt) {
+  const std::vector<Table> tables = tables_of(sfnt);
+  Bytes dir, stream;
+  std::uint32_t total_sfnt = 12 + 16 * static_cast<std::uint32_t>(tables.size());
+  for (const Table& t : tables) {
+    dir.push_back(63);
+    for (int k = 3; k >= 0; --k) dir.push_back(static_cast<std::uint8_t>(t.tag >> (8 * k)));
+    std::uint32_t len = static_cast<std::uint32_t>(t.data.size());
+    Bytes base128;
+    do {
+      base128.insert(base128.begin(), static_cast<std::uint8_t>((len & 0x7F) | (base128.empty() ? 0 : 0x80)));
+      len >>= 7;
+    } while (len);
+    dir.insert(dir.end(), base128.begin(), base128.end());
+    stream.insert(stream.end(), t.data.begin(), t.data.end());
+    total_sfnt += (static_cast<std::uint32_t>(t.data.size()) + 3) & ~3u;
+  }
+  std::size_t clen = BrotliEncoderMaxCompressedSize(stream.size());
+  Bytes compressed(clen);
+  REQUIRE(BrotliEncoderCompress(BROTLI_DEFAULT_QUALITY, BROTLI_DEFAULT_WINDOW, BROTLI_MODE_FONT, stream.size(), stream.data(), &clen,
+                                compressed.data()));
+  compressed.resize(clen);
+  Bytes out(48);
+  out.insert(out.end(), dir.begin(), dir.end());
+  out.insert(out.end(), compressed.begin(), compressed.end());
+  pad4(out);
+  put32(out, 0, 0x774F4632);  // 'wOF2'
+  put32(out, 4, be32(sfnt, 0));
+  put32(out, 8, static_cast<std::uint32_t>(out.size()));
+  out[12] = static_cast<std::uint8_t>(tables.size() >> 8);
+  out[13] = static_cast<std::uint8_t>(tables.size());
+  put32(out, 16, total_sfnt);
+  put32(out, 20, static_cast<std::uint32_t>(clen));
+  out[24] = 1;  // major version 1.0
+  return out;
+}
+
 // Renders character c through both engines; returns the stats and whether our outline had `kind`.
 struct Rendered {
   DiffStats stats;
@@ -179,6 +220,18 @@ TEST_CASE("collections: every face opens by index and a bad index names the rang
   CHECK(std::string(second.face()->family_name) == "Cantarell");
   CHECK(render_both(second, U'g', 24).has_cubic);
   CHECK_THROWS_WITH_AS(Font::from_memory(ttc, "pair.ttc", 2), doctest::Contains("(valid: 0..1)"), Error);
+}
+
+TEST_CASE("WOFF2 fonts give exactly the outlines of the font they wrap") {
+  const Bytes otf = read_file(test::font_path(test::kCantarell), "font");
+  Font woff2 = Font::from_memory(std::make_shared<const Bytes>(make_woff2(otf)), "Cantarell.woff2");
+  Font plain = Font::open(test::font_path(test::kCantarell));
+  CHECK(woff2.num_glyphs() == plain.num_glyphs());
+  for (char32_t c : {U'a', U'g', U'&'}) {
+    const Rendered w = render_both(woff2, c, 20), p = render_both(plain, c, 20);
+    CHECK(w.has_cubic);
+    CHECK(w.stats.ink_a == doctest::Approx(p.stats.ink_a));
+  }
 }
 
 TEST_CASE("WOFF fonts give exactly the outlines of the font they wrap") {

@@ -71,14 +71,14 @@ Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
         found = &o;
         break;
       }
-    if (!found) throw Error(std::string(spec.name) + ": unknown option '" + arg + "' (see glyphscan " + spec.name + " --help)");
+    if (!found) throw Error("unknown option '" + arg + "' (see glyphscan " + spec.name + " --help)");
     if (!found->value_name) {
-      if (inline_value) throw Error(std::string(spec.name) + ": option " + canonical + " takes no value");
+      if (inline_value) throw Error("option " + canonical + " takes no value");
       args.given_.emplace_back(canonical, "");
       continue;
     }
     if (!inline_value) {
-      if (i + 1 >= argv.size()) throw Error(std::string(spec.name) + ": option " + canonical + " needs a value (" + found->value_name + ")");
+      if (i + 1 >= argv.size()) throw Error("option " + canonical + " needs a value (" + found->value_name + ")");
       inline_value = argv[++i];
     }
     args.given_.emplace_back(canonical, *inline_value);
