@@ -86,7 +86,8 @@ add_executable(glyphscan_cli
   src/cli/cmd_inspect.cpp
   src/cli/cmd_lint.cpp
   src/cli/cmd_render.cpp
-  src/cli/progress.cpp)
+  src/cli/progress.cpp
+  src/cli/alloc_count.cpp)
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)
 find_package(Threads REQUIRED)

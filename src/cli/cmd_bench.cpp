@@ -1,16 +1,19 @@
 // glyphscan bench: our convert + flatten + fill against FreeType's FT_Outline_Render on the same, already
 // loaded outlines of every glyph of a font, single-threaded, per pixel size; median of interleaved runs.
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <sstream>
 #include <vector>
 
 #include "args.hpp"
+#include "alloc_count.hpp"
 #include "commands.hpp"
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/json.hpp"
 #include "glyphscan/raster.hpp"
 
 namespace glyphscan::cli {
@@ -22,6 +25,7 @@ constexpr OptionSpec kOptions[] = {
     {"--reps", "N", "interleaved repetitions per size; the median is reported (default 5)"},
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--json", "FILE", "also write the figures as JSON"},
+    {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -57,12 +61,15 @@ int run_bench(std::span<const std::string> argv) {
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
   Font font = open_font_option(args);
 
+  const std::string which = args.value("--engine").value_or("both");
+  if (which != "both" && which != "ours" && which != "freetype") throw Error("--engine: '" + which + "' is not one of both, ours, freetype");
+  const bool run_ours = which != "freetype", run_ft = which != "ours";
   using Clock = std::chrono::steady_clock;
   std::printf("font %s, %d glyphs, %d reps, flattening %s\n", font.name().c_str(), font.num_glyphs(), reps,
               flattening.mode == FlattenMode::FreeType ? "freetype" : ("exact to " + std::to_string(flattening.tolerance_px) + " px").c_str());
-  std::printf("%6s %8s %14s %14s %8s\n", "px", "glyphs", "ours ns/glyph", "FT ns/glyph", "ratio");
-  std::ostringstream json;
-  json << "[";
+  std::printf("%6s %8s %14s %14s %8s %14s\n", "px", "glyphs", "ours ns/glyph", "FT ns/glyph", "ratio", "allocs/glyph");
+  JsonWriter json;
+  json.begin_array();
   for (std::size_t si = 0; si < sizes.size(); ++si) {
     font.set_pixel_size(sizes[si]);
     std::vector<LoadedGlyph> glyphs;
@@ -84,18 +91,24 @@ int run_bench(std::span<const std::string> argv) {
     Renderer renderer;
     GrayImage canvas;
     std::vector<double> ours_ns, ft_ns;
+    unsigned long long steady_allocations = 0;
     for (int r = 0; r < reps; ++r) {
+      const unsigned long long allocations_before = allocation_count();
       auto t0 = Clock::now();
-      for (LoadedGlyph& g : glyphs) {
-        canvas.reset(g.place.width, g.place.height);
-        convert_outline(g.outline, g.place, outline);
-        renderer.render(outline, flattening, canvas);
-      }
+      if (run_ours)
+        for (LoadedGlyph& g : glyphs) {
+          canvas.reset(g.place.width, g.place.height);
+          convert_outline(g.outline, g.place, outline);
+          renderer.render(outline, flattening, canvas);
+        }
       auto t1 = Clock::now();
-      for (LoadedGlyph& g : glyphs) {
-        canvas.reset(g.place.width, g.place.height);
-        freetype_render(font.library(), g.outline, g.place.origin, std::nullopt, canvas);
-      }
+      // The first repetition warms the reused buffers; allocations after it are per-glyph costs.
+      if (r == reps - 1) steady_allocations = allocation_count() - allocations_before;
+      if (run_ft)
+        for (LoadedGlyph& g : glyphs) {
+          canvas.reset(g.place.width, g.place.height);
+          freetype_render(font.library(), g.outline, g.place.origin, std::nullopt, canvas);
+        }
       auto t2 = Clock::now();
       const double n = static_cast<double>(std::max<std::size_t>(glyphs.size(), 1));
       ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / n);
@@ -103,13 +116,14 @@ int run_bench(std::span<const std::string> argv) {
     }
     for (LoadedGlyph& g : glyphs) FT_Outline_Done(font.library(), &g.outline);
     const double ours = median(ours_ns), ft = median(ft_ns), ratio = ours / ft;
-    std::printf("%6g %8zu %14.0f %14.0f %8.2f\n", sizes[si], glyphs.size(), ours, ft, ratio);
+    const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / std::max<std::size_t>(glyphs.size(), 1) : NAN;
+    std::printf("%6g %8zu %14.0f %14.0f %8.2f %14.3f\n", sizes[si], glyphs.size(), ours, ft, ratio, allocs);
     std::fflush(stdout);
-    json << (si ? ",\n " : "\n ") << "{\"font\": \"" << font.name() << "\", \"px\": " << sizes[si]
-         << ", \"glyphs\": " << glyphs.size() << ", \"ours_ns_per_glyph\": " << ours
-         << ", \"freetype_ns_per_glyph\": " << ft << ", \"ratio\": " << ratio << "}";
+    json.begin_object().field("font", font.name()).field("px", sizes[si]).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
+    json.field("ours_ns_per_glyph", ours).field("freetype_ns_per_glyph", ft).field("ratio", ratio);
+    json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).end_object();
   }
-  json << "\n]\n";
+  json.end_array();
   if (const auto path = args.value("--json")) write_text_file(*path, json.str());
   return 0;
 }
