@@ -66,15 +66,10 @@ TEST_CASE("the comparison notices an outline shifted by a quarter pixel") {
 
 TEST_CASE("the comparison notices a wrong fill rule") {
   // Two overlapping squares in one outline: non-zero fills the overlap, even-odd leaves it empty.
-  std::vector<FT_Vector> pts = {{0, 0}, {640, 0}, {640, 640}, {0, 640}, {320, 320}, {960, 320}, {960, 960}, {320, 960}};
-  std::vector<char> tags(8, FT_CURVE_TAG_ON);
-  std::vector<short> ends = {3, 7};
-  FT_Outline ft{};
-  ft.n_points = 8;
-  ft.n_contours = 2;
-  ft.points = pts.data();
-  ft.tags = tags.data();
-  ft.contours = ends.data();
+  using test::kOn;
+  test::HandOutline hand({{{0, 0, kOn}, {640, 0, kOn}, {640, 640, kOn}, {0, 640, kOn}},
+                          {{320, 320, kOn}, {960, 320, kOn}, {960, 960, kOn}, {320, 960, kOn}}});
+  FT_Outline& ft = hand.ft;
   Font font = Font::open_default();
   const Placement place = fit_canvas(ft, 2);
   Outline o;

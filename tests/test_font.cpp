@@ -25,28 +25,10 @@ std::string error_of(auto&& f) {
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-// A hand-built FreeType outline: points in 26.6, tags, contour ends.
-struct HandOutline {
-  std::vector<FT_Vector> points;
-  std::vector<char> tags;
-  std::vector<short> contours;
-  FT_Outline ft{};
-
-  HandOutline(std::initializer_list<std::tuple<long, long, char>> pts, std::initializer_list<short> ends) {
-    for (auto [x, y, t] : pts) {
-      points.push_back({x, y});
-      tags.push_back(t);
-    }
-    contours = ends;
-    ft.n_points = static_cast<short>(points.size());
-    ft.n_contours = static_cast<short>(contours.size());
-    ft.points = points.data();
-    ft.tags = tags.data();
-    ft.contours = contours.data();
-  }
-};
-
-constexpr char kOn = FT_CURVE_TAG_ON, kConic = FT_CURVE_TAG_CONIC, kCubic = FT_CURVE_TAG_CUBIC;
+using test::HandOutline;
+using test::kConic;
+using test::kCubic;
+using test::kOn;
 
 }  // namespace
 
@@ -82,7 +64,7 @@ TEST_CASE("bad font files give one-line errors naming the file") {
 }
 
 TEST_CASE("26.6 outlines become pixel-space segments placed at the origin, y down") {
-  HandOutline h({{0, 0, kOn}, {640, 0, kOn}, {640, 1280, kOn}}, {2});
+  HandOutline h({{{0, 0, kOn}, {640, 0, kOn}, {640, 1280, kOn}}});
   Outline o;
   convert_outline(h.ft, Placement{40, 30, GlyphOrigin::from_pixels({10.5, 20.25})}, o);
   REQUIRE(o.contour_count() == 1);
@@ -99,7 +81,7 @@ TEST_CASE("26.6 outlines become pixel-space segments placed at the origin, y dow
 }
 
 TEST_CASE("a contour that starts off-curve starts at its last on-curve point") {
-  HandOutline h({{0, 0, kConic}, {640, 0, kOn}, {640, 640, kOn}}, {2});
+  HandOutline h({{{0, 0, kConic}, {640, 0, kOn}, {640, 640, kOn}}});
   Outline o;
   convert_outline(h.ft, Placement{}, o);
   REQUIRE(o.contour_count() == 1);
@@ -111,7 +93,7 @@ TEST_CASE("a contour that starts off-curve starts at its last on-curve point") {
 }
 
 TEST_CASE("an all-off-curve quadratic contour gets implied on-curve midpoints") {
-  HandOutline h({{0, 0, kConic}, {640, 0, kConic}, {640, 640, kConic}, {0, 640, kConic}}, {3});
+  HandOutline h({{{0, 0, kConic}, {640, 0, kConic}, {640, 640, kConic}, {0, 640, kConic}}});
   Outline o;
   convert_outline(h.ft, Placement{}, o);
   const auto c = o.contour(0);
@@ -122,7 +104,7 @@ TEST_CASE("an all-off-curve quadratic contour gets implied on-curve midpoints") 
 }
 
 TEST_CASE("cubic points become cubic segments") {
-  HandOutline h({{0, 0, kOn}, {0, 640, kCubic}, {640, 640, kCubic}, {640, 0, kOn}}, {3});
+  HandOutline h({{{0, 0, kOn}, {0, 640, kCubic}, {640, 640, kCubic}, {640, 0, kOn}}});
   Outline o;
   convert_outline(h.ft, Placement{}, o);
   const auto c = o.contour(0);
@@ -133,7 +115,7 @@ TEST_CASE("cubic points become cubic segments") {
 }
 
 TEST_CASE("a single-point contour keeps its place but encloses nothing") {
-  HandOutline h({{64, 64, kOn}, {0, 0, kOn}, {640, 0, kOn}, {640, 640, kOn}}, {0, 3});
+  HandOutline h({{{64, 64, kOn}}, {{0, 0, kOn}, {640, 0, kOn}, {640, 640, kOn}}});
   Outline o;
   convert_outline(h.ft, Placement{}, o);
   REQUIRE(o.contour_count() == 2);

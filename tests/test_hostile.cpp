@@ -123,15 +123,9 @@ TEST_CASE("coordinates at and beyond FreeType's 26.6 limits") {
   Font font = Font::open_default();
   for (FT_Pos big : {FT_Pos{1} << 20, FT_Pos{1} << 30, FT_Pos{1} << 40, (FT_Pos{1} << 62)}) {
     CAPTURE(big);
-    std::vector<FT_Vector> pts = {{-big, -big}, {-big, big}, {big, big}, {big, -big}};
-    std::vector<char> tags(4, FT_CURVE_TAG_ON);
-    std::vector<short> ends = {3};
-    FT_Outline ft{};
-    ft.n_points = 4;
-    ft.n_contours = 1;
-    ft.points = pts.data();
-    ft.tags = tags.data();
-    ft.contours = ends.data();
+    using test::kOn;
+    test::HandOutline hand({{{-big, -big, kOn}, {-big, big, kOn}, {big, big, kOn}, {big, -big, kOn}}});
+    FT_Outline& ft = hand.ft;
     const Placement place{8, 8, {256, 256}};
     Outline o;
     GrayImage img(8, 8);

@@ -11,29 +11,9 @@ using namespace glyphscan;
 
 namespace {
 
-constexpr char kOn = FT_CURVE_TAG_ON, kConic = FT_CURVE_TAG_CONIC;
-
-// A font-unit outline made by hand (as FT_LOAD_NO_SCALE would give it).
-struct Hand {
-  std::vector<FT_Vector> points;
-  std::vector<char> tags;
-  std::vector<short> ends;
-  FT_Outline ft{};
-  Hand(std::initializer_list<std::initializer_list<std::tuple<long, long, char>>> contours) {
-    for (const auto& c : contours) {
-      for (auto [x, y, t] : c) {
-        points.push_back({x, y});
-        tags.push_back(t);
-      }
-      ends.push_back(static_cast<short>(points.size() - 1));
-    }
-    ft.n_points = static_cast<short>(points.size());
-    ft.n_contours = static_cast<short>(ends.size());
-    ft.points = points.data();
-    ft.tags = tags.data();
-    ft.contours = ends.data();
-  }
-};
+using test::kConic;
+using test::kOn;
+using Hand = test::HandOutline;
 
 std::vector<std::string> checks_fired(Hand& h, LintOptions o = {}) {
   const LintResult r = lint_contours(contours_of(h.ft), true, 1000, o, 0);
