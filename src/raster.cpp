@@ -46,13 +46,15 @@ void Rasterizer::deposit_line(double x0, double y0, double x1, double y1) {
   }
   const double h = rows_;
   if (y1 <= 0 || y0 >= h) return;
-  const double dxdy = (x1 - x0) / (y1 - y0);
+  // Clip by interpolating with a parameter in [0, 1], never with a slope: a nearly horizontal edge
+  // (dy of 1e-300) has an infinite slope, and inf * 0 would poison the cells with NaN.
+  const double xa = x0, ya = y0, dx = x1 - x0, dy = y1 - y0;
   if (y0 < 0) {
-    x0 -= y0 * dxdy;
+    x0 = xa + std::clamp(-ya / dy, 0.0, 1.0) * dx;
     y0 = 0;
   }
   if (y1 > h) {
-    x1 -= (y1 - h) * dxdy;
+    x1 = xa + std::clamp((h - ya) / dy, 0.0, 1.0) * dx;
     y1 = h;
   }
   deposit_clipped(x0, y0, x1, y1, dir);
@@ -68,7 +70,7 @@ void Rasterizer::deposit_clipped(double x0, double y0, double x1, double y1, dou
     return;
   }
   auto split_at = [&](double xc) {
-    const double yc = std::clamp(y0 + (xc - x0) * (y1 - y0) / (x1 - x0), y0, y1);
+    const double yc = std::clamp(y0 + std::clamp((xc - x0) / (x1 - x0), 0.0, 1.0) * (y1 - y0), y0, y1);
     deposit_clipped(x0, y0, xc, yc, dir);
     deposit_clipped(xc, yc, x1, y1, dir);
   };
@@ -85,12 +87,12 @@ void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double
     deposit_row(first, x0, x1, (y1 - y0) * dir);
     return;
   }
-  const double dxdy = (x1 - x0) / (y1 - y0);
+  const double dy = y1 - y0, dx = x1 - x0;
   const double w = width_;
   double ya = y0, xa = x0;
   for (int row = first; row <= last; ++row) {
     const double yb = std::min(static_cast<double>(row + 1), y1);
-    const double xb = yb == y1 ? x1 : std::clamp(x0 + (yb - y0) * dxdy, 0.0, w);
+    const double xb = yb == y1 ? x1 : std::clamp(x0 + (yb - y0) / dy * dx, 0.0, w);
     deposit_row(row, xa, xb, (yb - ya) * dir);
     ya = yb;
     xa = xb;
@@ -109,20 +111,21 @@ void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
     cell[c0 + 1] += static_cast<float>(dy * f);
     return;
   }
-  const double dydx = dy / (xb - xa);
+  // Heights are dy times a fraction of the x extent, each fraction in [0, 1] even when xb - xa is tiny.
+  const double span = xb - xa;
   // First, partial cell: from xa to c0 + 1, mean offset ((xa - c0) + 1) / 2.
-  double part = (c0 + 1 - xa) * dydx;
+  double part = dy * std::min(1.0, (c0 + 1 - xa) / span);
   double f = (xa - c0 + 1) * 0.5;
   cell[c0] += static_cast<float>(part * (1 - f));
   cell[c0 + 1] += static_cast<float>(part * f);
-  // Whole cells: mean offset 1/2.
-  const float half = static_cast<float>(dydx * 0.5);
+  // Whole cells (only when the piece spans more than one column, so span > 1): mean offset 1/2.
+  const float half = static_cast<float>(dy / span * 0.5);
   for (int c = c0 + 1; c < c1; ++c) {
     cell[c] += half;
     cell[c + 1] += half;
   }
   // Last, partial cell: from c1 to xb.
-  part = (xb - c1) * dydx;
+  part = dy * std::min(1.0, (xb - c1) / span);
   f = (xb - c1) * 0.5;
   cell[c1] += static_cast<float>(part * (1 - f));
   cell[c1 + 1] += static_cast<float>(part * f);

@@ -221,3 +221,18 @@ TEST_CASE("non-finite and out-of-range coordinates are refused, not drawn") {
   CHECK_THROWS_AS(r.fill(polys_of({{{0, 0}, {1e30, 1}, {1, 1}}}), FillRule::NonZero, img), Error);
   for (auto v : img.pixels()) CHECK(v == 0);
 }
+
+TEST_CASE("regression (fuzz_outline): a nearly horizontal edge clipped at the band does not poison cells with NaN") {
+  // dy = 1e-310 (denormal) and dx = 100 made the slope infinite; clipping then computed inf * 0.
+  Polygons p = polys_of({{{-50, -1e-310}, {50, 0}, {4, 6}}, {{2, 1}, {8, 1 + 1e-310}, {7, 9}}});
+  for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
+    const GrayImage img = fill(p, rule, 10, 10);
+    for (int y = 0; y < 10; ++y)
+      for (int x = 0; x < 10; ++x) CHECK(std::abs(img.at(x, y) - level(reference::pixel_coverage(p, rule, x, y))) <= 1);
+  }
+  // And straddling a column boundary by a denormal width.
+  const Polygons thin = polys_of({{{3 - 1e-320, 0}, {3 + 1e-320, 5}, {6, 5}, {6, 0}}});
+  const GrayImage t = fill(thin, FillRule::NonZero, 8, 6);
+  CHECK(t.at(4, 2) == 255);
+  CHECK(t.at(2, 2) == 0);
+}
