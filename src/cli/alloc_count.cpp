@@ -1,22 +1,22 @@
 // Counts heap allocations in the glyphscan executable, so that `glyphscan bench` can show that the
-// steady-state per-glyph path allocates nothing. Replacing the global operator new is the standard hook;
-// the cost is one relaxed atomic increment per allocation.
-#include <atomic>
+// steady-state per-glyph path allocates nothing. Replacing the global operator new is the standard hook.
+// The counter is per thread: a shared atomic made allocation-heavy parallel work (lint) contend on one
+// cache line and lose its whole speed-up; bench counts on its own thread.
 #include <cstdlib>
 #include <new>
 
 #include "alloc_count.hpp"
 
 namespace {
-std::atomic<unsigned long long> g_allocations{0};
+thread_local unsigned long long t_allocations = 0;
 }
 
 namespace glyphscan::cli {
-unsigned long long allocation_count() { return g_allocations.load(std::memory_order_relaxed); }
+unsigned long long allocation_count() { return t_allocations; }
 }  // namespace glyphscan::cli
 
 void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
