@@ -272,6 +272,14 @@ double advance_sum(const std::vector<ShapedGlyph>& g) {
 
 bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == 0x3000 || c == 0xA0; }
 
+// Break opportunities of one paragraph. libunibreak (1.1 in Debian 12) uses U+FFFF as its end-of-string
+// sentinel and asserts if it meets one inside the text, so the noncharacter is handed to it as U+FFFD,
+// which breaks the same way (class AI/XX both resolve to AL).
+void set_line_breaks(std::u32string paragraph, const std::string& language, std::vector<char>& brks) {
+  std::replace(paragraph.begin(), paragraph.end(), U'\uFFFF', U'\uFFFD');
+  set_linebreaks_utf32(reinterpret_cast<const utf32_t*>(paragraph.data()), paragraph.size(), language.empty() ? nullptr : language.c_str(), brks.data());
+}
+
 }  // namespace
 
 TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, const TextOptions& o) {
@@ -300,7 +308,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, con
       std::vector<double> adv(n, 0);
       for (const ShapedGlyph& g : shaper.shape(text, p, line_end, false)) adv[g.cluster - p] += g.advance;
       std::vector<char> brks(n);
-      set_linebreaks_utf32(reinterpret_cast<const utf32_t*>(text.data() + p), n, o.language.empty() ? nullptr : o.language.c_str(), brks.data());
+      set_line_breaks(text.substr(p, n), o.language, brks);
       std::size_t start = 0;
       while (start < n) {
         double w = 0;

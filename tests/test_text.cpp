@@ -82,6 +82,16 @@ TEST_CASE("wrapped lines never exceed the width, and alignment offsets are right
   }
 }
 
+TEST_CASE("wrapping text that holds U+FFFF (libunibreak's end sentinel) breaks it like any other character") {
+  // Found by fuzz_text: libunibreak 1.1 asserted on U+FFFF inside a paragraph.
+  auto fonts = bundled();
+  TextOptions o;
+  o.width = 60;
+  const TextLayout l = layout_text(fonts, u("fi \uFFFF\uFFFF words \uFFFF after the sentinel"), o);
+  CHECK(l.line_widths.size() > 2);
+  for (double w : l.line_widths) CHECK(w <= 60 + 1e-6);
+}
+
 TEST_CASE("a Hebrew line and an Arabic line are ordered right to left") {
   auto fonts = bundled();
   TextOptions o;
