@@ -88,7 +88,7 @@ void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const
   freetype_render(font.library(), ft, place.origin, options.fill, out.freetype);
   if (options.truth) {
     out.truth.reset(place.width, place.height);
-    renderer.render(outline, Flattening{FlattenMode::Exact, kTruthTolerancePx}, out.truth);
+    renderer.render(outline, Flattening{FlattenMode::Chords, kTruthTolerancePx}, out.truth);
   }
 }
 

@@ -1,6 +1,9 @@
 #include "glyphscan/flatten.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "glyphscan/error.hpp"
@@ -101,6 +104,26 @@ void flatten_cubic_like_freetype(const Segment& s, Polygons& out) {
   }
 }
 
+// Emits the vertices after the start of a curve given in power basis, P(t) = p0 + t (c1 + t (c2 + t c3)),
+// in n pieces. Chords: vertices on the curve at t = i / n. Exact: the area-balanced polygon (see flatten.hpp).
+void emit(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 c3, Vec2 end, int n, FlattenMode mode, Polygons& out) {
+  reserve_or_throw(out, n);
+  if (mode == FlattenMode::Chords) {
+    for (int i = 1; i < n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      out.points.push_back(p0 + t * (c1 + t * (c2 + t * c3)));
+    }
+  } else if (n > 1) {
+    const double h = 1 / (n - 2 + std::numbers::sqrt2), end_piece = h / std::numbers::sqrt2, shift = h * h / 12;
+    for (int i = 1; i < n; ++i) {
+      const double t = end_piece + (i - 1) * h;
+      const Vec2 second = 2.0 * c2 + (6 * t) * c3;  // P''(t)
+      out.points.push_back(p0 + t * (c1 + t * (c2 + t * c3)) - shift * second);
+    }
+  }
+  out.points.push_back(end);
+}
+
 void check_tolerance(double tol) {
   if (!(tol >= kMinTolerancePx && tol <= kMaxTolerancePx))
     throw Error("flattening tolerance " + std::to_string(tol) + " px is out of range (valid: " +
@@ -119,6 +142,56 @@ int pieces_for(const QuadBezier& q, double tol) {
 int pieces_for(const CubicBezier& c, double tol) {
   const Vec2 d1 = c.p0 - 2.0 * c.p1 + c.p2, d2 = c.p1 - 2.0 * c.p2 + c.p3;
   return clamp_pieces(std::sqrt(3 * std::sqrt(std::max(dot(d1, d1), dot(d2, d2))) / (4 * tol)));
+}
+
+namespace {
+
+// Pieces of the area-balanced polygon for a curve with |B''| <= second and |B'| <= first (flatten.hpp).
+// The distance factor: with h the inner piece's parameter length and u in [0, 1] along a piece, the
+// deviation is h^2 (b_m (1/12 - u (1 - u) / 2) + h c g(u)) for b_m = B'' at the piece's middle,
+// c = B''' (zero for a quadratic) and |g| <= 1/24; since b_m -+ h c / 2 are B'' at the piece's ends,
+// |b_m| / 12 + h |c| / 24 = (|b_m| + |h c / 2|) / 12 <= sqrt(2) max|B''| / 12.
+int balanced_pieces(double second, double first, double tol, double distance_factor) {
+  const double by_distance = std::sqrt(distance_factor * second / tol);
+  const double by_area = std::cbrt(second * first / (8 * tol * kAreaScalePx));
+  // A curve is never one chord: a chord always loses area to the same side, and the many tiny curves of
+  // a small glyph can put several such losses in one pixel. Two balanced pieces lose none.
+  // Each rule asks for pieces of parameter length 1 / by_*; the inner pieces are 1 / (n - 2 + sqrt(2)).
+  if (second == 0) return 1;
+  return std::max(2, clamp_pieces(std::max(by_distance, by_area) + 2 - std::numbers::sqrt2));
+}
+
+}  // namespace
+
+const char* name_of(FlattenMode mode) {
+  switch (mode) {
+    case FlattenMode::Exact: return "exact";
+    case FlattenMode::Chords: return "chords";
+    case FlattenMode::FreeType: return "freetype";
+  }
+  return "?";
+}
+
+std::string describe(const Flattening& how) {
+  if (how.mode == FlattenMode::FreeType) return name_of(how.mode);
+  char tol[32];
+  std::snprintf(tol, sizeof tol, "%g", how.tolerance_px);
+  return std::string(name_of(how.mode)) + " to " + tol + " px";
+}
+
+int pieces_of(const Segment& s, const Flattening& how) {
+  if (s.kind == SegmentKind::Line) return 1;
+  if (s.kind == SegmentKind::Quad) {
+    if (how.mode == FlattenMode::Chords) return pieces_for(s.quad(), how.tolerance_px);
+    const Vec2 d = s.p[0] - 2.0 * s.p[1] + s.p[2], e0 = s.p[1] - s.p[0], e1 = s.p[2] - s.p[1];
+    return balanced_pieces(2 * std::sqrt(dot(d, d)), 2 * std::sqrt(std::max(dot(e0, e0), dot(e1, e1))), how.tolerance_px, 1.0 / 12);
+  }
+  if (how.mode == FlattenMode::Chords) return pieces_for(s.cubic(), how.tolerance_px);
+  const Vec2 d1 = s.p[0] - 2.0 * s.p[1] + s.p[2], d2 = s.p[1] - 2.0 * s.p[2] + s.p[3];
+  const Vec2 e0 = s.p[1] - s.p[0], e1 = s.p[2] - s.p[1], e2 = s.p[3] - s.p[2];
+  return balanced_pieces(6 * std::sqrt(std::max(dot(d1, d1), dot(d2, d2))),
+                         3 * std::sqrt(std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)})), how.tolerance_px,
+                         std::numbers::sqrt2 / 12);
 }
 
 void flatten(const Outline& outline, double tol, Polygons& out) { flatten(outline, Flattening{FlattenMode::Exact, tol}, out); }
@@ -146,15 +219,9 @@ void flatten(const Outline& outline, const Flattening& how, Polygons& out) {
             break;
           }
           // Power basis P(t) = P0 + t (B + t A), A = P0 - 2 P1 + P2, B = 2 (P1 - P0).
-          const int n = pieces_for(s.quad(), tol);
-          reserve_or_throw(out, n);
           const Vec2 a = s.p[0] - 2.0 * s.p[1] + s.p[2];
           const Vec2 b = 2.0 * (s.p[1] - s.p[0]);
-          for (int i = 1; i < n; ++i) {
-            const double t = static_cast<double>(i) / n;
-            out.points.push_back(s.p[0] + t * (b + t * a));
-          }
-          out.points.push_back(s.p[2]);
+          emit(s.p[0], b, a, Vec2{}, s.p[2], pieces_of(s, how), how.mode, out);
           break;
         }
         case SegmentKind::Cubic: {
@@ -163,16 +230,10 @@ void flatten(const Outline& outline, const Flattening& how, Polygons& out) {
             break;
           }
           // Power basis P(t) = P0 + t (C + t (B + t A)).
-          const int n = pieces_for(s.cubic(), tol);
-          reserve_or_throw(out, n);
           const Vec2 a = s.p[3] - s.p[0] + 3.0 * (s.p[1] - s.p[2]);
           const Vec2 b = 3.0 * (s.p[0] - 2.0 * s.p[1] + s.p[2]);
           const Vec2 cc = 3.0 * (s.p[1] - s.p[0]);
-          for (int i = 1; i < n; ++i) {
-            const double t = static_cast<double>(i) / n;
-            out.points.push_back(s.p[0] + t * (cc + t * (b + t * a)));
-          }
-          out.points.push_back(s.p[3]);
+          emit(s.p[0], cc, b, a, s.p[3], pieces_of(s, how), how.mode, out);
           break;
         }
       }

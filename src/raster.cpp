@@ -9,8 +9,14 @@
 // kept apart: deposit (all edges) and resolve (the running sum and the fill rule, non-zero min(|a|, 1),
 // even-odd |a| folded mod 2), which also clears the cells for the next call.
 //
+// Dense cells, sparse resolve. The cells are a dense array (no sorting, no cell lists: a deposit is two
+// adds), and each row keeps a bitmask of the chunks of kChunkCells cells that deposits wrote. Resolve
+// reads only those chunks; between them the running sum is constant and the pixels are a memset. Small
+// glyphs cost what a dense resolve costs; a 256 px glyph, whose rows are mostly empty or inside a stem,
+// costs in proportion to its edges rather than its area.
+//
 // Invariants. The accumulator covers the polygons' bounding box clipped to the canvas, with two spare
-// columns per row so that the piece at the right edge has somewhere to put its remainder; it is all zeros
+// columns per row (rounded up to whole chunks) so that the piece at the right edge has somewhere to put its remainder; it is all zeros
 // between calls. Edges are clipped, never dropped: the parts above or below the band touch no visible row;
 // the parts right of the region add nothing to any visible pixel; the parts left of it are moved onto its
 // left edge (x = 0), which keeps their full height, and so the winding, for every pixel to their right.
@@ -24,6 +30,7 @@
 #include "glyphscan/raster.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -35,6 +42,10 @@
 #include "glyphscan/error.hpp"
 
 namespace glyphscan {
+
+// Regions at least this many cells wide keep the touched-chunk masks and resolve sparsely; narrower
+// ones resolve every cell, which is cheaper than the bookkeeping (measured with glyphscan bench).
+constexpr int kSparseMinStride = 64;
 
 void Rasterizer::deposit_line(double x0, double y0, double x1, double y1) {
   if (y0 == y1) return;  // horizontal edges add no height anywhere
@@ -79,60 +90,77 @@ void Rasterizer::deposit_clipped(double x0, double y0, double x1, double y1, dou
   deposit_rows(x0, y0, x1, y1, dir);
 }
 
-// 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries.
-void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
+// 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries. The slope is finite: an edge that
+// crosses a row boundary k >= 1 has y1 - y0 of at least one ulp of k.
+inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
   const int first = static_cast<int>(y0);
-  const int last = std::min(rows_ - 1, static_cast<int>(std::ceil(y1)) - 1);
+  const int end = static_cast<int>(y1);
+  const int last = end - (end == y1);  // the row holding the edge's end: ceil(y1) - 1
   if (first >= last) {  // most edges of a finely flattened outline stay within one row
     deposit_row(first, x0, x1, (y1 - y0) * dir);
     return;
   }
-  const double dy = y1 - y0, dx = x1 - x0;
-  const double w = width_;
-  double ya = y0, xa = x0;
-  for (int row = first; row <= last; ++row) {
-    const double yb = std::min(static_cast<double>(row + 1), y1);
-    const double xb = yb == y1 ? x1 : std::clamp(x0 + (yb - y0) / dy * dx, 0.0, w);
+  const double dxdy = (x1 - x0) / (y1 - y0), lo = std::min(x0, x1), hi = std::max(x0, x1);
+  double xa = x0, ya = y0;
+  for (int row = first; row < last; ++row) {
+    const double yb = row + 1;
+    const double xb = std::clamp(x0 + (yb - y0) * dxdy, lo, hi);
     deposit_row(row, xa, xb, (yb - ya) * dir);
-    ya = yb;
     xa = xb;
+    ya = yb;
+  }
+  deposit_row(last, xa, x1, (y1 - ya) * dir);
+}
+
+// Marks the chunks of cells first .. last of a row as written. Most pieces stay in one chunk: one OR.
+inline void Rasterizer::mark_touched(int row, unsigned first, unsigned last) {
+  std::uint64_t* mask = touched_.data() + static_cast<std::size_t>(row) * words_;
+  unsigned k = first / kChunkCells;
+  const unsigned k1 = last / kChunkCells;
+  mask[k / 64] |= std::uint64_t{1} << (k % 64);
+  while (k < k1) {
+    ++k;
+    mask[k / 64] |= std::uint64_t{1} << (k % 64);
   }
 }
 
 // One straight piece inside a row, from x = xa to x = xb, with signed height dy: cut at column boundaries.
-void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
-  float* cell = cells_.data() + static_cast<std::size_t>(row) * (width_ + 2);
+inline void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
+  float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
   if (xa > xb) std::swap(xa, xb);  // the area right of a straight piece does not depend on its direction
   const int c0 = static_cast<int>(xa);
   const int c1 = static_cast<int>(xb);
+  if (sparse_) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
   if (c0 == c1) {
-    const double f = (xa + xb) * 0.5 - c0;
-    cell[c0] += static_cast<float>(dy * (1 - f));
-    cell[c0 + 1] += static_cast<float>(dy * f);
+    const double right = dy * ((xa + xb) * 0.5 - c0);  // dy times the mean offset within the cell
+    cell[c0] += static_cast<float>(dy - right);
+    cell[c0 + 1] += static_cast<float>(right);
     return;
   }
-  // Heights are dy times a fraction of the x extent, each fraction in [0, 1] even when xb - xa is tiny.
-  const double span = xb - xa;
+  // Height per unit of x. Finite: xb - xa spans a column boundary k >= 1, so it is at least one ulp of k;
+  // each part below is that times an x extent no longer than xb - xa.
+  const double per_x = dy / (xb - xa);
   // First, partial cell: from xa to c0 + 1, mean offset ((xa - c0) + 1) / 2.
-  double part = dy * std::min(1.0, (c0 + 1 - xa) / span);
-  double f = (xa - c0 + 1) * 0.5;
-  cell[c0] += static_cast<float>(part * (1 - f));
-  cell[c0 + 1] += static_cast<float>(part * f);
-  // Whole cells (only when the piece spans more than one column, so span > 1): mean offset 1/2.
-  const float half = static_cast<float>(dy / span * 0.5);
+  double part = per_x * (c0 + 1 - xa);
+  double right = part * ((xa - c0 + 1) * 0.5);
+  cell[c0] += static_cast<float>(part - right);
+  cell[c0 + 1] += static_cast<float>(right);
+  // Whole cells (only when the piece spans more than one column, so xb - xa > 1): mean offset 1/2.
+  const float half = static_cast<float>(per_x * 0.5);
   for (int c = c0 + 1; c < c1; ++c) {
     cell[c] += half;
     cell[c + 1] += half;
   }
   // Last, partial cell: from c1 to xb.
-  part = dy * std::min(1.0, (xb - c1) / span);
-  f = (xb - c1) * 0.5;
-  cell[c1] += static_cast<float>(part * (1 - f));
-  cell[c1 + 1] += static_cast<float>(part * f);
+  part = per_x * (xb - c1);
+  right = part * ((xb - c1) * 0.5);
+  cell[c1] += static_cast<float>(part - right);
+  cell[c1 + 1] += static_cast<float>(right);
 }
 
-// Coverage of a running sum a under the fill rule, as a level of 255 (the scalar reference of the SSE2 path).
-static inline std::uint8_t level_of(float sum, FillRule rule) {
+namespace {
+
+inline std::uint8_t level_of(float sum, FillRule rule) {
   float a = std::fabs(sum);
   if (rule == FillRule::NonZero) {
     a = std::min(a, 1.0f);
@@ -143,49 +171,101 @@ static inline std::uint8_t level_of(float sum, FillRule rule) {
   return static_cast<std::uint8_t>(a * 255.0f + 0.5f);
 }
 
-// Resolve, four pixels at a time with SSE2 (always there on x86-64): an in-register prefix sum (two
-// shifted adds) plus the running total of the row, then the fill rule and the conversion to levels. The
-// scalar loop finishes each row and is the whole path elsewhere.
+// n bytes of `level` from out: a short gap between touched chunks is a few word stores, not a libc call.
+inline void fill_level(std::uint8_t* out, int n, std::uint8_t level) {
+  if (n >= 64) {
+    std::memset(out, level, static_cast<std::size_t>(n));
+    return;
+  }
+  const std::uint64_t word = 0x0101010101010101ull * level;
+  for (; n >= 8; n -= 8, out += 8) std::memcpy(out, &word, 8);
+  for (; n > 0; --n) *out++ = level;
+}
+
+}  // namespace
+
+std::uint8_t coverage_level(float sum, FillRule rule) { return level_of(sum, rule); }
+
+void resolve_cells_scalar(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
+  for (int x = 0; x < n; ++x) {
+    sum += cells[x];
+    cells[x] = 0;
+    out[x] = level_of(sum, rule);
+  }
+}
+
+// Four cells at a time: an in-register prefix sum (two shifted adds) plus the running total, then the fill
+// rule and the conversion to levels, the same operations as coverage_level; the scalar loop takes the tail.
+void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
+  int x = 0;
+#if defined(__SSE2__)
+  const __m128 sign = _mm_set1_ps(-0.0f), one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f), half = _mm_set1_ps(0.5f),
+               scale = _mm_set1_ps(255.0f), zero = _mm_setzero_ps();
+  __m128 running = _mm_set1_ps(sum);
+  for (; x + 4 <= n; x += 4) {
+    __m128 v = _mm_loadu_ps(cells + x);
+    v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 4)));
+    v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
+    v = _mm_add_ps(v, running);
+    running = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
+    _mm_storeu_ps(cells + x, zero);
+    __m128 a = _mm_andnot_ps(sign, v);
+    if (rule == FillRule::NonZero) {
+      a = _mm_min_ps(a, one);
+    } else {  // a - 2 floor(a / 2), then fold above 1 (truncation is floor for a >= 0)
+      a = _mm_sub_ps(a, _mm_mul_ps(two, _mm_cvtepi32_ps(_mm_cvttps_epi32(_mm_mul_ps(a, half)))));
+      a = _mm_min_ps(a, _mm_sub_ps(two, a));
+    }
+    __m128i q = _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(a, scale), half));
+    q = _mm_packs_epi32(q, q);
+    q = _mm_packus_epi16(q, q);
+    const int packed = _mm_cvtsi128_si32(q);
+    std::memcpy(out + x, &packed, 4);
+  }
+  sum = _mm_cvtss_f32(running);
+#endif
+  resolve_cells_scalar(cells + x, n - x, sum, rule, out + x);
+}
+
+// Row by row, only the runs of touched chunks are read (and cleared); between them the running total is
+// constant, so the pixels there are one memset of its level. Big glyphs are mostly such runs: outside the
+// ink and inside the stems.
 void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
-  const int stride = width_ + 2;
+  if (!sparse_) {
+    for (int row = 0; row < rows_; ++row) {
+      float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
+      float sum = 0;
+      resolve_cells(cell, width_, sum, rule, canvas.row(y0 + row) + x0);
+      cell[width_] = 0;
+      cell[width_ + 1] = 0;
+    }
+    return;
+  }
   for (int row = 0; row < rows_; ++row) {
-    float* cell = cells_.data() + static_cast<std::size_t>(row) * stride;
+    float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
+    std::uint64_t* mask = touched_.data() + static_cast<std::size_t>(row) * words_;
     std::uint8_t* out = canvas.row(y0 + row) + x0;
     float sum = 0;
-    int x = 0;
-#if defined(__SSE2__)
-    const __m128 sign = _mm_set1_ps(-0.0f), one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f), half = _mm_set1_ps(0.5f),
-                 scale = _mm_set1_ps(255.0f), zero = _mm_setzero_ps();
-    __m128 running = zero;
-    for (; x + 4 <= width_; x += 4) {
-      __m128 v = _mm_loadu_ps(cell + x);
-      v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 4)));
-      v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
-      v = _mm_add_ps(v, running);
-      running = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
-      _mm_storeu_ps(cell + x, zero);
-      __m128 a = _mm_andnot_ps(sign, v);
-      if (rule == FillRule::NonZero) {
-        a = _mm_min_ps(a, one);
-      } else {  // a - 2 floor(a / 2), then fold above 1 (truncation is floor for a >= 0)
-        a = _mm_sub_ps(a, _mm_mul_ps(two, _mm_cvtepi32_ps(_mm_cvttps_epi32(_mm_mul_ps(a, half)))));
-        a = _mm_min_ps(a, _mm_sub_ps(two, a));
+    int x = 0;  // pixels left of x are written
+    for (int w = 0; w < words_; ++w) {
+      std::uint64_t bits = mask[w];
+      mask[w] = 0;
+      while (bits) {
+        const int first = std::countr_zero(bits);
+        const int run = std::countr_one(bits >> first);
+        bits = run + first >= 64 ? 0 : bits & (~std::uint64_t{0} << (first + run));
+        const int begin = (w * 64 + first) * kChunkCells, end = begin + run * kChunkCells;
+        const int visible_end = std::min(end, width_);
+        if (begin < width_) {
+          fill_level(out + x, begin - x, level_of(sum, rule));
+          resolve_cells(cell + begin, visible_end - begin, sum, rule, out + begin);
+          x = visible_end;
+        }
+        // The spare cells right of the region hold remainders that no pixel shows.
+        for (int i = std::max(begin, visible_end); i < end; ++i) cell[i] = 0;
       }
-      __m128i q = _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(a, scale), half));
-      q = _mm_packs_epi32(q, q);
-      q = _mm_packus_epi16(q, q);
-      const int packed = _mm_cvtsi128_si32(q);
-      std::memcpy(out + x, &packed, 4);
     }
-    sum = _mm_cvtss_f32(running);
-#endif
-    for (; x < width_; ++x) {
-      sum += cell[x];
-      cell[x] = 0;
-      out[x] = level_of(sum, rule);
-    }
-    cell[width_] = 0;
-    cell[width_ + 1] = 0;
+    fill_level(out + x, width_ - x, level_of(sum, rule));
   }
 }
 
@@ -206,9 +286,13 @@ void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas
   if (rx0 >= rx1 || ry0 >= ry1) return;
 
   width_ = rx1 - rx0;
-  const std::size_t stride = static_cast<std::size_t>(width_) + 2;
+  stride_ = (width_ + 2 + kChunkCells - 1) / kChunkCells * kChunkCells;
+  words_ = (stride_ / kChunkCells + 63) / 64;
+  sparse_ = stride_ >= kSparseMinStride;
+  const std::size_t stride = static_cast<std::size_t>(stride_);
   const int band_rows = static_cast<int>(std::clamp<std::size_t>(kBandCells / stride, 1, ry1 - ry0));
   if (cells_.size() < band_rows * stride) cells_.resize(band_rows * stride, 0.0f);
+  if (touched_.size() < static_cast<std::size_t>(band_rows) * words_) touched_.resize(static_cast<std::size_t>(band_rows) * words_, 0);
 
   // The common case, a glyph inside its canvas and one band: no edge needs clipping.
   const bool inside = box.x0 >= 0 && box.y0 >= 0 && box.x1 <= canvas.width() && box.y1 <= canvas.height() &&

@@ -92,7 +92,7 @@ TEST_CASE("compare_font sweeps both bundled fonts at 8-128 px within the measure
     double mean_diff;
   };
   // Achieved with FreeType 2.12.1 (one level of max and 0.02 of mean above what we measured).
-  for (const Case& c : {Case{test::kDejaVu, 37, 2.10}, Case{test::kCantarell, 67, 4.55}}) {
+  for (const Case& c : {Case{test::kDejaVu, 38, 2.22}, Case{test::kCantarell, 68, 4.69}}) {
     Font font = Font::open(test::font_path(c.file));
     CompareOptions o;
     o.sizes = {8, 12, 16, 24, 32, 48, 64, 128};

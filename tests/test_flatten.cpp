@@ -7,51 +7,108 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
+#include "glyphscan/inspect.hpp"
 #include "glyphscan/raster.hpp"
 
 using namespace glyphscan;
 
 namespace {
 
-double distance_to_polyline(Vec2 p, std::span<const Vec2> poly) {
-  double best = distance(p, poly[0]);
-  for (std::size_t i = 0; i + 1 < poly.size(); ++i) best = std::min(best, distance_to_segment(p, poly[i], poly[i + 1]));
-  return best;
+// The parameter of vertex i of n pieces: i / n for chords; end pieces of h / sqrt(2) for the balanced polygon.
+double vertex_parameter(FlattenMode mode, int i, int n) {
+  if (mode == FlattenMode::Chords || i == 0 || i == n) return static_cast<double>(i) / n;
+  const double h = 1 / (n - 2 + std::sqrt(2.0));
+  return h / std::sqrt(2.0) + (i - 1) * h;
+}
+
+Segment random_curve(std::mt19937& rng, bool cubic, double extent) {
+  std::uniform_real_distribution<double> u(-extent, extent);
+  Segment s;
+  s.kind = cubic ? SegmentKind::Cubic : SegmentKind::Quad;
+  for (int k = 0; k <= s.degree(); ++k) s.p[k] = {u(rng), u(rng)};
+  return s;
+}
+
+Vec2 eval_segment(const Segment& s, double t) { return s.kind == SegmentKind::Cubic ? eval(s.cubic(), t) : eval(s.quad(), t); }
+
+Outline outline_of(const Segment& s) {
+  Outline o;
+  o.move_to(s.p[0]);
+  if (s.kind == SegmentKind::Cubic)
+    o.cubic_to(s.p[1], s.p[2], s.p[3]);
+  else
+    o.quad_to(s.p[1], s.p[2]);
+  return o;
+}
+
+double polygon_area(std::span<const Vec2> poly) {
+  double a = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) a += cross(poly[i], poly[(i + 1) % poly.size()]);
+  return a / 2;
 }
 
 }  // namespace
 
-TEST_CASE("the polyline never strays more than the tolerance from the curve") {
+TEST_CASE("the polygon never strays more than the tolerance from the curve, parameter by parameter") {
+  // Parametric distance |B(t) - polygon(t)| bounds the distance both ways (curve to polygon and back).
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-200, 200);
   Polygons polys;
-  for (double tol : {0.005, 0.02, 0.25, 3.0}) {
-    for (int trial = 0; trial < 300; ++trial) {
-      Outline o;
-      const Vec2 p0{u(rng), u(rng)};
-      o.move_to(p0);
-      const bool cubic = trial % 2;
-      QuadBezier q{p0, {u(rng), u(rng)}, {u(rng), u(rng)}};
-      CubicBezier c{p0, {u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)}};
-      if (cubic)
-        o.cubic_to(c.p1, c.p2, c.p3);
-      else
-        o.quad_to(q.p1, q.p2);
-      flatten(o, tol, polys);
-      const int pieces = cubic ? pieces_for(c, tol) : pieces_for(q, tol);
-      if (pieces == 1) {  // flat enough for one chord: the closed contour encloses nothing and is dropped
-        REQUIRE(polys.count() == 0);
-        continue;
-      }
-      const auto poly = polys.polygon(0);
-      REQUIRE(poly.size() == static_cast<std::size_t>(pieces + 1));
-      for (int k = 0; k <= 400; ++k) {
-        const double t = k / 400.0;
-        const Vec2 p = cubic ? eval(c, t) : eval(q, t);
-        REQUIRE(distance_to_polyline(p, poly) <= tol * (1 + 1e-9));
+  for (FlattenMode mode : {FlattenMode::Exact, FlattenMode::Chords}) {
+    double worst_ratio = 0;
+    // Glyph-sized curves, where the exact rule's area bound sets the count, and tiny curves at tiny
+    // tolerances, where its distance bound does.
+    for (auto [tol, extent] : {std::pair{0.005, 200.0}, {0.25, 200.0}, {3.0, 200.0}, {1e-4, 0.1}, {1e-4, 0.02}}) {
+      for (int trial = 0; trial < 300; ++trial) {
+        const Segment s = random_curve(rng, trial % 2, extent);
+        const Flattening how{mode, tol};
+        flatten(outline_of(s), how, polys);
+        const int pieces = pieces_of(s, how);
+        if (pieces == 1) {  // flat enough for one chord: the closed contour encloses nothing and is dropped
+          REQUIRE(polys.count() == 0);
+          continue;
+        }
+        const auto poly = polys.polygon(0);
+        REQUIRE(poly.size() == static_cast<std::size_t>(pieces + 1));
+        for (int i = 0; i < pieces; ++i) {
+          const double t0 = vertex_parameter(mode, i, pieces), t1 = vertex_parameter(mode, i + 1, pieces);
+          for (int k = 0; k <= 40; ++k) {
+            const double u = k / 40.0;
+            const Vec2 on_polygon = poly[i] + u * (poly[i + 1] - poly[i]);
+            worst_ratio = std::max(worst_ratio, distance(eval_segment(s, t0 + u * (t1 - t0)), on_polygon) / tol);
+          }
+        }
       }
     }
+    MESSAGE(std::string(mode == FlattenMode::Exact ? "exact" : "chords") << ": worst distance / tolerance " << worst_ratio);
+    CHECK(worst_ratio <= 1 + 1e-9);
   }
+}
+
+TEST_CASE("each balanced piece encloses the area of its arc: a curve's polygon has the curve's area") {
+  // The region between the curve and its chord, against the polygon closed by the same chord. Quadratics
+  // balance exactly; cubics up to the change of B'' along the end pieces, far below a pixel's level.
+  std::mt19937 rng(12);
+  Polygons polys;
+  double worst[2] = {0, 0}, chord_loss = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const bool cubic = trial % 2;
+    const Segment s = random_curve(rng, cubic, 20);
+    flatten(outline_of(s), Flattening{FlattenMode::Exact, kDefaultTolerancePx}, polys);
+    if (polys.count() == 0) continue;
+    const Outline o = outline_of(s);
+    const double exact = signed_area(o.contour(0));  // Gauss-Legendre, exact for polynomials
+    const double balanced = polygon_area(polys.polygon(0));
+    const double length = distance(s.p[0], s.p[1]) + distance(s.p[1], s.p[2]) + (cubic ? distance(s.p[2], s.p[3]) : 0);
+    worst[cubic] = std::max(worst[cubic], std::abs(balanced - exact) / length);
+    // Chords at the same count all lose area to one side.
+    Polygons chords;
+    flatten(o, Flattening{FlattenMode::Chords, kDefaultTolerancePx}, chords);
+    if (chords.count()) chord_loss = std::max(chord_loss, std::abs(polygon_area(chords.polygon(0)) - exact) / length);
+  }
+  MESSAGE("area error per px of control polygon: quadratic " << worst[0] << ", cubic " << worst[1] << "; chords " << chord_loss);
+  CHECK(worst[0] <= 1e-12 * 400);  // rounding only: coordinates up to 20, areas up to 400
+  CHECK(worst[1] <= 1e-4);
+  CHECK(chord_loss > 10 * worst[1]);
 }
 
 TEST_CASE("piece counts follow the closed form") {

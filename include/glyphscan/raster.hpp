@@ -3,6 +3,7 @@
 // GrayImage. Coverage is the exact area of the filled region inside each pixel square, quantised as
 // round(255 * area); no supersampling. See src/raster.cpp for the design.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "glyphscan/flatten.hpp"
@@ -13,6 +14,17 @@ namespace glyphscan {
 
 // Cells of accumulator the filler keeps at once (4 MiB of floats); larger boxes are filled in bands.
 inline constexpr std::size_t kBandCells = std::size_t{1} << 20;
+// The accumulator is resolved in chunks of this many cells: a chunk no edge touched holds only zeros, so
+// its pixels all take the running sum's level and are written without reading a cell.
+inline constexpr int kChunkCells = 8;
+
+// Resolves `n` accumulator cells into levels of 255 under `rule`: `sum` enters as the running total left
+// of the cells and leaves as the total right of them; the cells are left zero. resolve_cells uses SSE2
+// where the target has it; resolve_cells_scalar is its reference (and the path elsewhere).
+void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out);
+void resolve_cells_scalar(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out);
+// The level of a running total under `rule`: round(255 min(|a|, 1)) for non-zero, |a| folded mod 2 for even-odd.
+std::uint8_t coverage_level(float sum, FillRule rule);
 
 class Rasterizer {
  public:
@@ -27,11 +39,16 @@ class Rasterizer {
   void deposit_clipped(double x0, double y0, double x1, double y1, double dir);
   void deposit_rows(double x0, double y0, double x1, double y1, double dir);
   void deposit_row(int row, double xa, double xb, double dy);
+  void mark_touched(int row, unsigned first, unsigned last);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
 
-  std::vector<float> cells_;  // rows_ x (width_ + 2), all zero between calls
-  int width_ = 0;             // columns of the region being filled
-  int rows_ = 0;              // rows of the current band
+  std::vector<float> cells_;              // rows_ x stride_, all zero between calls
+  std::vector<std::uint64_t> touched_;    // rows_ x words_: bit k set when chunk k of the row was written
+  int width_ = 0;                         // columns of the region being filled
+  int stride_ = 0;                        // cells per row: width_ + 2 spare, rounded up to whole chunks
+  int words_ = 0;                         // touched_ words per row
+  int rows_ = 0;                          // rows of the current band
+  bool sparse_ = false;                   // whether touched_ is kept and resolve skips untouched chunks
 };
 
 // Outline -> polygons -> coverage, with its scratch kept between calls: the whole of our pipeline after

@@ -1,5 +1,6 @@
 #include "args.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cmath>
@@ -181,11 +182,11 @@ std::optional<FillRule> parse_fill(const std::string& text) {
 
 Flattening flattening_option(const Args& args) {
   Flattening f;
-  const std::string mode = args.value("--flatten").value_or("exact");
-  if (mode == "freetype")
-    f.mode = FlattenMode::FreeType;
-  else if (mode != "exact")
-    throw Error("--flatten: '" + mode + "' is not one of exact, freetype");
+  const std::string mode = args.value("--flatten").value_or(name_of(FlattenMode::Exact));
+  const FlattenMode modes[] = {FlattenMode::Exact, FlattenMode::Chords, FlattenMode::FreeType};
+  const auto it = std::find_if(std::begin(modes), std::end(modes), [&](FlattenMode m) { return mode == name_of(m); });
+  if (it == std::end(modes)) throw Error("--flatten: '" + mode + "' is not one of exact, chords, freetype");
+  f.mode = *it;
   f.tolerance_px = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
   return f;
 }

@@ -62,7 +62,7 @@ long integer_option(const Args& args, const std::string& name, long fallback, lo
 std::vector<double> parse_number_list(const std::string& option, const std::string& text, double min, double max);
 // --fill auto|nonzero|evenodd (auto: nullopt, the outline's own rule).
 std::optional<FillRule> parse_fill(const std::string& text);
-// --flatten exact|freetype with --tolerance.
+// --flatten exact|chords|freetype with --tolerance.
 Flattening flattening_option(const Args& args);
 
 // The --font / --face-index pair every font-reading command takes; the bundled font when no --font.
@@ -77,7 +77,7 @@ unsigned glyph_option(const Args& args, const Font& font);
       OptionSpec{"--hinting", "MODE", "none (default), light or normal: FreeType's hinted outline"}
 
 #define GLYPHSCAN_FLATTEN_OPTIONS                                                                       \
-  OptionSpec{"--flatten", "MODE", "exact (default: adaptive, to --tolerance) or freetype (FreeType's rule)"}, \
-      OptionSpec{"--tolerance", "PX", "flattening tolerance in pixels for --flatten exact (default 0.003)"}
+  OptionSpec{"--flatten", "MODE", "exact (default: area-balanced polygon), chords (vertices on the curve) or freetype"}, \
+      OptionSpec{"--tolerance", "PX", "largest distance between curve and polygon, exact and chords (default 0.1)"}
 
 }  // namespace glyphscan::cli

@@ -66,7 +66,7 @@ int run_bench(std::span<const std::string> argv) {
   const bool run_ours = which != "freetype", run_ft = which != "ours";
   using Clock = std::chrono::steady_clock;
   std::printf("font %s, %d glyphs, %d reps, flattening %s\n", font.name().c_str(), font.num_glyphs(), reps,
-              flattening.mode == FlattenMode::FreeType ? "freetype" : ("exact to " + std::to_string(flattening.tolerance_px) + " px").c_str());
+              describe(flattening).c_str());
   std::printf("%6s %8s %14s %14s %8s %14s\n", "px", "glyphs", "ours ns/glyph", "FT ns/glyph", "ratio", "allocs/glyph");
   JsonWriter json;
   json.begin_array();

@@ -83,7 +83,7 @@ void write_json(const std::string& path, const Font& font, const CompareOptions&
   JsonWriter j;
   j.begin_object();
   j.field("font", font.name());
-  j.field("flatten", o.flattening.mode == FlattenMode::FreeType ? "freetype" : "exact");
+  j.field("flatten", name_of(o.flattening.mode));
   j.field("tolerance_px", o.flattening.tolerance_px);
   j.field("hinting", o.hinting == Hinting::None ? "none" : o.hinting == Hinting::Light ? "light" : "normal");
   j.field("phases", o.phases);
@@ -186,7 +186,7 @@ int run_compare(std::span<const std::string> argv) {
   }
 
   std::printf("glyphscan compare: %s, flatten %s, %d phase%s, hinting %s\n\n", font.name().c_str(),
-              o.flattening.mode == FlattenMode::FreeType ? "freetype" : "exact", o.phases, o.phases == 1 ? "" : "s",
+              describe(o.flattening).c_str(), o.phases, o.phases == 1 ? "" : "s",
               args.value("--hinting").value_or("none").c_str());
   std::printf("%8s %8s %12s %5s %8s %9s  %s\n", "px", "glyphs", "pixels", "max", "mean", "within2", "worst glyph");
   for (const SizeSummary& s : report.sizes)

@@ -14,7 +14,7 @@ constexpr OptionSpec kOptions[] = {
     {"--index", "N", "glyph index instead of a character"},
     GLYPHSCAN_FONT_OPTIONS,
     {"--size", "PX", "pixel size for pixel coordinates, the polyline and the grid (default 64)"},
-    {"--tolerance", "PX", "flattening tolerance for the polyline vertex counts (default 0.003)"},
+    {"--tolerance", "PX", "flattening tolerance for the polyline vertex counts (default 0.1)"},
     {"--format", "FMT", "text (default) or json, for the listing"},
     {"--show", "LAYERS", "drawing layers, comma-separated: fill,outline,points,handles,numbers,start,grid,metrics,polyline,hull,legend (or all)"},
     {"--zoom", "Z", "drawing pixels per glyph pixel (default: about 600 px tall)"},
