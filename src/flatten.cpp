@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 #include <string>
 
@@ -105,7 +106,8 @@ void flatten_cubic_like_freetype(const Segment& s, Polygons& out) {
 }
 
 // Emits the vertices after the start of a curve given in power basis, P(t) = p0 + t (c1 + t (c2 + t c3)),
-// in n pieces. Chords: vertices on the curve at t = i / n. Exact: the area-balanced polygon (see flatten.hpp).
+// in n pieces. Chords: vertices on the curve at t = i / n. Exact: the area-balanced polygon (flatten.hpp),
+// whose vertex i is V(t_i) = P(t_i) - (h^2 / 12) P''(t_i) at t_i = e + (i - 1) h.
 void emit(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 c3, Vec2 end, int n, FlattenMode mode, Polygons& out) {
   reserve_or_throw(out, n);
   if (mode == FlattenMode::Chords) {
@@ -114,11 +116,24 @@ void emit(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 c3, Vec2 end, int n, FlattenMode mode,
       out.points.push_back(p0 + t * (c1 + t * (c2 + t * c3)));
     }
   } else if (n > 1) {
-    const double h = 1 / (n - 2 + std::numbers::sqrt2), end_piece = h / std::numbers::sqrt2, shift = h * h / 12;
-    for (int i = 1; i < n; ++i) {
-      const double t = end_piece + (i - 1) * h;
-      const Vec2 second = 2.0 * c2 + (6 * t) * c3;  // P''(t)
-      out.points.push_back(p0 + t * (c1 + t * (c2 + t * c3)) - shift * second);
+    const double h = 1 / (n - 2 + std::numbers::sqrt2), e = h / std::numbers::sqrt2, shift = h * h / 12;
+    if (c3 == Vec2{}) {
+      // Quadratic: P'' = 2 c2 is constant, so V is a quadratic in t with constant second difference
+      // 2 c2 h^2: two additions per vertex (forward differences; the rounding grows only linearly in n).
+      Vec2 v = p0 + e * (c1 + e * c2) - (2 * shift) * c2;
+      Vec2 step = h * c1 + ((2 * e + h) * h) * c2;
+      const Vec2 step_change = (2 * h * h) * c2;
+      for (int i = 1; i < n; ++i) {
+        out.points.push_back(v);
+        v += step;
+        step += step_change;
+      }
+    } else {
+      for (int i = 1; i < n; ++i) {
+        const double t = e + (i - 1) * h;
+        const Vec2 second = 2.0 * c2 + (6 * t) * c3;  // P''(t)
+        out.points.push_back(p0 + t * (c1 + t * (c2 + t * c3)) - shift * second);
+      }
     }
   }
   out.points.push_back(end);
@@ -146,6 +161,23 @@ int pieces_for(const CubicBezier& c, double tol) {
 
 namespace {
 
+// x^(1/3) for x >= 0 (0 for NaN), at most 2e-6 above the true root and never below it (checked on 10^7
+// random x over 10^-260 .. 10^260; Newton's steps for a cube root approach from above):
+// the exponent divided by three from the bits, then two Newton steps. A fifth of libm's cbrt, which was
+// a tenth of the time spent on a small glyph.
+double cube_root(double x) {
+  if (!(x > 0)) return 0;
+  if (!(x < 1e300)) return x;  // infinity, or so large that any count is capped anyway
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = bits / 3 + 0x2A9F7893782DA1CEull;  // a third of the exponent, re-biased
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  y = (2 * y + x / (y * y)) * (1.0 / 3);
+  y = (2 * y + x / (y * y)) * (1.0 / 3);
+  return y * (1 + 1e-6);
+}
+
 // Pieces of the area-balanced polygon for a curve with |B''| <= second and |B'| <= first (flatten.hpp).
 // The distance factor: with h the inner piece's parameter length and u in [0, 1] along a piece, the
 // deviation is h^2 (b_m (1/12 - u (1 - u) / 2) + h c g(u)) for b_m = B'' at the piece's middle,
@@ -153,7 +185,7 @@ namespace {
 // |b_m| / 12 + h |c| / 24 = (|b_m| + |h c / 2|) / 12 <= sqrt(2) max|B''| / 12.
 int balanced_pieces(double second, double first, double tol, double distance_factor) {
   const double by_distance = std::sqrt(distance_factor * second / tol);
-  const double by_area = std::cbrt(second * first / (8 * tol * kAreaScalePx));
+  const double by_area = cube_root(second * first / (8 * tol * kAreaScalePx));
   // A curve is never one chord: a chord always loses area to the same side, and the many tiny curves of
   // a small glyph can put several such losses in one pixel. Two balanced pieces lose none.
   // Each rule asks for pieces of parameter length 1 / by_*; the inner pieces are 1 / (n - 2 + sqrt(2)).

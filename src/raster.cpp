@@ -94,10 +94,14 @@ void Rasterizer::deposit_clipped(double x0, double y0, double x1, double y1, dou
 // crosses a row boundary k >= 1 has y1 - y0 of at least one ulp of k.
 inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
   const int first = static_cast<int>(y0);
-  const int end = static_cast<int>(y1);
-  const int last = end - (end == y1);  // the row holding the edge's end: ceil(y1) - 1
-  if (first >= last) {  // most edges of a finely flattened outline stay within one row
+  // The row holding the end; when y1 is a row boundary the row below gets a piece of height zero.
+  const int last = std::min(static_cast<int>(y1), rows_ - 1);
+  if (first == last) {  // most edges of a finely flattened outline stay within one row
     deposit_row(first, x0, x1, (y1 - y0) * dir);
+    return;
+  }
+  if (x0 == x1) {  // stems: one column, the same two deltas on every whole row
+    deposit_column(first, last, x0, y0, y1, dir);
     return;
   }
   const double dxdy = (x1 - x0) / (y1 - y0), lo = std::min(x0, x1), hi = std::max(x0, x1);
@@ -110,6 +114,28 @@ inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1,
     ya = yb;
   }
   deposit_row(last, xa, x1, (y1 - ya) * dir);
+}
+
+// A vertical edge at x from y0 in row `first` to y1 in row `last` (first < last).
+void Rasterizer::deposit_column(int first, int last, double x, double y0, double y1, double dir) {
+  const int c = static_cast<int>(x);
+  const double f = x - c;
+  float* cell = cells_.data() + static_cast<std::size_t>(first) * stride_ + c;
+  auto add = [&](int row, double dy) {
+    if (sparse_) mark_touched(row, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+    cell[0] += static_cast<float>(dy * (1 - f));
+    cell[1] += static_cast<float>(dy * f);
+    cell += stride_;
+  };
+  add(first, (first + 1 - y0) * dir);
+  const float left = static_cast<float>(dir * (1 - f)), right = static_cast<float>(dir * f);
+  for (int row = first + 1; row < last; ++row) {
+    if (sparse_) mark_touched(row, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+    cell[0] += left;
+    cell[1] += right;
+    cell += stride_;
+  }
+  add(last, (y1 - last) * dir);
 }
 
 // Marks the chunks of cells first .. last of a row as written. Most pieces stay in one chunk: one OR.
@@ -127,16 +153,20 @@ inline void Rasterizer::mark_touched(int row, unsigned first, unsigned last) {
 // One straight piece inside a row, from x = xa to x = xb, with signed height dy: cut at column boundaries.
 inline void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
   float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
-  if (xa > xb) std::swap(xa, xb);  // the area right of a straight piece does not depend on its direction
-  const int c0 = static_cast<int>(xa);
-  const int c1 = static_cast<int>(xb);
-  if (sparse_) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
+  int c0 = static_cast<int>(xa);
+  int c1 = static_cast<int>(xb);
   if (c0 == c1) {
+    if (sparse_) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c0) + 1);
     const double right = dy * ((xa + xb) * 0.5 - c0);  // dy times the mean offset within the cell
     cell[c0] += static_cast<float>(dy - right);
     cell[c0 + 1] += static_cast<float>(right);
     return;
   }
+  if (xa > xb) {  // the area right of a straight piece does not depend on its direction
+    std::swap(xa, xb);
+    std::swap(c0, c1);
+  }
+  if (sparse_) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
   // Height per unit of x. Finite: xb - xa spans a column boundary k >= 1, so it is at least one ulp of k;
   // each part below is that times an x extent no longer than xb - xa.
   const double per_x = dy / (xb - xa);
