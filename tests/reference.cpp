@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "glyphscan/error.hpp"
+
 namespace glyphscan::reference {
 
 double signed_area(const std::vector<Vec2>& poly) {
@@ -42,6 +44,51 @@ double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py) {
   if (rule == FillRule::NonZero) return std::min(a, 1.0);
   const double f = a - 2 * std::floor(a / 2);
   return f > 1 ? 2 - f : f;
+}
+
+namespace {
+
+struct Sink {
+  Outline* out;
+  std::int64_t height64;
+  Vec2 pixel(const FT_Vector* v) const { return {static_cast<double>(v->x) / 64.0, static_cast<double>(height64 - v->y) / 64.0}; }
+};
+
+int on_move(const FT_Vector* to, void* user) {
+  auto* s = static_cast<Sink*>(user);
+  s->out->move_to(s->pixel(to));
+  return 0;
+}
+int on_line(const FT_Vector* to, void* user) {
+  auto* s = static_cast<Sink*>(user);
+  s->out->line_to(s->pixel(to));
+  return 0;
+}
+int on_conic(const FT_Vector* control, const FT_Vector* to, void* user) {
+  auto* s = static_cast<Sink*>(user);
+  s->out->quad_to(s->pixel(control), s->pixel(to));
+  return 0;
+}
+int on_cubic(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void* user) {
+  auto* s = static_cast<Sink*>(user);
+  s->out->cubic_to(s->pixel(c1), s->pixel(c2), s->pixel(to));
+  return 0;
+}
+
+}  // namespace
+
+Outline decompose_with_freetype(FT_Outline& ft, const Placement& place) {
+  Outline out;
+  out.fill_rule = (ft.flags & FT_OUTLINE_EVEN_ODD_FILL) ? FillRule::EvenOdd : FillRule::NonZero;
+  if (ft.n_points == 0) return out;
+  static const FT_Outline_Funcs funcs = {on_move, on_line, on_conic, on_cubic, 0, 0};
+  const FT_Vector offset = canvas_frame_offset(place.origin, place.height);
+  Sink sink{&out, std::int64_t{place.height} * 64};
+  FT_Outline_Translate(&ft, offset.x, offset.y);
+  const FT_Error e = FT_Outline_Decompose(&ft, &funcs, &sink);
+  FT_Outline_Translate(&ft, -offset.x, -offset.y);
+  if (e) throw Error("FreeType refuses the outline");
+  return out;
 }
 
 }  // namespace glyphscan::reference

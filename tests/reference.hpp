@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "glyphscan/flatten.hpp"
+#include "glyphscan/font.hpp"
 #include "glyphscan/outline.hpp"
 
 namespace glyphscan::reference {
@@ -15,5 +16,9 @@ double signed_area(const std::vector<Vec2>& poly);
 // against the four half-planes), the signed areas summed to the integral of the winding number over the
 // square, then the fill rule: non-zero min(|w|, 1), even-odd |w| folded mod 2.
 double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py);
+
+// FreeType's own FT_Outline_Decompose, through callbacks, on the outline translated into the canvas frame
+// (and back): the oracle for convert_outline. Throws Error when FreeType refuses the outline.
+Outline decompose_with_freetype(FT_Outline& ft, const Placement& place);
 
 }  // namespace glyphscan::reference

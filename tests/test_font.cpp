@@ -2,11 +2,14 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
+#include "reference.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;
@@ -160,4 +163,92 @@ TEST_CASE("fonts without outlines are refused: bitmap-only (BDF) and colour-bitm
   // From Debian's fonts-noto-color-emoji, which .ci/install-deps installs.
   CHECK(contains(error_of([&] { Font::open("/usr/share/fonts/truetype/noto/NotoColorEmoji.ttf"); }),
                  "has no outlines (colour-bitmap font)"));
+}
+
+namespace {
+
+// Same contours, starts and segments, bit for bit.
+bool same_outline(const Outline& a, const Outline& b) {
+  if (a.contour_count() != b.contour_count() || a.fill_rule != b.fill_rule) return false;
+  for (std::size_t c = 0; c < a.contour_count(); ++c) {
+    if (!(a.contour_start(c) == b.contour_start(c))) return false;
+    const auto sa = a.contour(c), sb = b.contour(c);
+    if (sa.size() != sb.size()) return false;
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      if (sa[i].kind != sb[i].kind) return false;
+      for (int k = 0; k <= sa[i].degree(); ++k)
+        if (!(sa[i].p[k] == sb[i].p[k])) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("convert_outline makes exactly FreeType's decomposition: every glyph of both fonts, several frames") {
+  Outline ours;
+  for (const char* file : {test::kDejaVu, test::kCantarell}) {
+    Font font = Font::open(font_path(file));
+    int glyphs = 0;
+    for (double px : {7.0, 33.0}) {
+      font.set_pixel_size(px);
+      for (int g = 0; g < font.num_glyphs(); ++g) {
+        FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
+        // The glyph's own canvas, and one that puts it across the frame's axes (negative coordinates).
+        Placement fitted = fit_canvas(ft, 1), across = fitted;
+        across.origin.x64 -= 64 * fitted.width / 2 + 13;
+        across.origin.y64 -= 64 * fitted.height / 2 + 29;
+        for (const Placement& place : {fitted, across}) {
+          convert_outline(ft, place, ours);
+          if (!same_outline(ours, reference::decompose_with_freetype(ft, place))) FAIL_CHECK(file << " glyph " << g << " at " << px << " px");
+        }
+        ++glyphs;
+      }
+    }
+    MESSAGE(std::string(file) << ": " << glyphs << " outlines, each in two frames");
+  }
+}
+
+TEST_CASE("convert_outline agrees with FreeType on random tag soups, refusals included") {
+  std::mt19937 rng(5);
+  Outline ours;
+  int refused = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 9), contours = 1 + static_cast<int>(rng() % std::min(n, 3));
+    std::vector<FT_Vector> pts(n);
+    std::vector<char> tags(n);
+    std::vector<short> ends(contours);
+    for (int i = 0; i < n; ++i) {
+      pts[i] = {static_cast<FT_Pos>(rng() % 2001) - 1000, static_cast<FT_Pos>(rng() % 2001) - 1000};
+      tags[i] = static_cast<char>(rng() % 4);  // on, conic, cubic, and 3 (which FreeType also takes as cubic)
+    }
+    for (int c = 0; c < contours; ++c) ends[c] = static_cast<short>(c + 1 == contours ? n - 1 : (n - 1) * (c + 1) / contours);
+    FT_Outline ft{};
+    ft.n_points = static_cast<short>(n);
+    ft.n_contours = static_cast<short>(contours);
+    ft.points = pts.data();
+    ft.tags = tags.data();
+    ft.contours = ends.data();
+    const Placement place{10, 10, {static_cast<std::int64_t>(rng() % 1000) - 500, static_cast<std::int64_t>(rng() % 1000) - 500}};
+    bool ours_ok = true, theirs_ok = true;
+    Outline theirs;
+    try {
+      convert_outline(ft, place, ours);
+    } catch (const Error&) {
+      ours_ok = false;
+    }
+    try {
+      theirs = reference::decompose_with_freetype(ft, place);
+    } catch (const Error&) {
+      theirs_ok = false;
+    }
+    REQUIRE(ours_ok == theirs_ok);
+    if (ours_ok) {
+      REQUIRE(same_outline(ours, theirs));
+    } else {
+      ++refused;
+    }
+  }
+  MESSAGE(refused << " of 20000 refused by both");
+  CHECK(refused > 1000);
 }

@@ -124,8 +124,10 @@ FT_Vector canvas_frame_offset(GlyphOrigin origin, int canvas_height);
 
 // FreeType outline (26.6, y up, relative to the pen) -> our Outline in pixels, y down, on the canvas
 // `place` (pen at place.origin); the fill rule follows FT_OUTLINE_EVEN_ODD_FILL. `out` is cleared first
-// and its storage reused. `ft` is translated into the canvas frame for the call and restored exactly.
-void convert_outline(FT_Outline& ft, const Placement& place, Outline& out);
+// and its storage reused. The segments are exactly those FT_Outline_Decompose gives for the outline
+// translated into the canvas frame (tests/test_font.cpp checks it on every glyph), without the callbacks
+// or the translation. Throws Error for tags or contour ends FreeType would refuse, or past the points.
+void convert_outline(const FT_Outline& ft, const Placement& place, Outline& out);
 
 // Control box of a FreeType outline in pixels relative to the pen, y down.
 Rect outline_box_px(const FT_Outline& ft);

@@ -4,3 +4,6 @@ foreach(target fuzz_font fuzz_outline fuzz_text fuzz_curves)
   target_link_libraries(${target} PRIVATE glyphscan)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# fuzz_outline checks convert_outline against FreeType's own decomposition (the tests' oracle).
+target_sources(fuzz_outline PRIVATE ../reference.cpp)
+target_include_directories(fuzz_outline PRIVATE ..)

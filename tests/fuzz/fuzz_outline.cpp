@@ -1,15 +1,18 @@
 // Fuzz target (b): raw bytes -> points, tags and contours -> FreeType outline and our own Outline, anywhere
-// on or off a small canvas, with huge and non-finite coordinates -> conversion, flattening, filling.
-// FreeType itself is not instrumented: this target is where coverage of our code grows.
+// on or off a small canvas, with huge and non-finite coordinates -> conversion (checked against FreeType's
+// own FT_Outline_Decompose, segment for segment), flattening, filling. FreeType itself is not
+// instrumented: this target is where coverage of our code grows.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/font.hpp"
 #include "glyphscan/raster.hpp"
+#include "reference.hpp"
 
 using namespace glyphscan;
 
@@ -64,6 +67,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   GrayImage canvas(w, h);
   Renderer renderer;
   Outline outline;
+  // Differential: our decomposition must be FreeType's, refusals included.
+  bool converted = true, freetype_converted = true;
+  Outline freetype_outline;
+  try {
+    convert_outline(ft, place, outline);
+  } catch (const Error&) {
+    converted = false;
+  }
+  try {
+    freetype_outline = reference::decompose_with_freetype(ft, place);
+  } catch (const Error&) {
+    freetype_converted = false;
+  }
+  if (converted != freetype_converted) std::abort();
+  if (converted) {
+    const auto a = outline.segments(), b = freetype_outline.segments();
+    if (a.size() != b.size() || outline.contour_count() != freetype_outline.contour_count()) std::abort();
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (int k = 0; k < 4; ++k)
+        if (a[i].kind != b[i].kind || !(a[i].p[k] == b[i].p[k])) std::abort();
+  }
   try {
     convert_outline(ft, place, outline);
     outline.validate();
