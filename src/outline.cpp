@@ -12,28 +12,6 @@ void Outline::move_to(Vec2 p) {
   current_ = p;
 }
 
-// A segment before any move_to starts a contour at the current point (the origin at first): forgiving
-// builders keeps them simple and the result well defined.
-void Outline::append(SegmentKind kind, Vec2 a, Vec2 b, Vec2 c) {
-  if (contour_ends_.empty()) {
-    contour_ends_.push_back(0);
-    starts_.push_back(current_);
-  }
-  Segment s;
-  s.kind = kind;
-  s.p[0] = current_;
-  s.p[1] = a;
-  s.p[2] = b;
-  s.p[3] = c;
-  segments_.push_back(s);
-  contour_ends_.back() = static_cast<std::uint32_t>(segments_.size());
-  current_ = s.end();
-}
-
-void Outline::line_to(Vec2 p) { append(SegmentKind::Line, p, {}, {}); }
-void Outline::quad_to(Vec2 c, Vec2 p) { append(SegmentKind::Quad, c, p, {}); }
-void Outline::cubic_to(Vec2 c1, Vec2 c2, Vec2 p) { append(SegmentKind::Cubic, c1, c2, p); }
-
 void Outline::clear() {
   segments_.clear();
   contour_ends_.clear();

@@ -90,16 +90,21 @@ void Rasterizer::deposit_clipped(double x0, double y0, double x1, double y1, dou
   deposit_rows(x0, y0, x1, y1, dir);
 }
 
-// 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries. The slope is finite: an edge that
-// crosses a row boundary k >= 1 has y1 - y0 of at least one ulp of k.
+// 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries. Inline, since most edges of a finely
+// flattened outline stay within one row.
 inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
   const int first = static_cast<int>(y0);
   // The row holding the end; when y1 is a row boundary the row below gets a piece of height zero.
   const int last = std::min(static_cast<int>(y1), rows_ - 1);
-  if (first == last) {  // most edges of a finely flattened outline stay within one row
+  if (first == last)
     deposit_row(first, x0, x1, (y1 - y0) * dir);
-    return;
-  }
+  else
+    deposit_across(first, last, x0, y0, x1, y1, dir);
+}
+
+// An edge from row `first` to row `last` (first < last). The slope is finite: an edge that crosses a row
+// boundary k >= 1 has y1 - y0 of at least one ulp of k.
+void Rasterizer::deposit_across(int first, int last, double x0, double y0, double x1, double y1, double dir) {
   if (x0 == x1) {  // stems: one column, the same two deltas on every whole row
     deposit_column(first, last, x0, y0, y1, dir);
     return;
@@ -299,15 +304,51 @@ void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
   }
 }
 
-void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas) {
+namespace {
+
+[[noreturn]] void refuse_point(Vec2 p) {
+  throw Error("polygon point (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") is not finite or beyond the limit of " +
+              std::to_string(static_cast<long>(kMaxCoordinatePx)) + " px");
+}
+
+// The points' bounding box; throws Error naming the first point that is not finite or beyond
+// kMaxCoordinatePx. One pass of packed min, max and sum (a NaN or infinity poisons the sum), then the
+// slow search only when something is wrong.
+Rect checked_bounds(std::span<const Vec2> points) {
   Rect box;
-  for (Vec2 p : polygons.points) {
-    if (!is_finite(p) || std::abs(p.x) > kMaxCoordinatePx || std::abs(p.y) > kMaxCoordinatePx)
-      throw Error("polygon point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                  ") is not finite or beyond the limit of " + std::to_string(static_cast<long>(kMaxCoordinatePx)) +
-                  " px");
-    box.include(p);
+  double sum = 0;
+#if defined(__SSE2__)
+  __m128d lo = _mm_set1_pd(INFINITY), hi = _mm_set1_pd(-INFINITY), total = _mm_setzero_pd();
+  for (const Vec2& p : points) {
+    const __m128d v = _mm_loadu_pd(&p.x);
+    lo = _mm_min_pd(v, lo);  // a NaN lane keeps lo; the sum catches it
+    hi = _mm_max_pd(v, hi);
+    total = _mm_add_pd(total, v);
   }
+  double l[2], h[2], t[2];
+  _mm_storeu_pd(l, lo);
+  _mm_storeu_pd(h, hi);
+  _mm_storeu_pd(t, total);
+  if (!points.empty()) box = Rect{l[0], l[1], h[0], h[1]};
+  sum = t[0] + t[1];
+#else
+  for (const Vec2& p : points) {
+    box.include(p);
+    sum += p.x + p.y;
+  }
+#endif
+  const bool fine = std::isfinite(sum) && (points.empty() || (box.x0 >= -kMaxCoordinatePx && box.y0 >= -kMaxCoordinatePx &&
+                                                              box.x1 <= kMaxCoordinatePx && box.y1 <= kMaxCoordinatePx));
+  if (!fine)
+    for (const Vec2& p : points)
+      if (!is_finite(p) || std::abs(p.x) > kMaxCoordinatePx || std::abs(p.y) > kMaxCoordinatePx) refuse_point(p);
+  return box;
+}
+
+}  // namespace
+
+void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas) {
+  const Rect box = checked_bounds(polygons.points);
   if (box.empty()) return;
   const int rx0 = std::max(0, static_cast<int>(std::floor(box.x0)));
   const int rx1 = std::min(canvas.width(), static_cast<int>(std::ceil(box.x1)));
@@ -332,12 +373,13 @@ void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas
     const double dx = rx0, dy = ry0;
     for (std::size_t i = 0; i < polygons.count(); ++i) {
       const std::span<const Vec2> poly = polygons.polygon(i);
-      Vec2 prev = poly.back();
+      Vec2 prev{poly.back().x - dx, poly.back().y - dy};
       for (Vec2 p : poly) {
+        p = {p.x - dx, p.y - dy};
         if (prev.y < p.y)
-          deposit_rows(prev.x - dx, prev.y - dy, p.x - dx, p.y - dy, 1);
+          deposit_rows(prev.x, prev.y, p.x, p.y, 1);
         else if (prev.y > p.y)
-          deposit_rows(p.x - dx, p.y - dy, prev.x - dx, prev.y - dy, -1);
+          deposit_rows(p.x, p.y, prev.x, prev.y, -1);
         prev = p;
       }
     }

@@ -39,9 +39,9 @@ class Outline {
 
   // Builder: move_to starts a contour; each *_to appends a segment from the current point.
   void move_to(Vec2 p);
-  void line_to(Vec2 p);
-  void quad_to(Vec2 c, Vec2 p);
-  void cubic_to(Vec2 c1, Vec2 c2, Vec2 p);
+  void line_to(Vec2 p) { append(SegmentKind::Line, p, {}, {}); }
+  void quad_to(Vec2 c, Vec2 p) { append(SegmentKind::Quad, c, p, {}); }
+  void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) { append(SegmentKind::Cubic, c1, c2, p); }
 
   void clear();
   bool empty() const { return segments_.empty(); }
@@ -59,7 +59,18 @@ class Outline {
   void validate() const;
 
  private:
-  void append(SegmentKind kind, Vec2 a, Vec2 b, Vec2 c);
+  // Inline: converting a glyph is mostly appending segments. A segment before any move_to starts a
+  // contour at the current point (the origin at first): forgiving builders keep them simple and the
+  // result well defined.
+  void append(SegmentKind kind, Vec2 a, Vec2 b, Vec2 c) {
+    if (contour_ends_.empty()) {
+      contour_ends_.push_back(0);
+      starts_.push_back(current_);
+    }
+    segments_.push_back(Segment{kind, {current_, a, b, c}});
+    contour_ends_.back() = static_cast<std::uint32_t>(segments_.size());
+    current_ = segments_.back().end();
+  }
 
   std::vector<Segment> segments_;
   std::vector<std::uint32_t> contour_ends_;  // one past the last segment of each contour

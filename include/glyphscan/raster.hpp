@@ -38,6 +38,7 @@ class Rasterizer {
   void deposit_line(double x0, double y0, double x1, double y1);
   void deposit_clipped(double x0, double y0, double x1, double y1, double dir);
   void deposit_rows(double x0, double y0, double x1, double y1, double dir);
+  void deposit_across(int first, int last, double x0, double y0, double x1, double y1, double dir);
   void deposit_column(int first, int last, double x, double y0, double y1, double dir);
   void deposit_row(int row, double xa, double xb, double dy);
   void mark_touched(int row, unsigned first, unsigned last);
