@@ -16,7 +16,8 @@ int clamp_pieces(double n) {
   // n is finite and non-negative for validated outlines; NaN compares false and yields 1.
   if (!(n > 1)) return 1;
   if (n >= kMaxPiecesPerCurve) return kMaxPiecesPerCurve;
-  return static_cast<int>(std::ceil(n));
+  const int whole = static_cast<int>(n);
+  return whole + (whole < n);  // ceil, without a libm call on baseline x86-64
 }
 
 void reserve_or_throw(const Polygons& out, std::size_t more) {
@@ -105,36 +106,105 @@ void flatten_cubic_like_freetype(const Segment& s, Polygons& out) {
   }
 }
 
-// Emits the vertices after the start of a curve given in power basis, P(t) = p0 + t (c1 + t (c2 + t c3)),
-// in n pieces. Chords: vertices on the curve at t = i / n. Exact: the area-balanced polygon (flatten.hpp),
-// whose vertex i is V(t_i) = P(t_i) - (h^2 / 12) P''(t_i) at t_i = e + (i - 1) h.
-void emit(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 c3, Vec2 end, int n, FlattenMode mode, Polygons& out) {
+// x^(1/3) for x >= 0 (0 for NaN), at most 2e-6 above the true root and never below it (checked on 10^7
+// random x over 10^-260 .. 10^260; Newton's steps for a cube root approach from above): the exponent
+// divided by three from the bits, then two Newton steps. A fifth of libm's cbrt, which was a tenth of
+// the time spent on a small glyph.
+double cube_root(double x) {
+  if (!(x > 0)) return 0;
+  if (!(x < 1e300)) return x;  // infinity, or so large that any count is capped anyway
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = bits / 3 + 0x2A9F7893782DA1CEull;  // a third of the exponent, re-biased
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  y = (2 * y + x / (y * y)) * (1.0 / 3);
+  y = (2 * y + x / (y * y)) * (1.0 / 3);
+  return y * (1 + 1e-6);
+}
+
+// The exact rule at one tolerance, its divisions done once per outline rather than once per curve.
+//
+// The distance factors: with h the inner piece's parameter length and u in [0, 1] along a piece, the
+// deviation is h^2 (b_m (1/12 - u (1 - u) / 2) + h c g(u)) for b_m = B'' at the piece's middle,
+// c = B''' (zero for a quadratic) and |g| <= 1/24; since b_m -+ h c / 2 are B'' at the piece's ends,
+// |b_m| / 12 + h |c| / 24 = (|b_m| + |h c / 2|) / 12 <= sqrt(2) max|B''| / 12.
+class BalancedRule {
+ public:
+  explicit BalancedRule(double tol)
+      : quad_distance_(1 / (12 * tol)), cubic_distance_(std::numbers::sqrt2 / (12 * tol)), area_(1 / (8 * tol * kAreaScalePx)) {}
+
+  // Quadratic: B'' = 2 (P0 - 2 P1 + P2); |B'| <= 2 max |P(k+1) - P(k)| (the hodograph's hull).
+  int pieces(Vec2 p0, Vec2 p1, Vec2 p2) const {
+    const Vec2 d = p0 - 2.0 * p1 + p2, e0 = p1 - p0, e1 = p2 - p1;
+    return count(2 * std::sqrt(dot(d, d)), 2 * std::sqrt(std::max(dot(e0, e0), dot(e1, e1))), quad_distance_);
+  }
+  // Cubic: B'' = 6 ((1 - t) D1 + t D2), largest at an end; |B'| <= 3 max |P(k+1) - P(k)|.
+  int pieces(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3) const {
+    const Vec2 d1 = p0 - 2.0 * p1 + p2, d2 = p1 - 2.0 * p2 + p3, e0 = p1 - p0, e1 = p2 - p1, e2 = p3 - p2;
+    return count(6 * std::sqrt(std::max(dot(d1, d1), dot(d2, d2))),
+                 3 * std::sqrt(std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)})), cubic_distance_);
+  }
+
+ private:
+  // Pieces for a curve with |B''| <= second and |B'| <= first. A curve is never one chord: a chord always
+  // loses area to the same side, and the many tiny curves of a small glyph can put several such losses in
+  // one pixel; two balanced pieces lose none. Each rule asks for pieces of parameter length 1 / by_*;
+  // the inner pieces are 1 / (n - 2 + sqrt(2)).
+  int count(double second, double first, double distance) const {
+    if (second == 0) return 1;
+    const double by_distance = std::sqrt(distance * second);
+    const double by_area = cube_root(second * first * area_);
+    return std::max(2, clamp_pieces(std::max(by_distance, by_area) + 2 - std::numbers::sqrt2));
+  }
+
+  double quad_distance_, cubic_distance_, area_;
+};
+
+// The area-balanced polygon of a quadratic P(t) = P0 + t (B + t A), A = P0 - 2 P1 + P2, B = 2 (P1 - P0),
+// in n pieces: vertex i is P(t_i) - (h^2 / 12) P''(t_i) = P(t_i) - (h^2 / 6) A at t_i = e + (i - 1) h, a
+// quadratic in i with constant second difference 2 A h^2, so two additions per vertex (forward
+// differences, whose rounding grows only linearly in n).
+void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
   reserve_or_throw(out, n);
-  if (mode == FlattenMode::Chords) {
+  if (n > 1) {
+    const Vec2 a = p0 - 2.0 * p1 + p2, b = 2.0 * (p1 - p0);
+    const double h = 1 / (n - 2 + std::numbers::sqrt2), e = h / std::numbers::sqrt2;
+    Vec2 v = p0 + e * (b + e * a) - (h * h / 6) * a;
+    Vec2 step = h * b + ((2 * e + h) * h) * a;
+    const Vec2 step_change = (2 * h * h) * a;
     for (int i = 1; i < n; ++i) {
-      const double t = static_cast<double>(i) / n;
-      out.points.push_back(p0 + t * (c1 + t * (c2 + t * c3)));
+      out.points.push_back(v);
+      v += step;
+      step += step_change;
     }
-  } else if (n > 1) {
+  }
+  out.points.push_back(p2);
+}
+
+// The area-balanced polygon of a cubic P(t) = P0 + t (C + t (B + t A)) in n pieces: vertex i is
+// P(t_i) - (h^2 / 12) P''(t_i), evaluated directly (forward differences of a cubic lose too much to
+// rounding at the largest counts).
+void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, int n, Polygons& out) {
+  reserve_or_throw(out, n);
+  if (n > 1) {
+    const Vec2 a = p3 - p0 + 3.0 * (p1 - p2), b = 3.0 * (p0 - 2.0 * p1 + p2), c = 3.0 * (p1 - p0);
     const double h = 1 / (n - 2 + std::numbers::sqrt2), e = h / std::numbers::sqrt2, shift = h * h / 12;
-    if (c3 == Vec2{}) {
-      // Quadratic: P'' = 2 c2 is constant, so V is a quadratic in t with constant second difference
-      // 2 c2 h^2: two additions per vertex (forward differences; the rounding grows only linearly in n).
-      Vec2 v = p0 + e * (c1 + e * c2) - (2 * shift) * c2;
-      Vec2 step = h * c1 + ((2 * e + h) * h) * c2;
-      const Vec2 step_change = (2 * h * h) * c2;
-      for (int i = 1; i < n; ++i) {
-        out.points.push_back(v);
-        v += step;
-        step += step_change;
-      }
-    } else {
-      for (int i = 1; i < n; ++i) {
-        const double t = e + (i - 1) * h;
-        const Vec2 second = 2.0 * c2 + (6 * t) * c3;  // P''(t)
-        out.points.push_back(p0 + t * (c1 + t * (c2 + t * c3)) - shift * second);
-      }
+    for (int i = 1; i < n; ++i) {
+      const double t = e + (i - 1) * h;
+      const Vec2 second = 2.0 * b + (6 * t) * a;  // P''(t)
+      out.points.push_back(p0 + t * (c + t * (b + t * a)) - shift * second);
     }
+  }
+  out.points.push_back(p3);
+}
+
+// Chords: n pieces with vertices on the curve at t = i / n, from the power basis p0 + t (c1 + t (c2 + t c3)).
+void emit_chords(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 c3, Vec2 end, int n, Polygons& out) {
+  reserve_or_throw(out, n);
+  for (int i = 1; i < n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    out.points.push_back(p0 + t * (c1 + t * (c2 + t * c3)));
   }
   out.points.push_back(end);
 }
@@ -159,42 +229,6 @@ int pieces_for(const CubicBezier& c, double tol) {
   return clamp_pieces(std::sqrt(3 * std::sqrt(std::max(dot(d1, d1), dot(d2, d2))) / (4 * tol)));
 }
 
-namespace {
-
-// x^(1/3) for x >= 0 (0 for NaN), at most 2e-6 above the true root and never below it (checked on 10^7
-// random x over 10^-260 .. 10^260; Newton's steps for a cube root approach from above):
-// the exponent divided by three from the bits, then two Newton steps. A fifth of libm's cbrt, which was
-// a tenth of the time spent on a small glyph.
-double cube_root(double x) {
-  if (!(x > 0)) return 0;
-  if (!(x < 1e300)) return x;  // infinity, or so large that any count is capped anyway
-  std::uint64_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  bits = bits / 3 + 0x2A9F7893782DA1CEull;  // a third of the exponent, re-biased
-  double y;
-  std::memcpy(&y, &bits, sizeof y);
-  y = (2 * y + x / (y * y)) * (1.0 / 3);
-  y = (2 * y + x / (y * y)) * (1.0 / 3);
-  return y * (1 + 1e-6);
-}
-
-// Pieces of the area-balanced polygon for a curve with |B''| <= second and |B'| <= first (flatten.hpp).
-// The distance factor: with h the inner piece's parameter length and u in [0, 1] along a piece, the
-// deviation is h^2 (b_m (1/12 - u (1 - u) / 2) + h c g(u)) for b_m = B'' at the piece's middle,
-// c = B''' (zero for a quadratic) and |g| <= 1/24; since b_m -+ h c / 2 are B'' at the piece's ends,
-// |b_m| / 12 + h |c| / 24 = (|b_m| + |h c / 2|) / 12 <= sqrt(2) max|B''| / 12.
-int balanced_pieces(double second, double first, double tol, double distance_factor) {
-  const double by_distance = std::sqrt(distance_factor * second / tol);
-  const double by_area = cube_root(second * first / (8 * tol * kAreaScalePx));
-  // A curve is never one chord: a chord always loses area to the same side, and the many tiny curves of
-  // a small glyph can put several such losses in one pixel. Two balanced pieces lose none.
-  // Each rule asks for pieces of parameter length 1 / by_*; the inner pieces are 1 / (n - 2 + sqrt(2)).
-  if (second == 0) return 1;
-  return std::max(2, clamp_pieces(std::max(by_distance, by_area) + 2 - std::numbers::sqrt2));
-}
-
-}  // namespace
-
 const char* name_of(FlattenMode mode) {
   switch (mode) {
     case FlattenMode::Exact: return "exact";
@@ -213,25 +247,19 @@ std::string describe(const Flattening& how) {
 
 int pieces_of(const Segment& s, const Flattening& how) {
   if (s.kind == SegmentKind::Line) return 1;
-  if (s.kind == SegmentKind::Quad) {
-    if (how.mode == FlattenMode::Chords) return pieces_for(s.quad(), how.tolerance_px);
-    const Vec2 d = s.p[0] - 2.0 * s.p[1] + s.p[2], e0 = s.p[1] - s.p[0], e1 = s.p[2] - s.p[1];
-    return balanced_pieces(2 * std::sqrt(dot(d, d)), 2 * std::sqrt(std::max(dot(e0, e0), dot(e1, e1))), how.tolerance_px, 1.0 / 12);
-  }
-  if (how.mode == FlattenMode::Chords) return pieces_for(s.cubic(), how.tolerance_px);
-  const Vec2 d1 = s.p[0] - 2.0 * s.p[1] + s.p[2], d2 = s.p[1] - 2.0 * s.p[2] + s.p[3];
-  const Vec2 e0 = s.p[1] - s.p[0], e1 = s.p[2] - s.p[1], e2 = s.p[3] - s.p[2];
-  return balanced_pieces(6 * std::sqrt(std::max(dot(d1, d1), dot(d2, d2))),
-                         3 * std::sqrt(std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)})), how.tolerance_px,
-                         std::numbers::sqrt2 / 12);
+  const bool quad = s.kind == SegmentKind::Quad;
+  if (how.mode == FlattenMode::Chords) return quad ? pieces_for(s.quad(), how.tolerance_px) : pieces_for(s.cubic(), how.tolerance_px);
+  const BalancedRule rule(how.tolerance_px);
+  return quad ? rule.pieces(s.p[0], s.p[1], s.p[2]) : rule.pieces(s.p[0], s.p[1], s.p[2], s.p[3]);
 }
 
 void flatten(const Outline& outline, double tol, Polygons& out) { flatten(outline, Flattening{FlattenMode::Exact, tol}, out); }
 
 void flatten(const Outline& outline, const Flattening& how, Polygons& out) {
-  const bool like_freetype = how.mode == FlattenMode::FreeType;
+  const FlattenMode mode = how.mode;
   const double tol = how.tolerance_px;
-  if (!like_freetype) check_tolerance(tol);
+  if (mode != FlattenMode::FreeType) check_tolerance(tol);
+  const BalancedRule rule(mode == FlattenMode::Exact ? tol : kDefaultTolerancePx);
   out.clear();
   for (std::size_t c = 0; c < outline.contour_count(); ++c) {
     const std::span<const Segment> segments = outline.contour(c);
@@ -240,34 +268,29 @@ void flatten(const Outline& outline, const Flattening& how, Polygons& out) {
     reserve_or_throw(out, 1);
     out.points.push_back(segments.front().start());
     for (const Segment& s : segments) {
+      const Vec2* p = s.p;
       switch (s.kind) {
         case SegmentKind::Line:
           reserve_or_throw(out, 1);
-          out.points.push_back(s.p[1]);
+          out.points.push_back(p[1]);
           break;
-        case SegmentKind::Quad: {
-          if (like_freetype) {
+        case SegmentKind::Quad:
+          if (mode == FlattenMode::Exact)
+            emit_balanced(p[0], p[1], p[2], rule.pieces(p[0], p[1], p[2]), out);
+          else if (mode == FlattenMode::FreeType)
             flatten_quad_like_freetype(s, out);
-            break;
-          }
-          // Power basis P(t) = P0 + t (B + t A), A = P0 - 2 P1 + P2, B = 2 (P1 - P0).
-          const Vec2 a = s.p[0] - 2.0 * s.p[1] + s.p[2];
-          const Vec2 b = 2.0 * (s.p[1] - s.p[0]);
-          emit(s.p[0], b, a, Vec2{}, s.p[2], pieces_of(s, how), how.mode, out);
+          else  // power basis P0 + t (2 (P1 - P0) + t (P0 - 2 P1 + P2))
+            emit_chords(p[0], 2.0 * (p[1] - p[0]), p[0] - 2.0 * p[1] + p[2], Vec2{}, p[2], pieces_for(s.quad(), tol), out);
           break;
-        }
-        case SegmentKind::Cubic: {
-          if (like_freetype) {
+        case SegmentKind::Cubic:
+          if (mode == FlattenMode::Exact)
+            emit_balanced(p[0], p[1], p[2], p[3], rule.pieces(p[0], p[1], p[2], p[3]), out);
+          else if (mode == FlattenMode::FreeType)
             flatten_cubic_like_freetype(s, out);
-            break;
-          }
-          // Power basis P(t) = P0 + t (C + t (B + t A)).
-          const Vec2 a = s.p[3] - s.p[0] + 3.0 * (s.p[1] - s.p[2]);
-          const Vec2 b = 3.0 * (s.p[0] - 2.0 * s.p[1] + s.p[2]);
-          const Vec2 cc = 3.0 * (s.p[1] - s.p[0]);
-          emit(s.p[0], cc, b, a, s.p[3], pieces_of(s, how), how.mode, out);
+          else  // power basis P0 + t (3 (P1 - P0) + t (3 (P0 - 2 P1 + P2) + t (P3 - P0 + 3 (P1 - P2))))
+            emit_chords(p[0], 3.0 * (p[1] - p[0]), 3.0 * (p[0] - 2.0 * p[1] + p[2]), p[3] - p[0] + 3.0 * (p[1] - p[2]), p[3],
+                        pieces_for(s.cubic(), tol), out);
           break;
-        }
       }
     }
     if (out.points.size() - first < 3) {  // a point or a back-and-forth line encloses nothing
