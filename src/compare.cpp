@@ -82,12 +82,12 @@ void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const
   thread_local Renderer renderer;
   convert_outline(ft, place, outline);
   if (options.fill) outline.fill_rule = *options.fill;
-  out.ours.reset(place.width, place.height);
+  out.ours.resize(place.width, place.height);
   renderer.render(outline, options.flattening, out.ours);
   out.freetype.reset(place.width, place.height);
   freetype_render(font.library(), ft, place.origin, options.fill, out.freetype);
   if (options.truth) {
-    out.truth.reset(place.width, place.height);
+    out.truth.resize(place.width, place.height);
     renderer.render(outline, Flattening{FlattenMode::Chords, kTruthTolerancePx}, out.truth);
   }
 }

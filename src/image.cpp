@@ -28,6 +28,13 @@ void GrayImage::reset(int width, int height) {
   pixels_.assign(static_cast<std::size_t>(width) * height, 0);
 }
 
+void GrayImage::resize(int width, int height) {
+  check_canvas_size(width, height);
+  width_ = width;
+  height_ = height;
+  pixels_.resize(static_cast<std::size_t>(width) * height);
+}
+
 RgbaImage::RgbaImage(int width, int height, Rgba fill) : width_(width), height_(height) {
   check_canvas_size(width, height);
   pixels_.assign(static_cast<std::size_t>(width) * height, fill);

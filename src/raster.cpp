@@ -347,14 +347,14 @@ Rect checked_bounds(std::span<const Vec2> points) {
 
 }  // namespace
 
-void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas) {
+PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas) {
   const Rect box = checked_bounds(polygons.points);
-  if (box.empty()) return;
+  if (box.empty()) return {};
   const int rx0 = std::max(0, static_cast<int>(std::floor(box.x0)));
   const int rx1 = std::min(canvas.width(), static_cast<int>(std::ceil(box.x1)));
   const int ry0 = std::max(0, static_cast<int>(std::floor(box.y0)));
   const int ry1 = std::min(canvas.height(), static_cast<int>(std::ceil(box.y1)));
-  if (rx0 >= rx1 || ry0 >= ry1) return;
+  if (rx0 >= rx1 || ry0 >= ry1) return {};
 
   width_ = rx1 - rx0;
   stride_ = (width_ + 2 + kChunkCells - 1) / kChunkCells * kChunkCells;
@@ -384,7 +384,7 @@ void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas
       }
     }
     resolve(rule, canvas, rx0, ry0);
-    return;
+    return {rx0, ry0, rx1, ry1};
   }
 
   for (int band_y = ry0; band_y < ry1; band_y += band_rows) {
@@ -400,11 +400,25 @@ void Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas
     }
     resolve(rule, canvas, rx0, band_y);
   }
+  return {rx0, ry0, rx1, ry1};
 }
 
 void Renderer::render(const Outline& outline, const Flattening& how, GrayImage& canvas) {
   flatten(outline, how, polygons_);
-  rasterizer_.fill(polygons_, outline.fill_rule, canvas);
+  const PixelBox box = rasterizer_.fill(polygons_, outline.fill_rule, canvas);
+  // Every other pixel is blank: written here once, so that the canvas needs no clearing beforehand.
+  const int w = canvas.width(), h = canvas.height();
+  if (box.empty()) {
+    canvas.fill(0);
+    return;
+  }
+  if (box.y0 > 0) std::memset(canvas.row(0), 0, static_cast<std::size_t>(box.y0) * w);
+  if (box.x0 > 0 || box.x1 < w)  // usually not: a glyph's canvas is its box
+    for (int y = box.y0; y < box.y1; ++y) {
+      std::fill(canvas.row(y), canvas.row(y) + box.x0, 0);
+      std::fill(canvas.row(y) + box.x1, canvas.row(y) + w, 0);
+    }
+  if (box.y1 < h) std::memset(canvas.row(box.y1), 0, static_cast<std::size_t>(h - box.y1) * w);
 }
 
 }  // namespace glyphscan

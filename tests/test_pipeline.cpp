@@ -1,6 +1,7 @@
 // The whole pipeline against FreeType's rasterizer: every glyph of both bundled fonts, same outline, same
 // grid. Differences on curves come from FreeType's coarse flattening (conics to 1/16 px, cubics to about
 // 1/6 px), not from our filler; on straight edges the two agree within a level or so.
+#include <algorithm>
 #include <doctest/doctest.h>
 
 #include "glyphscan/compare.hpp"
@@ -113,5 +114,22 @@ TEST_CASE("FreeType-matching flattening reproduces FreeType within 2 levels on e
       MESSAGE(std::string(file) << " " << px << " px, --flatten freetype: max " << a.max_diff);
       CHECK(a.max_diff <= 2);
     }
+  }
+}
+
+TEST_CASE("the renderer writes every pixel: a dirty canvas gives what a cleared one gives") {
+  Font font = Font::open(test::font_path(test::kDejaVu));
+  font.set_pixel_size(24);
+  Outline outline;
+  Renderer renderer;
+  for (char32_t c : {U'g', U'.', U' ', U'W'}) {
+    FT_Outline& ft = font.load_outline(font.glyph_index(c));
+    Placement place = fit_canvas(ft, 3);
+    convert_outline(ft, place, outline);
+    GrayImage clean(place.width, place.height), dirty(place.width, place.height, 77);
+    renderer.render(outline, Flattening{}, clean);
+    renderer.render(outline, Flattening{}, dirty);
+    CHECK(std::equal(clean.pixels().begin(), clean.pixels().end(), dirty.pixels().begin()));
+    CHECK(clean.at(0, 0) == 0);
   }
 }

@@ -31,6 +31,9 @@ class GrayImage {
   void fill(std::uint8_t v);
   // Becomes a cleared width x height image, reusing the storage it has (no allocation when it fits).
   void reset(int width, int height);
+  // Becomes a width x height image whose pixels are unspecified, for a writer of every pixel (Renderer):
+  // reset without the clearing.
+  void resize(int width, int height);
 
  private:
   int width_ = 0;

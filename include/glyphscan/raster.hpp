@@ -26,13 +26,19 @@ void resolve_cells_scalar(float* cells, int n, float& sum, FillRule rule, std::u
 // The level of a running total under `rule`: round(255 min(|a|, 1)) for non-zero, |a| folded mod 2 for even-odd.
 std::uint8_t coverage_level(float sum, FillRule rule);
 
+// Pixels [x0, x1) x [y0, y1) of a canvas.
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
 class Rasterizer {
  public:
   // Fills `polygons` with `rule` into `canvas`: every pixel of the polygons' bounding box clipped to the
-  // canvas is overwritten with its coverage; pixels outside that box are left as they are. Geometry off
-  // the canvas is clipped without losing winding. Throws Error for a non-finite coordinate or one beyond
-  // kMaxCoordinatePx. Allocates only when a box is larger than any before it.
-  void fill(const Polygons& polygons, FillRule rule, GrayImage& canvas);
+  // canvas is overwritten with its coverage, and that box is returned; pixels outside it are left as they
+  // are. Geometry off the canvas is clipped without losing winding. Throws Error for a non-finite
+  // coordinate or one beyond kMaxCoordinatePx. Allocates only when a box is larger than any before it.
+  PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas);
 
  private:
   void deposit_line(double x0, double y0, double x1, double y1);
@@ -57,6 +63,7 @@ class Rasterizer {
 // outline conversion. Not thread-safe; use one per thread.
 class Renderer {
  public:
+  // Writes every pixel of `canvas` (the outline's coverage, 0 elsewhere): it needs no clearing first.
   void render(const Outline& outline, const Flattening& how, GrayImage& canvas);
   void render(const Outline& outline, double tolerance_px, GrayImage& canvas) {
     render(outline, Flattening{FlattenMode::Exact, tolerance_px}, canvas);

@@ -97,7 +97,7 @@ int run_bench(std::span<const std::string> argv) {
       auto t0 = Clock::now();
       if (run_ours)
         for (LoadedGlyph& g : glyphs) {
-          canvas.reset(g.place.width, g.place.height);
+          canvas.resize(g.place.width, g.place.height);  // the renderer writes every pixel: no clearing
           convert_outline(g.outline, g.place, outline);
           renderer.render(outline, flattening, canvas);
         }
