@@ -217,6 +217,64 @@ inline void fill_level(std::uint8_t* out, int n, std::uint8_t level) {
   for (; n > 0; --n) *out++ = level;
 }
 
+#if defined(__SSE2__)
+// Four cells: an in-register prefix sum (two shifted adds) plus the running total, then the fill rule and
+// the conversion to levels, the same operations as level_of. Returns the four levels as 32-bit lanes and
+// leaves the cells zero.
+inline __m128i resolve4(float* cells, __m128& running, FillRule rule) {
+  const __m128 sign = _mm_set1_ps(-0.0f), one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f), half = _mm_set1_ps(0.5f),
+               scale = _mm_set1_ps(255.0f);
+  __m128 v = _mm_loadu_ps(cells);
+  v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 4)));
+  v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
+  v = _mm_add_ps(v, running);
+  running = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
+  _mm_storeu_ps(cells, _mm_setzero_ps());
+  __m128 a = _mm_andnot_ps(sign, v);
+  if (rule == FillRule::NonZero) {
+    a = _mm_min_ps(a, one);
+  } else {  // a - 2 floor(a / 2), then fold above 1 (truncation is floor for a >= 0)
+    a = _mm_sub_ps(a, _mm_mul_ps(two, _mm_cvtepi32_ps(_mm_cvttps_epi32(_mm_mul_ps(a, half)))));
+    a = _mm_min_ps(a, _mm_sub_ps(two, a));
+  }
+  return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(a, scale), half));
+}
+
+// Eight cells to eight levels: the two halves share the packing.
+inline void resolve8(float* cells, __m128& running, FillRule rule, std::uint8_t* out) {
+  const __m128i lo = resolve4(cells, running, rule), hi = resolve4(cells + 4, running, rule);
+  const __m128i q = _mm_packs_epi32(lo, hi);
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(q, q));
+}
+
+inline int packed_levels(__m128i q) {
+  q = _mm_packs_epi32(q, q);
+  return _mm_cvtsi128_si32(_mm_packus_epi16(q, q));
+}
+#endif
+
+// Like resolve_cells, but the cells may be read (and are cleared) up to n rounded up to four: the row's
+// spare cells after the region, so that no pixel takes the scalar path.
+inline void resolve_cells_padded(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
+#if defined(__SSE2__)
+  __m128 running = _mm_set1_ps(sum);
+  int x = 0;
+  for (; x + 8 <= n; x += 8) resolve8(cells + x, running, rule, out + x);
+  for (; x < n; x += 4) {
+    const int packed = packed_levels(resolve4(cells + x, running, rule));
+    if (x + 4 <= n) {
+      std::memcpy(out + x, &packed, 4);
+    } else {
+      for (int k = 0; k < n - x; ++k) out[x + k] = static_cast<std::uint8_t>(packed >> (8 * k));
+    }
+  }
+  sum = _mm_cvtss_f32(running);
+#else
+  resolve_cells_scalar(cells, n, sum, rule, out);
+  for (int x = n; x % 4; ++x) cells[x] = 0;
+#endif
+}
+
 }  // namespace
 
 std::uint8_t coverage_level(float sum, FillRule rule) { return level_of(sum, rule); }
@@ -229,34 +287,11 @@ void resolve_cells_scalar(float* cells, int n, float& sum, FillRule rule, std::u
   }
 }
 
-// Four cells at a time: an in-register prefix sum (two shifted adds) plus the running total, then the fill
-// rule and the conversion to levels, the same operations as coverage_level; the scalar loop takes the tail.
 void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
   int x = 0;
 #if defined(__SSE2__)
-  const __m128 sign = _mm_set1_ps(-0.0f), one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f), half = _mm_set1_ps(0.5f),
-               scale = _mm_set1_ps(255.0f), zero = _mm_setzero_ps();
   __m128 running = _mm_set1_ps(sum);
-  for (; x + 4 <= n; x += 4) {
-    __m128 v = _mm_loadu_ps(cells + x);
-    v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 4)));
-    v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
-    v = _mm_add_ps(v, running);
-    running = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
-    _mm_storeu_ps(cells + x, zero);
-    __m128 a = _mm_andnot_ps(sign, v);
-    if (rule == FillRule::NonZero) {
-      a = _mm_min_ps(a, one);
-    } else {  // a - 2 floor(a / 2), then fold above 1 (truncation is floor for a >= 0)
-      a = _mm_sub_ps(a, _mm_mul_ps(two, _mm_cvtepi32_ps(_mm_cvttps_epi32(_mm_mul_ps(a, half)))));
-      a = _mm_min_ps(a, _mm_sub_ps(two, a));
-    }
-    __m128i q = _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(a, scale), half));
-    q = _mm_packs_epi32(q, q);
-    q = _mm_packus_epi16(q, q);
-    const int packed = _mm_cvtsi128_si32(q);
-    std::memcpy(out + x, &packed, 4);
-  }
+  for (; x + 8 <= n; x += 8) resolve8(cells + x, running, rule, out + x);
   sum = _mm_cvtss_f32(running);
 #endif
   resolve_cells_scalar(cells + x, n - x, sum, rule, out + x);
@@ -270,7 +305,7 @@ void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
     for (int row = 0; row < rows_; ++row) {
       float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
       float sum = 0;
-      resolve_cells(cell, width_, sum, rule, canvas.row(y0 + row) + x0);
+      resolve_cells_padded(cell, width_, sum, rule, canvas.row(y0 + row) + x0);
       cell[width_] = 0;
       cell[width_ + 1] = 0;
     }
@@ -293,7 +328,7 @@ void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
         const int visible_end = std::min(end, width_);
         if (begin < width_) {
           fill_level(out + x, begin - x, level_of(sum, rule));
-          resolve_cells(cell + begin, visible_end - begin, sum, rule, out + begin);
+          resolve_cells_padded(cell + begin, visible_end - begin, sum, rule, out + begin);
           x = visible_end;
         }
         // The spare cells right of the region hold remainders that no pixel shows.

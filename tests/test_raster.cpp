@@ -236,3 +236,30 @@ TEST_CASE("regression (fuzz_outline): a nearly horizontal edge clipped at the ba
   CHECK(t.at(4, 2) == 255);
   CHECK(t.at(2, 2) == 0);
 }
+
+TEST_CASE("differential: the SSE2 resolve gives the scalar reference's levels, cells and running sums") {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<float> delta(-1.5f, 1.5f);
+  for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
+    for (int n = 0; n <= 41; ++n) {
+      for (int trial = 0; trial < 50; ++trial) {
+        std::vector<float> a(n), b;
+        for (float& v : a) v = delta(rng);
+        b = a;
+        std::vector<std::uint8_t> out_a(n), out_b(n);
+        float sum_a = delta(rng), sum_b = sum_a;
+        resolve_cells(a.data(), n, sum_a, rule, out_a.data());
+        resolve_cells_scalar(b.data(), n, sum_b, rule, out_b.data());
+        // Summation order differs (a prefix sum in registers), so a level may differ by one where the
+        // area sits on a rounding boundary; sums agree to float rounding.
+        for (int i = 0; i < n; ++i) CHECK(std::abs(out_a[i] - out_b[i]) <= 1);
+        CHECK(sum_a == doctest::Approx(sum_b).epsilon(1e-5));
+        for (int i = 0; i < n; ++i) CHECK(a[i] == 0.0f);
+      }
+    }
+  }
+  CHECK(coverage_level(0.5f, FillRule::NonZero) == 128);
+  CHECK(coverage_level(-1.25f, FillRule::NonZero) == 255);
+  CHECK(coverage_level(1.5f, FillRule::EvenOdd) == 128);
+  CHECK(coverage_level(2.0f, FillRule::EvenOdd) == 0);
+}
