@@ -123,6 +123,25 @@ double cube_root(double x) {
   return y * (1 + 1e-6);
 }
 
+// Parameter length of the inner pieces of n, 1 / (n - 2 + sqrt(2)), and its inverse squared, tabulated
+// for the small counts of most curves: divisions and roots are long-latency steps on a curve's critical
+// path, which at small sizes is most of a glyph's.
+constexpr int kTabulatedPieces = 12;
+struct PieceTable {
+  double inner[kTabulatedPieces + 1] = {};          // h
+  double inverse_squared[kTabulatedPieces + 1] = {};  // 1 / h^2
+  constexpr PieceTable() {
+    for (int n = 2; n <= kTabulatedPieces; ++n) {
+      const double m = n - 2 + std::numbers::sqrt2;
+      inner[n] = 1 / m;
+      inverse_squared[n] = m * m;
+    }
+  }
+};
+constexpr PieceTable kPieces;
+
+double inner_piece(int n) { return n <= kTabulatedPieces ? kPieces.inner[n] : 1 / (n - 2 + std::numbers::sqrt2); }
+
 // The exact rule at one tolerance, its divisions done once per outline rather than once per curve.
 //
 // The distance factors: with h the inner piece's parameter length and u in [0, 1] along a piece, the
@@ -137,25 +156,29 @@ class BalancedRule {
   // Quadratic: B'' = 2 (P0 - 2 P1 + P2); |B'| <= 2 max |P(k+1) - P(k)| (the hodograph's hull).
   int pieces(Vec2 p0, Vec2 p1, Vec2 p2) const {
     const Vec2 d = p0 - 2.0 * p1 + p2, e0 = p1 - p0, e1 = p2 - p1;
-    return count(2 * std::sqrt(dot(d, d)), 2 * std::sqrt(std::max(dot(e0, e0), dot(e1, e1))), quad_distance_);
+    return count(4 * dot(d, d), 4 * std::max(dot(e0, e0), dot(e1, e1)), quad_distance_);
   }
   // Cubic: B'' = 6 ((1 - t) D1 + t D2), largest at an end; |B'| <= 3 max |P(k+1) - P(k)|.
   int pieces(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3) const {
     const Vec2 d1 = p0 - 2.0 * p1 + p2, d2 = p1 - 2.0 * p2 + p3, e0 = p1 - p0, e1 = p2 - p1, e2 = p3 - p2;
-    return count(6 * std::sqrt(std::max(dot(d1, d1), dot(d2, d2))),
-                 3 * std::sqrt(std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)})), cubic_distance_);
+    return count(36 * std::max(dot(d1, d1), dot(d2, d2)), 9 * std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)}), cubic_distance_);
   }
 
  private:
-  // Pieces for a curve with |B''| <= second and |B'| <= first. A curve is never one chord: a chord always
-  // loses area to the same side, and the many tiny curves of a small glyph can put several such losses in
-  // one pixel; two balanced pieces lose none. Each rule asks for pieces of parameter length 1 / by_*;
-  // the inner pieces are 1 / (n - 2 + sqrt(2)).
-  int count(double second, double first, double distance) const {
-    if (second == 0) return 1;
-    const double by_distance = std::sqrt(distance * second);
-    const double by_area = cube_root(second * first * area_);
-    return std::max(2, clamp_pieces(std::max(by_distance, by_area) + 2 - std::numbers::sqrt2));
+  // Pieces for a curve with |B''|^2 <= second2 and |B'|^2 <= first2: the smallest n whose inner pieces,
+  // of parameter length h = 1 / (n - 2 + sqrt(2)), meet both rules, distance c |B''| h^2 <= 1 and area
+  // |B''| |B'| h^3 / (8 tol kAreaScalePx) <= 1, compared squared so that small counts need no root.
+  // A curve is never one chord: a chord always loses area to the same side, and the many tiny curves of
+  // a small glyph can put several such losses in one pixel; two balanced pieces lose none.
+  int count(double second2, double first2, double distance) const {
+    if (second2 == 0) return 1;
+    const double by_distance4 = distance * distance * second2, by_area6 = second2 * first2 * area_ * area_;
+    for (int n = 2; n <= kTabulatedPieces; ++n) {
+      const double m2 = kPieces.inverse_squared[n];
+      if (m2 * m2 >= by_distance4 && m2 * m2 * m2 >= by_area6) return n;
+    }
+    const double by_distance = std::sqrt(std::sqrt(by_distance4)), by_area = cube_root(std::sqrt(by_area6));
+    return std::max(kTabulatedPieces + 1, clamp_pieces(std::max(by_distance, by_area) + 2 - std::numbers::sqrt2));
   }
 
   double quad_distance_, cubic_distance_, area_;
@@ -169,7 +192,7 @@ void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
   reserve_or_throw(out, n);
   if (n > 1) {
     const Vec2 a = p0 - 2.0 * p1 + p2, b = 2.0 * (p1 - p0);
-    const double h = 1 / (n - 2 + std::numbers::sqrt2), e = h / std::numbers::sqrt2;
+    const double h = inner_piece(n), e = h / std::numbers::sqrt2;
     Vec2 v = p0 + e * (b + e * a) - (h * h / 6) * a;
     Vec2 step = h * b + ((2 * e + h) * h) * a;
     const Vec2 step_change = (2 * h * h) * a;
@@ -189,7 +212,7 @@ void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, int n, Polygons& out) {
   reserve_or_throw(out, n);
   if (n > 1) {
     const Vec2 a = p3 - p0 + 3.0 * (p1 - p2), b = 3.0 * (p0 - 2.0 * p1 + p2), c = 3.0 * (p1 - p0);
-    const double h = 1 / (n - 2 + std::numbers::sqrt2), e = h / std::numbers::sqrt2, shift = h * h / 12;
+    const double h = inner_piece(n), e = h / std::numbers::sqrt2, shift = h * h / 12;
     for (int i = 1; i < n; ++i) {
       const double t = e + (i - 1) * h;
       const Vec2 second = 2.0 * b + (6 * t) * a;  // P''(t)
