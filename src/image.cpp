@@ -19,20 +19,19 @@ GrayImage::GrayImage(int width, int height, std::uint8_t fill) : width_(width), 
   pixels_.assign(static_cast<std::size_t>(width) * height, fill);
 }
 
-void GrayImage::fill(std::uint8_t v) { std::fill(pixels_.begin(), pixels_.end(), v); }
+void GrayImage::fill(std::uint8_t v) { std::fill_n(pixels_.begin(), pixel_count(), v); }
 
 void GrayImage::reset(int width, int height) {
-  check_canvas_size(width, height);
-  width_ = width;
-  height_ = height;
-  pixels_.assign(static_cast<std::size_t>(width) * height, 0);
+  resize(width, height);
+  fill(0);
 }
 
+// Growing only: a vector's resize would clear what it adds, and then shrink on the next smaller glyph.
 void GrayImage::resize(int width, int height) {
   check_canvas_size(width, height);
   width_ = width;
   height_ = height;
-  pixels_.resize(static_cast<std::size_t>(width) * height);
+  if (pixels_.size() < pixel_count()) pixels_.resize(pixel_count());
 }
 
 RgbaImage::RgbaImage(int width, int height, Rgba fill) : width_(width), height_(height) {

@@ -26,8 +26,8 @@ class GrayImage {
   std::uint8_t at(int x, int y) const { return pixels_[static_cast<std::size_t>(y) * width_ + x]; }
   std::uint8_t* row(int y) { return pixels_.data() + static_cast<std::size_t>(y) * width_; }
   const std::uint8_t* row(int y) const { return pixels_.data() + static_cast<std::size_t>(y) * width_; }
-  std::span<std::uint8_t> pixels() { return pixels_; }
-  std::span<const std::uint8_t> pixels() const { return pixels_; }
+  std::span<std::uint8_t> pixels() { return {pixels_.data(), pixel_count()}; }
+  std::span<const std::uint8_t> pixels() const { return {pixels_.data(), pixel_count()}; }
   void fill(std::uint8_t v);
   // Becomes a cleared width x height image, reusing the storage it has (no allocation when it fits).
   void reset(int width, int height);
@@ -36,9 +36,11 @@ class GrayImage {
   void resize(int width, int height);
 
  private:
+  std::size_t pixel_count() const { return static_cast<std::size_t>(width_) * height_; }
+
   int width_ = 0;
   int height_ = 0;
-  std::vector<std::uint8_t> pixels_;
+  std::vector<std::uint8_t> pixels_;  // at least width_ x height_; reset and resize only ever grow it
 };
 
 struct Rgba {
