@@ -206,15 +206,27 @@ inline std::uint8_t level_of(float sum, FillRule rule) {
   return static_cast<std::uint8_t>(a * 255.0f + 0.5f);
 }
 
-// n bytes of `level` from out: a short gap between touched chunks is a few word stores, not a libc call.
+// n bytes of `level` from out: the gaps between touched chunks, a few wide stores each (the last one
+// overlapping the one before rather than a byte loop), not a libc call.
 inline void fill_level(std::uint8_t* out, int n, std::uint8_t level) {
-  if (n >= 64) {
-    std::memset(out, level, static_cast<std::size_t>(n));
+#if defined(__SSE2__)
+  if (n >= 16) {
+    const __m128i v = _mm_set1_epi8(static_cast<char>(level));
+    for (int x = 0; x + 16 < n; x += 16) _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), v);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + n - 16), v);
     return;
   }
+#endif
   const std::uint64_t word = 0x0101010101010101ull * level;
-  for (; n >= 8; n -= 8, out += 8) std::memcpy(out, &word, 8);
-  for (; n > 0; --n) *out++ = level;
+  if (n >= 8) {
+    for (int x = 0; x + 8 < n; x += 8) std::memcpy(out + x, &word, 8);
+    std::memcpy(out + n - 8, &word, 8);
+  } else if (n >= 4) {
+    std::memcpy(out, &word, 4);
+    std::memcpy(out + n - 4, &word, 4);
+  } else {
+    for (int x = 0; x < n; ++x) out[x] = level;
+  }
 }
 
 #if defined(__SSE2__)
