@@ -106,7 +106,7 @@ int run_bench(std::span<const std::string> argv) {
       if (r == reps - 1) steady_allocations = allocation_count() - allocations_before;
       if (run_ft)
         for (LoadedGlyph& g : glyphs) {
-          canvas.reset(g.place.width, g.place.height);
+          canvas.resize(g.place.width, g.place.height);  // freetype_render clears it: the one clear FreeType needs
           freetype_render(font.library(), g.outline, g.place.origin, std::nullopt, canvas);
         }
       auto t2 = Clock::now();
