@@ -41,7 +41,7 @@ bool write_png_stream(std::FILE* f, int width, int height, int color_type, const
   png_init_io(png, f);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, color_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // Level 1 with the Sub filter: coverage images compress almost as well as at level 6, several times faster.
+  // Level 1: coverage images compress almost as well as at level 6, several times faster.
   png_set_compression_level(png, 1);
   if (palette) {
     png_color colours[256];
@@ -53,7 +53,9 @@ bool write_png_stream(std::FILE* f, int width, int height, int color_type, const
     png_set_PLTE(png, info, colours, 256);
     png_set_tRNS(png, info, alpha, 256, nullptr);
   }
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  // Palette indices are labels, not intensities: no filter (as the PNG spec advises) compresses them 8%
+  // smaller than Sub, at the same speed (100 KB of text at 16 px: 3.66 MB against 3.96 MB).
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, palette ? PNG_FILTER_NONE : PNG_FILTER_SUB);
   png_write_info(png, info);
   for (int y = 0; y < height; ++y) png_write_row(png, pixels + static_cast<std::size_t>(y) * stride);
   png_write_end(png, info);
