@@ -39,9 +39,9 @@ class Outline {
 
   // Builder: move_to starts a contour; each *_to appends a segment from the current point.
   void move_to(Vec2 p);
-  void line_to(Vec2 p) { append(SegmentKind::Line, p, {}, {}); }
-  void quad_to(Vec2 c, Vec2 p) { append(SegmentKind::Quad, c, p, {}); }
-  void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) { append(SegmentKind::Cubic, c1, c2, p); }
+  void line_to(Vec2 p) { append(SegmentKind::Line, p, {}, {}, p); }
+  void quad_to(Vec2 c, Vec2 p) { append(SegmentKind::Quad, c, p, {}, p); }
+  void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) { append(SegmentKind::Cubic, c1, c2, p, p); }
 
   void clear();
   bool empty() const { return segments_.empty(); }
@@ -62,14 +62,14 @@ class Outline {
   // Inline: converting a glyph is mostly appending segments. A segment before any move_to starts a
   // contour at the current point (the origin at first): forgiving builders keep them simple and the
   // result well defined.
-  void append(SegmentKind kind, Vec2 a, Vec2 b, Vec2 c) {
-    if (contour_ends_.empty()) {
+  void append(SegmentKind kind, Vec2 a, Vec2 b, Vec2 c, Vec2 end) {
+    if (contour_ends_.empty()) [[unlikely]] {
       contour_ends_.push_back(0);
       starts_.push_back(current_);
     }
     segments_.push_back(Segment{kind, {current_, a, b, c}});
-    contour_ends_.back() = static_cast<std::uint32_t>(segments_.size());
-    current_ = segments_.back().end();
+    ++contour_ends_.back();  // the segment joins the last contour
+    current_ = end;
   }
 
   std::vector<Segment> segments_;
