@@ -206,17 +206,18 @@ void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
 }
 
 // The area-balanced polygon of a cubic P(t) = P0 + t (C + t (B + t A)) in n pieces: vertex i is
-// P(t_i) - (h^2 / 12) P''(t_i), evaluated directly (forward differences of a cubic lose too much to
-// rounding at the largest counts).
+// V(t_i) = P(t_i) - s P''(t_i), s = h^2 / 12, P'' = 2 B + 6 A t, itself a cubic in t,
+// (P0 - 2 s B) + t ((C - 6 s A) + t (B + t A)), evaluated directly at each t_i (forward differences of a
+// cubic lose too much to rounding at the largest counts).
 void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, int n, Polygons& out) {
   reserve_or_throw(out, n);
   if (n > 1) {
     const Vec2 a = p3 - p0 + 3.0 * (p1 - p2), b = 3.0 * (p0 - 2.0 * p1 + p2), c = 3.0 * (p1 - p0);
     const double h = inner_piece(n), e = h / std::numbers::sqrt2, shift = h * h / 12;
+    const Vec2 k0 = p0 - (2 * shift) * b, k1 = c - (6 * shift) * a;
     for (int i = 1; i < n; ++i) {
       const double t = e + (i - 1) * h;
-      const Vec2 second = 2.0 * b + (6 * t) * a;  // P''(t)
-      out.points.push_back(p0 + t * (c + t * (b + t * a)) - shift * second);
+      out.points.push_back(k0 + t * (k1 + t * (b + t * a)));
     }
   }
   out.points.push_back(p3);
