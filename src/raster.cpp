@@ -397,10 +397,13 @@ Rect checked_bounds(std::span<const Vec2> points) {
 PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas) {
   const Rect box = checked_bounds(polygons.points);
   if (box.empty()) return {};
-  const int rx0 = std::max(0, static_cast<int>(std::floor(box.x0)));
-  const int rx1 = std::min(canvas.width(), static_cast<int>(std::ceil(box.x1)));
-  const int ry0 = std::max(0, static_cast<int>(std::floor(box.y0)));
-  const int ry1 = std::min(canvas.height(), static_cast<int>(std::ceil(box.y1)));
+  // floor and ceil by truncation (the box is within kMaxCoordinatePx): no libm call per glyph.
+  auto floor_int = [](double v) { const int i = static_cast<int>(v); return i - (v < i); };
+  auto ceil_int = [](double v) { const int i = static_cast<int>(v); return i + (v > i); };
+  const int rx0 = std::max(0, floor_int(box.x0));
+  const int rx1 = std::min(canvas.width(), ceil_int(box.x1));
+  const int ry0 = std::max(0, floor_int(box.y0));
+  const int ry1 = std::min(canvas.height(), ceil_int(box.y1));
   if (rx0 >= rx1 || ry0 >= ry1) return {};
 
   width_ = rx1 - rx0;
@@ -462,8 +465,8 @@ void Renderer::render(const Outline& outline, const Flattening& how, GrayImage& 
   if (box.y0 > 0) std::memset(canvas.row(0), 0, static_cast<std::size_t>(box.y0) * w);
   if (box.x0 > 0 || box.x1 < w)  // usually not: a glyph's canvas is its box
     for (int y = box.y0; y < box.y1; ++y) {
-      std::fill(canvas.row(y), canvas.row(y) + box.x0, 0);
-      std::fill(canvas.row(y) + box.x1, canvas.row(y) + w, 0);
+      fill_level(canvas.row(y), box.x0, 0);
+      fill_level(canvas.row(y) + box.x1, w - box.x1, 0);
     }
   if (box.y1 < h) std::memset(canvas.row(box.y1), 0, static_cast<std::size_t>(h - box.y1) * w);
 }

@@ -194,7 +194,7 @@ int run_compare(std::span<const std::string> argv) {
                 s.stats.max_diff, s.stats.mean_diff, s.stats.inked ? 100.0 * s.stats.within2 / s.stats.inked : 100.0,
                 glyph_label(font, s.worst_glyph).c_str());
   if (o.truth) {
-    std::printf("\nagainst the exact coverage (flattened to %g px):\n", kTruthTolerancePx);
+    std::printf("\nagainst the exact coverage (chords to %g px):\n", kTruthTolerancePx);
     std::printf("%8s %10s %10s %10s %10s  %s\n", "px", "ours max", "ours mean", "FT max", "FT mean", "closer");
     for (const SizeSummary& s : report.sizes)
       std::printf("%8g %10d %10.3f %10d %10.3f  %s\n", s.px, s.ours_truth.max_diff, s.ours_truth.mean_diff,
