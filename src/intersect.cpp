@@ -28,8 +28,9 @@ void merge_close(std::vector<Intersection>& hits, double tolerance) {
   hits = std::move(out);
 }
 
-// Intersections of a over [0, 1] with b over [0, 1], refined by subdivision.
-std::vector<Intersection> intersect_pieces(const Piece& first, const Piece& second, double tolerance) {
+// Intersections of a over [0, 1] with b over [0, 1], refined by subdivision; each pair examined takes one
+// unit of `work`, and the search stops when it runs out.
+std::vector<Intersection> intersect_pieces(const Piece& first, const Piece& second, double tolerance, long& work) {
   std::vector<std::pair<Piece, Piece>> level{{first, second}};
   std::vector<Intersection> hits;
   const Rect whole = [&] {
@@ -41,6 +42,7 @@ std::vector<Intersection> intersect_pieces(const Piece& first, const Piece& seco
   for (int depth = 0; depth <= kMaxIntersectionDepth && !level.empty(); ++depth) {
     std::vector<std::pair<Piece, Piece>> next;
     for (auto& [a, b] : level) {
+      if (--work < 0) break;
       if (!boxes_overlap(control_box(a.curve), control_box(b.curve), slack)) continue;
       if ((a.t1 - a.t0 <= tolerance && b.t1 - b.t0 <= tolerance) || depth == kMaxIntersectionDepth) {
         const double t = (a.t0 + a.t1) / 2, u = (b.t0 + b.t1) / 2;
@@ -82,7 +84,8 @@ bool turns_less_than_half(const Bezier& c) {
 }  // namespace
 
 std::vector<Intersection> intersect(const Bezier& a, const Bezier& b, double tolerance) {
-  return intersect_pieces({a, 0, 1}, {b, 0, 1}, tolerance);
+  long work = kMaxIntersectionWork;
+  return intersect_pieces({a, 0, 1}, {b, 0, 1}, tolerance, work);
 }
 
 std::vector<Intersection> self_intersections(const Bezier& c, double tolerance) {
@@ -103,10 +106,13 @@ std::vector<Intersection> self_intersections(const Bezier& c, double tolerance) 
     todo.push_back({l, p.t0, m});
   }
   std::sort(pieces.begin(), pieces.end(), [](const Piece& x, const Piece& y) { return x.t0 < y.t0; });
+  // One work budget for all pairs: a degenerate cubic (fuzz_curves: every point at the origin) makes 16
+  // pieces that all overlap, and 120 pairs each at the full budget took seconds.
   std::vector<Intersection> hits;
+  long work = kMaxIntersectionWork;
   for (std::size_t i = 0; i < pieces.size(); ++i)
     for (std::size_t j = i + 1; j < pieces.size(); ++j) {
-      for (Intersection h : intersect(pieces[i].curve, pieces[j].curve, tolerance)) {
+      for (Intersection h : intersect_pieces({pieces[i].curve, 0, 1}, {pieces[j].curve, 0, 1}, tolerance, work)) {
         const double t = pieces[i].t0 + h.t * (pieces[i].t1 - pieces[i].t0);
         const double u = pieces[j].t0 + h.u * (pieces[j].t1 - pieces[j].t0);
         if (u - t < kIntersectionMergeParam * 10) continue;  // a shared end point or a cusp, not a crossing

@@ -301,6 +301,22 @@ TEST_CASE("the self-intersection of a looping cubic, and none for a plain one") 
   CHECK(self_intersections(Bezier{{{0, 0}, {100, 100}, {0, 100}, {100, 0}}}).empty());  // a cusp, no crossing
 }
 
+TEST_CASE("regression (fuzz_curves): degenerate and retracing cubics end with real coincidences only") {
+  // Every point at the origin (denormals, from tests/fuzz/corpus/curves/regression-degenerate-cubic-timeout)
+  // made 16 overlapping pieces whose 120 pairs each spent the full work budget: 29 s under the fuzzer's
+  // sanitizers. The pairs now share one budget; the corpus input replays in CI's fuzz smoke under its
+  // timeout. Whatever is reported must still be a real coincidence with t < u.
+  const Bezier point{{{0, 0}, {5.333806864e-315, 3.4766779039182e-310}, {0, 0}, {3.4945026685616e-310, 3.49216847319155e-310}}};
+  const Bezier retrace{{{0, 0}, {100, 0}, {0, 0}, {100, 0}}};  // back and forth along one line
+  CHECK(self_intersections(point).empty());  // a point does not cross itself
+  const auto hits = self_intersections(retrace);
+  CHECK(hits.size() <= static_cast<std::size_t>(kMaxIntersectionPairs));
+  for (const Intersection& h : hits) {
+    CHECK(h.t < h.u);
+    CHECK(distance(eval(retrace, h.t), eval(retrace, h.u)) < 1e-6);
+  }
+}
+
 TEST_CASE("line x curve") {
   const Bezier arc{{{0, 0}, {50, 100}, {100, 0}}};  // y = 50 at t = 1/2 (apex)
   const auto hits = intersect_line({0, 25}, {100, 25}, arc);

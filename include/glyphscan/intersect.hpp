@@ -2,8 +2,9 @@
 // Intersection by subdivision (the lecture's use of the convex-hull property): two curves cannot meet where
 // their control boxes are disjoint, so both are split in halves, disjoint pairs are dropped, and the
 // survivors are refined until their parameter intervals are below a tolerance. Work is bounded: at most
-// kMaxIntersectionPairs live pairs per level, so tangent or overlapping curves (which never separate) end
-// with a bounded set of representative points instead of running away.
+// kMaxIntersectionPairs live pairs per level and kMaxIntersectionWork pairs examined per call (one budget
+// shared by all the piece pairs of a self-intersection), so tangent or overlapping curves (which never
+// separate) end with a bounded set of representative points instead of running away.
 #include <vector>
 
 #include "glyphscan/bezier.hpp"
@@ -12,6 +13,7 @@ namespace glyphscan {
 
 inline constexpr int kMaxIntersectionPairs = 512;
 inline constexpr int kMaxIntersectionDepth = 48;
+inline constexpr long kMaxIntersectionWork = long{kMaxIntersectionPairs} * kMaxIntersectionDepth;
 // Hits closer than this in both parameters are one intersection (tangencies otherwise yield clusters).
 inline constexpr double kIntersectionMergeParam = 1e-5;
 
