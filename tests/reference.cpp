@@ -75,8 +75,6 @@ int on_cubic(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void
   return 0;
 }
 
-}  // namespace
-
 Outline decompose_with_freetype(FT_Outline& ft, const Placement& place) {
   Outline out;
   out.fill_rule = (ft.flags & FT_OUTLINE_EVEN_ODD_FILL) ? FillRule::EvenOdd : FillRule::NonZero;
@@ -89,6 +87,42 @@ Outline decompose_with_freetype(FT_Outline& ft, const Placement& place) {
   FT_Outline_Translate(&ft, -offset.x, -offset.y);
   if (e) throw Error("FreeType refuses the outline");
   return out;
+}
+
+
+bool same_outline(const Outline& a, const Outline& b) {
+  if (a.contour_count() != b.contour_count() || a.fill_rule != b.fill_rule) return false;
+  for (std::size_t c = 0; c < a.contour_count(); ++c) {
+    if (!(a.contour_start(c) == b.contour_start(c))) return false;
+    const auto sa = a.contour(c), sb = b.contour(c);
+    if (sa.size() != sb.size()) return false;
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      if (sa[i].kind != sb[i].kind) return false;
+      for (int k = 0; k <= sa[i].degree(); ++k)
+        if (!(sa[i].p[k] == sb[i].p[k])) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Agreement convert_like_freetype(FT_Outline& ft, const Placement& place) {
+  Outline ours, theirs;
+  bool ours_ok = true, theirs_ok = true;
+  try {
+    convert_outline(ft, place, ours);
+  } catch (const Error&) {
+    ours_ok = false;
+  }
+  try {
+    theirs = decompose_with_freetype(ft, place);
+  } catch (const Error&) {
+    theirs_ok = false;
+  }
+  if (ours_ok != theirs_ok) return Agreement::Differ;
+  if (!ours_ok) return Agreement::BothRefuse;
+  return same_outline(ours, theirs) ? Agreement::Same : Agreement::Differ;
 }
 
 }  // namespace glyphscan::reference

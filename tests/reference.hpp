@@ -17,8 +17,10 @@ double signed_area(const std::vector<Vec2>& poly);
 // square, then the fill rule: non-zero min(|w|, 1), even-odd |w| folded mod 2.
 double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py);
 
-// FreeType's own FT_Outline_Decompose, through callbacks, on the outline translated into the canvas frame
-// (and back): the oracle for convert_outline. Throws Error when FreeType refuses the outline.
-Outline decompose_with_freetype(FT_Outline& ft, const Placement& place);
+// convert_outline against its oracle, FreeType's own FT_Outline_Decompose through callbacks on the outline
+// translated into the canvas frame (and back): the same contours, starts, segments and fill rule bit for
+// bit, a refusal by both, or a difference (which includes one refusing what the other takes).
+enum class Agreement { Same, BothRefuse, Differ };
+Agreement convert_like_freetype(FT_Outline& ft, const Placement& place);
 
 }  // namespace glyphscan::reference

@@ -165,28 +165,7 @@ TEST_CASE("fonts without outlines are refused: bitmap-only (BDF) and colour-bitm
                  "has no outlines (colour-bitmap font)"));
 }
 
-namespace {
-
-// Same contours, starts and segments, bit for bit.
-bool same_outline(const Outline& a, const Outline& b) {
-  if (a.contour_count() != b.contour_count() || a.fill_rule != b.fill_rule) return false;
-  for (std::size_t c = 0; c < a.contour_count(); ++c) {
-    if (!(a.contour_start(c) == b.contour_start(c))) return false;
-    const auto sa = a.contour(c), sb = b.contour(c);
-    if (sa.size() != sb.size()) return false;
-    for (std::size_t i = 0; i < sa.size(); ++i) {
-      if (sa[i].kind != sb[i].kind) return false;
-      for (int k = 0; k <= sa[i].degree(); ++k)
-        if (!(sa[i].p[k] == sb[i].p[k])) return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
 TEST_CASE("convert_outline makes exactly FreeType's decomposition: every glyph of both fonts, several frames") {
-  Outline ours;
   for (const char* file : {test::kDejaVu, test::kCantarell}) {
     Font font = Font::open(font_path(file));
     int glyphs = 0;
@@ -198,10 +177,9 @@ TEST_CASE("convert_outline makes exactly FreeType's decomposition: every glyph o
         Placement fitted = fit_canvas(ft, 1), across = fitted;
         across.origin.x64 -= 64 * fitted.width / 2 + 13;
         across.origin.y64 -= 64 * fitted.height / 2 + 29;
-        for (const Placement& place : {fitted, across}) {
-          convert_outline(ft, place, ours);
-          if (!same_outline(ours, reference::decompose_with_freetype(ft, place))) FAIL_CHECK(file << " glyph " << g << " at " << px << " px");
-        }
+        for (const Placement& place : {fitted, across})
+          if (reference::convert_like_freetype(ft, place) != reference::Agreement::Same)
+            FAIL_CHECK(file << " glyph " << g << " at " << px << " px");
         ++glyphs;
       }
     }
@@ -211,7 +189,6 @@ TEST_CASE("convert_outline makes exactly FreeType's decomposition: every glyph o
 
 TEST_CASE("convert_outline agrees with FreeType on random tag soups, refusals included") {
   std::mt19937 rng(5);
-  Outline ours;
   int refused = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     const int n = 1 + static_cast<int>(rng() % 9), contours = 1 + static_cast<int>(rng() % std::min(n, 3));
@@ -230,24 +207,9 @@ TEST_CASE("convert_outline agrees with FreeType on random tag soups, refusals in
     ft.tags = tags.data();
     ft.contours = ends.data();
     const Placement place{10, 10, {static_cast<std::int64_t>(rng() % 1000) - 500, static_cast<std::int64_t>(rng() % 1000) - 500}};
-    bool ours_ok = true, theirs_ok = true;
-    Outline theirs;
-    try {
-      convert_outline(ft, place, ours);
-    } catch (const Error&) {
-      ours_ok = false;
-    }
-    try {
-      theirs = reference::decompose_with_freetype(ft, place);
-    } catch (const Error&) {
-      theirs_ok = false;
-    }
-    REQUIRE(ours_ok == theirs_ok);
-    if (ours_ok) {
-      REQUIRE(same_outline(ours, theirs));
-    } else {
-      ++refused;
-    }
+    const reference::Agreement agreement = reference::convert_like_freetype(ft, place);
+    REQUIRE(agreement != reference::Agreement::Differ);
+    if (agreement == reference::Agreement::BothRefuse) ++refused;
   }
   MESSAGE(refused << " of 20000 refused by both");
   CHECK(refused > 1000);

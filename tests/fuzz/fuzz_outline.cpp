@@ -68,26 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Renderer renderer;
   Outline outline;
   // Differential: our decomposition must be FreeType's, refusals included.
-  bool converted = true, freetype_converted = true;
-  Outline freetype_outline;
-  try {
-    convert_outline(ft, place, outline);
-  } catch (const Error&) {
-    converted = false;
-  }
-  try {
-    freetype_outline = reference::decompose_with_freetype(ft, place);
-  } catch (const Error&) {
-    freetype_converted = false;
-  }
-  if (converted != freetype_converted) std::abort();
-  if (converted) {
-    const auto a = outline.segments(), b = freetype_outline.segments();
-    if (a.size() != b.size() || outline.contour_count() != freetype_outline.contour_count()) std::abort();
-    for (std::size_t i = 0; i < a.size(); ++i)
-      for (int k = 0; k < 4; ++k)
-        if (a[i].kind != b[i].kind || !(a[i].p[k] == b[i].p[k])) std::abort();
-  }
+  if (reference::convert_like_freetype(ft, place) == reference::Agreement::Differ) std::abort();
   try {
     convert_outline(ft, place, outline);
     outline.validate();
