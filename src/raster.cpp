@@ -265,9 +265,22 @@ inline int packed_levels(__m128i q) {
 }
 #endif
 
-// Like resolve_cells, but the cells may be read (and are cleared) up to n rounded up to four: the row's
-// spare cells after the region, so that no pixel takes the scalar path.
-inline void resolve_cells_padded(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
+}  // namespace
+
+std::uint8_t coverage_level(float sum, FillRule rule) { return level_of(sum, rule); }
+
+void resolve_cells_scalar(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
+  for (int x = 0; x < n; ++x) {
+    sum += cells[x];
+    cells[x] = 0;
+    out[x] = level_of(sum, rule);
+  }
+}
+
+namespace {
+
+// resolve_cells, inline for the row loops below.
+inline void resolve_span(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
 #if defined(__SSE2__)
   __m128 running = _mm_set1_ps(sum);
   int x = 0;
@@ -283,31 +296,12 @@ inline void resolve_cells_padded(float* cells, int n, float& sum, FillRule rule,
   sum = _mm_cvtss_f32(running);
 #else
   resolve_cells_scalar(cells, n, sum, rule, out);
-  for (int x = n; x % 4; ++x) cells[x] = 0;
 #endif
 }
 
 }  // namespace
 
-std::uint8_t coverage_level(float sum, FillRule rule) { return level_of(sum, rule); }
-
-void resolve_cells_scalar(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
-  for (int x = 0; x < n; ++x) {
-    sum += cells[x];
-    cells[x] = 0;
-    out[x] = level_of(sum, rule);
-  }
-}
-
-void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
-  int x = 0;
-#if defined(__SSE2__)
-  __m128 running = _mm_set1_ps(sum);
-  for (; x + 8 <= n; x += 8) resolve8(cells + x, running, rule, out + x);
-  sum = _mm_cvtss_f32(running);
-#endif
-  resolve_cells_scalar(cells + x, n - x, sum, rule, out + x);
-}
+void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) { resolve_span(cells, n, sum, rule, out); }
 
 // Row by row, only the runs of touched chunks are read (and cleared); between them the running total is
 // constant, so the pixels there are one memset of its level. Big glyphs are mostly such runs: outside the
@@ -317,7 +311,7 @@ void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
     for (int row = 0; row < rows_; ++row) {
       float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
       float sum = 0;
-      resolve_cells_padded(cell, width_, sum, rule, canvas.row(y0 + row) + x0);
+      resolve_span(cell, width_, sum, rule, canvas.row(y0 + row) + x0);
       cell[width_] = 0;
       cell[width_ + 1] = 0;
     }
@@ -340,7 +334,7 @@ void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
         const int visible_end = std::min(end, width_);
         if (begin < width_) {
           fill_level(out + x, begin - x, level_of(sum, rule));
-          resolve_cells_padded(cell + begin, visible_end - begin, sum, rule, out + begin);
+          resolve_span(cell + begin, visible_end - begin, sum, rule, out + begin);
           x = visible_end;
         }
         // The spare cells right of the region hold remainders that no pixel shows.
