@@ -17,6 +17,7 @@ option(GLYPHSCAN_TESTS "Build the doctest test suite" ON)
 include(GNUInstallDirs)
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)  # PNG compression in parallel bands (png.cpp)
 find_package(PkgConfig REQUIRED)
 # Text: HarfBuzz shaping, FriBiDi bidi, libunibreak line breaks, fontconfig family look-up (Debian packages).
 pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi libunibreak fontconfig)
@@ -68,7 +69,7 @@ target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
-target_link_libraries(glyphscan PUBLIC Freetype::Freetype Threads::Threads PRIVATE PNG::PNG PkgConfig::TEXT_DEPS)
+target_link_libraries(glyphscan PUBLIC Freetype::Freetype Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::TEXT_DEPS)
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
 set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
 set_source_files_properties(src/default_font.cpp PROPERTIES
@@ -108,6 +109,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in [=[
 include(CMakeFindDependencyMacro)
 find_dependency(Freetype)
 find_dependency(PNG)
+find_dependency(ZLIB)
 find_dependency(Threads)
 find_dependency(PkgConfig)
 pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi libunibreak fontconfig)

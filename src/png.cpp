@@ -3,14 +3,18 @@
 #include "glyphscan/png.hpp"
 
 #include <png.h>
+#include <zlib.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/file_io.hpp"
+#include "glyphscan/parallel.hpp"
 
 namespace glyphscan {
 namespace {
@@ -24,9 +28,116 @@ void png_error_to_buffer(png_structp png, png_const_charp msg) {
 }
 void png_warning_ignored(png_structp, png_const_charp) {}
 
-// Writes one PNG to f; returns false when libpng failed (its message is in `why`).
-bool write_png_stream(std::FILE* f, int width, int height, int color_type, const std::uint8_t* pixels,
-                      std::size_t stride, char* why, const std::array<Rgba, 256>* palette) {
+// The image data of a PNG (the contents of its IDAT chunks) is one zlib stream of the rows, each row a
+// filter-type byte and the filtered bytes. It is compressed here rather than by libpng so that it can be
+// compressed in parallel, the way pigz does: the rows are cut into bands of about kBandBytes, each band is
+// deflated on its own (primed with the 32 KiB before it, so the ratio barely changes), ended by a sync
+// flush on a byte boundary, and the bands are concatenated under one zlib header and one Adler-32. The bands
+// do not depend on the number of threads, so the file is the same for any --jobs.
+constexpr std::size_t kBandBytes = std::size_t{512} << 10;
+constexpr std::size_t kWindowBytes = std::size_t{32} << 10;  // deflate's window: the dictionary of a band
+// Level 1: coverage images compress almost as well as at level 6, several times faster.
+constexpr int kCompressionLevel = 1;
+
+struct Rows {
+  const std::uint8_t* pixels;
+  std::size_t stride;     // bytes from one row to the next
+  std::size_t row_bytes;  // bytes of pixels per row
+  int height;
+  int bytes_per_pixel;
+  bool sub_filter;  // PNG filter Sub (coverage: neighbours are alike) or None (palette indices are labels)
+};
+
+// Appends rows [y0, y1) as the PNG stream has them: filter type, then the filtered bytes.
+void filter_rows(const Rows& r, int y0, int y1, std::vector<std::uint8_t>& out) {
+  for (int y = y0; y < y1; ++y) {
+    const std::uint8_t* row = r.pixels + static_cast<std::size_t>(y) * r.stride;
+    out.push_back(r.sub_filter ? 1 : 0);
+    const std::size_t at = out.size();
+    out.insert(out.end(), row, row + r.row_bytes);
+    if (r.sub_filter)
+      for (std::size_t i = static_cast<std::size_t>(r.bytes_per_pixel); i < r.row_bytes; ++i)
+        out[at + i] = static_cast<std::uint8_t>(row[i] - row[i - r.bytes_per_pixel]);
+  }
+}
+
+struct Band {
+  std::vector<std::uint8_t> deflated;
+  uLong adler = 0;       // Adler-32 of the band's stream bytes
+  std::size_t size = 0;  // stream bytes before compression
+};
+
+// One thread's compressor: a raw deflate stream (no zlib header; the bands share one) reset for each band,
+// and the buffers of a band's filtered rows and of its compressed bytes.
+class BandCompressor {
+ public:
+  BandCompressor() {
+    if (deflateInit2(&z_, kCompressionLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw Error("zlib: out of memory");
+  }
+  ~BandCompressor() { deflateEnd(&z_); }
+  BandCompressor(const BandCompressor&) = delete;
+  BandCompressor& operator=(const BandCompressor&) = delete;
+
+  Band compress(const Rows& r, int y0, int y1, bool last) {
+    deflateReset(&z_);
+    if (y0 > 0) {  // the window the band would have seen in one long stream
+      raw_.clear();
+      const int rows_before = static_cast<int>(std::min<std::size_t>(y0, kWindowBytes / (r.row_bytes + 1) + 1));
+      filter_rows(r, y0 - rows_before, y0, raw_);
+      const std::size_t n = std::min(raw_.size(), kWindowBytes);
+      deflateSetDictionary(&z_, raw_.data() + raw_.size() - n, static_cast<uInt>(n));
+    }
+    raw_.clear();
+    filter_rows(r, y0, y1, raw_);
+    Band band;
+    band.size = raw_.size();
+    band.adler = adler32(adler32(0, nullptr, 0), raw_.data(), static_cast<uInt>(raw_.size()));
+    out_.resize(std::max<std::size_t>(out_.size(), deflateBound(&z_, static_cast<uLong>(raw_.size())) + 64));
+    z_.next_in = raw_.data();
+    z_.avail_in = static_cast<uInt>(raw_.size());
+    z_.total_out = 0;
+    for (;;) {
+      z_.next_out = out_.data() + z_.total_out;
+      z_.avail_out = static_cast<uInt>(out_.size() - z_.total_out);
+      const int status = deflate(&z_, last ? Z_FINISH : Z_SYNC_FLUSH);
+      if (status == Z_STREAM_END || (!last && status == Z_OK && z_.avail_in == 0 && z_.avail_out > 0)) break;
+      if (status != Z_OK && status != Z_BUF_ERROR) throw Error("zlib: deflate failed");
+      out_.resize(out_.size() * 2);
+    }
+    band.deflated.assign(out_.begin(), out_.begin() + static_cast<std::ptrdiff_t>(z_.total_out));
+    return band;
+  }
+
+ private:
+  z_stream z_{};
+  std::vector<std::uint8_t> raw_, out_;  // reused: large buffers are the costly allocations
+};
+
+// The zlib stream of every row, compressed by up to `jobs` threads.
+std::vector<std::uint8_t> compress_rows(const Rows& r, int jobs) {
+  const int band_rows = static_cast<int>(std::clamp<std::size_t>(kBandBytes / (r.row_bytes + 1), 1, std::max(r.height, 1)));
+  const int count = (r.height + band_rows - 1) / band_rows;
+  std::vector<Band> bands(static_cast<std::size_t>(count));
+  parallel_for_workers(bands.size(), jobs, [&]() -> std::function<void(std::size_t)> {
+    auto compressor = std::make_shared<BandCompressor>();
+    return [&, compressor](std::size_t b) {
+      const int y0 = static_cast<int>(b) * band_rows;
+      bands[b] = compressor->compress(r, y0, std::min(r.height, y0 + band_rows), static_cast<int>(b) == count - 1);
+    };
+  });
+  std::vector<std::uint8_t> out = {0x78, 0x01};  // deflate, 32 KiB window, "fastest" (FLEVEL 0), FCHECK
+  uLong adler = adler32(0, nullptr, 0);
+  for (const Band& b : bands) {
+    out.insert(out.end(), b.deflated.begin(), b.deflated.end());
+    adler = adler32_combine(adler, b.adler, static_cast<z_off_t>(b.size));
+  }
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(adler >> shift));
+  return out;
+}
+
+// Writes one PNG to f around its compressed rows; returns false when libpng failed (its message is in `why`).
+bool write_png_stream(std::FILE* f, int width, int height, int color_type, const std::vector<std::uint8_t>& compressed, char* why,
+                      const std::array<Rgba, 256>* palette) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, why, png_error_to_buffer, png_warning_ignored);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -41,8 +152,6 @@ bool write_png_stream(std::FILE* f, int width, int height, int color_type, const
   png_init_io(png, f);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, color_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // Level 1: coverage images compress almost as well as at level 6, several times faster.
-  png_set_compression_level(png, 1);
   if (palette) {
     png_color colours[256];
     png_byte alpha[256];
@@ -53,41 +162,46 @@ bool write_png_stream(std::FILE* f, int width, int height, int color_type, const
     png_set_PLTE(png, info, colours, 256);
     png_set_tRNS(png, info, alpha, 256, nullptr);
   }
-  // Palette indices are labels, not intensities: no filter (as the PNG spec advises) compresses them 8%
-  // smaller than Sub, at the same speed (100 KB of text at 16 px: 3.66 MB against 3.96 MB).
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, palette ? PNG_FILTER_NONE : PNG_FILTER_SUB);
   png_write_info(png, info);
-  for (int y = 0; y < height; ++y) png_write_row(png, pixels + static_cast<std::size_t>(y) * stride);
-  png_write_end(png, info);
+  // The rows are already compressed: libpng writes them as IDAT chunks (with their CRCs), then IEND.
+  constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
+  for (std::size_t at = 0; at < compressed.size(); at += kChunkBytes)
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), compressed.data() + at, std::min(kChunkBytes, compressed.size() - at));
+  png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   png_destroy_write_struct(&png, &info);
   return !std::ferror(f);
 }
 
-void write_png_file(const std::string& path, int width, int height, int color_type, const std::uint8_t* pixels,
-                    std::size_t stride, const std::array<Rgba, 256>* palette = nullptr) {
+void write_png_file(const std::string& path, int width, int height, int color_type, const std::uint8_t* pixels, std::size_t stride,
+                    int jobs, const std::array<Rgba, 256>* palette = nullptr) {
+  const int channels = color_type == PNG_COLOR_TYPE_RGBA ? 4 : 1;
+  // Palette indices are labels, not intensities: no filter (as the PNG spec advises) compresses them 8%
+  // smaller than Sub, at the same speed (100 KB of text at 16 px: 3.66 MB against 3.96 MB).
+  const Rows rows{pixels, stride, static_cast<std::size_t>(width) * channels, height, channels, palette == nullptr};
+  const std::vector<std::uint8_t> compressed = compress_rows(rows, jobs);
   write_file_atomically(path, [&](std::FILE* f) {
     char why[kMessageSize] = "write error";
-    if (!write_png_stream(f, width, height, color_type, pixels, stride, why, palette))
+    if (!write_png_stream(f, width, height, color_type, compressed, why, palette))
       throw Error("cannot write '" + path + "': " + (std::ferror(f) ? std::strerror(errno) : why));
   });
 }
 
 }  // namespace
 
-void write_png(const std::string& path, const GrayImage& image) {
+void write_png(const std::string& path, const GrayImage& image, int jobs) {
   write_png_file(path, image.width(), image.height(), PNG_COLOR_TYPE_GRAY, image.pixels().data(),
-                 static_cast<std::size_t>(image.width()));
+                 static_cast<std::size_t>(image.width()), jobs);
 }
 
-void write_png(const std::string& path, const RgbaImage& image) {
+void write_png(const std::string& path, const RgbaImage& image, int jobs) {
   write_png_file(path, image.width(), image.height(), PNG_COLOR_TYPE_RGBA,
                  reinterpret_cast<const std::uint8_t*>(image.pixels().data()),
-                 static_cast<std::size_t>(image.width()) * 4);
+                 static_cast<std::size_t>(image.width()) * 4, jobs);
 }
 
-void write_png(const std::string& path, const GrayImage& indices, const std::array<Rgba, 256>& palette) {
+void write_png(const std::string& path, const GrayImage& indices, const std::array<Rgba, 256>& palette, int jobs) {
   write_png_file(path, indices.width(), indices.height(), PNG_COLOR_TYPE_PALETTE, indices.pixels().data(),
-                 static_cast<std::size_t>(indices.width()), &palette);
+                 static_cast<std::size_t>(indices.width()), jobs, &palette);
 }
 
 RgbaImage read_png(const std::string& path) {

@@ -17,6 +17,7 @@
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/parallel.hpp"
 #include "glyphscan/raster.hpp"
 #include "glyphscan/utf8.hpp"
 
@@ -375,7 +376,14 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
     GrayImage bitmap;
     int left = 0, top = 0;  // canvas offset of the bitmap from the glyph's whole-pixel pen position
   };
-  std::unordered_map<std::uint64_t, Cached> cache;
+  std::unordered_map<std::uint64_t, Cached> cache;  // node-based: the stamps' pointers stay valid
+  // Where each glyph's bitmap goes, filed under every band of kBandRows canvas rows it touches.
+  struct Stamp {
+    const GrayImage* bitmap;
+    std::int64_t x0, y0;
+  };
+  constexpr int kBandRows = 64;
+  std::vector<std::vector<Stamp>> bands(static_cast<std::size_t>((layout.height + kBandRows - 1) / kBandRows));
   Outline outline;
   Renderer renderer;
   for (Font& f : fonts) f.set_pixel_size(o.size_px);
@@ -412,19 +420,31 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
       ++out.rasterized;
     }
     const Cached& c = it->second;
+    if (c.bitmap.width() == 0) continue;
     const std::int64_t x0 = ix + c.left, y0 = iy + c.top;
-    for (int y = 0; y < c.bitmap.height(); ++y) {
-      const std::int64_t cy = y0 + y;
-      if (cy < 0 || cy >= layout.height) continue;
-      const std::uint8_t* src = c.bitmap.row(y);
-      std::uint8_t* dst = out.coverage.row(static_cast<int>(cy));
-      const int xa = static_cast<int>(std::max<std::int64_t>(0, -x0)), xb = static_cast<int>(std::min<std::int64_t>(c.bitmap.width(), layout.width - x0));
-      for (int x = xa; x < xb; ++x) {
-        const int a = dst[x0 + x], b = src[x];
-        dst[x0 + x] = static_cast<std::uint8_t>(a + b - (a * b + 127) / 255);  // union of coverages
+    if (y0 >= layout.height || y0 + c.bitmap.height() <= 0 || x0 >= layout.width || x0 + c.bitmap.width() <= 0) continue;
+    const Stamp stamp{&c.bitmap, x0, y0};
+    const std::int64_t first = std::max<std::int64_t>(0, y0) / kBandRows, last = std::min<std::int64_t>(layout.height - 1, y0 + c.bitmap.height() - 1) / kBandRows;
+    for (std::int64_t b = first; b <= last; ++b) bands[static_cast<std::size_t>(b)].push_back(stamp);
+  }
+  // Each band of rows takes its glyphs in layout order, so every pixel sees the same sequence of unions as
+  // it would in one pass, whatever the number of threads.
+  parallel_for(bands.size(), o.jobs, [&](std::size_t b) {
+    const std::int64_t band_y0 = static_cast<std::int64_t>(b) * kBandRows, band_y1 = std::min<std::int64_t>(band_y0 + kBandRows, layout.height);
+    for (const Stamp& s : bands[b]) {
+      const GrayImage& bitmap = *s.bitmap;
+      const int xa = static_cast<int>(std::max<std::int64_t>(0, -s.x0)), xb = static_cast<int>(std::min<std::int64_t>(bitmap.width(), layout.width - s.x0));
+      const int ya = static_cast<int>(std::max(band_y0 - s.y0, std::int64_t{0})), yb = static_cast<int>(std::min<std::int64_t>(bitmap.height(), band_y1 - s.y0));
+      for (int y = ya; y < yb; ++y) {
+        const std::uint8_t* src = bitmap.row(y) + xa;
+        std::uint8_t* dst = out.coverage.row(static_cast<int>(s.y0 + y)) + (s.x0 + xa);
+        for (int x = 0; x < xb - xa; ++x) {
+          const int a = dst[x], c = src[x];
+          dst[x] = static_cast<std::uint8_t>(a + c - (a * c + 127) / 255);  // union of coverages
+        }
       }
     }
-  }
+  });
 
   // Colour once per coverage level: a 256-entry table of fg over bg, blended in linear light (or sRGB).
   auto& table = out.palette;

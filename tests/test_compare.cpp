@@ -2,11 +2,16 @@
 // comparison notices a wrong outline or a wrong fill rule (so that it cannot pass by accident).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 #include "glyphscan/compare.hpp"
 #include "glyphscan/error.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/parallel.hpp"
 #include "glyphscan/raster.hpp"
 #include "test_support.hpp"
 
@@ -142,4 +147,34 @@ TEST_CASE("the picture helpers draw three panels and a sheet") {
   const RgbaImage sheet = contact_sheet({t, t, t}, 2);
   CHECK(sheet.width() > 2 * t.width());
   CHECK(sheet.height() > 2 * t.height());
+}
+
+TEST_CASE("parallel_for runs every item once, gives each thread its own state, and rethrows a worker's error") {
+  for (int jobs : {1, 2, 5}) {
+    std::vector<int> hits(1000, 0);
+    parallel_for(hits.size(), jobs, [&](std::size_t i) { hits[i] += static_cast<int>(i % 7) + 1; });
+    int wrong = 0;
+    for (std::size_t i = 0; i < hits.size(); ++i) wrong += hits[i] != static_cast<int>(i % 7) + 1;
+    CHECK(wrong == 0);
+
+    std::atomic<int> states{0};
+    std::vector<int> owner(300, -1);
+    parallel_for_workers(owner.size(), jobs, [&]() -> std::function<void(std::size_t)> {
+      const int id = states.fetch_add(1);
+      return [&owner, id](std::size_t i) { owner[i] = id; };
+    });
+    CHECK(states.load() >= 1);
+    CHECK(states.load() <= jobs);
+    CHECK(std::count(owner.begin(), owner.end(), -1) == 0);
+
+    std::atomic<int> ran{0};
+    CHECK_THROWS_WITH_AS(parallel_for(100000, jobs,
+                                      [&](std::size_t i) {
+                                        ran.fetch_add(1);
+                                        if (i == 10) throw Error("item 10 failed");
+                                      }),
+                         "item 10 failed", Error);
+    CHECK(ran.load() < 100000);  // the others stopped taking items
+  }
+  parallel_for(0, 4, [](std::size_t) { FAIL("no items, no calls"); });
 }

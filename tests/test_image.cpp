@@ -1,7 +1,9 @@
 // Images, PNG round trips, and the atomic-write discipline: failures leave nothing behind.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <filesystem>
+#include <string>
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/file_io.hpp"
@@ -29,6 +31,48 @@ TEST_CASE("gray and RGBA PNGs round-trip through libpng") {
   CHECK(cb.at(0, 0) == Rgba{10, 20, 30, 40});
   CHECK(cb.at(2, 1).a == 0);
   CHECK(tmp.entries() == 2);  // no temporaries left
+}
+
+TEST_CASE("large PNGs are compressed in parallel bands: the same file for any number of jobs, and it decodes exactly") {
+  test::TempDir tmp;
+  // 700 x 2100 is three bands of 512 KiB as gray and twelve as RGBA; noise and smooth parts, so that both
+  // literals and matches reaching back across band seams (through the primed dictionary) occur.
+  const int w = 700, h = 2100;
+  GrayImage g(w, h);
+  std::uint32_t state = 12345;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      state = state * 1664525u + 1013904223u;
+      g.at(x, y) = (y / 300) % 2 ? static_cast<std::uint8_t>(state >> 24) : static_cast<std::uint8_t>((x + y) & 0xF0);
+    }
+  RgbaImage c(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) c.at(x, y) = Rgba{g.at(x, y), static_cast<std::uint8_t>(x), static_cast<std::uint8_t>(y), 200};
+  std::array<Rgba, 256> palette;
+  for (int i = 0; i < 256; ++i) palette[i] = Rgba{static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(255 - i), 7, static_cast<std::uint8_t>(i / 2)};
+  for (int jobs : {1, 2, 3}) {
+    const std::string j = std::to_string(jobs);
+    write_png(tmp.path("g" + j + ".png"), g, jobs);
+    write_png(tmp.path("c" + j + ".png"), c, jobs);
+    write_png(tmp.path("p" + j + ".png"), g, palette, jobs);
+  }
+  for (const char* name : {"g", "c", "p"}) {
+    const std::vector<std::uint8_t> one = read_file(tmp.path(std::string(name) + "1.png"), "PNG");
+    CHECK(read_file(tmp.path(std::string(name) + "2.png"), "PNG") == one);
+    CHECK(read_file(tmp.path(std::string(name) + "3.png"), "PNG") == one);
+  }
+  const RgbaImage gb = read_png(tmp.path("g2.png")), cb = read_png(tmp.path("c2.png")), pb = read_png(tmp.path("p2.png"));
+  REQUIRE(gb.width() == w);
+  REQUIRE(gb.height() == h);
+  int wrong = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t v = g.at(x, y);
+      wrong += gb.at(x, y) != Rgba{v, v, v, 255};
+      wrong += cb.at(x, y) != c.at(x, y);
+      wrong += pb.at(x, y) != palette[v];
+    }
+  CHECK(wrong == 0);
 }
 
 TEST_CASE("unwritable outputs give a clear error and leave no file behind") {

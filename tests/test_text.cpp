@@ -143,6 +143,29 @@ TEST_CASE("rendered text matches the same layout rasterized by FreeType") {
   CHECK(diff_stats(render_text(fonts, l, ftflat).coverage, theirs.coverage).max_diff <= 2);
 }
 
+TEST_CASE("long text composites the same with any number of threads") {
+  auto fonts = bundled();
+  TextOptions o;
+  o.size_px = 13;
+  o.width = 300;
+  o.line_height = 0.8;  // lines overlap, so that glyphs straddle the compositing bands
+  std::u32string text;
+  for (int i = 0; i < 400; ++i) text += u("fjord quiz gypsy BOX ") + std::u32string(1, static_cast<char32_t>(U'a' + i % 26));
+  const TextLayout l = layout_text(fonts, text, o);
+  REQUIRE(l.height > 200);  // several bands of 64 rows
+  const TextImage one = render_text(fonts, l, o);
+  for (int jobs : {2, 3}) {
+    TextOptions p = o;
+    p.jobs = jobs;
+    const TextImage many = render_text(fonts, l, p);
+    CHECK(many.rasterized == one.rasterized);
+    CHECK(diff_stats(many.coverage, one.coverage).max_diff == 0);
+  }
+  std::size_t ink = 0;
+  for (std::uint8_t v : one.coverage.pixels()) ink += v;
+  CHECK(ink > 0);
+}
+
 TEST_CASE("solid colours are exact, transparent backgrounds carry coverage as alpha, and blending is linear") {
   auto fonts = bundled();
   TextOptions o;

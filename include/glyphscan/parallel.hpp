@@ -1,7 +1,8 @@
 #pragma once
-// Whole-font work in parallel: items 0..count-1 handed out one at a time to `jobs` threads, each with its
-// own clone of the font (FreeType faces are not shareable between threads). `work(font, i)` must write only
-// to item i's own result. `progress(done, count)` is called from the calling thread now and then.
+// Work in parallel: items 0..count-1 handed out one at a time to `jobs` threads (the calling thread waits).
+// `work(i)` must write only to item i's own result. The first exception a worker throws stops the others
+// from taking more items and is rethrown here. `progress(done, count)`, when given, is called from the
+// calling thread now and then.
 #include <cstddef>
 #include <functional>
 
@@ -9,6 +10,16 @@
 
 namespace glyphscan {
 
+void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& work,
+                  const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+// The same with per-thread state: each thread calls make_worker() once and runs what it returns on the
+// items it takes (a thread's scratch buffers live in that function).
+void parallel_for_workers(std::size_t count, int jobs, const std::function<std::function<void(std::size_t)>()>& make_worker,
+                          const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+// The same over the glyphs of a font: each thread works on its own clone of `font` (FreeType faces are not
+// shareable between threads), which `work(font, i)` receives.
 void parallel_for_glyphs(const Font& font, std::size_t count, int jobs, const std::function<void(Font&, std::size_t)>& work,
                          const std::function<void(std::size_t, std::size_t)>& progress = {});
 

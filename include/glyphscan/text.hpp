@@ -49,6 +49,7 @@ struct TextOptions {
   Flattening flattening;
   Rgba fg{0, 0, 0, 255}, bg{255, 255, 255, 255};
   Blend blend = Blend::Linear;
+  int jobs = 1;                 // threads for compositing
 };
 
 struct PlacedGlyph {

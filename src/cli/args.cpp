@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <thread>
 
 #include "glyphscan/utf8.hpp"
 
@@ -178,6 +179,11 @@ std::optional<FillRule> parse_fill(const std::string& text) {
   if (text == "nonzero") return FillRule::NonZero;
   if (text == "evenodd") return FillRule::EvenOdd;
   throw Error("--fill: '" + text + "' is not one of auto, nonzero, evenodd");
+}
+
+int jobs_option(const Args& args) {
+  const long cores = std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<int>(integer_option(args, "--jobs", cores, 1, 256));
 }
 
 Flattening flattening_option(const Args& args) {

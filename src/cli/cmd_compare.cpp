@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
-#include <thread>
 
 #include "args.hpp"
 #include "commands.hpp"
@@ -168,8 +167,7 @@ int run_compare(std::span<const std::string> argv) {
   o.fill = parse_fill(args.value("--fill").value_or("auto"));
   o.flattening = flattening_option(args);
   o.truth = args.flag("--truth");
-  const long cores = std::max(1u, std::thread::hardware_concurrency());
-  o.jobs = static_cast<int>(integer_option(args, "--jobs", cores, 1, 256));
+  o.jobs = jobs_option(args);
   const int worst_n = static_cast<int>(integer_option(args, "--worst", 10, 0, 100000));
   // Thresholds; a glyph fails when it exceeds either (255 and above: never).
   const bool thresholds = args.value("--max-diff") || args.value("--mean-diff");

@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <map>
 #include <sstream>
-#include <thread>
 
 #include "args.hpp"
 #include "commands.hpp"
@@ -52,8 +51,7 @@ int run_lint(std::span<const std::string> argv) {
     }
   }
   options.kink_max_deg = number_option(args, "--kink-angle", options.kink_max_deg, options.kink_min_deg, 90);
-  const long cores = std::max(1u, std::thread::hardware_concurrency());
-  const int jobs = static_cast<int>(integer_option(args, "--jobs", cores, 1, 256));
+  const int jobs = jobs_option(args);
   const long max_listed = integer_option(args, "--max-issues", 50, 0, 1000000000);
   Font font = open_font_option(args);
 

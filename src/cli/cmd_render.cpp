@@ -42,6 +42,7 @@ constexpr OptionSpec kOptions[] = {
     {"--bg", "COLOR", "background colour or none (default #ffffff)"},
     {"--blend", "MODE", "linear (default: blend in linear light) or srgb (naive)"},
     {"--gray", nullptr, "write an 8-bit gray PNG instead of RGBA"},
+    {"--jobs", "N", "threads for compositing and PNG compression (default: all cores)"},
     {"--output,-o", "FILE", "the PNG to write (required)"},
 };
 
@@ -111,6 +112,7 @@ int run_render(std::span<const std::string> argv) {
   if (engine == "freetype") o.engine = Engine::FreeType;
   else if (engine != "ours") throw Error("--engine: '" + engine + "' is not one of ours, freetype");
   o.flattening = flattening_option(args);
+  o.jobs = jobs_option(args);
   o.fg = parse_color(args.value("--fg").value_or("#000000"));
   o.bg = parse_color(args.value("--bg").value_or("#ffffff"));
   const std::string blend = args.value("--blend").value_or("linear");
@@ -167,9 +169,9 @@ int run_render(std::span<const std::string> argv) {
     }
     GrayImage gray = image.coverage;
     for (std::uint8_t& v : gray.pixels()) v = luma[v];
-    write_png(*output, gray);
+    write_png(*output, gray, o.jobs);
   } else {
-    write_png(*output, image.coverage, image.palette);  // a palette PNG: exact colours, 1 byte per pixel
+    write_png(*output, image.coverage, image.palette, o.jobs);  // a palette PNG: exact colours, 1 byte per pixel
   }
   std::printf("%s: %dx%d, %zu line%s, %zu glyphs (%zu rasterized), %.1f ms%s\n", output->c_str(), layout.width, layout.height,
               layout.line_widths.size(), layout.line_widths.size() == 1 ? "" : "s", layout.glyphs.size(), image.rasterized, ms,
