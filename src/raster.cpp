@@ -47,6 +47,7 @@ namespace glyphscan {
 // ones resolve every cell, which is cheaper than the bookkeeping (measured with glyphscan bench).
 constexpr int kSparseMinStride = 64;
 
+template <bool Sparse>
 void Rasterizer::deposit_line(double x0, double y0, double x1, double y1) {
   if (y0 == y1) return;  // horizontal edges add no height anywhere
   double dir = 1;
@@ -68,45 +69,48 @@ void Rasterizer::deposit_line(double x0, double y0, double x1, double y1) {
     x1 = xa + std::clamp((h - ya) / dy, 0.0, 1.0) * dx;
     y1 = h;
   }
-  deposit_clipped(x0, y0, x1, y1, dir);
+  deposit_clipped<Sparse>(x0, y0, x1, y1, dir);
 }
 
 // y0 < y1, both within the band. Splits the edge where it crosses x = 0 or x = width and drops or clamps
 // the outside parts as the essay above says.
+template <bool Sparse>
 void Rasterizer::deposit_clipped(double x0, double y0, double x1, double y1, double dir) {
   const double w = width_;
   if (x0 >= w && x1 >= w) return;
   if (x0 <= 0 && x1 <= 0) {
-    deposit_rows(0, y0, 0, y1, dir);
+    deposit_rows<Sparse>(0, y0, 0, y1, dir);
     return;
   }
   auto split_at = [&](double xc) {
     const double yc = std::clamp(y0 + std::clamp((xc - x0) / (x1 - x0), 0.0, 1.0) * (y1 - y0), y0, y1);
-    deposit_clipped(x0, y0, xc, yc, dir);
-    deposit_clipped(xc, yc, x1, y1, dir);
+    deposit_clipped<Sparse>(x0, y0, xc, yc, dir);
+    deposit_clipped<Sparse>(xc, yc, x1, y1, dir);
   };
   if ((x0 < 0) != (x1 < 0)) return split_at(0);
   if ((x0 > w) != (x1 > w)) return split_at(w);
-  deposit_rows(x0, y0, x1, y1, dir);
+  deposit_rows<Sparse>(x0, y0, x1, y1, dir);
 }
 
 // 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries. Inline, since most edges of a finely
 // flattened outline stay within one row.
+template <bool Sparse>
 inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
   const int first = static_cast<int>(y0);
   // The row holding the end; when y1 is a row boundary the row below gets a piece of height zero.
   const int last = std::min(static_cast<int>(y1), rows_ - 1);
   if (first == last)
-    deposit_row(first, x0, x1, (y1 - y0) * dir);
+    deposit_row<Sparse>(first, x0, x1, (y1 - y0) * dir);
   else
-    deposit_across(first, last, x0, y0, x1, y1, dir);
+    deposit_across<Sparse>(first, last, x0, y0, x1, y1, dir);
 }
 
 // An edge from row `first` to row `last` (first < last). The slope is finite: an edge that crosses a row
 // boundary k >= 1 has y1 - y0 of at least one ulp of k.
+template <bool Sparse>
 void Rasterizer::deposit_across(int first, int last, double x0, double y0, double x1, double y1, double dir) {
   if (x0 == x1) {  // stems: one column, the same two deltas on every whole row
-    deposit_column(first, last, x0, y0, y1, dir);
+    deposit_column<Sparse>(first, last, x0, y0, y1, dir);
     return;
   }
   const double dxdy = (x1 - x0) / (y1 - y0), lo = std::min(x0, x1), hi = std::max(x0, x1);
@@ -114,20 +118,21 @@ void Rasterizer::deposit_across(int first, int last, double x0, double y0, doubl
   for (int row = first; row < last; ++row) {
     const double yb = row + 1;
     const double xb = std::clamp(x0 + (yb - y0) * dxdy, lo, hi);
-    deposit_row(row, xa, xb, (yb - ya) * dir);
+    deposit_row<Sparse>(row, xa, xb, (yb - ya) * dir);
     xa = xb;
     ya = yb;
   }
-  deposit_row(last, xa, x1, (y1 - ya) * dir);
+  deposit_row<Sparse>(last, xa, x1, (y1 - ya) * dir);
 }
 
 // A vertical edge at x from y0 in row `first` to y1 in row `last` (first < last).
+template <bool Sparse>
 void Rasterizer::deposit_column(int first, int last, double x, double y0, double y1, double dir) {
   const int c = static_cast<int>(x);
   const double f = x - c;
   float* cell = cells_.data() + static_cast<std::size_t>(first) * stride_ + c;
   auto add = [&](int row, double dy) {
-    if (sparse_) mark_touched(row, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+    if constexpr (Sparse) mark_touched(row, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
     cell[0] += static_cast<float>(dy * (1 - f));
     cell[1] += static_cast<float>(dy * f);
     cell += stride_;
@@ -135,7 +140,7 @@ void Rasterizer::deposit_column(int first, int last, double x, double y0, double
   add(first, (first + 1 - y0) * dir);
   const float left = static_cast<float>(dir * (1 - f)), right = static_cast<float>(dir * f);
   for (int row = first + 1; row < last; ++row) {
-    if (sparse_) mark_touched(row, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+    if constexpr (Sparse) mark_touched(row, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
     cell[0] += left;
     cell[1] += right;
     cell += stride_;
@@ -156,12 +161,13 @@ inline void Rasterizer::mark_touched(int row, unsigned first, unsigned last) {
 }
 
 // One straight piece inside a row, from x = xa to x = xb, with signed height dy: cut at column boundaries.
+template <bool Sparse>
 inline void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
   float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
   int c0 = static_cast<int>(xa);
   int c1 = static_cast<int>(xb);
   if (c0 == c1) {
-    if (sparse_) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c0) + 1);
+    if constexpr (Sparse) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c0) + 1);
     const double right = dy * ((xa + xb) * 0.5 - c0);  // dy times the mean offset within the cell
     cell[c0] += static_cast<float>(dy - right);
     cell[c0 + 1] += static_cast<float>(right);
@@ -171,7 +177,7 @@ inline void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
     std::swap(xa, xb);
     std::swap(c0, c1);
   }
-  if (sparse_) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
+  if constexpr (Sparse) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
   // Height per unit of x. Finite: xb - xa spans a column boundary k >= 1, so it is at least one ulp of k;
   // each part below is that times an x extent no longer than xb - xa.
   const double per_x = dy / (xb - xa);
@@ -388,6 +394,28 @@ Rect checked_bounds(std::span<const Vec2> points) {
 
 }  // namespace
 
+// Every edge of every polygon, moved by (-x0, -y0) into the band. Without Clip the edges must lie inside
+// it (the common case: a glyph inside its canvas); with Clip they are clipped as the essay says.
+template <bool Sparse, bool Clip>
+void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0) {
+  const double dx = x0, dy = y0;
+  for (std::size_t i = 0; i < polygons.count(); ++i) {
+    const std::span<const Vec2> poly = polygons.polygon(i);
+    if (poly.size() < 2) continue;  // encloses nothing (flatten makes none; a caller's Polygons might)
+    Vec2 prev{poly.back().x - dx, poly.back().y - dy};
+    for (Vec2 p : poly) {
+      p = {p.x - dx, p.y - dy};
+      if constexpr (Clip)
+        deposit_line<Sparse>(prev.x, prev.y, p.x, p.y);
+      else if (prev.y < p.y)
+        deposit_rows<Sparse>(prev.x, prev.y, p.x, p.y, 1);
+      else if (prev.y > p.y)
+        deposit_rows<Sparse>(p.x, p.y, prev.x, prev.y, -1);
+      prev = p;
+    }
+  }
+}
+
 PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas) {
   const Rect box = checked_bounds(polygons.points);
   if (box.empty()) return {};
@@ -414,34 +442,20 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
                       band_rows == ry1 - ry0;
   if (inside) {
     rows_ = band_rows;
-    const double dx = rx0, dy = ry0;
-    for (std::size_t i = 0; i < polygons.count(); ++i) {
-      const std::span<const Vec2> poly = polygons.polygon(i);
-      Vec2 prev{poly.back().x - dx, poly.back().y - dy};
-      for (Vec2 p : poly) {
-        p = {p.x - dx, p.y - dy};
-        if (prev.y < p.y)
-          deposit_rows(prev.x, prev.y, p.x, p.y, 1);
-        else if (prev.y > p.y)
-          deposit_rows(p.x, p.y, prev.x, prev.y, -1);
-        prev = p;
-      }
-    }
+    if (sparse_)
+      deposit_polygons<true, false>(polygons, rx0, ry0);
+    else
+      deposit_polygons<false, false>(polygons, rx0, ry0);
     resolve(rule, canvas, rx0, ry0);
     return {rx0, ry0, rx1, ry1};
   }
 
   for (int band_y = ry0; band_y < ry1; band_y += band_rows) {
     rows_ = std::min(band_rows, ry1 - band_y);
-    for (std::size_t i = 0; i < polygons.count(); ++i) {
-      const std::span<const Vec2> poly = polygons.polygon(i);
-      if (poly.size() < 2) continue;
-      Vec2 prev = poly.back();
-      for (Vec2 p : poly) {
-        deposit_line(prev.x - rx0, prev.y - band_y, p.x - rx0, p.y - band_y);
-        prev = p;
-      }
-    }
+    if (sparse_)
+      deposit_polygons<true, true>(polygons, rx0, band_y);
+    else
+      deposit_polygons<false, true>(polygons, rx0, band_y);
     resolve(rule, canvas, rx0, band_y);
   }
   return {rx0, ry0, rx1, ry1};

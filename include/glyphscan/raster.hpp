@@ -43,11 +43,20 @@ class Rasterizer {
   PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas);
 
  private:
+  // Sparse: whether to mark touched chunks (a template parameter, so the dense path has no test for it).
+  template <bool Sparse, bool Clip>
+  void deposit_polygons(const Polygons& polygons, int x0, int y0);
+  template <bool Sparse>
   void deposit_line(double x0, double y0, double x1, double y1);
+  template <bool Sparse>
   void deposit_clipped(double x0, double y0, double x1, double y1, double dir);
+  template <bool Sparse>
   void deposit_rows(double x0, double y0, double x1, double y1, double dir);
+  template <bool Sparse>
   void deposit_across(int first, int last, double x0, double y0, double x1, double y1, double dir);
+  template <bool Sparse>
   void deposit_column(int first, int last, double x, double y0, double y1, double dir);
+  template <bool Sparse>
   void deposit_row(int row, double xa, double xb, double dy);
   void mark_touched(int row, unsigned first, unsigned last);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
