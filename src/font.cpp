@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include FT_ERRORS_H
 #include FT_TRUETYPE_TABLES_H
 #include FT_FONT_FORMATS_H
+#include FT_MULTIPLE_MASTERS_H
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/file_io.hpp"
@@ -123,6 +125,17 @@ Font Font::open_default() { return Font(open_face(nullptr, default_font_bytes(),
 Font Font::clone() const {
   Font copy(open_face(impl_->owned, impl_->bytes, impl_->name, impl_->face_index));
   if (impl_->pixel_size > 0) copy.set_pixel_size(impl_->pixel_size);
+  // A variable font's current instance (variations, a named instance) goes with it.
+  FT_MM_Var* mm = nullptr;
+  if (FT_HAS_MULTIPLE_MASTERS(impl_->face) && FT_Get_MM_Var(impl_->face, &mm) == 0) {
+    std::vector<FT_Fixed> coords(mm->num_axis);
+    bool at_default = true;  // then the copy stays exactly as opened
+    if (FT_Get_Var_Design_Coordinates(impl_->face, mm->num_axis, coords.data()) == 0) {
+      for (FT_UInt a = 0; a < mm->num_axis; ++a) at_default = at_default && coords[a] == mm->axis[a].def;
+      if (!at_default) FT_Set_Var_Design_Coordinates(copy.impl_->face, mm->num_axis, coords.data());
+    }
+    FT_Done_MM_Var(impl_->library, mm);
+  }
   return copy;
 }
 

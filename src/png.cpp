@@ -125,7 +125,12 @@ std::vector<std::uint8_t> compress_rows(const Rows& r, int jobs) {
       bands[b] = compressor->compress(r, y0, std::min(r.height, y0 + band_rows), static_cast<int>(b) == count - 1);
     };
   });
-  std::vector<std::uint8_t> out = {0x78, 0x01};  // deflate, 32 KiB window, "fastest" (FLEVEL 0), FCHECK
+  std::size_t total = 2 + 4;
+  for (const Band& b : bands) total += b.deflated.size();
+  std::vector<std::uint8_t> out;
+  out.reserve(total);
+  out.push_back(0x78);  // deflate, 32 KiB window; then "fastest" (FLEVEL 0) and FCHECK
+  out.push_back(0x01);
   uLong adler = adler32(0, nullptr, 0);
   for (const Band& b : bands) {
     out.insert(out.end(), b.deflated.begin(), b.deflated.end());

@@ -288,26 +288,37 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, con
     throw Error("text size " + std::to_string(o.size_px) + " px is out of range");
   if (!(o.line_height > 0 && o.line_height <= 100)) throw Error("--line-height must be above 0 and at most 100");
   if (o.width && !(*o.width >= 1)) throw Error("--width must be at least 1 px");
-  Shaper shaper(fonts, o);
+  Shaper shaper(fonts, o);  // also checks the options, before any thread starts
   const FT_Size_Metrics& m = fonts[0].face()->size->metrics;
   const double ascender = m.ascender / 64.0, spacing = m.height / 64.0 * o.line_height;
-
-  // Lines: paragraphs from newlines, then wrapped at break opportunities.
-  std::vector<std::pair<std::size_t, std::size_t>> lines;
   static std::once_flag once;
   std::call_once(once, [] { init_linebreak(); });
-  std::size_t p = 0;
-  while (p <= text.size()) {
+
+  // Paragraphs, from newlines: each is wrapped and shaped on its own, so long texts are shaped in parallel.
+  std::vector<std::pair<std::size_t, std::size_t>> paragraphs;
+  for (std::size_t p = 0;;) {
     std::size_t e = text.find(U'\n', p);
     if (e == std::u32string::npos) e = text.size();
-    std::size_t line_end = e > p && text[e - 1] == U'\r' ? e - 1 : e;
+    paragraphs.emplace_back(p, e > p && text[e - 1] == U'\r' ? e - 1 : e);
+    if (e == text.size()) break;
+    p = e + 1;
+  }
+  struct Paragraph {
+    std::vector<std::vector<ShapedGlyph>> lines;
+    int missing = 0;
+  };
+  std::vector<Paragraph> laid(paragraphs.size());
+  auto lay_out = [&](Shaper& sh, std::size_t k) {
+    const auto [p, line_end] = paragraphs[k];
+    const int missing_before = sh.missing;
+    auto add_line = [&](std::size_t a, std::size_t b) { laid[k].lines.push_back(sh.shape(text, a, b, true)); };
     if (!o.width || line_end == p) {
-      lines.emplace_back(p, line_end);
+      add_line(p, line_end);
     } else {
       // Advance of each character (a ligature's goes to its first), from shaping the paragraph.
       const std::size_t n = line_end - p;
       std::vector<double> adv(n, 0);
-      for (const ShapedGlyph& g : shaper.shape(text, p, line_end, false)) adv[g.cluster - p] += g.advance;
+      for (const ShapedGlyph& g : sh.shape(text, p, line_end, false)) adv[g.cluster - p] += g.advance;
       std::vector<char> brks(n);
       set_line_breaks(text.substr(p, n), o.language, brks);
       std::size_t start = 0;
@@ -323,32 +334,51 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, con
         if (i < n && last_break > start) cut = last_break;  // else a word longer than the width breaks where it must
         std::size_t trimmed = cut;
         while (trimmed > start && is_space(text[p + trimmed - 1])) --trimmed;
-        lines.emplace_back(p + start, p + trimmed);
+        add_line(p + start, p + trimmed);
         start = cut;
         while (start < n && is_space(text[p + start])) ++start;  // a wrapped line does not start with spaces
       }
     }
-    if (e == text.size()) break;
-    p = e + 1;
+    laid[k].missing = sh.missing - missing_before;
+  };
+  // Below this many characters a thread's own font faces cost more than they save.
+  constexpr std::size_t kParallelTextChars = 4096;
+  if (o.jobs <= 1 || text.size() < kParallelTextChars || paragraphs.size() < 2) {
+    for (std::size_t k = 0; k < paragraphs.size(); ++k) lay_out(shaper, k);
+  } else {
+    parallel_for_workers(paragraphs.size(), o.jobs, [&]() -> std::function<void(std::size_t)> {
+      // FreeType faces (and HarfBuzz fonts on them) are not shareable between threads: each thread shapes
+      // with its own clones, which keep the size and the variation coordinates.
+      struct Local {
+        std::vector<Font> fonts;
+        std::unique_ptr<Shaper> shaper;
+      };
+      auto local = std::make_shared<Local>();
+      for (const Font& f : fonts) local->fonts.push_back(f.clone());
+      local->shaper = std::make_unique<Shaper>(local->fonts, o);
+      return [local, &lay_out](std::size_t k) { lay_out(*local->shaper, k); };
+    });
   }
 
   TextLayout layout;
   layout.line_spacing = spacing;
   std::vector<std::vector<ShapedGlyph>> shaped;
   double box = o.width.value_or(0);
-  for (auto [a, b] : lines) {
-    shaped.push_back(shaper.shape(text, a, b, true));
-    layout.line_widths.push_back(advance_sum(shaped.back()));
-    if (!o.width) box = std::max(box, layout.line_widths.back());
+  for (Paragraph& para : laid) {
+    layout.missing += para.missing;
+    for (std::vector<ShapedGlyph>& line : para.lines) {
+      layout.line_widths.push_back(advance_sum(line));
+      if (!o.width) box = std::max(box, layout.line_widths.back());
+      shaped.push_back(std::move(line));
+    }
   }
-  layout.missing = shaper.missing;
   const double left = o.margin[3], top = o.margin[0];
   if (o.canvas) {
     layout.width = o.canvas->first;
     layout.height = o.canvas->second;
     if (!o.width) box = layout.width - o.margin[1] - o.margin[3];
   } else {
-    const double w = std::ceil(box + o.margin[1] + o.margin[3]), h = std::ceil(lines.size() * spacing + o.margin[0] + o.margin[2]);
+    const double w = std::ceil(box + o.margin[1] + o.margin[3]), h = std::ceil(shaped.size() * spacing + o.margin[0] + o.margin[2]);
     if (!(w <= static_cast<double>(kMaxCanvasPixels)) || !(h <= static_cast<double>(kMaxCanvasPixels))) check_canvas_size(kMaxCanvasPixels, 2);
     layout.width = std::max(1, static_cast<int>(w));
     layout.height = std::max(1, static_cast<int>(h));

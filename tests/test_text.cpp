@@ -143,26 +143,36 @@ TEST_CASE("rendered text matches the same layout rasterized by FreeType") {
   CHECK(diff_stats(render_text(fonts, l, ftflat).coverage, theirs.coverage).max_diff <= 2);
 }
 
-TEST_CASE("long text composites the same with any number of threads") {
+TEST_CASE("long text is shaped and composited the same with any number of threads") {
   auto fonts = bundled();
   TextOptions o;
   o.size_px = 13;
   o.width = 300;
   o.line_height = 0.8;  // lines overlap, so that glyphs straddle the compositing bands
-  std::u32string text;
-  for (int i = 0; i < 400; ++i) text += u("fjord quiz gypsy BOX ") + std::u32string(1, static_cast<char32_t>(U'a' + i % 26));
-  const TextLayout l = layout_text(fonts, text, o);
-  REQUIRE(l.height > 200);  // several bands of 64 rows
-  const TextImage one = render_text(fonts, l, o);
+  std::u32string text;  // over kParallelTextChars, in many paragraphs
+  for (int i = 0; i < 400; ++i) text += u("fjord quiz gypsy BOX ") + std::u32string(1, static_cast<char32_t>(U'a' + i % 26)) + (i % 9 ? u(" ") : u("\n"));
+  text += u("\u05e9\u05dc\u05d5\u05dd \u0645\u0631\u062d\u0628\u0627 \U0010FFFD");  // right-to-left runs and a character no font has
+  const TextLayout one = layout_text(fonts, text, o);
+  REQUIRE(one.height > 200);  // several bands of 64 rows
+  const TextImage image = render_text(fonts, one, o);
   for (int jobs : {2, 3}) {
     TextOptions p = o;
     p.jobs = jobs;
-    const TextImage many = render_text(fonts, l, p);
-    CHECK(many.rasterized == one.rasterized);
-    CHECK(diff_stats(many.coverage, one.coverage).max_diff == 0);
+    const TextLayout many = layout_text(fonts, text, p);
+    CHECK(many.missing == one.missing);
+    CHECK(many.line_widths == one.line_widths);
+    REQUIRE(many.glyphs.size() == one.glyphs.size());
+    int moved = 0;
+    for (std::size_t g = 0; g < one.glyphs.size(); ++g)
+      moved += many.glyphs[g].glyph != one.glyphs[g].glyph || many.glyphs[g].x != one.glyphs[g].x || many.glyphs[g].y != one.glyphs[g].y;
+    CHECK(moved == 0);
+    const TextImage composited = render_text(fonts, one, p);
+    CHECK(composited.rasterized == image.rasterized);
+    CHECK(diff_stats(composited.coverage, image.coverage).max_diff == 0);
   }
+  CHECK(one.missing >= 1);
   std::size_t ink = 0;
-  for (std::uint8_t v : one.coverage.pixels()) ink += v;
+  for (std::uint8_t v : image.coverage.pixels()) ink += v;
   CHECK(ink > 0);
 }
 
@@ -230,6 +240,15 @@ TEST_CASE("variable fonts take variations and named instances, and refuse unknow
   set_variations(vf[0], "wght=900");
   const double black = layout_text(vf, u("Bold"), o).line_widths[0];
   CHECK(black > regular);
+  // Clones (one per thread, for long texts) keep the instance: the same long text lays out the same.
+  std::vector<Font> clones;
+  clones.push_back(vf[0].clone());
+  CHECK(layout_text(clones, u("Bold"), o).line_widths[0] == black);
+  std::u32string many;
+  for (int i = 0; i < 600; ++i) many += u("Bold weight\n");
+  TextOptions two = o;
+  two.jobs = 2;
+  CHECK(layout_text(vf, many, two).line_widths == layout_text(vf, many, o).line_widths);
   CHECK_THROWS_WITH_AS(set_variations(vf[0], "wxyz=1"), doctest::Contains("no axis 'wxyz'"), Error);
   CHECK_THROWS_WITH_AS(set_variations(vf[0], "wght=5000"), doctest::Contains("out of the axis range"), Error);
   CHECK_NOTHROW(set_named_instance(vf[0], 1));

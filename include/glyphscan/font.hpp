@@ -60,7 +60,8 @@ class Font {
   static Font from_memory(std::shared_ptr<const std::vector<std::uint8_t>> bytes, const std::string& name,
                           int face_index = 0);
   static Font open_default();
-  // The same face on its own FT_Library, for another thread.
+  // The same face on its own FT_Library, for another thread, with the same pixel size and variation
+  // coordinates.
   Font clone() const;
 
   Font(Font&&) noexcept;
