@@ -113,10 +113,12 @@ class BandCompressor {
   std::vector<std::uint8_t> raw_, out_;  // reused: large buffers are the costly allocations
 };
 
-// The zlib stream of every row, compressed by up to `jobs` threads.
-std::vector<std::uint8_t> compress_rows(const Rows& r, int jobs) {
+// The zlib stream of every row, compressed by up to `jobs` threads: the bands in order, the first with the
+// zlib header in front, the last with the Adler-32 behind. Each becomes an IDAT chunk of its own (a PNG's
+// IDAT chunks may split the stream anywhere), so the stream is never copied whole.
+std::vector<Band> compress_rows(const Rows& r, int jobs) {
   const int band_rows = static_cast<int>(std::clamp<std::size_t>(kBandBytes / (r.row_bytes + 1), 1, std::max(r.height, 1)));
-  const int count = (r.height + band_rows - 1) / band_rows;
+  const int count = std::max(1, (r.height + band_rows - 1) / band_rows);
   std::vector<Band> bands(static_cast<std::size_t>(count));
   parallel_for_workers(bands.size(), jobs, [&]() -> std::function<void(std::size_t)> {
     auto compressor = std::make_shared<BandCompressor>();
@@ -125,23 +127,16 @@ std::vector<std::uint8_t> compress_rows(const Rows& r, int jobs) {
       bands[b] = compressor->compress(r, y0, std::min(r.height, y0 + band_rows), static_cast<int>(b) == count - 1);
     };
   });
-  std::size_t total = 2 + 4;
-  for (const Band& b : bands) total += b.deflated.size();
-  std::vector<std::uint8_t> out;
-  out.reserve(total);
-  out.push_back(0x78);  // deflate, 32 KiB window; then "fastest" (FLEVEL 0) and FCHECK
-  out.push_back(0x01);
   uLong adler = adler32(0, nullptr, 0);
-  for (const Band& b : bands) {
-    out.insert(out.end(), b.deflated.begin(), b.deflated.end());
-    adler = adler32_combine(adler, b.adler, static_cast<z_off_t>(b.size));
-  }
-  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(adler >> shift));
-  return out;
+  for (const Band& b : bands) adler = adler32_combine(adler, b.adler, static_cast<z_off_t>(b.size));
+  const std::uint8_t header[2] = {0x78, 0x01};  // deflate, 32 KiB window; "fastest" (FLEVEL 0) and FCHECK
+  bands.front().deflated.insert(bands.front().deflated.begin(), header, header + 2);
+  for (int shift = 24; shift >= 0; shift -= 8) bands.back().deflated.push_back(static_cast<std::uint8_t>(adler >> shift));
+  return bands;
 }
 
 // Writes one PNG to f around its compressed rows; returns false when libpng failed (its message is in `why`).
-bool write_png_stream(std::FILE* f, int width, int height, int color_type, const std::vector<std::uint8_t>& compressed, char* why,
+bool write_png_stream(std::FILE* f, int width, int height, int color_type, const std::vector<Band>& compressed, char* why,
                       const std::array<Rgba, 256>* palette) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, why, png_error_to_buffer, png_warning_ignored);
   if (!png) return false;
@@ -169,9 +164,7 @@ bool write_png_stream(std::FILE* f, int width, int height, int color_type, const
   }
   png_write_info(png, info);
   // The rows are already compressed: libpng writes them as IDAT chunks (with their CRCs), then IEND.
-  constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
-  for (std::size_t at = 0; at < compressed.size(); at += kChunkBytes)
-    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), compressed.data() + at, std::min(kChunkBytes, compressed.size() - at));
+  for (const Band& b : compressed) png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), b.deflated.data(), b.deflated.size());
   png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   png_destroy_write_struct(&png, &info);
   return !std::ferror(f);
@@ -183,7 +176,12 @@ void write_png_file(const std::string& path, int width, int height, int color_ty
   // Palette indices are labels, not intensities: no filter (as the PNG spec advises) compresses them 8%
   // smaller than Sub, at the same speed (100 KB of text at 16 px: 3.66 MB against 3.96 MB).
   const Rows rows{pixels, stride, static_cast<std::size_t>(width) * channels, height, channels, palette == nullptr};
-  const std::vector<std::uint8_t> compressed = compress_rows(rows, jobs);
+  std::vector<Band> compressed;
+  try {
+    compressed = compress_rows(rows, jobs);
+  } catch (const Error& e) {
+    throw Error("cannot write '" + path + "': " + e.what());
+  }
   write_file_atomically(path, [&](std::FILE* f) {
     char why[kMessageSize] = "write error";
     if (!write_png_stream(f, width, height, color_type, compressed, why, palette))
