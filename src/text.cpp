@@ -401,7 +401,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, con
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& o) {
   if (o.subpixel < 1 || o.subpixel > 64) throw Error("--subpixel must be 1 to 64");
   TextImage out;
-  out.coverage = GrayImage(layout.width, layout.height);
+  out.coverage.resize(layout.width, layout.height);  // uncleared: each band below clears its rows first
   struct Cached {
     GrayImage bitmap;
     int left = 0, top = 0;  // canvas offset of the bitmap from the glyph's whole-pixel pen position
@@ -461,6 +461,7 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
   // it would in one pass, whatever the number of threads.
   parallel_for(bands.size(), o.jobs, [&](std::size_t b) {
     const std::int64_t band_y0 = static_cast<std::int64_t>(b) * kBandRows, band_y1 = std::min<std::int64_t>(band_y0 + kBandRows, layout.height);
+    std::memset(out.coverage.row(static_cast<int>(band_y0)), 0, static_cast<std::size_t>(band_y1 - band_y0) * layout.width);
     for (const Stamp& s : bands[b]) {
       const GrayImage& bitmap = *s.bitmap;
       const int xa = static_cast<int>(std::max<std::int64_t>(0, -s.x0)), xb = static_cast<int>(std::min<std::int64_t>(bitmap.width(), layout.width - s.x0));

@@ -5,7 +5,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace glyphscan {
@@ -14,6 +16,24 @@ inline constexpr std::int64_t kMaxCanvasPixels = std::int64_t{1} << 28;  // 268 
 
 // Throws Error naming the size and the budget when width x height is not a sane canvas.
 void check_canvas_size(std::int64_t width, std::int64_t height);
+
+// An allocator that leaves new elements uninitialized, so that a large image's pages are first touched by
+// the code that writes them (for text: the compositing threads), not by a clearing pass.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
 
 class GrayImage {
  public:
@@ -40,7 +60,7 @@ class GrayImage {
 
   int width_ = 0;
   int height_ = 0;
-  std::vector<std::uint8_t> pixels_;  // at least width_ x height_; reset and resize only ever grow it
+  std::vector<std::uint8_t, UninitializedAllocator<std::uint8_t>> pixels_;  // at least width_ x height_; only grows
 };
 
 struct Rgba {
