@@ -341,8 +341,6 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, con
     }
     laid[k].missing = sh.missing - missing_before;
   };
-  // Below this many characters a thread's own font faces cost more than they save.
-  constexpr std::size_t kParallelTextChars = 4096;
   if (o.jobs <= 1 || text.size() < kParallelTextChars || paragraphs.size() < 2) {
     for (std::size_t k = 0; k < paragraphs.size(); ++k) lay_out(shaper, k);
   } else {

@@ -149,9 +149,10 @@ TEST_CASE("long text is shaped and composited the same with any number of thread
   o.size_px = 13;
   o.width = 300;
   o.line_height = 0.8;  // lines overlap, so that glyphs straddle the compositing bands
-  std::u32string text;  // over kParallelTextChars, in many paragraphs
+  std::u32string text;  // in many paragraphs
   for (int i = 0; i < 400; ++i) text += u("fjord quiz gypsy BOX ") + std::u32string(1, static_cast<char32_t>(U'a' + i % 26)) + (i % 9 ? u(" ") : u("\n"));
   text += u("\u05e9\u05dc\u05d5\u05dd \u0645\u0631\u062d\u0628\u0627 \U0010FFFD");  // right-to-left runs and a character no font has
+  REQUIRE(text.size() > kParallelTextChars);  // shaped in parallel
   const TextLayout one = layout_text(fonts, text, o);
   REQUIRE(one.height > 200);  // several bands of 64 rows
   const TextImage image = render_text(fonts, one, o);

@@ -7,6 +7,7 @@
 // Coordinates: pixels, y down. The canvas is the logical box of the text (the pen advances and the
 // line spacing, not the ink) plus the margins, unless a canvas size is given.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -49,7 +50,7 @@ struct TextOptions {
   Flattening flattening;
   Rgba fg{0, 0, 0, 255}, bg{255, 255, 255, 255};
   Blend blend = Blend::Linear;
-  int jobs = 1;                 // threads for compositing
+  int jobs = 1;                 // threads for shaping long texts and for compositing
 };
 
 struct PlacedGlyph {
@@ -67,6 +68,10 @@ struct TextLayout {
   int missing = 0;                  // characters no font has (drawn as .notdef)
   double line_spacing = 0;
 };
+
+// From this many characters on, layout_text shapes paragraphs on options.jobs threads (each with its own
+// clones of the fonts); below it a thread's own font faces cost more than they save.
+inline constexpr std::size_t kParallelTextChars = 4096;
 
 // Shapes and lays out `text` with the fonts (the first one that has a character draws it).
 TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, const TextOptions& options);

@@ -25,9 +25,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (data[1] & 1) o.width = 20 + data[1] * 2;
   o.align = static_cast<Align>(data[1] % 3);
   o.subpixel = 1 + (data[1] >> 4);
-  const Utf8Result text = decode_utf8(std::string_view(reinterpret_cast<const char*>(data + 2), std::min(size - 2, kMaxTextBytes)));
+  const Utf8Result decoded = decode_utf8(std::string_view(reinterpret_cast<const char*>(data + 2), std::min(size - 2, kMaxTextBytes)));
+  std::u32string text = decoded.text;
+  if ((data[1] & 0x0E) == 0x0E && !text.empty()) {  // one input in eight: long enough for the parallel paths
+    o.jobs = 2;
+    while (text.size() <= kParallelTextChars) text += decoded.text + U'\n';
+  }
   try {
-    const TextLayout layout = layout_text(fonts, text.text, o);
+    const TextLayout layout = layout_text(fonts, text, o);
     (void)render_text(fonts, layout, o);
   } catch (const Error&) {
   }
