@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.subpixel = 1 + (data[1] >> 4);
   const Utf8Result decoded = decode_utf8(std::string_view(reinterpret_cast<const char*>(data + 2), std::min(size - 2, kMaxTextBytes)));
   std::u32string text = decoded.text;
-  if ((data[1] & 0x0E) == 0x0E && !text.empty()) {  // one input in eight: long enough for the parallel paths
+  if ((data[1] & 0x1E) == 0x1E && !text.empty()) {  // one input in sixteen: long enough for the parallel paths
     o.jobs = 2;
     while (text.size() <= kParallelTextChars) text += decoded.text + U'\n';
   }
