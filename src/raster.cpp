@@ -114,15 +114,21 @@ void Rasterizer::deposit_across(int first, int last, double x0, double y0, doubl
     return;
   }
   const double dxdy = (x1 - x0) / (y1 - y0), lo = std::min(x0, x1), hi = std::max(x0, x1);
-  double xa = x0, ya = y0;
-  for (int row = first; row < last; ++row) {
-    const double yb = row + 1;
-    const double xb = std::clamp(x0 + (yb - y0) * dxdy, lo, hi);
-    deposit_row<Sparse>(row, xa, xb, (yb - ya) * dir);
+  // The first row, from y0 down to its lower boundary.
+  double xa = x0, xb = std::clamp(x0 + (first + 1 - y0) * dxdy, lo, hi);
+  deposit_row<Sparse>(first, xa, xb, (first + 1 - y0) * dir);
+  // Whole rows: each of height dir, with x stepping by dxdy (clamped, so that rounding cannot carry it
+  // off the edge's span) and the row's cells and mask by one stride: the long edges of large glyphs.
+  float* cell = cells_.data() + static_cast<std::size_t>(first + 1) * stride_;
+  std::uint64_t* mask = touched_.data() + static_cast<std::size_t>(first + 1) * words_;
+  for (int row = first + 1; row < last; ++row) {
     xa = xb;
-    ya = yb;
+    xb = std::clamp(xa + dxdy, lo, hi);
+    deposit_piece<Sparse>(cell, mask, xa, xb, dir);
+    cell += stride_;
+    mask += words_;
   }
-  deposit_row<Sparse>(last, xa, x1, (y1 - ya) * dir);
+  deposit_row<Sparse>(last, xb, x1, (y1 - last) * dir);
 }
 
 // A vertical edge at x from y0 in row `first` to y1 in row `last` (first < last).
@@ -131,26 +137,29 @@ void Rasterizer::deposit_column(int first, int last, double x, double y0, double
   const int c = static_cast<int>(x);
   const double f = x - c;
   float* cell = cells_.data() + static_cast<std::size_t>(first) * stride_ + c;
-  auto add = [&](int row, double dy) {
-    if constexpr (Sparse) mark_touched(row, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+  std::uint64_t* mask = touched_.data() + static_cast<std::size_t>(first) * words_;
+  auto add = [&](double dy) {
+    if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
     cell[0] += static_cast<float>(dy * (1 - f));
     cell[1] += static_cast<float>(dy * f);
     cell += stride_;
+    mask += words_;
   };
-  add(first, (first + 1 - y0) * dir);
+  add((first + 1 - y0) * dir);
   const float left = static_cast<float>(dir * (1 - f)), right = static_cast<float>(dir * f);
   for (int row = first + 1; row < last; ++row) {
-    if constexpr (Sparse) mark_touched(row, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+    if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
     cell[0] += left;
     cell[1] += right;
     cell += stride_;
+    mask += words_;
   }
-  add(last, (y1 - last) * dir);
+  add((y1 - last) * dir);
 }
 
-// Marks the chunks of cells first .. last of a row as written. Most pieces stay in one chunk: one OR.
-inline void Rasterizer::mark_touched(int row, unsigned first, unsigned last) {
-  std::uint64_t* mask = touched_.data() + static_cast<std::size_t>(row) * words_;
+// Marks the chunks of cells first .. last of a row (its mask words) as written. Most pieces stay in one
+// chunk: one OR.
+inline void Rasterizer::mark_touched(std::uint64_t* mask, unsigned first, unsigned last) {
   unsigned k = first / kChunkCells;
   const unsigned k1 = last / kChunkCells;
   mask[k / 64] |= std::uint64_t{1} << (k % 64);
@@ -160,14 +169,20 @@ inline void Rasterizer::mark_touched(int row, unsigned first, unsigned last) {
   }
 }
 
-// One straight piece inside a row, from x = xa to x = xb, with signed height dy: cut at column boundaries.
+// One straight piece inside a row, from x = xa to x = xb, with signed height dy.
 template <bool Sparse>
 inline void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
-  float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
+  deposit_piece<Sparse>(cells_.data() + static_cast<std::size_t>(row) * stride_, touched_.data() + static_cast<std::size_t>(row) * words_,
+                        xa, xb, dy);
+}
+
+// The same, given the row's cells and mask words: cut at column boundaries.
+template <bool Sparse>
+inline void Rasterizer::deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy) {
   int c0 = static_cast<int>(xa);
   int c1 = static_cast<int>(xb);
   if (c0 == c1) {
-    if constexpr (Sparse) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c0) + 1);
+    if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(c0), static_cast<unsigned>(c0) + 1);
     const double right = dy * ((xa + xb) * 0.5 - c0);  // dy times the mean offset within the cell
     cell[c0] += static_cast<float>(dy - right);
     cell[c0 + 1] += static_cast<float>(right);
@@ -177,7 +192,7 @@ inline void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
     std::swap(xa, xb);
     std::swap(c0, c1);
   }
-  if constexpr (Sparse) mark_touched(row, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
+  if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
   // Height per unit of x. Finite: xb - xa spans a column boundary k >= 1, so it is at least one ulp of k;
   // each part below is that times an x extent no longer than xb - xa.
   const double per_x = dy / (xb - xa);
@@ -212,42 +227,33 @@ inline std::uint8_t level_of(float sum, FillRule rule) {
   return static_cast<std::uint8_t>(a * 255.0f + 0.5f);
 }
 
-// n bytes of `level` from out: the gaps between touched chunks, a few wide stores each (the last one
-// overlapping the one before rather than a byte loop), not a libc call.
-inline void fill_level(std::uint8_t* out, int n, std::uint8_t level) {
 #if defined(__SSE2__)
+// n bytes of v (16 equal bytes) from out: a few wide stores, the last one overlapping the one before
+// rather than a byte loop, and no libc call.
+inline void fill_vector(std::uint8_t* out, int n, __m128i v) {
   if (n >= 16) {
-    const __m128i v = _mm_set1_epi8(static_cast<char>(level));
     for (int x = 0; x + 16 < n; x += 16) _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), v);
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out + n - 16), v);
-    return;
-  }
-#endif
-  const std::uint64_t word = 0x0101010101010101ull * level;
-  if (n >= 8) {
-    for (int x = 0; x + 8 < n; x += 8) std::memcpy(out + x, &word, 8);
-    std::memcpy(out + n - 8, &word, 8);
-  } else if (n >= 4) {
-    std::memcpy(out, &word, 4);
-    std::memcpy(out + n - 4, &word, 4);
+  } else if (n >= 8) {
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out), v);
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + n - 8), v);
   } else {
-    for (int x = 0; x < n; ++x) out[x] = level;
+    const int word = _mm_cvtsi128_si32(v);
+    if (n >= 4) {
+      std::memcpy(out, &word, 4);
+      std::memcpy(out + n - 4, &word, 4);
+    } else {
+      for (int x = 0; x < n; ++x) out[x] = static_cast<std::uint8_t>(word);
+    }
   }
 }
 
-#if defined(__SSE2__)
-// Four cells: an in-register prefix sum (two shifted adds) plus the running total, then the fill rule and
-// the conversion to levels, the same operations as level_of. Returns the four levels as 32-bit lanes and
-// leaves the cells zero.
-inline __m128i resolve4(float* cells, __m128& running, FillRule rule) {
+inline void fill_level(std::uint8_t* out, int n, std::uint8_t level) { fill_vector(out, n, _mm_set1_epi8(static_cast<char>(level))); }
+
+// The fill rule and the conversion to levels of four running totals, the same operations as level_of.
+inline __m128i levels_of(__m128 v, FillRule rule) {
   const __m128 sign = _mm_set1_ps(-0.0f), one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f), half = _mm_set1_ps(0.5f),
                scale = _mm_set1_ps(255.0f);
-  __m128 v = _mm_loadu_ps(cells);
-  v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 4)));
-  v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
-  v = _mm_add_ps(v, running);
-  running = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
-  _mm_storeu_ps(cells, _mm_setzero_ps());
   __m128 a = _mm_andnot_ps(sign, v);
   if (rule == FillRule::NonZero) {
     a = _mm_min_ps(a, one);
@@ -256,6 +262,19 @@ inline __m128i resolve4(float* cells, __m128& running, FillRule rule) {
     a = _mm_min_ps(a, _mm_sub_ps(two, a));
   }
   return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(a, scale), half));
+}
+
+// Four cells: an in-register prefix sum (two shifted adds) plus the running total (in all four lanes, and
+// left there for the next four), then levels_of. Returns the four levels as 32-bit lanes and leaves the
+// cells zero.
+inline __m128i resolve4(float* cells, __m128& running, FillRule rule) {
+  __m128 v = _mm_loadu_ps(cells);
+  v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 4)));
+  v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
+  v = _mm_add_ps(v, running);
+  running = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
+  _mm_storeu_ps(cells, _mm_setzero_ps());
+  return levels_of(v, rule);
 }
 
 // Eight cells to eight levels: the two halves share the packing.
@@ -269,6 +288,24 @@ inline int packed_levels(__m128i q) {
   q = _mm_packs_epi32(q, q);
   return _mm_cvtsi128_si32(_mm_packus_epi16(q, q));
 }
+
+// A row's running total: in all four lanes of a register, so that neither the resolve steps nor the gaps
+// between touched chunks move it to and from a scalar.
+using RunningSum = __m128;
+inline RunningSum running_from(float sum) { return _mm_set1_ps(sum); }
+inline float running_value(RunningSum s) { return _mm_cvtss_f32(s); }
+// The pixels of a gap take the level of the running total: 16 copies of it by two packs, rather than a
+// scalar level and a byte broadcast (which was an eighth of the resolve at 256 px).
+inline void fill_gap(std::uint8_t* out, int n, RunningSum s, FillRule rule) {
+  const __m128i level = levels_of(s, rule), q = _mm_packs_epi32(level, level);
+  fill_vector(out, n, _mm_packus_epi16(q, q));
+}
+#else
+inline void fill_level(std::uint8_t* out, int n, std::uint8_t level) { std::memset(out, level, static_cast<std::size_t>(n)); }
+using RunningSum = float;
+inline RunningSum running_from(float sum) { return sum; }
+inline float running_value(RunningSum s) { return s; }
+inline void fill_gap(std::uint8_t* out, int n, RunningSum s, FillRule rule) { fill_level(out, n, level_of(s, rule)); }
 #endif
 
 }  // namespace
@@ -286,9 +323,8 @@ void resolve_cells_scalar(float* cells, int n, float& sum, FillRule rule, std::u
 namespace {
 
 // resolve_cells, inline for the row loops below.
-inline void resolve_span(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
+inline void resolve_span(float* cells, int n, RunningSum& running, FillRule rule, std::uint8_t* out) {
 #if defined(__SSE2__)
-  __m128 running = _mm_set1_ps(sum);
   int x = 0;
   for (; x + 8 <= n; x += 8) resolve8(cells + x, running, rule, out + x);
   for (; x < n; x += 4) {
@@ -299,15 +335,18 @@ inline void resolve_span(float* cells, int n, float& sum, FillRule rule, std::ui
       for (int k = 0; k < n - x; ++k) out[x + k] = static_cast<std::uint8_t>(packed >> (8 * k));
     }
   }
-  sum = _mm_cvtss_f32(running);
 #else
-  resolve_cells_scalar(cells, n, sum, rule, out);
+  resolve_cells_scalar(cells, n, running, rule, out);
 #endif
 }
 
 }  // namespace
 
-void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) { resolve_span(cells, n, sum, rule, out); }
+void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
+  RunningSum running = running_from(sum);
+  resolve_span(cells, n, running, rule, out);
+  sum = running_value(running);
+}
 
 // Row by row, only the runs of touched chunks are read (and cleared); between them the running total is
 // constant, so the pixels there are one memset of its level. Big glyphs are mostly such runs: outside the
@@ -316,8 +355,8 @@ void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
   if (!sparse_) {
     for (int row = 0; row < rows_; ++row) {
       float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
-      float sum = 0;
-      resolve_span(cell, width_, sum, rule, canvas.row(y0 + row) + x0);
+      RunningSum running = running_from(0);
+      resolve_span(cell, width_, running, rule, canvas.row(y0 + row) + x0);
       cell[width_] = 0;
       cell[width_ + 1] = 0;
     }
@@ -327,7 +366,7 @@ void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
     float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
     std::uint64_t* mask = touched_.data() + static_cast<std::size_t>(row) * words_;
     std::uint8_t* out = canvas.row(y0 + row) + x0;
-    float sum = 0;
+    RunningSum running = running_from(0);
     int x = 0;  // pixels left of x are written
     for (int w = 0; w < words_; ++w) {
       std::uint64_t bits = mask[w];
@@ -339,15 +378,15 @@ void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
         const int begin = (w * 64 + first) * kChunkCells, end = begin + run * kChunkCells;
         const int visible_end = std::min(end, width_);
         if (begin < width_) {
-          fill_level(out + x, begin - x, level_of(sum, rule));
-          resolve_span(cell + begin, visible_end - begin, sum, rule, out + begin);
+          fill_gap(out + x, begin - x, running, rule);
+          resolve_span(cell + begin, visible_end - begin, running, rule, out + begin);
           x = visible_end;
         }
         // The spare cells right of the region hold remainders that no pixel shows.
         for (int i = std::max(begin, visible_end); i < end; ++i) cell[i] = 0;
       }
     }
-    fill_level(out + x, width_ - x, level_of(sum, rule));
+    fill_gap(out + x, width_ - x, running, rule);
   }
 }
 

@@ -58,7 +58,9 @@ class Rasterizer {
   void deposit_column(int first, int last, double x, double y0, double y1, double dir);
   template <bool Sparse>
   void deposit_row(int row, double xa, double xb, double dy);
-  void mark_touched(int row, unsigned first, unsigned last);
+  template <bool Sparse>
+  void deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy);
+  void mark_touched(std::uint64_t* mask, unsigned first, unsigned last);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
 
   std::vector<float> cells_;              // rows_ x stride_, all zero between calls
