@@ -22,7 +22,7 @@ namespace {
 constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     {"--sizes", "LIST", "pixel sizes, comma-separated (default 8,12,16,24,32,48,64,128,256)"},
-    {"--reps", "N", "interleaved repetitions per size; the median is reported (default 5)"},
+    {"--reps", "N", "interleaved repetitions per size; medians are reported, the ratio as the median of each repetition's (default 5)"},
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--json", "FILE", "also write the figures as JSON"},
     {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
@@ -90,7 +90,7 @@ int run_bench(std::span<const std::string> argv) {
     Outline outline;
     Renderer renderer;
     GrayImage canvas;
-    std::vector<double> ours_ns, ft_ns;
+    std::vector<double> ours_ns, ft_ns, ratios;
     unsigned long long steady_allocations = 0;
     for (int r = 0; r < reps; ++r) {
       const unsigned long long allocations_before = allocation_count();
@@ -113,9 +113,12 @@ int run_bench(std::span<const std::string> argv) {
       const double n = static_cast<double>(std::max<std::size_t>(glyphs.size(), 1));
       ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / n);
       ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / n);
+      ratios.push_back(ours_ns.back() / ft_ns.back());
     }
     for (LoadedGlyph& g : glyphs) FT_Outline_Done(font.library(), &g.outline);
-    const double ours = median(ours_ns), ft = median(ft_ns), ratio = ours / ft;
+    // The ratio is the median of each repetition's own ratio: the two halves of a repetition run
+    // milliseconds apart, so a machine that speeds up or slows down between repetitions moves both.
+    const double ours = median(ours_ns), ft = median(ft_ns), ratio = run_ours && run_ft ? median(ratios) : NAN;
     const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / std::max<std::size_t>(glyphs.size(), 1) : NAN;
     std::printf("%6g %8zu %14.0f %14.0f %8.2f %14.3f\n", sizes[si], glyphs.size(), ours, ft, ratio, allocs);
     std::fflush(stdout);
