@@ -16,8 +16,9 @@
 // costs in proportion to its edges rather than its area.
 //
 // Invariants. The accumulator covers the polygons' bounding box clipped to the canvas, with two spare
-// columns per row (rounded up to whole chunks) so that the piece at the right edge has somewhere to put its remainder; it is all zeros
-// between calls. Edges are clipped, never dropped: the parts above or below the band touch no visible row;
+// columns per row (rounded up to whole chunks) so that the piece at the right edge has somewhere to put
+// its remainder, and a spare row below for the zero-height pieces of edges ending on the last boundary;
+// it is all zeros between calls. Edges are clipped, never dropped: the parts above or below the band touch no visible row;
 // the parts right of the region add nothing to any visible pixel; the parts left of it are moved onto its
 // left edge (x = 0), which keeps their full height, and so the winding, for every pixel to their right.
 // This is exact, because a pixel's coverage depends on an edge only through clamp(x, column, column + 1).
@@ -97,8 +98,9 @@ void Rasterizer::deposit_clipped(double x0, double y0, double x1, double y1, dou
 template <bool Sparse>
 inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
   const int first = static_cast<int>(y0);
-  // The row holding the end; when y1 is a row boundary the row below gets a piece of height zero.
-  const int last = std::min(static_cast<int>(y1), rows_ - 1);
+  // The row holding the end; when y1 is a row boundary the row below gets a piece of height zero, which
+  // for the band's last row is the spare row below it (no test for it here).
+  const int last = static_cast<int>(y1);
   if (first == last)
     deposit_row<Sparse>(first, x0, x1, (y1 - y0) * dir);
   else
@@ -388,6 +390,8 @@ void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
     }
     fill_gap(out + x, width_ - x, running, rule);
   }
+  // The spare row's cells only ever receive zeros; its marks are cleared here.
+  std::fill_n(touched_.data() + static_cast<std::size_t>(rows_) * words_, words_, 0);
 }
 
 namespace {
@@ -444,12 +448,19 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0) {
     Vec2 prev{poly.back().x - dx, poly.back().y - dy};
     for (Vec2 p : poly) {
       p = {p.x - dx, p.y - dy};
-      if constexpr (Clip)
+      if constexpr (Clip) {
         deposit_line<Sparse>(prev.x, prev.y, p.x, p.y);
-      else if (prev.y < p.y)
-        deposit_rows<Sparse>(prev.x, prev.y, p.x, p.y, 1);
-      else if (prev.y > p.y)
-        deposit_rows<Sparse>(p.x, p.y, prev.x, prev.y, -1);
+      } else if (prev.y != p.y) {
+        // An edge within one row needs neither ordering nor a direction: its signed height says both.
+        const bool down = prev.y < p.y;
+        const int first = static_cast<int>(down ? prev.y : p.y), last = static_cast<int>(down ? p.y : prev.y);
+        if (first == last)
+          deposit_row<Sparse>(first, prev.x, p.x, p.y - prev.y);
+        else if (down)
+          deposit_across<Sparse>(first, last, prev.x, prev.y, p.x, p.y, 1);
+        else
+          deposit_across<Sparse>(first, last, p.x, p.y, prev.x, prev.y, -1);
+      }
       prev = p;
     }
   }
@@ -473,8 +484,10 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
   sparse_ = stride_ >= kSparseMinStride;
   const std::size_t stride = static_cast<std::size_t>(stride_);
   const int band_rows = static_cast<int>(std::clamp<std::size_t>(kBandCells / stride, 1, ry1 - ry0));
-  if (cells_.size() < band_rows * stride) cells_.resize(band_rows * stride, 0.0f);
-  if (touched_.size() < static_cast<std::size_t>(band_rows) * words_) touched_.resize(static_cast<std::size_t>(band_rows) * words_, 0);
+  // One spare row below the band takes the zero-height pieces of edges that end on its lower boundary.
+  const std::size_t rows_kept = static_cast<std::size_t>(band_rows) + 1;
+  if (cells_.size() < rows_kept * stride) cells_.resize(rows_kept * stride, 0.0f);
+  if (touched_.size() < rows_kept * words_) touched_.resize(rows_kept * words_, 0);
 
   // The common case, a glyph inside its canvas and one band: no edge needs clipping.
   const bool inside = box.x0 >= 0 && box.y0 >= 0 && box.x1 <= canvas.width() && box.y1 <= canvas.height() &&
