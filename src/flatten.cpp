@@ -20,9 +20,14 @@ int clamp_pieces(double n) {
   return whole + (whole < n);  // ceil, without a libm call on baseline x86-64
 }
 
-void reserve_or_throw(const Polygons& out, std::size_t more) {
-  if (out.points.size() + more > kMaxPolygonPoints)
-    throw Error("flattened outline exceeds the limit of " + std::to_string(kMaxPolygonPoints) + " points");
+[[noreturn, gnu::noinline, gnu::cold]] void refuse_point_count() {
+  throw Error("flattened outline exceeds the limit of " + std::to_string(kMaxPolygonPoints) + " points");
+}
+
+// Inline, with the message out of line: it runs once per curve.
+inline void reserve_or_throw(const Polygons& out, std::size_t more) {
+  if (out.points.size() + more > kMaxPolygonPoints) [[unlikely]]
+    refuse_point_count();
 }
 
 // FreeType's smooth rasterizer works in integers of 1/256 px ("UPSCALE"d 26.6) with y up; these helpers
