@@ -147,7 +147,15 @@ constexpr PieceTable kPieces;
 
 double inner_piece(int n) { return n <= kTabulatedPieces ? kPieces.inner[n] : 1 / (n - 2 + std::numbers::sqrt2); }
 
-// The exact rule at one tolerance, its divisions done once per outline rather than once per curve.
+// The exact rule's factors at one tolerance (below): its divisions, done once per outline rather than once
+// per curve, and not at all at the default tolerance.
+struct Factors {
+  double quad_distance, cubic_distance, area;
+};
+constexpr Factors factors_for(double tol) { return {1 / (12 * tol), std::numbers::sqrt2 / (12 * tol), 1 / (8 * tol * kAreaScalePx)}; }
+constexpr Factors kDefaultFactors = factors_for(kDefaultTolerancePx);
+
+// The exact rule at one tolerance.
 //
 // The distance factors: with h the inner piece's parameter length and u in [0, 1] along a piece, the
 // deviation is h^2 (b_m (1/12 - u (1 - u) / 2) + h c g(u)) for b_m = B'' at the piece's middle,
@@ -155,18 +163,19 @@ double inner_piece(int n) { return n <= kTabulatedPieces ? kPieces.inner[n] : 1 
 // |b_m| / 12 + h |c| / 24 = (|b_m| + |h c / 2|) / 12 <= sqrt(2) max|B''| / 12.
 class BalancedRule {
  public:
-  explicit BalancedRule(double tol)
-      : quad_distance_(1 / (12 * tol)), cubic_distance_(std::numbers::sqrt2 / (12 * tol)), area_(1 / (8 * tol * kAreaScalePx)) {}
+  // At the default tolerance the factors are constants: three divisions fewer at the start of every
+  // glyph, where they delay the first curve's count.
+  explicit BalancedRule(double tol) : f_(tol == kDefaultTolerancePx ? kDefaultFactors : factors_for(tol)) {}
 
   // Quadratic: B'' = 2 (P0 - 2 P1 + P2); |B'| <= 2 max |P(k+1) - P(k)| (the hodograph's hull).
   int pieces(Vec2 p0, Vec2 p1, Vec2 p2) const {
     const Vec2 d = p0 - 2.0 * p1 + p2, e0 = p1 - p0, e1 = p2 - p1;
-    return count(4 * dot(d, d), 4 * std::max(dot(e0, e0), dot(e1, e1)), quad_distance_);
+    return count(4 * dot(d, d), 4 * std::max(dot(e0, e0), dot(e1, e1)), f_.quad_distance);
   }
   // Cubic: B'' = 6 ((1 - t) D1 + t D2), largest at an end; |B'| <= 3 max |P(k+1) - P(k)|.
   int pieces(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3) const {
     const Vec2 d1 = p0 - 2.0 * p1 + p2, d2 = p1 - 2.0 * p2 + p3, e0 = p1 - p0, e1 = p2 - p1, e2 = p3 - p2;
-    return count(36 * std::max(dot(d1, d1), dot(d2, d2)), 9 * std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)}), cubic_distance_);
+    return count(36 * std::max(dot(d1, d1), dot(d2, d2)), 9 * std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)}), f_.cubic_distance);
   }
 
  private:
@@ -177,7 +186,7 @@ class BalancedRule {
   // a small glyph can put several such losses in one pixel; two balanced pieces lose none.
   int count(double second2, double first2, double distance) const {
     if (second2 == 0) return 1;
-    const double by_distance4 = distance * distance * second2, by_area6 = second2 * first2 * area_ * area_;
+    const double by_distance4 = distance * distance * second2, by_area6 = second2 * first2 * f_.area * f_.area;
     for (int n = 2; n <= kTabulatedPieces; ++n) {
       const double m2 = kPieces.inverse_squared[n];
       if (m2 * m2 >= by_distance4 && m2 * m2 * m2 >= by_area6) return n;
@@ -186,7 +195,7 @@ class BalancedRule {
     return std::max(kTabulatedPieces + 1, clamp_pieces(std::max(by_distance, by_area) + 2 - std::numbers::sqrt2));
   }
 
-  double quad_distance_, cubic_distance_, area_;
+  Factors f_;
 };
 
 // The area-balanced polygon of a quadratic P(t) = P0 + t (B + t A), A = P0 - 2 P1 + P2, B = 2 (P1 - P0),
