@@ -286,11 +286,6 @@ inline void resolve8(float* cells, __m128& running, FillRule rule, std::uint8_t*
   _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(q, q));
 }
 
-inline int packed_levels(__m128i q) {
-  q = _mm_packs_epi32(q, q);
-  return _mm_cvtsi128_si32(_mm_packus_epi16(q, q));
-}
-
 // A row's running total: in all four lanes of a register, so that neither the resolve steps nor the gaps
 // between touched chunks move it to and from a scalar.
 using RunningSum = __m128;
@@ -329,12 +324,17 @@ inline void resolve_span(float* cells, int n, RunningSum& running, FillRule rule
 #if defined(__SSE2__)
   int x = 0;
   for (; x + 8 <= n; x += 8) resolve8(cells + x, running, rule, out + x);
-  for (; x < n; x += 4) {
-    const int packed = packed_levels(resolve4(cells + x, running, rule));
-    if (x + 4 <= n) {
-      std::memcpy(out + x, &packed, 4);
+  if (const int rest = n - x; rest > 0) {  // 1 to 7 pixels: eight cells resolved, two overlapping stores
+    std::uint8_t levels[8];
+    resolve8(cells + x, running, rule, levels);
+    if (rest >= 4) {
+      std::memcpy(out + x, levels, 4);
+      std::memcpy(out + x + rest - 4, levels + rest - 4, 4);
+    } else if (rest >= 2) {
+      std::memcpy(out + x, levels, 2);
+      std::memcpy(out + x + rest - 2, levels + rest - 2, 2);
     } else {
-      for (int k = 0; k < n - x; ++k) out[x + k] = static_cast<std::uint8_t>(packed >> (8 * k));
+      out[x] = levels[0];
     }
   }
 #else

@@ -243,7 +243,7 @@ TEST_CASE("differential: the SSE2 resolve gives the scalar reference's levels, c
   for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
     for (int n = 0; n <= 41; ++n) {
       for (int trial = 0; trial < 50; ++trial) {
-        std::vector<float> a((n + 3) / 4 * 4, 0.0f), b;  // resolve_cells may read up to n rounded up to 4
+        std::vector<float> a((n + 7) / 8 * 8, 0.0f), b;  // resolve_cells may read up to n rounded up to 8
         for (int i = 0; i < n; ++i) a[i] = delta(rng);
         b = a;
         std::vector<std::uint8_t> out_a(n), out_b(n);

@@ -20,7 +20,7 @@ inline constexpr int kChunkCells = 8;
 
 // Resolves `n` accumulator cells into levels of 255 under `rule`: `sum` enters as the running total left
 // of the cells and leaves as the total right of them; the cells are left zero. resolve_cells uses SSE2
-// where the target has it and then reads and clears cells up to n rounded up to four (a row's spare cells,
+// where the target has it and then reads and clears cells up to n rounded up to eight (a row's spare cells,
 // which therefore must exist; their values join `sum`), so that no cell takes the scalar path;
 // resolve_cells_scalar is its reference (and the path elsewhere).
 void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out);
