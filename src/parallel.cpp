@@ -8,14 +8,9 @@
 #include <vector>
 
 namespace glyphscan {
-namespace {
-
-constexpr int kMaxJobs = 256;
-
-}  // namespace
 
 void parallel_for_workers(std::size_t count, int jobs, const std::function<std::function<void(std::size_t)>()>& make_worker,
-                 const std::function<void(std::size_t, std::size_t)>& progress) {
+                          const std::function<void(std::size_t, std::size_t)>& progress) {
   std::atomic<std::size_t> next{0}, done{0};
   std::exception_ptr failure;
   std::atomic<bool> failed{false};

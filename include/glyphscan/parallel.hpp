@@ -10,6 +10,9 @@
 
 namespace glyphscan {
 
+// The most threads any of these starts (and the largest --jobs the command line takes).
+inline constexpr int kMaxJobs = 256;
+
 void parallel_for(std::size_t count, int jobs, const std::function<void(std::size_t)>& work,
                   const std::function<void(std::size_t, std::size_t)>& progress = {});
 

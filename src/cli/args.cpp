@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "glyphscan/parallel.hpp"
 #include "glyphscan/utf8.hpp"
 
 namespace glyphscan::cli {
@@ -183,7 +184,7 @@ std::optional<FillRule> parse_fill(const std::string& text) {
 
 int jobs_option(const Args& args) {
   const long cores = std::max(1u, std::thread::hardware_concurrency());
-  return static_cast<int>(integer_option(args, "--jobs", cores, 1, 256));
+  return static_cast<int>(integer_option(args, "--jobs", cores, 1, kMaxJobs));
 }
 
 Flattening flattening_option(const Args& args) {

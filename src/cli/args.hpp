@@ -62,7 +62,7 @@ long integer_option(const Args& args, const std::string& name, long fallback, lo
 std::vector<double> parse_number_list(const std::string& option, const std::string& text, double min, double max);
 // --fill auto|nonzero|evenodd (auto: nullopt, the outline's own rule).
 std::optional<FillRule> parse_fill(const std::string& text);
-// --jobs N: threads, 1 to 256, default all cores.
+// --jobs N: threads, 1 to kMaxJobs, default all cores.
 int jobs_option(const Args& args);
 // --flatten exact|chords|freetype with --tolerance.
 Flattening flattening_option(const Args& args);
