@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <functional>
+#include <thread>
 #include <vector>
 
 #include "glyphscan/compare.hpp"
@@ -172,6 +174,10 @@ TEST_CASE("parallel_for runs every item once, gives each thread its own state, a
                                       [&](std::size_t i) {
                                         ran.fetch_add(1);
                                         if (i == 10) throw Error("item 10 failed");
+                                        // Later items take a while, so the other threads cannot finish
+                                        // them all while the exception is still being thrown (slow under
+                                        // the sanitizers): the check below then depends on no timing.
+                                        if (i > 100) std::this_thread::sleep_for(std::chrono::microseconds(200));
                                       }),
                          "item 10 failed", Error);
     CHECK(ran.load() < 100000);  // the others stopped taking items
