@@ -167,26 +167,32 @@ class BalancedRule {
   // glyph, where they delay the first curve's count.
   explicit BalancedRule(double tol) : f_(tol == kDefaultTolerancePx ? kDefaultFactors : factors_for(tol)) {}
 
-  // Quadratic: B'' = 2 (P0 - 2 P1 + P2); |B'| <= 2 max |P(k+1) - P(k)| (the hodograph's hull).
+  // Quadratic: B'' = 2 (P0 - 2 P1 + P2), and the bend B' x B'' = 4 (P1 - P0) x (P2 - P1) is constant.
   int pieces(Vec2 p0, Vec2 p1, Vec2 p2) const {
     const Vec2 d = p0 - 2.0 * p1 + p2, e0 = p1 - p0, e1 = p2 - p1;
-    return count(4 * dot(d, d), 4 * std::max(dot(e0, e0), dot(e1, e1)), f_.quad_distance);
+    const double bend = 4 * cross(e0, e1);
+    return count(4 * dot(d, d), bend * bend, f_.quad_distance);
   }
-  // Cubic: B'' = 6 ((1 - t) D1 + t D2), largest at an end; |B'| <= 3 max |P(k+1) - P(k)|.
+  // Cubic: B'' = 6 ((1 - t) D1 + t D2), largest at an end. With B' = 3 sum b2_k(u) E_k and
+  // B'' = 6 sum b1_j(v) D_j, B'(u) x B''(v) = 18 sum b2_k(u) b1_j(v) E_k x D_j, and the six E_k x D_j
+  // are X01 (twice), X12 (twice), X02 - X12 and X02 - X01: their largest magnitude bounds the bend
+  // anywhere in a piece, even between two of its parameters.
   int pieces(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3) const {
     const Vec2 d1 = p0 - 2.0 * p1 + p2, d2 = p1 - 2.0 * p2 + p3, e0 = p1 - p0, e1 = p2 - p1, e2 = p3 - p2;
-    return count(36 * std::max(dot(d1, d1), dot(d2, d2)), 9 * std::max({dot(e0, e0), dot(e1, e1), dot(e2, e2)}), f_.cubic_distance);
+    const double x01 = cross(e0, e1), x12 = cross(e1, e2), x02 = cross(e0, e2);
+    const double bend = 18 * std::max({std::abs(x01), std::abs(x12), std::abs(x02 - x12), std::abs(x02 - x01)});
+    return count(36 * std::max(dot(d1, d1), dot(d2, d2)), bend * bend, f_.cubic_distance);
   }
 
  private:
-  // Pieces for a curve with |B''|^2 <= second2 and |B'|^2 <= first2: the smallest n whose inner pieces,
-  // of parameter length h = 1 / (n - 2 + sqrt(2)), meet both rules, distance c |B''| h^2 <= 1 and area
-  // |B''| |B'| h^3 / (8 tol kAreaScalePx) <= 1, compared squared so that small counts need no root.
+  // Pieces for a curve with |B''|^2 <= second2 and |B' x B''|^2 <= bend2: the smallest n whose inner
+  // pieces, of parameter length h = 1 / (n - 2 + sqrt(2)), meet both rules, distance c |B''| h^2 <= 1 and
+  // area |B' x B''| h^3 / (8 tol kAreaScalePx) <= 1, compared squared so that small counts need no root.
   // A curve is never one chord: a chord always loses area to the same side, and the many tiny curves of
   // a small glyph can put several such losses in one pixel; two balanced pieces lose none.
-  int count(double second2, double first2, double distance) const {
+  int count(double second2, double bend2, double distance) const {
     if (second2 == 0) return 1;
-    const double by_distance4 = distance * distance * second2, by_area6 = second2 * first2 * f_.area * f_.area;
+    const double by_distance4 = distance * distance * second2, by_area6 = bend2 * f_.area * f_.area;
     for (int n = 2; n <= kTabulatedPieces; ++n) {
       const double m2 = kPieces.inverse_squared[n];
       if (m2 * m2 >= by_distance4 && m2 * m2 * m2 >= by_area6) return n;

@@ -84,6 +84,38 @@ TEST_CASE("the polygon never strays more than the tolerance from the curve, para
   }
 }
 
+TEST_CASE("the area rule holds: every piece's arc has sagitta x length within tolerance x kAreaScalePx") {
+  // The rule's bound max|B' x B''| h^3 / 8 is exact for quadratics (the cross product is constant) and an
+  // upper bound for cubics (a tensor-product Bernstein bound of B'(u) x B''(v)), so the measured ratio
+  // reaches 1 for quadratics and stays just below it for cubics.
+  std::mt19937 rng(13);
+  double worst[2] = {0, 0};
+  for (double tol : {0.005, 0.1, 0.25, 3.0}) {
+    for (double extent : {2.0, 20.0, 200.0}) {
+      for (int trial = 0; trial < 400; ++trial) {
+        const bool cubic = trial % 2;
+        const Segment s = random_curve(rng, cubic, extent);
+        const int n = pieces_of(s, Flattening{FlattenMode::Exact, tol});
+        if (n < 2 || n >= kMaxPiecesPerCurve) continue;
+        for (int i = 0; i < n; ++i) {
+          const double t0 = vertex_parameter(FlattenMode::Exact, i, n), t1 = vertex_parameter(FlattenMode::Exact, i + 1, n);
+          const Vec2 a = eval_segment(s, t0), chord = eval_segment(s, t1) - a;
+          const double chord_length = length(chord);
+          if (chord_length == 0) continue;
+          double sagitta = 0;
+          for (int k = 1; k < 64; ++k)
+            sagitta = std::max(sagitta, std::abs(cross(chord, eval_segment(s, t0 + (t1 - t0) * k / 64.0) - a)) / chord_length);
+          worst[cubic] = std::max(worst[cubic], sagitta * chord_length / (tol * kAreaScalePx));
+        }
+      }
+    }
+  }
+  MESSAGE("worst sagitta x length / (tolerance x kAreaScalePx): quadratic " << worst[0] << ", cubic " << worst[1]);
+  CHECK(worst[0] <= 1 + 1e-6);
+  CHECK(worst[0] >= 0.99);  // the bound is tight: a looser one would spend pieces for nothing
+  CHECK(worst[1] <= 1 + 1e-6);
+}
+
 TEST_CASE("each balanced piece encloses the area of its arc: a curve's polygon has the curve's area") {
   // The region between the curve and its chord, against the polygon closed by the same chord. Quadratics
   // balance exactly; cubics up to the change of B'' along the end pieces, far below a pixel's level.

@@ -24,8 +24,13 @@
 //   distance: the polygon stays within tol of the curve. For quadratics the deviation is
 //     h^2 |B''| |1/12 - u (1 - u) / 2| <= h^2 |B''| / 12; for cubics the linear part of B'' adds at most
 //     a factor sqrt(2) (proof in src/flatten.cpp), so n = ceil(sqrt(c max|B''| / tol)), c = 1/12, sqrt(2)/12.
-//   area: s L <= max|B''| max|B'| h^3 / 8 <= tol x kAreaScalePx, so n = ceil(cbrt(max|B''| max|B'| /
-//     (8 tol kAreaScalePx))), with max|B'| from the control polygon (the hodograph's hull).
+//   area: a piece's sagitta s times its length L is |B' x B''| h^3 / 8 (the bend, B' x B'', measures
+//     how fast the curve turns away from its chord), so n = ceil(cbrt(max|B' x B''| / (8 tol kAreaScalePx))).
+//     For a quadratic B' x B'' = 4 (P1 - P0) x (P2 - P1) is constant and the rule exact; for a cubic,
+//     with Xij = E_i x E_j of its control polygon's edges, B'(u) x B''(v) is a tensor-product Bernstein
+//     polynomial with coefficients 18 {X01, X12, X02 - X01, X02 - X12} (and repeats), so their largest
+//     magnitude bounds it for any two parameters in a piece (the convex-hull property). This is tighter
+//     than max|B''| max|B'|, which counts the curve's speed along its chord as bending.
 //   A curve is never a single chord (n >= 2 unless it is straight): a chord always loses area to one
 //   side, and the many tiny curves of a small glyph put several such losses into one pixel.
 //   At the default tolerance this is within one level of the exact coverage at 8-256 px on both bundled
