@@ -352,8 +352,17 @@ void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t*
 
 // Row by row, only the runs of touched chunks are read (and cleared); between them the running total is
 // constant, so the pixels there are one memset of its level. Big glyphs are mostly such runs: outside the
-// ink and inside the stems.
+// ink and inside the stems. The fill rule is a template parameter so that no step of four cells tests it
+// (GCC does not hoist the test out of the row loops by itself; it was 2.5% of a 128 px glyph).
 void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
+  if (rule == FillRule::NonZero)
+    resolve<FillRule::NonZero>(canvas, x0, y0);
+  else
+    resolve<FillRule::EvenOdd>(canvas, x0, y0);
+}
+
+template <FillRule rule>
+void Rasterizer::resolve(GrayImage& canvas, int x0, int y0) {
   if (!sparse_) {
     for (int row = 0; row < rows_; ++row) {
       float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;

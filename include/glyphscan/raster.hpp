@@ -62,6 +62,8 @@ class Rasterizer {
   void deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy);
   void mark_touched(std::uint64_t* mask, unsigned first, unsigned last);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
+  template <FillRule Rule>
+  void resolve(GrayImage& canvas, int x0, int y0);
 
   std::vector<float> cells_;              // rows_ x stride_, all zero between calls
   std::vector<std::uint64_t> touched_;    // rows_ x words_: bit k set when chunk k of the row was written
