@@ -266,23 +266,24 @@ inline __m128i levels_of(__m128 v, FillRule rule) {
   return _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(a, scale), half));
 }
 
-// Four cells: an in-register prefix sum (two shifted adds) plus the running total (in all four lanes, and
-// left there for the next four), then levels_of. Returns the four levels as 32-bit lanes and leaves the
-// cells zero.
-inline __m128i resolve4(float* cells, __m128& running, FillRule rule) {
-  __m128 v = _mm_loadu_ps(cells);
+// Four cells' in-register prefix sum: two shifted adds.
+inline __m128 prefix4(__m128 v) {
   v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 4)));
-  v = _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
-  v = _mm_add_ps(v, running);
-  running = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
-  _mm_storeu_ps(cells, _mm_setzero_ps());
-  return levels_of(v, rule);
+  return _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
 }
 
-// Eight cells to eight levels: the two halves share the packing.
+// Eight cells to eight levels. Both halves' prefix sums, and the low half's total carried into the high
+// half, are independent of the row's running total (in all four lanes): only one add and one broadcast
+// per eight cells wait for the cells before them, half the chain of two four-cell steps. Leaves the
+// cells zero and the running total in all lanes for the next eight.
 inline void resolve8(float* cells, __m128& running, FillRule rule, std::uint8_t* out) {
-  const __m128i lo = resolve4(cells, running, rule), hi = resolve4(cells + 4, running, rule);
-  const __m128i q = _mm_packs_epi32(lo, hi);
+  const __m128 lo = prefix4(_mm_loadu_ps(cells)), hi4 = prefix4(_mm_loadu_ps(cells + 4));
+  const __m128 hi = _mm_add_ps(hi4, _mm_shuffle_ps(lo, lo, _MM_SHUFFLE(3, 3, 3, 3)));
+  const __m128 lo_sum = _mm_add_ps(lo, running), hi_sum = _mm_add_ps(hi, running);
+  running = _mm_shuffle_ps(hi_sum, hi_sum, _MM_SHUFFLE(3, 3, 3, 3));
+  _mm_storeu_ps(cells, _mm_setzero_ps());
+  _mm_storeu_ps(cells + 4, _mm_setzero_ps());
+  const __m128i q = _mm_packs_epi32(levels_of(lo_sum, rule), levels_of(hi_sum, rule));
   _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(q, q));
 }
 
