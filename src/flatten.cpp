@@ -128,24 +128,32 @@ double cube_root(double x) {
   return y * (1 + 1e-6);
 }
 
-// Parameter length of the inner pieces of n, 1 / (n - 2 + sqrt(2)), and its inverse squared, tabulated
-// for the small counts of most curves: divisions and roots are long-latency steps on a curve's critical
-// path, which at small sizes is most of a glyph's.
+// The parameters of n balanced pieces: the inner pieces' length h = 1 / (n - 2 + sqrt(2)), the end
+// pieces' h / sqrt(2) and h^2, tabulated for the small counts of most curves with the inverse h^-2 that
+// the count compares: divisions and roots are long-latency steps on a curve's critical path, which at
+// small sizes is most of a glyph's (GCC keeps a division by a constant such as 12 or sqrt(2) a division).
 constexpr int kTabulatedPieces = 12;
+struct PieceLengths {
+  double inner = 0, end = 0, inner_squared = 0;
+};
+constexpr PieceLengths piece_lengths(int n) {
+  const double h = 1 / (n - 2 + std::numbers::sqrt2);
+  return {h, h / std::numbers::sqrt2, h * h};
+}
 struct PieceTable {
-  double inner[kTabulatedPieces + 1] = {};          // h
+  PieceLengths lengths[kTabulatedPieces + 1] = {};
   double inverse_squared[kTabulatedPieces + 1] = {};  // 1 / h^2
   constexpr PieceTable() {
     for (int n = 2; n <= kTabulatedPieces; ++n) {
+      lengths[n] = piece_lengths(n);
       const double m = n - 2 + std::numbers::sqrt2;
-      inner[n] = 1 / m;
       inverse_squared[n] = m * m;
     }
   }
 };
 constexpr PieceTable kPieces;
 
-double inner_piece(int n) { return n <= kTabulatedPieces ? kPieces.inner[n] : 1 / (n - 2 + std::numbers::sqrt2); }
+PieceLengths lengths_of(int n) { return n <= kTabulatedPieces ? kPieces.lengths[n] : piece_lengths(n); }
 
 // The exact rule's factors at one tolerance (below): its divisions, done once per outline rather than once
 // per curve, and not at all at the default tolerance.
@@ -212,10 +220,11 @@ void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
   reserve_or_throw(out, n);
   if (n > 1) {
     const Vec2 a = p0 - 2.0 * p1 + p2, b = 2.0 * (p1 - p0);
-    const double h = inner_piece(n), e = h / std::numbers::sqrt2;
-    Vec2 v = p0 + e * (b + e * a) - (h * h / 6) * a;
+    const PieceLengths l = lengths_of(n);
+    const double h = l.inner, e = l.end;
+    Vec2 v = p0 + e * (b + e * a) - (l.inner_squared * (1.0 / 6)) * a;
     Vec2 step = h * b + ((2 * e + h) * h) * a;
-    const Vec2 step_change = (2 * h * h) * a;
+    const Vec2 step_change = (2 * l.inner_squared) * a;
     for (int i = 1; i < n; ++i) {
       out.points.push_back(v);
       v += step;
@@ -233,12 +242,11 @@ void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, int n, Polygons& out) {
   reserve_or_throw(out, n);
   if (n > 1) {
     const Vec2 a = p3 - p0 + 3.0 * (p1 - p2), b = 3.0 * (p0 - 2.0 * p1 + p2), c = 3.0 * (p1 - p0);
-    const double h = inner_piece(n), e = h / std::numbers::sqrt2, shift = h * h / 12;
+    const PieceLengths l = lengths_of(n);
+    const double h = l.inner, shift = l.inner_squared * (1.0 / 12);
     const Vec2 k0 = p0 - (2 * shift) * b, k1 = c - (6 * shift) * a;
-    for (int i = 1; i < n; ++i) {
-      const double t = e + (i - 1) * h;
-      out.points.push_back(k0 + t * (k1 + t * (b + t * a)));
-    }
+    double t = l.end;
+    for (int i = 1; i < n; ++i, t += h) out.points.push_back(k0 + t * (k1 + t * (b + t * a)));
   }
   out.points.push_back(p3);
 }
