@@ -30,6 +30,15 @@ inline void reserve_or_throw(const Polygons& out, std::size_t more) {
     refuse_point_count();
 }
 
+// Room for n more points, to be written through the pointer: the limit and the capacity are checked once
+// per curve, and each vertex is a plain store (the points' allocator leaves new points unwritten).
+inline Vec2* extend(Polygons& out, std::size_t n) {
+  reserve_or_throw(out, n);
+  const std::size_t size = out.points.size();
+  out.points.resize(size + n);
+  return out.points.data() + size;
+}
+
 // FreeType's smooth rasterizer works in integers of 1/256 px ("UPSCALE"d 26.6) with y up; these helpers
 // emulate its arithmetic exactly. Our y is down, so y is negated on the way in and out: floors in FreeType's
 // frame stay floors (a constant shift of the frame commutes with every average FreeType takes).
@@ -217,7 +226,7 @@ class BalancedRule {
 // quadratic in i with constant second difference 2 A h^2, so two additions per vertex (forward
 // differences, whose rounding grows only linearly in n).
 void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
-  reserve_or_throw(out, n);
+  Vec2* vertex = extend(out, n);
   if (n > 1) {
     const Vec2 a = p0 - 2.0 * p1 + p2, b = 2.0 * (p1 - p0);
     const PieceLengths l = lengths_of(n);
@@ -226,12 +235,12 @@ void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
     Vec2 step = h * b + ((2 * e + h) * h) * a;
     const Vec2 step_change = (2 * l.inner_squared) * a;
     for (int i = 1; i < n; ++i) {
-      out.points.push_back(v);
+      *vertex++ = v;
       v += step;
       step += step_change;
     }
   }
-  out.points.push_back(p2);
+  *vertex = p2;
 }
 
 // The area-balanced polygon of a cubic P(t) = P0 + t (C + t (B + t A)) in n pieces: vertex i is
@@ -239,26 +248,26 @@ void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
 // (P0 - 2 s B) + t ((C - 6 s A) + t (B + t A)), evaluated directly at each t_i (forward differences of a
 // cubic lose too much to rounding at the largest counts).
 void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, int n, Polygons& out) {
-  reserve_or_throw(out, n);
+  Vec2* vertex = extend(out, n);
   if (n > 1) {
     const Vec2 a = p3 - p0 + 3.0 * (p1 - p2), b = 3.0 * (p0 - 2.0 * p1 + p2), c = 3.0 * (p1 - p0);
     const PieceLengths l = lengths_of(n);
     const double h = l.inner, shift = l.inner_squared * (1.0 / 12);
     const Vec2 k0 = p0 - (2 * shift) * b, k1 = c - (6 * shift) * a;
     double t = l.end;
-    for (int i = 1; i < n; ++i, t += h) out.points.push_back(k0 + t * (k1 + t * (b + t * a)));
+    for (int i = 1; i < n; ++i, t += h) *vertex++ = k0 + t * (k1 + t * (b + t * a));
   }
-  out.points.push_back(p3);
+  *vertex = p3;
 }
 
 // Chords: n pieces with vertices on the curve at t = i / n, from the power basis p0 + t (c1 + t (c2 + t c3)).
 void emit_chords(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 c3, Vec2 end, int n, Polygons& out) {
-  reserve_or_throw(out, n);
+  Vec2* vertex = extend(out, n);
   for (int i = 1; i < n; ++i) {
     const double t = static_cast<double>(i) / n;
-    out.points.push_back(p0 + t * (c1 + t * (c2 + t * c3)));
+    *vertex++ = p0 + t * (c1 + t * (c2 + t * c3));
   }
-  out.points.push_back(end);
+  *vertex = end;
 }
 
 void check_tolerance(double tol) {

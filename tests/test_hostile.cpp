@@ -109,7 +109,7 @@ TEST_CASE("degenerate contours fill nothing and crash nothing") {
   for (const std::vector<Vec2>& poly : std::vector<std::vector<Vec2>>{
            {{5, 5}}, {{1, 1}, {8, 8}}, {{1, 1}, {4, 4}, {8, 8}}, {{3, 3}, {3, 3}, {3, 3}, {3, 3}}, {{0, 5}, {10, 5}, {0, 5}}}) {
     Polygons p;
-    p.points = poly;
+    p.points.assign(poly.begin(), poly.end());
     p.ends = {static_cast<std::uint32_t>(poly.size())};
     img.fill(0);
     r.fill(p, FillRule::NonZero, img);

@@ -48,6 +48,7 @@
 
 #include "glyphscan/bezier.hpp"
 #include "glyphscan/outline.hpp"
+#include "glyphscan/uninitialized.hpp"
 
 namespace glyphscan {
 
@@ -68,7 +69,7 @@ inline constexpr std::size_t kMaxPolygonPoints = std::size_t{1} << 23;
 // Closed polylines: the points of polygon i are points[ends[i-1] .. ends[i]) (the first starts at 0);
 // each polygon closes from its last point back to its first.
 struct Polygons {
-  std::vector<Vec2> points;
+  std::vector<Vec2, UninitializedAllocator<Vec2>> points;  // resize() leaves new points unspecified
   std::vector<std::uint32_t> ends;
 
   void clear() {

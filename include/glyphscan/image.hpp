@@ -10,30 +10,14 @@
 #include <utility>
 #include <vector>
 
+#include "glyphscan/uninitialized.hpp"
+
 namespace glyphscan {
 
 inline constexpr std::int64_t kMaxCanvasPixels = std::int64_t{1} << 28;  // 268 M pixels, 256 MiB of gray
 
 // Throws Error naming the size and the budget when width x height is not a sane canvas.
 void check_canvas_size(std::int64_t width, std::int64_t height);
-
-// An allocator that leaves new elements uninitialized, so that a large image's pages are first touched by
-// the code that writes them (for text: the compositing threads), not by a clearing pass.
-template <class T>
-struct UninitializedAllocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = UninitializedAllocator<U>;
-  };
-  template <class U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
 
 class GrayImage {
  public:

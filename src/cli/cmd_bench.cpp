@@ -32,7 +32,8 @@ constexpr CommandSpec kSpec = {
     "bench",
     "Times our pipeline (outline conversion, flattening, filling into a reused buffer) against FreeType's\n"
     "FT_Outline_Render (anti-aliased, into a preallocated cleared buffer of the same size) on the same\n"
-    "already-loaded outlines of every glyph, and prints ns per glyph and the ratio ours / FreeType.",
+    "already-loaded outlines of every glyph, and prints ns per glyph and the ratio ours / FreeType, with\n"
+    "our heap allocations and polygon edges per glyph (--flatten freetype gives FreeType's own edges).",
     "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--json FILE]",
     kOptions,
 };
@@ -67,7 +68,8 @@ int run_bench(std::span<const std::string> argv) {
   using Clock = std::chrono::steady_clock;
   std::printf("font %s, %d glyphs, %d reps, flattening %s\n", font.name().c_str(), font.num_glyphs(), reps,
               describe(flattening).c_str());
-  std::printf("%6s %8s %14s %14s %8s %14s\n", "px", "glyphs", "ours ns/glyph", "FT ns/glyph", "ratio", "allocs/glyph");
+  std::printf("%6s %8s %14s %14s %8s %14s %12s\n", "px", "glyphs", "ours ns/glyph", "FT ns/glyph", "ratio", "allocs/glyph",
+              "edges/glyph");
   JsonWriter json;
   json.begin_array();
   for (std::size_t si = 0; si < sizes.size(); ++si) {
@@ -88,6 +90,7 @@ int run_bench(std::span<const std::string> argv) {
       glyphs.push_back(lg);
     }
     Outline outline;
+    Polygons polygons;
     Renderer renderer;
     GrayImage canvas;
     std::vector<double> ours_ns, ft_ns, ratios;
@@ -115,16 +118,25 @@ int run_bench(std::span<const std::string> argv) {
       ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / n);
       ratios.push_back(ours_ns.back() / ft_ns.back());
     }
+    // The polygon edges our filler walks (each closed polygon has as many edges as vertices), outside the
+    // timing: with --flatten freetype they are FreeType's own, so the two rules' work can be compared.
+    std::size_t edges = 0;
+    for (LoadedGlyph& g : glyphs) {
+      convert_outline(g.outline, g.place, outline);
+      flatten(outline, flattening, polygons);
+      edges += polygons.points.size();
+    }
     for (LoadedGlyph& g : glyphs) FT_Outline_Done(font.library(), &g.outline);
     // The ratio is the median of each repetition's own ratio: the two halves of a repetition run
     // milliseconds apart, so a machine that speeds up or slows down between repetitions moves both.
     const double ours = median(ours_ns), ft = median(ft_ns), ratio = run_ours && run_ft ? median(ratios) : NAN;
     const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / std::max<std::size_t>(glyphs.size(), 1) : NAN;
-    std::printf("%6g %8zu %14.0f %14.0f %8.2f %14.3f\n", sizes[si], glyphs.size(), ours, ft, ratio, allocs);
+    const double edges_per_glyph = static_cast<double>(edges) / std::max<std::size_t>(glyphs.size(), 1);
+    std::printf("%6g %8zu %14.0f %14.0f %8.2f %14.3f %12.1f\n", sizes[si], glyphs.size(), ours, ft, ratio, allocs, edges_per_glyph);
     std::fflush(stdout);
     json.begin_object().field("font", font.name()).field("px", sizes[si]).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
     json.field("ours_ns_per_glyph", ours).field("freetype_ns_per_glyph", ft).field("ratio", ratio);
-    json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).end_object();
+    json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).field("ours_edges_per_glyph", edges_per_glyph).end_object();
   }
   json.end_array();
   if (const auto path = args.value("--json")) write_text_file(*path, json.str());
