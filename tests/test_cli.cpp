@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <sys/wait.h>
 
+#include "glyphscan/file_io.hpp"
 #include "glyphscan/png.hpp"
 #include "test_support.hpp"
 
@@ -90,6 +92,34 @@ TEST_CASE("--help and --version") {
   CHECK(h.status == 0);
   CHECK(h.out.find("--engine") != std::string::npos);
   CHECK(run("bench --help").status == 0);
+}
+
+TEST_CASE("glyphscan bench: the JSON keys, no allocations, and each flattening's edges") {
+  test::TempDir tmp;
+  // The figure after a key of the one-object report of one size.
+  auto number = [](const std::string& json, const std::string& key) {
+    const std::size_t at = json.find("\"" + key + "\": ");
+    REQUIRE(at != std::string::npos);
+    return std::strtod(json.c_str() + at + key.size() + 4, nullptr);
+  };
+  auto report = [&](const std::string& flatten) {
+    const std::string path = tmp.path(flatten.empty() ? "exact.json" : "freetype.json");
+    const Run r = run("bench --sizes 8 --reps 2 --font " + test::font_path(test::kCantarell) + flatten + " --json " + path);
+    CHECK(r.status == 0);
+    CHECK(r.out.find("edges/glyph") != std::string::npos);
+    const std::vector<std::uint8_t> bytes = read_file(path, "bench report");
+    return std::string(bytes.begin(), bytes.end());
+  };
+  const std::string exact = report(""), ft = report(" --flatten freetype");
+  for (const char* key : {"font", "px", "glyphs", "ours_ns_per_glyph", "freetype_ns_per_glyph", "ratio"})
+    CHECK(exact.find("\"" + std::string(key) + "\"") != std::string::npos);
+  CHECK(number(exact, "glyphs") > 1000);
+  CHECK(number(exact, "ours_ns_per_glyph") > 0);
+  CHECK(number(exact, "ours_allocations_per_glyph") == 0);
+  // Every glyph is at least a triangle; FreeType's rule leaves most cubics at 8 px one chord, ours never.
+  const double exact_edges = number(exact, "ours_edges_per_glyph"), ft_edges = number(ft, "ours_edges_per_glyph");
+  CHECK(ft_edges >= 3);
+  CHECK(exact_edges > 1.3 * ft_edges);
 }
 
 TEST_CASE("an empty glyph renders a blank canvas") {
