@@ -48,6 +48,20 @@ namespace glyphscan {
 // ones resolve every cell, which is cheaper than the bookkeeping (measured with glyphscan bench).
 constexpr int kSparseMinStride = 64;
 
+namespace {
+
+// min and max of two finite doubles as one minsd or maxsd each: std::min and std::max compile to a
+// compare and branch here.
+#if defined(__SSE2__)
+inline double ordered_min(double a, double b) { return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(a), _mm_set_sd(b))); }
+inline double ordered_max(double a, double b) { return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(a), _mm_set_sd(b))); }
+#else
+inline double ordered_min(double a, double b) { return std::min(a, b); }
+inline double ordered_max(double a, double b) { return std::max(a, b); }
+#endif
+
+}  // namespace
+
 template <bool Sparse>
 void Rasterizer::deposit_line(double x0, double y0, double x1, double y1) {
   if (y0 == y1) return;  // horizontal edges add no height anywhere
@@ -190,10 +204,14 @@ inline void Rasterizer::deposit_piece(float* cell, std::uint64_t* mask, double x
     cell[c0 + 1] += static_cast<float>(right);
     return;
   }
-  if (xa > xb) {  // the area right of a straight piece does not depend on its direction
-    std::swap(xa, xb);
-    std::swap(c0, c1);
-  }
+  // The area right of a straight piece does not depend on its direction: order its ends, without a
+  // branch (which way a piece runs is data, and a mispredicted swap costs more than the ordering).
+  const double lo = ordered_min(xa, xb), hi = ordered_max(xa, xb);
+  xa = lo;
+  xb = hi;
+  const int c_lo = std::min(c0, c1), c_hi = std::max(c0, c1);  // truncation keeps the order
+  c0 = c_lo;
+  c1 = c_hi;
   if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
   // Height per unit of x. Finite: xb - xa spans a column boundary k >= 1, so it is at least one ulp of k;
   // each part below is that times an x extent no longer than xb - xa.
@@ -456,22 +474,32 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0) {
     const std::span<const Vec2> poly = polygons.polygon(i);
     if (poly.size() < 2) continue;  // encloses nothing (flatten makes none; a caller's Polygons might)
     Vec2 prev{poly.back().x - dx, poly.back().y - dy};
-    for (Vec2 p : poly) {
-      p = {p.x - dx, p.y - dy};
-      if constexpr (Clip) {
+    if constexpr (Clip) {
+      for (Vec2 p : poly) {
+        p = {p.x - dx, p.y - dy};
         deposit_line<Sparse>(prev.x, prev.y, p.x, p.y);
-      } else if (prev.y != p.y) {
-        // An edge within one row needs neither ordering nor a direction: its signed height says both.
-        const bool down = prev.y < p.y;
-        const int first = static_cast<int>(down ? prev.y : p.y), last = static_cast<int>(down ? p.y : prev.y);
-        if (first == last)
-          deposit_row<Sparse>(first, prev.x, p.x, p.y - prev.y);
-        else if (down)
-          deposit_across<Sparse>(first, last, prev.x, prev.y, p.x, p.y, 1);
-        else
-          deposit_across<Sparse>(first, last, p.x, p.y, prev.x, prev.y, -1);
+        prev = p;
       }
-      prev = p;
+    } else {
+      // Inside the band every y >= 0, so truncation gives the row. Each vertex's row is found once, for
+      // both of its edges, and no edge picks its upper end before the one-row test: that pick was a
+      // data-dependent branch per edge, mispredicted about as often as the test itself.
+      int prev_row = static_cast<int>(prev.y);
+      for (Vec2 p : poly) {
+        p = {p.x - dx, p.y - dy};
+        const int row = static_cast<int>(p.y);
+        if (prev.y != p.y) {
+          // An edge within one row needs neither ordering nor a direction: its signed height says both.
+          if (row == prev_row)
+            deposit_row<Sparse>(row, prev.x, p.x, p.y - prev.y);
+          else if (prev_row < row)
+            deposit_across<Sparse>(prev_row, row, prev.x, prev.y, p.x, p.y, 1);
+          else
+            deposit_across<Sparse>(row, prev_row, p.x, p.y, prev.x, prev.y, -1);
+        }
+        prev = p;
+        prev_row = row;
+      }
     }
   }
 }
