@@ -7,22 +7,22 @@
 namespace glyphscan {
 
 void Outline::move_to(Vec2 p) {
-  contour_ends_.push_back(static_cast<std::uint32_t>(segments_.size()));
+  contour_begins_.push_back(static_cast<std::uint32_t>(segments_.size()));
   starts_.push_back(p);
   current_ = p;
 }
 
 void Outline::clear() {
   segments_.clear();
-  contour_ends_.clear();
+  contour_begins_.clear();
   starts_.clear();
   current_ = {};
   fill_rule = FillRule::NonZero;
 }
 
 std::span<const Segment> Outline::contour(std::size_t i) const {
-  const std::size_t begin = i == 0 ? 0 : contour_ends_[i - 1];
-  return std::span<const Segment>(segments_).subspan(begin, contour_ends_[i] - begin);
+  const std::size_t begin = contour_begins_[i], end = i + 1 < contour_begins_.size() ? contour_begins_[i + 1] : segments_.size();
+  return std::span<const Segment>(segments_).subspan(begin, end - begin);
 }
 
 Rect Outline::control_box() const {

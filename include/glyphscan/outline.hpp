@@ -45,7 +45,7 @@ class Outline {
 
   void clear();
   bool empty() const { return segments_.empty(); }
-  std::size_t contour_count() const { return contour_ends_.size(); }
+  std::size_t contour_count() const { return contour_begins_.size(); }
   // The segments of contour i; a contour with a single point (move_to only) has none.
   std::span<const Segment> contour(std::size_t i) const;
   std::span<const Segment> segments() const { return segments_; }
@@ -62,18 +62,20 @@ class Outline {
   // Inline: converting a glyph is mostly appending segments. A segment before any move_to starts a
   // contour at the current point (the origin at first): forgiving builders keep them simple and the
   // result well defined.
+  // A segment joins the last contour without any bookkeeping of the contour's own: contours are kept
+  // by where they begin (a count per contour was a read-modify-write of one word per segment, a chain
+  // of store-to-load forwards through every glyph's conversion).
   void append(SegmentKind kind, Vec2 a, Vec2 b, Vec2 c, Vec2 end) {
-    if (contour_ends_.empty()) [[unlikely]] {
-      contour_ends_.push_back(0);
+    if (contour_begins_.empty()) [[unlikely]] {
+      contour_begins_.push_back(0);
       starts_.push_back(current_);
     }
     segments_.push_back(Segment{kind, {current_, a, b, c}});
-    ++contour_ends_.back();  // the segment joins the last contour
     current_ = end;
   }
 
   std::vector<Segment> segments_;
-  std::vector<std::uint32_t> contour_ends_;  // one past the last segment of each contour
+  std::vector<std::uint32_t> contour_begins_;  // the first segment of each contour; the next one's, or the end, ends it
   std::vector<Vec2> starts_;
   Vec2 current_{};
 };
