@@ -62,14 +62,14 @@ void flatten_quad_like_freetype(const Segment& s, Polygons& out) {
     d >>= 2;
     n *= 2;
   }
-  reserve_or_throw(out, n);
+  Vec2* vertex = extend(out, n);
   const double bx = 2.0 * (p1.x - p0.x), by = 2.0 * (p1.y - p0.y);
   for (int i = 1; i < n; ++i) {
     const double t = static_cast<double>(i) / n;
-    out.points.push_back(from_ft({p0.x + static_cast<std::int64_t>(std::floor(t * (bx + t * ax))),
-                                  p0.y + static_cast<std::int64_t>(std::floor(t * (by + t * ay)))}));
+    *vertex++ = from_ft({p0.x + static_cast<std::int64_t>(std::floor(t * (bx + t * ax))),
+                         p0.y + static_cast<std::int64_t>(std::floor(t * (by + t * ay)))});
   }
-  out.points.push_back(s.p[2]);
+  *vertex = s.p[2];
 }
 
 // Cubic: bisect (FreeType's integer split, one rounding per point) until the control points are within

@@ -59,12 +59,11 @@ class Outline {
   void validate() const;
 
  private:
-  // Inline: converting a glyph is mostly appending segments. A segment before any move_to starts a
-  // contour at the current point (the origin at first): forgiving builders keep them simple and the
-  // result well defined.
-  // A segment joins the last contour without any bookkeeping of the contour's own: contours are kept
-  // by where they begin (a count per contour was a read-modify-write of one word per segment, a chain
-  // of store-to-load forwards through every glyph's conversion).
+  // Inline: converting a glyph is mostly appending segments. A segment joins the last contour with no
+  // bookkeeping of the contour's own, since contours are kept by where they begin (a count per contour
+  // was a read-modify-write of one word per segment, a chain of store-to-load forwards through every
+  // glyph's conversion). A segment before any move_to starts a contour at the current point (the origin
+  // at first): forgiving builders keep them simple and the result well defined.
   void append(SegmentKind kind, Vec2 a, Vec2 b, Vec2 c, Vec2 end) {
     if (contour_begins_.empty()) [[unlikely]] {
       contour_begins_.push_back(0);
