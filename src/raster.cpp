@@ -185,6 +185,16 @@ inline void Rasterizer::mark_touched(std::uint64_t* mask, unsigned first, unsign
   }
 }
 
+// A piece within the cell of `column` of a row (given by its cells and mask words): most pieces of a
+// small glyph.
+template <bool Sparse>
+inline void Rasterizer::deposit_cell(float* cell, std::uint64_t* mask, int column, double xa, double xb, double dy) {
+  if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(column), static_cast<unsigned>(column) + 1);
+  const double right = dy * ((xa + xb) * 0.5 - column);  // dy times the mean offset within the cell
+  cell[column] += static_cast<float>(dy - right);
+  cell[column + 1] += static_cast<float>(right);
+}
+
 // One straight piece inside a row, from x = xa to x = xb, with signed height dy.
 template <bool Sparse>
 inline void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
@@ -197,13 +207,7 @@ template <bool Sparse>
 inline void Rasterizer::deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy) {
   int c0 = static_cast<int>(xa);
   int c1 = static_cast<int>(xb);
-  if (c0 == c1) {
-    if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(c0), static_cast<unsigned>(c0) + 1);
-    const double right = dy * ((xa + xb) * 0.5 - c0);  // dy times the mean offset within the cell
-    cell[c0] += static_cast<float>(dy - right);
-    cell[c0 + 1] += static_cast<float>(right);
-    return;
-  }
+  if (c0 == c1) return deposit_cell<Sparse>(cell, mask, c0, xa, xb, dy);
   // The area right of a straight piece does not depend on its direction: order its ends, without a
   // branch (which way a piece runs is data, and a mispredicted swap costs more than the ordering).
   const double lo = ordered_min(xa, xb), hi = ordered_max(xa, xb);
@@ -439,8 +443,8 @@ Rect checked_bounds(std::span<const Vec2> points) {
   __m128d lo = _mm_set1_pd(INFINITY), hi = _mm_set1_pd(-INFINITY), total = _mm_setzero_pd();
   for (const Vec2& p : points) {
     const __m128d v = _mm_loadu_pd(&p.x);
-    lo = _mm_min_pd(v, lo);  // a NaN lane keeps lo; the sum catches it
-    hi = _mm_max_pd(v, hi);
+    lo = _mm_min_pd(lo, v);  // a NaN lane makes lo NaN; the sum catches it
+    hi = _mm_max_pd(hi, v);
     total = _mm_add_pd(total, v);
   }
   double l[2], h[2], t[2];
@@ -481,24 +485,31 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0) {
         prev = p;
       }
     } else {
-      // Inside the band every y >= 0, so truncation gives the row. Each vertex's row is found once, for
-      // both of its edges, and no edge picks its upper end before the one-row test: that pick was a
-      // data-dependent branch per edge, mispredicted about as often as the test itself.
-      int prev_row = static_cast<int>(prev.y);
+      // Inside the band every coordinate is >= 0, so truncation gives rows and columns. Each vertex's row
+      // and column are found once, for both of its edges, and no edge picks its upper end before the
+      // one-row test: that pick was a data-dependent branch per edge, mispredicted about as often as the
+      // test itself. The cells and the stride are locals: as members they were reloaded for every edge.
+      float* const cells = cells_.data();
+      std::uint64_t* const masks = touched_.data();
+      const std::size_t stride = static_cast<std::size_t>(stride_), words = static_cast<std::size_t>(words_);
+      int prev_row = static_cast<int>(prev.y), prev_column = static_cast<int>(prev.x);
       for (Vec2 p : poly) {
         p = {p.x - dx, p.y - dy};
-        const int row = static_cast<int>(p.y);
-        if (prev.y != p.y) {
-          // An edge within one row needs neither ordering nor a direction: its signed height says both.
-          if (row == prev_row)
-            deposit_row<Sparse>(row, prev.x, p.x, p.y - prev.y);
-          else if (prev_row < row)
-            deposit_across<Sparse>(prev_row, row, prev.x, prev.y, p.x, p.y, 1);
-          else
-            deposit_across<Sparse>(row, prev_row, p.x, p.y, prev.x, prev.y, -1);
+        const int row = static_cast<int>(p.y), column = static_cast<int>(p.x);
+        // An edge within one row needs neither ordering nor a direction: its signed height says both.
+        if (row == prev_row) {
+          if (column == prev_column)  // (a horizontal one adds zeros)
+            deposit_cell<Sparse>(cells + row * stride, masks + row * words, column, prev.x, p.x, p.y - prev.y);
+          else if (p.y != prev.y)  // a horizontal edge adds nothing
+            deposit_piece<Sparse>(cells + row * stride, masks + row * words, prev.x, p.x, p.y - prev.y);
+        } else if (prev_row < row) {
+          deposit_across<Sparse>(prev_row, row, prev.x, prev.y, p.x, p.y, 1);
+        } else {
+          deposit_across<Sparse>(row, prev_row, p.x, p.y, prev.x, prev.y, -1);
         }
         prev = p;
         prev_row = row;
+        prev_column = column;
       }
     }
   }

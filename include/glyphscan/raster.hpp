@@ -59,6 +59,8 @@ class Rasterizer {
   template <bool Sparse>
   void deposit_row(int row, double xa, double xb, double dy);
   template <bool Sparse>
+  void deposit_cell(float* cell, std::uint64_t* mask, int column, double xa, double xb, double dy);
+  template <bool Sparse>
   void deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy);
   void mark_touched(std::uint64_t* mask, unsigned first, unsigned last);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
