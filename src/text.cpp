@@ -7,6 +7,7 @@
 #include <linebreak.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -435,12 +436,15 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
         c.bitmap.reset(place.width + 1, place.height + 1);
         place.width += 1;
         place.height += 1;
+        // Timed apart, so that the engines can be compared on this workload: the rest is the same for both.
+        const auto start = std::chrono::steady_clock::now();
         if (o.engine == Engine::FreeType) {
           freetype_render(fonts[g.font].library(), ft, place.origin, std::nullopt, c.bitmap);
         } else {
           convert_outline(ft, place, outline);
           renderer.render(outline, o.flattening, c.bitmap);
         }
+        out.rasterize_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         c.left = static_cast<int>(-ox);
         c.top = static_cast<int>(-oy);
       }

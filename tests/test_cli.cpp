@@ -263,6 +263,7 @@ TEST_CASE("glyphscan render: the README examples, stdin, invalid UTF-8, empty te
   const Run piped = run("render --features '-liga,kern' - -o " + tmp.path("feat.png") + " < " + tmp.path("poem.txt"));
   CHECK(piped.status == 0);
   CHECK(piped.out.find("3 lines") != std::string::npos);
+  CHECK(piped.out.find(" rasterized in ") != std::string::npos);  // the engine's own time, as the README reports it
   CHECK(run("render --font /usr/share/fonts/truetype/inter-vf/Inter-roman.var.ttf --variations wght=700 Bold -o " + tmp.path("b.png")).status == 0);
   const Run bad = run("render \"$(printf 'a\\377b\\300')\" -o " + tmp.path("u.png"));  // two invalid bytes
   CHECK(bad.status == 0);

@@ -134,6 +134,10 @@ TEST_CASE("rendered text matches the same layout rasterized by FreeType") {
   TextOptions ft = o;
   ft.engine = Engine::FreeType;
   const TextImage theirs = render_text(fonts, l, ft);
+  CHECK(ours.rasterized == theirs.rasterized);  // the same cache misses, each engine timed on them
+  CHECK(ours.rasterized > 20);
+  CHECK(ours.rasterize_ms > 0);
+  CHECK(theirs.rasterize_ms > 0);
   const DiffStats s = diff_stats(ours.coverage, theirs.coverage);
   MESSAGE("text vs FreeType: max " << s.max_diff << ", mean " << s.mean_diff);
   CHECK(s.max_diff <= 37);  // the compare thresholds for DejaVu Sans

@@ -82,6 +82,7 @@ struct TextImage {
   GrayImage coverage;             // the ink, 0 = none
   std::array<Rgba, 256> palette;  // colour of each coverage level
   std::size_t rasterized = 0;     // distinct (font, glyph, phase) rendered: the cache's misses
+  double rasterize_ms = 0;        // time the engine (ours or FreeType) took for them, glyph loading excluded
   RgbaImage to_rgba() const;
 };
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);

@@ -173,8 +173,9 @@ int run_render(std::span<const std::string> argv) {
   } else {
     write_png(*output, image.coverage, image.palette, o.jobs);  // a palette PNG: exact colours, 1 byte per pixel
   }
-  std::printf("%s: %dx%d, %zu line%s, %zu glyphs (%zu rasterized), %.1f ms%s\n", output->c_str(), layout.width, layout.height,
-              layout.line_widths.size(), layout.line_widths.size() == 1 ? "" : "s", layout.glyphs.size(), image.rasterized, ms,
+  std::printf("%s: %dx%d, %zu line%s, %zu glyphs (%zu rasterized in %.3f ms), %.1f ms%s\n", output->c_str(), layout.width,
+              layout.height, layout.line_widths.size(), layout.line_widths.size() == 1 ? "" : "s", layout.glyphs.size(),
+              image.rasterized, image.rasterize_ms, ms,
               chars.empty() ? " (empty text: a blank canvas)" : "");
   return 0;
 }
