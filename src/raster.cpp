@@ -373,9 +373,9 @@ void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t*
   sum = running_value(running);
 }
 
-// Row by row, only the runs of touched chunks are read (and cleared); between them the running total is
-// constant, so the pixels there are one memset of its level. Big glyphs are mostly such runs: outside the
-// ink and inside the stems. The fill rule is a template parameter so that no step of four cells tests it
+// Row by row, only the touched chunks are read (and cleared); between them the running total is constant,
+// so the pixels there are wide stores of its level. Big glyphs are mostly such gaps: outside the ink and
+// inside the stems. The fill rule is a template parameter so that no step of four cells tests it
 // (GCC does not hoist the test out of the row loops by itself; it was 2.5% of a 128 px glyph).
 void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
   if (rule == FillRule::NonZero)
@@ -405,19 +405,22 @@ void Rasterizer::resolve(GrayImage& canvas, int x0, int y0) {
     for (int w = 0; w < words_; ++w) {
       std::uint64_t bits = mask[w];
       mask[w] = 0;
+      // Chunk by chunk, not run by run: most runs are one chunk (an edge's crossing of the row), and
+      // finding a run's length cost more than the chunk's own resolve.
       while (bits) {
-        const int first = std::countr_zero(bits);
-        const int run = std::countr_one(bits >> first);
-        bits = run + first >= 64 ? 0 : bits & (~std::uint64_t{0} << (first + run));
-        const int begin = (w * 64 + first) * kChunkCells, end = begin + run * kChunkCells;
-        const int visible_end = std::min(end, width_);
-        if (begin < width_) {
+        const int begin = (w * 64 + std::countr_zero(bits)) * kChunkCells;
+        bits &= bits - 1;
+        if (begin + kChunkCells <= width_) {
+          if (begin > x) fill_gap(out + x, begin - x, running, rule);
+          resolve_span(cell + begin, kChunkCells, running, rule, out + begin);
+          x = begin + kChunkCells;
+        } else if (begin < width_) {  // the row's last pixels: the chunk's cells are all read and cleared
           fill_gap(out + x, begin - x, running, rule);
-          resolve_span(cell + begin, visible_end - begin, running, rule, out + begin);
-          x = visible_end;
+          resolve_span(cell + begin, width_ - begin, running, rule, out + begin);
+          x = width_;
+        } else {  // spare cells right of the region hold remainders that no pixel shows
+          std::fill_n(cell + begin, kChunkCells, 0.0f);
         }
-        // The spare cells right of the region hold remainders that no pixel shows.
-        for (int i = std::max(begin, visible_end); i < end; ++i) cell[i] = 0;
       }
     }
     fill_gap(out + x, width_ - x, running, rule);

@@ -164,33 +164,53 @@ TEST_CASE("nothing is written outside the polygons' box or the canvas") {
   }
 }
 
-TEST_CASE("differential: the filler matches the brute-force reference within one level") {
-  std::mt19937 rng(2024);
-  const int w = 24, h = 20;
-  std::uniform_real_distribution<double> ux(-4, w + 4), uy(-4, h + 4);
+namespace {
+
+// The largest difference from the brute-force reference over `trials` random polygons (1 to 3 of 3 to 12
+// vertices, self-intersecting in general) with vertices in [-margin, w + margin] x [-margin, h + margin],
+// under both fill rules, on a w x h canvas.
+int worst_difference_from_reference(int w, int h, double margin, int trials, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(-margin, w + margin), uy(-margin, h + margin);
   std::uniform_int_distribution<int> npoly(1, 3), nvert(3, 12);
   Rasterizer raster;
   int worst = 0;
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     Polygons p;
     const int np = npoly(rng);
     for (int i = 0; i < np; ++i) {
       const int nv = nvert(rng);
-      for (int k = 0; k < nv; ++k) p.points.push_back({ux(rng), uy(rng)});  // self-intersecting in general
+      for (int k = 0; k < nv; ++k) p.points.push_back({ux(rng), uy(rng)});
       p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
     }
     for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
       GrayImage img(w, h);
       raster.fill(p, rule, img);
       for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-          const int d = std::abs(img.at(x, y) - level(reference::pixel_coverage(p, rule, x, y)));
-          worst = std::max(worst, d);
-        }
+        for (int x = 0; x < w; ++x) worst = std::max(worst, std::abs(img.at(x, y) - level(reference::pixel_coverage(p, rule, x, y))));
     }
   }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("differential: the filler matches the brute-force reference within one level") {
+  const int worst = worst_difference_from_reference(24, 20, 4, 300, 2024);
   MESSAGE("worst difference from the reference: " << worst << " levels");
   CHECK(worst <= 1);
+}
+
+TEST_CASE("differential: wide regions (the sparse resolve, chunk by chunk) match the reference within one level") {
+  // Widths around the sparse threshold and not multiples of a chunk, so that rows end inside a chunk and
+  // have spare chunks right of the region; polygons inside the canvas (no clipping) and crossing it.
+  for (int w : {61, 62, 63, 64, 70, 97, 131}) {
+    for (double margin : {0.0, 5.0}) {
+      CAPTURE(w);
+      CAPTURE(margin);
+      CHECK(worst_difference_from_reference(w, 9, margin, 40, static_cast<unsigned>(w)) <= 1);
+    }
+  }
 }
 
 TEST_CASE("boxes larger than one band are filled in bands with the same result") {
