@@ -45,8 +45,9 @@
 namespace glyphscan {
 
 // Regions at least this many cells wide keep the touched-chunk masks and resolve sparsely; narrower
-// ones resolve every cell, which is cheaper than the bookkeeping (measured with glyphscan bench).
-constexpr int kSparseMinStride = 64;
+// ones resolve every cell, which is cheaper than the bookkeeping (measured: 96 beat 64 at 64 and 128 px
+// on both bundled fonts, and 128 lost at 256 px).
+constexpr int kSparseMinStride = 96;
 
 namespace {
 

@@ -204,7 +204,7 @@ TEST_CASE("differential: the filler matches the brute-force reference within one
 TEST_CASE("differential: wide regions (the sparse resolve, chunk by chunk) match the reference within one level") {
   // Widths around the sparse threshold and not multiples of a chunk, so that rows end inside a chunk and
   // have spare chunks right of the region; polygons inside the canvas (no clipping) and crossing it.
-  for (int w : {61, 62, 63, 64, 70, 97, 131}) {
+  for (int w : {61, 86, 87, 93, 95, 97, 131, 200}) {
     for (double margin : {0.0, 5.0}) {
       CAPTURE(w);
       CAPTURE(margin);
