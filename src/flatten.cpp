@@ -7,6 +7,10 @@
 #include <numbers>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "glyphscan/error.hpp"
 
 namespace glyphscan {
@@ -172,6 +176,41 @@ struct Factors {
 constexpr Factors factors_for(double tol) { return {1 / (12 * tol), std::numbers::sqrt2 / (12 * tol), 1 / (8 * tol * kAreaScalePx)}; }
 constexpr Factors kDefaultFactors = factors_for(kDefaultTolerancePx);
 
+// The cubic's bounds for the rule below (see flatten.hpp), in scalar arithmetic: the reference.
+inline CubicBounds scalar_bounds_of_cubic(const Vec2& p0, const Vec2& p1, const Vec2& p2, const Vec2& p3) {
+  const Vec2 e0 = p1 - p0, e1 = p2 - p1, e2 = p3 - p2, d1 = e1 - e0, d2 = e2 - e1;
+  const double x01 = cross(e0, e1), x12 = cross(e1, e2), x02 = cross(e0, e2);
+  const double bend = 18 * std::max(std::max(std::abs(x01), std::abs(x12)), std::max(std::abs(x02 - x12), std::abs(x02 - x01)));
+  return {36 * std::max(dot(d1, d1), dot(d2, d2)), bend * bend};
+}
+
+#if defined(__SSE2__)
+// The same operations two lanes at a time: (x01, x12) by one product of the edges' pairs, the bend's four
+// terms by two maxima. GCC computed the scalar version lane by lane, with a register copy for most
+// steps: about 90 instructions per cubic, where this takes about 35, and a small glyph is mostly curves.
+inline CubicBounds bounds_of_cubic(const Vec2& p0, const Vec2& p1, const Vec2& p2, const Vec2& p3) {
+  const __m128d q0 = _mm_loadu_pd(&p0.x), q1 = _mm_loadu_pd(&p1.x), q2 = _mm_loadu_pd(&p2.x), q3 = _mm_loadu_pd(&p3.x);
+  const __m128d e0 = _mm_sub_pd(q1, q0), e1 = _mm_sub_pd(q2, q1), e2 = _mm_sub_pd(q3, q2);
+  // (x01, x12) = (e0.x, e1.x) (e1.y, e2.y) - (e0.y, e1.y) (e1.x, e2.x)
+  const __m128d x = _mm_sub_pd(_mm_mul_pd(_mm_unpacklo_pd(e0, e1), _mm_unpackhi_pd(e1, e2)),
+                               _mm_mul_pd(_mm_unpackhi_pd(e0, e1), _mm_unpacklo_pd(e1, e2)));
+  const __m128d m = _mm_mul_pd(e0, _mm_shuffle_pd(e2, e2, 1));             // (e0.x e2.y, e0.y e2.x)
+  const __m128d x02 = _mm_sub_pd(_mm_unpacklo_pd(m, m), _mm_unpackhi_pd(m, m));  // x02 in both lanes
+  const __m128d w = _mm_sub_pd(x02, _mm_shuffle_pd(x, x, 1));              // (x02 - x12, x02 - x01)
+  const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+  const __m128d most = _mm_max_pd(_mm_and_pd(x, magnitude), _mm_and_pd(w, magnitude));
+  const double bend = 18 * _mm_cvtsd_f64(_mm_max_sd(most, _mm_unpackhi_pd(most, most)));
+  const __m128d d1 = _mm_sub_pd(e1, e0), d2 = _mm_sub_pd(e2, e1);
+  const __m128d s1 = _mm_mul_pd(d1, d1), s2 = _mm_mul_pd(d2, d2);
+  const __m128d lengths = _mm_add_pd(_mm_unpacklo_pd(s1, s2), _mm_unpackhi_pd(s1, s2));  // (|d1|^2, |d2|^2)
+  return {36 * _mm_cvtsd_f64(_mm_max_sd(lengths, _mm_unpackhi_pd(lengths, lengths))), bend * bend};
+}
+#else
+inline CubicBounds bounds_of_cubic(const Vec2& p0, const Vec2& p1, const Vec2& p2, const Vec2& p3) {
+  return scalar_bounds_of_cubic(p0, p1, p2, p3);
+}
+#endif
+
 // The exact rule at one tolerance.
 //
 // The distance factors: with h the inner piece's parameter length and u in [0, 1] along a piece, the
@@ -194,11 +233,9 @@ class BalancedRule {
   // B'' = 6 sum b1_j(v) D_j, B'(u) x B''(v) = 18 sum b2_k(u) b1_j(v) E_k x D_j, and the six E_k x D_j
   // are X01 (twice), X12 (twice), X02 - X12 and X02 - X01: their largest magnitude bounds the bend
   // anywhere in a piece, even between two of its parameters.
-  int pieces(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3) const {
-    const Vec2 d1 = p0 - 2.0 * p1 + p2, d2 = p1 - 2.0 * p2 + p3, e0 = p1 - p0, e1 = p2 - p1, e2 = p3 - p2;
-    const double x01 = cross(e0, e1), x12 = cross(e1, e2), x02 = cross(e0, e2);
-    const double bend = 18 * std::max({std::abs(x01), std::abs(x12), std::abs(x02 - x12), std::abs(x02 - x01)});
-    return count(36 * std::max(dot(d1, d1), dot(d2, d2)), bend * bend, f_.cubic_distance);
+  int pieces(const Vec2& p0, const Vec2& p1, const Vec2& p2, const Vec2& p3) const {
+    const CubicBounds b = bounds_of_cubic(p0, p1, p2, p3);
+    return count(b.second2, b.bend2, f_.cubic_distance);
   }
 
  private:
@@ -313,6 +350,9 @@ int pieces_of(const Segment& s, const Flattening& how) {
   const BalancedRule rule(how.tolerance_px);
   return quad ? rule.pieces(s.p[0], s.p[1], s.p[2]) : rule.pieces(s.p[0], s.p[1], s.p[2], s.p[3]);
 }
+
+CubicBounds cubic_bounds(const CubicBezier& c) { return bounds_of_cubic(c.p0, c.p1, c.p2, c.p3); }
+CubicBounds cubic_bounds_scalar(const CubicBezier& c) { return scalar_bounds_of_cubic(c.p0, c.p1, c.p2, c.p3); }
 
 void flatten(const Outline& outline, double tol, Polygons& out) { flatten(outline, Flattening{FlattenMode::Exact, tol}, out); }
 

@@ -157,6 +157,29 @@ TEST_CASE("piece counts follow the closed form") {
   CHECK(pieces_for(QuadBezier{{0, 0}, {1e7, 1e7}, {0, 2e7}}, kMinTolerancePx) == kMaxPiecesPerCurve);
 }
 
+TEST_CASE("differential: the SSE2 cubic bounds are the scalar reference's, to the bit") {
+  std::mt19937 rng(77);
+  int checked = 0;
+  for (double extent : {1e-3, 0.5, 8.0, 300.0, 1e6}) {
+    for (int i = 0; i < 4000; ++i) {
+      const Segment s = random_curve(rng, true, extent);
+      CubicBezier c{s.p[0], s.p[1], s.p[2], s.p[3]};
+      if (i % 7 == 0) c.p2 = c.p1;                          // coincident control points
+      if (i % 11 == 0) c.p3 = c.p0 + 3.0 * (c.p1 - c.p0);  // collinear (c.p2 aside)
+      const CubicBounds fast = cubic_bounds(c), reference = cubic_bounds_scalar(c);
+      CHECK(fast.second2 == reference.second2);
+      CHECK(fast.bend2 == reference.bend2);
+      ++checked;
+    }
+  }
+  // Exact values for one cubic: E = (0, 12), (12, 0), (0, -12); D1 = (12, -12), D2 = (-12, -12), so
+  // second2 = 36 * 288; X01 = -144, X12 = -144, X02 = 0, so the bend is 18 * 144.
+  const CubicBounds b = cubic_bounds(CubicBezier{{0, 0}, {0, 12}, {12, 12}, {12, 0}});
+  CHECK(b.second2 == 36.0 * 288);
+  CHECK(b.bend2 == (18.0 * 144) * (18.0 * 144));
+  CHECK(checked == 20000);
+}
+
 TEST_CASE("flatten refuses a bad tolerance") {
   Outline o;
   o.move_to({0, 0});
