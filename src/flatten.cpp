@@ -166,14 +166,23 @@ struct PieceTable {
 };
 constexpr PieceTable kPieces;
 
-PieceLengths lengths_of(int n) { return n <= kTabulatedPieces ? kPieces.lengths[n] : piece_lengths(n); }
+// By reference into the table for small counts (a returned copy went through the stack), else computed
+// into `spare`.
+const PieceLengths& lengths_of(int n, PieceLengths& spare) {
+  if (n <= kTabulatedPieces) return kPieces.lengths[n];
+  spare = piece_lengths(n);
+  return spare;
+}
 
-// The exact rule's factors at one tolerance (below): its divisions, done once per outline rather than once
-// per curve, and not at all at the default tolerance.
+// The exact rule's factors at one tolerance (below), squared as the count compares them: its divisions and
+// products, done once per outline rather than once per curve, and not at all at the default tolerance.
 struct Factors {
-  double quad_distance, cubic_distance, area;
+  double quad_distance2, cubic_distance2, area2;
 };
-constexpr Factors factors_for(double tol) { return {1 / (12 * tol), std::numbers::sqrt2 / (12 * tol), 1 / (8 * tol * kAreaScalePx)}; }
+constexpr double squared(double v) { return v * v; }
+constexpr Factors factors_for(double tol) {
+  return {squared(1 / (12 * tol)), squared(std::numbers::sqrt2 / (12 * tol)), squared(1 / (8 * tol * kAreaScalePx))};
+}
 constexpr Factors kDefaultFactors = factors_for(kDefaultTolerancePx);
 
 // The cubic's bounds for the rule below (see flatten.hpp), in scalar arithmetic: the reference.
@@ -227,7 +236,7 @@ class BalancedRule {
   int pieces(Vec2 p0, Vec2 p1, Vec2 p2) const {
     const Vec2 d = p0 - 2.0 * p1 + p2, e0 = p1 - p0, e1 = p2 - p1;
     const double bend = 4 * cross(e0, e1);
-    return count(4 * dot(d, d), bend * bend, f_.quad_distance);
+    return count(4 * dot(d, d), bend * bend, f_.quad_distance2);
   }
   // Cubic: B'' = 6 ((1 - t) D1 + t D2), largest at an end. With B' = 3 sum b2_k(u) E_k and
   // B'' = 6 sum b1_j(v) D_j, B'(u) x B''(v) = 18 sum b2_k(u) b1_j(v) E_k x D_j, and the six E_k x D_j
@@ -235,7 +244,7 @@ class BalancedRule {
   // anywhere in a piece, even between two of its parameters.
   int pieces(const Vec2& p0, const Vec2& p1, const Vec2& p2, const Vec2& p3) const {
     const CubicBounds b = bounds_of_cubic(p0, p1, p2, p3);
-    return count(b.second2, b.bend2, f_.cubic_distance);
+    return count(b.second2, b.bend2, f_.cubic_distance2);
   }
 
  private:
@@ -244,9 +253,9 @@ class BalancedRule {
   // area |B' x B''| h^3 / (8 tol kAreaScalePx) <= 1, compared squared so that small counts need no root.
   // A curve is never one chord: a chord always loses area to the same side, and the many tiny curves of
   // a small glyph can put several such losses in one pixel; two balanced pieces lose none.
-  int count(double second2, double bend2, double distance) const {
+  int count(double second2, double bend2, double distance2) const {
     if (second2 == 0) return 1;
-    const double by_distance4 = distance * distance * second2, by_area6 = bend2 * f_.area * f_.area;
+    const double by_distance4 = distance2 * second2, by_area6 = bend2 * f_.area2;
     for (int n = 2; n <= kTabulatedPieces; ++n) {
       const double m2 = kPieces.inverse_squared[n];
       if (m2 * m2 >= by_distance4 && m2 * m2 * m2 >= by_area6) return n;
@@ -266,7 +275,8 @@ void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
   Vec2* vertex = extend(out, n);
   if (n > 1) {
     const Vec2 a = p0 - 2.0 * p1 + p2, b = 2.0 * (p1 - p0);
-    const PieceLengths l = lengths_of(n);
+    PieceLengths spare;
+    const PieceLengths& l = lengths_of(n, spare);
     const double h = l.inner, e = l.end;
     Vec2 v = p0 + e * (b + e * a) - (l.inner_squared * (1.0 / 6)) * a;
     Vec2 step = h * b + ((2 * e + h) * h) * a;
@@ -288,7 +298,8 @@ void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, int n, Polygons& out) {
   Vec2* vertex = extend(out, n);
   if (n > 1) {
     const Vec2 a = p3 - p0 + 3.0 * (p1 - p2), b = 3.0 * (p0 - 2.0 * p1 + p2), c = 3.0 * (p1 - p0);
-    const PieceLengths l = lengths_of(n);
+    PieceLengths spare;
+    const PieceLengths& l = lengths_of(n, spare);
     const double h = l.inner, shift = l.inner_squared * (1.0 / 12);
     const Vec2 k0 = p0 - (2 * shift) * b, k1 = c - (6 * shift) * a;
     double t = l.end;
