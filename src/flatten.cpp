@@ -196,7 +196,8 @@ inline CubicBounds scalar_bounds_of_cubic(const Vec2& p0, const Vec2& p1, const 
 #if defined(__SSE2__)
 // The same operations two lanes at a time: (x01, x12) by one product of the edges' pairs, the bend's four
 // terms by two maxima. GCC computed the scalar version lane by lane, with a register copy for most
-// steps: about 90 instructions per cubic, where this takes about 35, and a small glyph is mostly curves.
+// steps: a cubic's count took about 95 instructions and now takes about 60, and a small glyph is mostly
+// curves.
 inline CubicBounds bounds_of_cubic(const Vec2& p0, const Vec2& p1, const Vec2& p2, const Vec2& p3) {
   const __m128d q0 = _mm_loadu_pd(&p0.x), q1 = _mm_loadu_pd(&p1.x), q2 = _mm_loadu_pd(&p2.x), q3 = _mm_loadu_pd(&p3.x);
   const __m128d e0 = _mm_sub_pd(q1, q0), e1 = _mm_sub_pd(q2, q1), e2 = _mm_sub_pd(q3, q2);

@@ -447,7 +447,7 @@ Rect checked_bounds(std::span<const Vec2> points) {
   __m128d lo = _mm_set1_pd(INFINITY), hi = _mm_set1_pd(-INFINITY), total = _mm_setzero_pd();
   for (const Vec2& p : points) {
     const __m128d v = _mm_loadu_pd(&p.x);
-    lo = _mm_min_pd(lo, v);  // a NaN lane makes lo NaN; the sum catches it
+    lo = _mm_min_pd(lo, v);  // a NaN lane can leave lo and hi wrong; the sum catches it
     hi = _mm_max_pd(hi, v);
     total = _mm_add_pd(total, v);
   }
