@@ -376,7 +376,7 @@ void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t*
 
 // Row by row, only the touched chunks are read (and cleared); between them the running total is constant,
 // so the pixels there are wide stores of its level. Big glyphs are mostly such gaps: outside the ink and
-// inside the stems. The fill rule is a template parameter so that no step of four cells tests it
+// inside the stems. The fill rule is a template parameter so that no eight-cell step tests it
 // (GCC does not hoist the test out of the row loops by itself; it was 2.5% of a 128 px glyph).
 void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
   if (rule == FillRule::NonZero)

@@ -94,6 +94,7 @@ int run_bench(std::span<const std::string> argv) {
     Renderer renderer;
     GrayImage canvas;
     std::vector<double> ours_ns, ft_ns, ratios;
+    const double glyph_count = static_cast<double>(std::max<std::size_t>(glyphs.size(), 1));  // per-glyph divisor
     unsigned long long steady_allocations = 0;
     for (int r = 0; r < reps; ++r) {
       const unsigned long long allocations_before = allocation_count();
@@ -113,9 +114,8 @@ int run_bench(std::span<const std::string> argv) {
           freetype_render(font.library(), g.outline, g.place.origin, std::nullopt, canvas);
         }
       auto t2 = Clock::now();
-      const double n = static_cast<double>(std::max<std::size_t>(glyphs.size(), 1));
-      ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / n);
-      ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / n);
+      ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / glyph_count);
+      ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / glyph_count);
       ratios.push_back(ours_ns.back() / ft_ns.back());
     }
     // The polygon edges our filler walks (each closed polygon has as many edges as vertices), outside the
@@ -130,8 +130,8 @@ int run_bench(std::span<const std::string> argv) {
     // The ratio is the median of each repetition's own ratio: the two halves of a repetition run
     // milliseconds apart, so a machine that speeds up or slows down between repetitions moves both.
     const double ours = median(ours_ns), ft = median(ft_ns), ratio = run_ours && run_ft ? median(ratios) : NAN;
-    const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / std::max<std::size_t>(glyphs.size(), 1) : NAN;
-    const double edges_per_glyph = static_cast<double>(edges) / std::max<std::size_t>(glyphs.size(), 1);
+    const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / glyph_count : NAN;
+    const double edges_per_glyph = static_cast<double>(edges) / glyph_count;
     std::printf("%6g %8zu %14.0f %14.0f %8.2f %14.3f %12.1f\n", sizes[si], glyphs.size(), ours, ft, ratio, allocs, edges_per_glyph);
     std::fflush(stdout);
     json.begin_object().field("font", font.name()).field("px", sizes[si]).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
