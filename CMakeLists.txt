@@ -49,6 +49,7 @@ add_library(glyphscan
   src/font.cpp
   src/flatten.cpp
   src/raster.cpp
+  src/overlap.cpp
   src/image.cpp
   src/png.cpp
   src/freetype_raster.cpp

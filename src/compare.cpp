@@ -39,6 +39,13 @@ void DiffStats::merge(const DiffStats& o) {
   derive(*this);
 }
 
+void GlyphGroup::add(const GlyphComparison& g) {
+  ++glyphs;
+  stats.merge(g.stats);
+  ours_truth.merge(g.ours_truth);
+  freetype_truth.merge(g.freetype_truth);
+}
+
 DiffStats diff_stats(const GrayImage& a, const GrayImage& b) {
   if (a.width() != b.width() || a.height() != b.height())
     throw Error("images differ in size: " + std::to_string(a.width()) + "x" + std::to_string(a.height()) + " and " +
@@ -83,11 +90,12 @@ void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const
   convert_outline(ft, place, outline);
   if (options.fill) outline.fill_rule = *options.fill;
   out.ours.resize(place.width, place.height);
-  renderer.render(outline, options.flattening, out.ours);
+  out.overlap = renderer.render(outline, options.flattening, out.ours);
   out.freetype.reset(place.width, place.height);
-  freetype_render(font.library(), ft, place.origin, options.fill, out.freetype);
+  freetype_render(font.library(), ft, place.origin, options.fill, out.freetype, options.freetype_overlap);
   if (options.truth) {
     out.truth.resize(place.width, place.height);
+    outline.overlap = Overlap::Present;
     renderer.render(outline, Flattening{FlattenMode::Chords, kTruthTolerancePx}, out.truth);
   }
 }
@@ -108,6 +116,7 @@ void compare_one(Font& font, unsigned glyph, const CompareOptions& options, Glyp
       result.worst_phase = phase;
     }
     result.stats.merge(s);
+    result.overlapping |= r.overlap == Overlap::Present;
     if (options.truth) {
       result.ours_truth.merge(diff_stats(r.ours, r.truth));
       result.freetype_truth.merge(diff_stats(r.freetype, r.truth));
@@ -159,6 +168,7 @@ CompareReport compare_font(const Font& font, const CompareOptions& options,
         continue;
       }
       ++sum.glyphs;
+      if (g.overlapping) sum.overlapping.add(g);
       sum.stats.merge(g.stats);
       if (options.truth) {
         sum.ours_truth.merge(g.ours_truth);

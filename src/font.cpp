@@ -1,6 +1,8 @@
 #include "glyphscan/font.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -8,6 +10,8 @@
 #include FT_TRUETYPE_TABLES_H
 #include FT_FONT_FORMATS_H
 #include FT_MULTIPLE_MASTERS_H
+#include FT_SFNT_NAMES_H
+#include FT_TRUETYPE_IDS_H
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/file_io.hpp"
@@ -61,6 +65,11 @@ struct Font::Impl {
   int face_index = 0;
   int face_count = 0;
   double pixel_size = 0;
+  // The instance, kept here so that clone() sets it on its own face without reading the shared one
+  // (FreeType allocates a face's blend data lazily, so even FT_Get_MM_Var on it races another thread).
+  std::vector<FT_Fixed> coords;  // design coordinates set by set_variations; empty: none set
+  int named_instance = 0;        // set by set_named_instance; 0: none
+  std::string instance_label = "default";
   FT_Library library = nullptr;
   FT_Face face = nullptr;
 
@@ -125,19 +134,149 @@ Font Font::open_default() { return Font(open_face(nullptr, default_font_bytes(),
 Font Font::clone() const {
   Font copy(open_face(impl_->owned, impl_->bytes, impl_->name, impl_->face_index));
   if (impl_->pixel_size > 0) copy.set_pixel_size(impl_->pixel_size);
-  // A variable font's current instance (variations, a named instance) goes with it.
-  FT_MM_Var* mm = nullptr;
-  if (FT_HAS_MULTIPLE_MASTERS(impl_->face) && FT_Get_MM_Var(impl_->face, &mm) == 0) {
-    std::vector<FT_Fixed> coords(mm->num_axis);
-    bool at_default = true;  // then the copy stays exactly as opened
-    if (FT_Get_Var_Design_Coordinates(impl_->face, mm->num_axis, coords.data()) == 0) {
-      for (FT_UInt a = 0; a < mm->num_axis; ++a) at_default = at_default && coords[a] == mm->axis[a].def;
-      if (!at_default) FT_Set_Var_Design_Coordinates(copy.impl_->face, mm->num_axis, coords.data());
-    }
-    FT_Done_MM_Var(impl_->library, mm);
-  }
+  if (impl_->named_instance) copy.set_named_instance(impl_->named_instance);
+  if (!impl_->coords.empty() &&
+      FT_Set_Var_Design_Coordinates(copy.impl_->face, static_cast<FT_UInt>(impl_->coords.size()), impl_->coords.data()) != 0)
+    throw Error("font '" + impl_->name + "': FreeType refused the instance " + impl_->instance_label + " in a copy");
+  copy.impl_->coords = impl_->coords;
+  copy.impl_->instance_label = impl_->instance_label;
   return copy;
 }
+
+namespace {
+
+// The face's variation data (FreeType's own allocation, freed by the destructor); null for a static font.
+struct MmVar {
+  FT_Library library;
+  FT_MM_Var* mm = nullptr;
+  MmVar(FT_Library l, FT_Face face) : library(l) {
+    if (!FT_HAS_MULTIPLE_MASTERS(face) || FT_Get_MM_Var(face, &mm) != 0) mm = nullptr;
+  }
+  ~MmVar() {
+    if (mm) FT_Done_MM_Var(library, mm);
+  }
+  MmVar(const MmVar&) = delete;
+  MmVar& operator=(const MmVar&) = delete;
+};
+
+std::string tag_text(FT_ULong tag) {
+  std::string t;
+  for (int shift = 24; shift >= 0; shift -= 8) {
+    const char c = static_cast<char>((tag >> shift) & 0xFF);
+    t += c >= 0x20 && c < 0x7F ? c : '?';
+  }
+  return t;
+}
+
+// A number as people write it: 700, 12.5, -0.25 (no exponent, no trailing zeros).
+std::string plain_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4f", v);
+  std::string s = b;
+  s.erase(s.find_last_not_of('0') + 1);
+  if (s.back() == '.') s.pop_back();
+  return s == "-0" ? "0" : s;
+}
+
+// The name table's entry `name_id`, as ASCII (other characters as '?'); empty when there is none.
+std::string sfnt_name(FT_Face face, FT_UInt name_id) {
+  const FT_UInt count = FT_Get_Sfnt_Name_Count(face);
+  for (FT_UInt i = 0; i < count; ++i) {
+    FT_SfntName n;
+    if (FT_Get_Sfnt_Name(face, i, &n) != 0 || n.name_id != name_id) continue;
+    std::string out;
+    if (n.platform_id == TT_PLATFORM_MICROSOFT || n.platform_id == TT_PLATFORM_APPLE_UNICODE) {  // UTF-16BE
+      for (FT_UInt k = 0; k + 1 < n.string_len; k += 2) {
+        const unsigned c = (n.string[k] << 8) | n.string[k + 1];
+        out += c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '?';
+      }
+    } else {
+      for (FT_UInt k = 0; k < n.string_len; ++k) out += n.string[k] >= 0x20 && n.string[k] < 0x7F ? static_cast<char>(n.string[k]) : '?';
+    }
+    if (!out.empty()) return out;
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<Font::Axis> Font::axes() const {
+  const MmVar v(impl_->library, impl_->face);
+  std::vector<Axis> out;
+  if (v.mm)
+    for (FT_UInt a = 0; a < v.mm->num_axis; ++a)
+      out.push_back({tag_text(v.mm->axis[a].tag), v.mm->axis[a].minimum / 65536.0, v.mm->axis[a].def / 65536.0,
+                     v.mm->axis[a].maximum / 65536.0});
+  return out;
+}
+
+std::vector<std::string> Font::named_instances() const {
+  const MmVar v(impl_->library, impl_->face);
+  std::vector<std::string> out;
+  if (v.mm)
+    for (FT_UInt i = 0; i < v.mm->num_namedstyles; ++i) {
+      std::string name = sfnt_name(impl_->face, v.mm->namedstyle[i].strid);
+      out.push_back(name.empty() ? "instance " + std::to_string(i + 1) : name);
+    }
+  return out;
+}
+
+void Font::set_variations(const std::string& variations) {
+  const MmVar v(impl_->library, impl_->face);
+  if (!v.mm) throw Error("--variations: font '" + impl_->name + "' is not a variable font");
+  std::string axes_list;
+  for (const Axis& a : axes())
+    axes_list += (axes_list.empty() ? "" : ", ") + a.tag + " " + plain_number(a.minimum) + " to " + plain_number(a.maximum);
+  std::vector<FT_Fixed> coords(v.mm->num_axis);
+  for (FT_UInt a = 0; a < v.mm->num_axis; ++a) coords[a] = v.mm->axis[a].def;
+  std::string label;
+  std::size_t begin = 0;
+  while (begin <= variations.size()) {
+    const std::size_t end = std::min(variations.find(',', begin), variations.size());
+    const std::string item = variations.substr(begin, end - begin);
+    begin = end + 1;
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq != 4)
+      throw Error("--variations: '" + item + "' is not of the form tag=value (like wght=700); font '" + impl_->name + "' has " + axes_list);
+    char* stop = nullptr;
+    const double value = std::strtod(item.c_str() + eq + 1, &stop);
+    if (*stop != '\0' || stop == item.c_str() + eq + 1 || !std::isfinite(value))
+      throw Error("--variations: '" + item + "' has no number after '='");
+    const FT_ULong tag = FT_MAKE_TAG(item[0], item[1], item[2], item[3]);
+    FT_UInt a = 0;
+    while (a < v.mm->num_axis && v.mm->axis[a].tag != tag) ++a;
+    if (a == v.mm->num_axis)
+      throw Error("--variations: font '" + impl_->name + "' has no axis '" + item.substr(0, 4) + "' (its axes: " + axes_list + ")");
+    const double lo = v.mm->axis[a].minimum / 65536.0, hi = v.mm->axis[a].maximum / 65536.0;
+    if (value < lo || value > hi)
+      throw Error("--variations: " + item.substr(0, 4) + "=" + plain_number(value) + " is out of the axis range " + plain_number(lo) +
+                  " to " + plain_number(hi) + " of '" + impl_->name + "'");
+    coords[a] = static_cast<FT_Fixed>(std::lround(value * 65536));
+    label += (label.empty() ? "" : ",") + item.substr(0, 4) + "=" + plain_number(value);
+  }
+  if (FT_Set_Var_Design_Coordinates(impl_->face, static_cast<FT_UInt>(coords.size()), coords.data()) != 0)
+    throw Error("--variations: FreeType refused '" + variations + "' for '" + impl_->name + "'");
+  impl_->coords = std::move(coords);
+  impl_->named_instance = 0;
+  impl_->instance_label = label;
+}
+
+void Font::set_named_instance(int instance) {
+  const std::vector<std::string> names = named_instances();
+  if (names.empty()) throw Error("--named-instance: font '" + impl_->name + "' is not a variable font or has no named instances");
+  if (instance < 1 || instance > static_cast<int>(names.size())) {
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + std::to_string(i + 1) + " " + names[i];
+    throw Error("--named-instance: " + std::to_string(instance) + " is out of range for '" + impl_->name + "' (valid: " + list + ")");
+  }
+  if (FT_Set_Named_Instance(impl_->face, static_cast<FT_UInt>(instance)) != 0)
+    throw Error("--named-instance: FreeType refused instance " + std::to_string(instance) + " of '" + impl_->name + "'");
+  impl_->named_instance = instance;
+  impl_->coords.clear();
+  impl_->instance_label = "instance " + std::to_string(instance) + " (" + names[instance - 1] + ")";
+}
+
+std::string Font::instance_label() const { return impl_->instance_label; }
 
 const std::string& Font::name() const { return impl_->name; }
 int Font::face_index() const { return impl_->face_index; }

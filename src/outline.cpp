@@ -18,6 +18,7 @@ void Outline::clear() {
   starts_.clear();
   current_ = {};
   fill_rule = FillRule::NonZero;
+  overlap = Overlap::Unknown;
 }
 
 std::span<const Segment> Outline::contour(std::size_t i) const {

@@ -41,6 +41,7 @@
 #endif
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/overlap.hpp"
 
 namespace glyphscan {
 
@@ -63,8 +64,36 @@ inline double ordered_max(double a, double b) { return std::max(a, b); }
 
 }  // namespace
 
-template <bool Sparse>
-void Rasterizer::deposit_line(double x0, double y0, double x1, double y1) {
+namespace {
+
+// y0 < y1, both within the band [0, h]: splits the edge where it crosses x = 0 or x = w and drops or
+// clamps the outside parts as the essay above says, handing each part to rows(x0, y0, x1, y1, dir). With
+// KeepRight the parts right of the region are moved onto x = w instead of dropped (they touch only the
+// spare column), so that every chain of the exact path stays whole.
+template <bool KeepRight = false, class Rows>
+void clip_columns(double x0, double y0, double x1, double y1, double dir, double w, Rows& rows) {
+  if (x0 >= w && x1 >= w) {
+    if (KeepRight) rows(w, y0, w, y1, dir);
+    return;
+  }
+  if (x0 <= 0 && x1 <= 0) {
+    rows(0.0, y0, 0.0, y1, dir);
+    return;
+  }
+  auto split_at = [&](double xc) {
+    const double yc = std::clamp(y0 + std::clamp((xc - x0) / (x1 - x0), 0.0, 1.0) * (y1 - y0), y0, y1);
+    clip_columns<KeepRight>(x0, y0, xc, yc, dir, w, rows);
+    clip_columns<KeepRight>(xc, yc, x1, y1, dir, w, rows);
+  };
+  if ((x0 < 0) != (x1 < 0)) return split_at(0);
+  if ((x0 > w) != (x1 > w)) return split_at(w);
+  rows(x0, y0, x1, y1, dir);
+}
+
+// An edge of the band's frame, clipped to the band (rows [0, h), columns [0, w)): each part that can
+// change a pixel goes to rows(x0, y0, x1, y1, dir) with y0 < y1 and dir = +1 for an edge going down.
+template <bool KeepRight = false, class Rows>
+void clip_edge(double x0, double y0, double x1, double y1, double w, double h, Rows&& rows) {
   if (y0 == y1) return;  // horizontal edges add no height anywhere
   double dir = 1;
   if (y0 > y1) {
@@ -72,7 +101,6 @@ void Rasterizer::deposit_line(double x0, double y0, double x1, double y1) {
     std::swap(y0, y1);
     dir = -1;
   }
-  const double h = rows_;
   if (y1 <= 0 || y0 >= h) return;
   // Clip by interpolating with a parameter in [0, 1], never with a slope: a nearly horizontal edge
   // (dy of 1e-300) has an infinite slope, and inf * 0 would poison the cells with NaN.
@@ -85,28 +113,10 @@ void Rasterizer::deposit_line(double x0, double y0, double x1, double y1) {
     x1 = xa + std::clamp((h - ya) / dy, 0.0, 1.0) * dx;
     y1 = h;
   }
-  deposit_clipped<Sparse>(x0, y0, x1, y1, dir);
+  clip_columns<KeepRight>(x0, y0, x1, y1, dir, w, rows);
 }
 
-// y0 < y1, both within the band. Splits the edge where it crosses x = 0 or x = width and drops or clamps
-// the outside parts as the essay above says.
-template <bool Sparse>
-void Rasterizer::deposit_clipped(double x0, double y0, double x1, double y1, double dir) {
-  const double w = width_;
-  if (x0 >= w && x1 >= w) return;
-  if (x0 <= 0 && x1 <= 0) {
-    deposit_rows<Sparse>(0, y0, 0, y1, dir);
-    return;
-  }
-  auto split_at = [&](double xc) {
-    const double yc = std::clamp(y0 + std::clamp((xc - x0) / (x1 - x0), 0.0, 1.0) * (y1 - y0), y0, y1);
-    deposit_clipped<Sparse>(x0, y0, xc, yc, dir);
-    deposit_clipped<Sparse>(xc, yc, x1, y1, dir);
-  };
-  if ((x0 < 0) != (x1 < 0)) return split_at(0);
-  if ((x0 > w) != (x1 > w)) return split_at(w);
-  deposit_rows<Sparse>(x0, y0, x1, y1, dir);
-}
+}  // namespace
 
 // 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries. Inline, since most edges of a finely
 // flattened outline stay within one row.
@@ -483,9 +493,10 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0) {
     if (poly.size() < 2) continue;  // encloses nothing (flatten makes none; a caller's Polygons might)
     Vec2 prev{poly.back().x - dx, poly.back().y - dy};
     if constexpr (Clip) {
+      auto rows = [this](double xa, double ya, double xb, double yb, double dir) { deposit_rows<Sparse>(xa, ya, xb, yb, dir); };
       for (Vec2 p : poly) {
         p = {p.x - dx, p.y - dy};
-        deposit_line<Sparse>(prev.x, prev.y, p.x, p.y);
+        clip_edge(prev.x, prev.y, p.x, p.y, width_, rows_, rows);
         prev = p;
       }
     } else {
@@ -519,7 +530,217 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0) {
   }
 }
 
-PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas) {
+// ---- Overlaps: the exact path -----------------------------------------------------------------------
+
+namespace {
+
+// The columns a row piece touches, widened by kColumnSlackPx at both ends, so that two pieces meeting at a
+// point on a column boundary (rounded either way) always share a column.
+constexpr double kColumnSlackPx = 1e-7;
+inline int first_column(double x) { return static_cast<int>(std::floor(x - kColumnSlackPx)); }
+inline int last_column(double x) { return static_cast<int>(std::floor(x + kColumnSlackPx)); }
+// A group's change of winding (a sum of piece heights) is whole to within rounding.
+constexpr double kWholeWinding = 1e-6;
+
+}  // namespace
+
+template <class Visit>
+void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Visit&& visit) {
+  const double dx = x0, dy = y0;
+  std::uint32_t chain = 0;
+  for (std::size_t i = 0; i < polygons.count(); ++i) {
+    const std::span<const Vec2> poly = polygons.polygon(i);
+    const std::size_t n = poly.size();
+    if (n < 2) continue;
+    auto vertical_sense = [&](std::size_t j) {  // of edge j, from vertex j - 1 (cyclically) to vertex j
+      const double from = poly[j ? j - 1 : n - 1].y, to = poly[j].y;
+      return (to > from) - (to < from);
+    };
+    // Walk from an edge that starts a chain, so that no chain wraps around the polygon's first vertex
+    // (it would count as two chains meeting there).
+    int sense = 0;
+    for (std::size_t j = n; j-- > 0 && sense == 0;) sense = vertical_sense(j);
+    std::size_t start = 0;
+    for (std::size_t j = 0; j < n; ++j)
+      if (const int v = vertical_sense(j); v != 0) {
+        if (v != sense) {
+          start = j;
+          break;
+        }
+        sense = v;
+      }
+    ++chain;
+    sense = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t j = (start + k) % n;
+      if (const int v = vertical_sense(j); v != 0 && v != sense) {
+        if (sense != 0) ++chain;
+        sense = v;
+      }
+      const Vec2 a{poly[j ? j - 1 : n - 1].x - dx, poly[j ? j - 1 : n - 1].y - dy}, b{poly[j].x - dx, poly[j].y - dy};
+      if (a.y == b.y) {
+        // A horizontal edge adds no height, but it bounds regions inside the cells it runs through (unless
+        // it lies on a row boundary), so it takes part in the test for shared cells, with no direction.
+        const double lo = std::max(std::min(a.x, b.x), 0.0), hi = std::min(std::max(a.x, b.x), static_cast<double>(width_));
+        if (a.y > 0 && a.y < rows_ && a.y != std::floor(a.y) && lo <= hi)
+          visit(static_cast<int>(a.y), RowPiece{lo, a.y, hi, a.y, 0, chain, first_column(lo), last_column(hi)});
+        continue;
+      }
+      clip_edge<true>(a.x, a.y, b.x, b.y, width_, rows_, [&](double xa, double ya, double xb, double yb, double dir) {
+        // Cut at row boundaries; x by interpolation, clamped to the part's span.
+        const double lo = std::min(xa, xb), hi = std::max(xa, xb), per_y = (xb - xa) / (yb - ya);
+        auto x_at = [&](double y) { return std::clamp(xa + (y - ya) * per_y, lo, hi); };
+        const int last = std::min(static_cast<int>(yb), rows_ - 1);
+        for (int row = static_cast<int>(ya); row <= last; ++row) {
+          const double top = std::max(ya, static_cast<double>(row)), bottom = std::min(yb, row + 1.0);
+          if (bottom > top) {
+          const double x_top = x_at(top), x_bottom = x_at(bottom);
+          visit(row, RowPiece{x_top, top, x_bottom, bottom, static_cast<int>(dir), chain, first_column(std::min(x_top, x_bottom)),
+                              last_column(std::max(x_top, x_bottom))});
+        }
+        }
+      });
+    }
+  }
+}
+
+namespace {
+
+inline bool inside(int winding, FillRule rule) { return rule == FillRule::NonZero ? winding != 0 : (winding & 1) != 0; }
+
+// The x of a row piece at height y (within its span), clamped so that rounding cannot carry it off.
+inline double piece_x(const auto& p, double y) {
+  return std::clamp(p.xa + (y - p.ya) / (p.yb - p.ya) * (p.xb - p.xa), std::min(p.xa, p.xb), std::max(p.xa, p.xb));
+}
+
+}  // namespace
+
+// The band's rows, each either accumulated (its cells each hold pieces of one chain: exact, see the essay)
+// or swept. Rows are gathered in groups of at most kMaxSweepPieces pieces (one group for any glyph).
+template <bool Sparse>
+void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0, int y0) {
+  row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+  for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece&) { ++row_starts_[static_cast<std::size_t>(row) + 1]; });
+  for (int row = 0; row < rows_; ++row) row_starts_[row + 1] += row_starts_[row];
+  for (int first = 0; first < rows_;) {
+    int end = first + 1;  // rows [first, end) form the group
+    while (end < rows_ && row_starts_[end + 1] - row_starts_[first] <= kMaxSweepPieces) ++end;
+    const std::uint32_t base = row_starts_[first];
+    pieces_.resize(row_starts_[end] - base);
+    cursor_.assign(row_starts_.begin() + first, row_starts_.begin() + end);
+    for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece& p) {
+      if (row >= first && row < end) pieces_[cursor_[row - first]++ - base] = p;
+    });
+    for (int row = first; row < end; ++row)
+      fill_row_exact<Sparse>(row, std::span<RowPiece>(pieces_).subspan(row_starts_[row] - base, row_starts_[row + 1] - row_starts_[row]), rule);
+    first = end;
+  }
+}
+
+// A row's pieces fall into groups: runs of pieces whose column spans overlap, so that no cell holds pieces
+// of two groups. A chain's pieces in a row are connected, so each chain lies in one group, and every chain
+// that ends inside the row meets the next or previous one there (a turning vertex), in the same group: the
+// winding number left of each group is therefore the same at every height of the row. A group of one
+// chain is accumulated, scaled by whether crossing it enters or leaves the rule's inside (its cells are
+// exact, see the essay); a group of several chains is swept.
+template <bool Sparse>
+void Rasterizer::fill_row_exact(int row, std::span<RowPiece> pieces, FillRule rule) {
+  std::sort(pieces.begin(), pieces.end(), [](const RowPiece& a, const RowPiece& b) { return a.c0 < b.c0; });
+  int winding = 0;  // left of the group
+  for (std::size_t begin = 0; begin < pieces.size();) {
+    std::size_t end = begin + 1;
+    int last_column = pieces[begin].c1;
+    bool one_chain = true;
+    double net = pieces[begin].dir * (pieces[begin].yb - pieces[begin].ya);
+    // A group whose winding change is not whole has a chain that ends inside the row without its
+    // neighbour: only rounding at a column boundary can cause that, and taking in the next group mends it.
+    auto whole = [&] { return std::fabs(net - std::round(net)) < kWholeWinding; };
+    for (; end < pieces.size() && (pieces[end].c0 <= last_column || !whole()); ++end) {
+      last_column = std::max(last_column, pieces[end].c1);
+      one_chain &= pieces[end].chain == pieces[begin].chain;
+      net += pieces[end].dir * (pieces[end].yb - pieces[end].ya);
+    }
+    const std::span<RowPiece> group = pieces.subspan(begin, end - begin);
+    const int crossing = static_cast<int>(std::lround(net));  // the group's change of winding, at any height
+    if (one_chain) {
+      const double scale = static_cast<int>(inside(winding + crossing, rule)) - static_cast<int>(inside(winding, rule));
+      if (scale != 0)
+        for (const RowPiece& p : group)
+          if (p.dir) deposit_row<Sparse>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir * scale * crossing);
+    } else {
+      sweep_group<Sparse>(row, group, winding, rule);
+    }
+    winding += crossing;
+    begin = end;
+  }
+}
+
+// Sweep: slabs between consecutive piece ends, each swept by sweep_slab (horizontal pieces take no part:
+// the pieces they join end at their height).
+template <bool Sparse>
+void Rasterizer::sweep_group(int row, std::span<RowPiece> pieces, int winding, FillRule rule) {
+  slab_ys_.clear();
+  for (const RowPiece& p : pieces) {
+    if (!p.dir) continue;
+    slab_ys_.push_back(p.ya);
+    slab_ys_.push_back(p.yb);
+  }
+  std::sort(slab_ys_.begin(), slab_ys_.end());
+  slab_ys_.erase(std::unique(slab_ys_.begin(), slab_ys_.end()), slab_ys_.end());
+  std::sort(pieces.begin(), pieces.end(), [](const RowPiece& a, const RowPiece& b) { return a.ya < b.ya; });
+  active_.clear();
+  std::size_t next = 0;
+  for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
+    const double top = slab_ys_[k], bottom = slab_ys_[k + 1];
+    std::erase_if(active_, [&](const Active& a) { return pieces[a.piece].yb <= top; });
+    for (; next < pieces.size() && pieces[next].ya <= top; ++next)
+      if (pieces[next].dir) active_.push_back({0, 0, static_cast<std::uint32_t>(next)});
+    if (!active_.empty()) sweep_slab<Sparse>(row, pieces, top, bottom, winding, rule);
+  }
+}
+
+// The active pieces span the slab [y0, y1] of the row. Cut further where two of them cross (the earliest
+// crossing is always between neighbours in x), each part has its pieces in one x order: walking them left
+// to right with the winding number, the pieces where the rule's inside begins or ends bound the filled
+// region exactly, and only they are deposited, with height +dy where it begins and -dy where it ends.
+template <bool Sparse>
+void Rasterizer::sweep_slab(int row, std::span<const RowPiece> pieces, double y0, double y1, int entering, FillRule rule) {
+  const std::size_t n = active_.size();
+  const std::size_t max_steps = 4 * n * n + 16;  // crossings and tie swaps are finite; this bounds rounding
+  for (std::size_t step = 0; y0 < y1; ++step) {
+    for (Active& a : active_) {
+      a.top = piece_x(pieces[a.piece], y0);
+      a.bottom = piece_x(pieces[a.piece], y1);
+    }
+    std::sort(active_.begin(), active_.end(), [](const Active& a, const Active& b) {
+      return a.top < b.top || (a.top == b.top && a.bottom < b.bottom);
+    });
+    double cut = y1;
+    if (step < max_steps)
+      for (std::ptrdiff_t i = 0; i + 1 < static_cast<std::ptrdiff_t>(n); ++i) {
+        Active &left = active_[i], &right = active_[i + 1];
+        if (left.bottom <= right.bottom) continue;
+        const double gap_top = right.top - left.top, gap_bottom = left.bottom - right.bottom;
+        const double y = y0 + (y1 - y0) * (gap_top / (gap_top + gap_bottom));
+        if (y > y0) {
+          cut = std::min(cut, y);
+        } else {  // they cross at the top itself (rounding): the bottom order is the slab's order
+          std::swap(left, right);
+          i = std::max<std::ptrdiff_t>(i - 2, -1);
+        }
+      }
+    int winding = entering;
+    for (const Active& a : active_) {
+      const RowPiece& p = pieces[a.piece];
+      const bool was = inside(winding, rule);
+      winding += p.dir;
+      if (inside(winding, rule) != was) deposit_row<Sparse>(row, piece_x(p, y0), piece_x(p, cut), was ? y0 - cut : cut - y0);
+    }
+    y0 = cut;
+  }
+}
+
+PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas, Overlap overlap) {
   const Rect box = checked_bounds(polygons.points);
   if (box.empty()) return {};
   // floor and ceil by truncation (the box is within kMaxCoordinatePx): no libm call per glyph.
@@ -542,8 +763,10 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
   if (cells_.size() < rows_kept * stride) cells_.resize(rows_kept * stride, 0.0f);
   if (touched_.size() < rows_kept * words_) touched_.resize(rows_kept * words_, 0);
 
+  if (overlap == Overlap::Unknown) overlap = classify_overlap(polygons);
+  const bool exact = overlap == Overlap::Present;
   // The common case, a glyph inside its canvas and one band: no edge needs clipping.
-  const bool inside = box.x0 >= 0 && box.y0 >= 0 && box.x1 <= canvas.width() && box.y1 <= canvas.height() &&
+  const bool inside = !exact && box.x0 >= 0 && box.y0 >= 0 && box.x1 <= canvas.width() && box.y1 <= canvas.height() &&
                       band_rows == ry1 - ry0;
   if (inside) {
     rows_ = band_rows;
@@ -557,7 +780,11 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
 
   for (int band_y = ry0; band_y < ry1; band_y += band_rows) {
     rows_ = std::min(band_rows, ry1 - band_y);
-    if (sparse_)
+    if (exact && sparse_)
+      fill_band_exact<true>(polygons, rule, rx0, band_y);
+    else if (exact)
+      fill_band_exact<false>(polygons, rule, rx0, band_y);
+    else if (sparse_)
       deposit_polygons<true, true>(polygons, rx0, band_y);
     else
       deposit_polygons<false, true>(polygons, rx0, band_y);
@@ -566,14 +793,15 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
   return {rx0, ry0, rx1, ry1};
 }
 
-void Renderer::render(const Outline& outline, const Flattening& how, GrayImage& canvas) {
+Overlap Renderer::render(const Outline& outline, const Flattening& how, GrayImage& canvas) {
   flatten(outline, how, polygons_);
-  const PixelBox box = rasterizer_.fill(polygons_, outline.fill_rule, canvas);
+  const Overlap overlap = outline.overlap == Overlap::Unknown ? classify_overlap(polygons_) : outline.overlap;
+  const PixelBox box = rasterizer_.fill(polygons_, outline.fill_rule, canvas, overlap);
   // Every other pixel is blank: written here once, so that the canvas needs no clearing beforehand.
   const int w = canvas.width(), h = canvas.height();
   if (box.empty()) {
     canvas.fill(0);
-    return;
+    return overlap;
   }
   if (box.y0 > 0) std::memset(canvas.row(0), 0, static_cast<std::size_t>(box.y0) * w);
   if (box.x0 > 0 || box.x1 < w)  // usually not: a glyph's canvas is its box
@@ -582,6 +810,7 @@ void Renderer::render(const Outline& outline, const Flattening& how, GrayImage& 
       fill_level(canvas.row(y) + box.x1, w - box.x1, 0);
     }
   if (box.y1 < h) std::memset(canvas.row(box.y1), 0, static_cast<std::size_t>(h - box.y1) * w);
+  return overlap;
 }
 
 }  // namespace glyphscan

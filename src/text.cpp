@@ -41,60 +41,6 @@ Rgba parse_color(const std::string& text) {
 double srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 double linear_to_srgb(double v) { return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
 
-void set_variations(Font& font, const std::string& variations) {
-  FT_MM_Var* mm = nullptr;
-  if (!FT_HAS_MULTIPLE_MASTERS(font.face()) || FT_Get_MM_Var(font.face(), &mm) != 0)
-    throw Error("--variations: font '" + font.name() + "' is not a variable font");
-  std::vector<FT_Fixed> coords(mm->num_axis);
-  for (FT_UInt a = 0; a < mm->num_axis; ++a) coords[a] = mm->axis[a].def;
-  std::stringstream in(variations);
-  std::string item;
-  std::string error;
-  while (error.empty() && std::getline(in, item, ',')) {
-    const std::size_t eq = item.find('=');
-    const std::string tag = item.substr(0, eq);
-    if (eq == std::string::npos || tag.size() != 4) {
-      error = "--variations: '" + item + "' is not of the form tag=value (like wght=700)";
-      break;
-    }
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str() + eq + 1, &end);
-    if (*end != '\0' || end == item.c_str() + eq + 1 || !std::isfinite(v)) {
-      error = "--variations: '" + item + "' has no number after '='";
-      break;
-    }
-    const FT_ULong t = FT_MAKE_TAG(tag[0], tag[1], tag[2], tag[3]);
-    bool found = false;
-    for (FT_UInt a = 0; a < mm->num_axis; ++a) {
-      if (mm->axis[a].tag != t) continue;
-      found = true;
-      const double lo = mm->axis[a].minimum / 65536.0, hi = mm->axis[a].maximum / 65536.0;
-      if (v < lo || v > hi) {
-        std::ostringstream m;
-        m << "--variations: " << tag << "=" << v << " is out of the axis range " << lo << " to " << hi;
-        error = m.str();
-      }
-      coords[a] = static_cast<FT_Fixed>(std::lround(v * 65536));
-    }
-    if (!found) error = "--variations: font '" + font.name() + "' has no axis '" + tag + "'";
-  }
-  FT_Done_MM_Var(font.library(), mm);
-  if (!error.empty()) throw Error(error);
-  if (FT_Set_Var_Design_Coordinates(font.face(), static_cast<FT_UInt>(coords.size()), coords.data()) != 0)
-    throw Error("--variations: FreeType refused '" + variations + "'");
-}
-
-void set_named_instance(Font& font, int instance) {
-  FT_MM_Var* mm = nullptr;
-  if (!FT_HAS_MULTIPLE_MASTERS(font.face()) || FT_Get_MM_Var(font.face(), &mm) != 0)
-    throw Error("--named-instance: font '" + font.name() + "' is not a variable font");
-  const int count = static_cast<int>(mm->num_namedstyles);
-  FT_Done_MM_Var(font.library(), mm);
-  if (instance < 1 || instance > count)
-    throw Error("--named-instance: " + std::to_string(instance) + " is out of range (valid: 1.." + std::to_string(count) + ")");
-  if (FT_Set_Named_Instance(font.face(), static_cast<FT_UInt>(instance)) != 0) throw Error("--named-instance: FreeType refused it");
-}
-
 std::pair<std::string, int> find_font_family(const std::string& family) {
   FcConfig* config = FcInitLoadConfigAndFonts();
   if (!config) throw Error("--font-family: fontconfig is not available");
@@ -439,7 +385,7 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
         // Timed apart, so that the engines can be compared on this workload: the rest is the same for both.
         const auto start = std::chrono::steady_clock::now();
         if (o.engine == Engine::FreeType) {
-          freetype_render(fonts[g.font].library(), ft, place.origin, std::nullopt, c.bitmap);
+          freetype_render(fonts[g.font].library(), ft, place.origin, std::nullopt, c.bitmap, o.freetype_overlap);
         } else {
           convert_outline(ft, place, outline);
           renderer.render(outline, o.flattening, c.bitmap);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <polyclipping/clipper.hpp>
+
 #include "glyphscan/error.hpp"
 
 namespace glyphscan::reference {
@@ -44,6 +46,28 @@ double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py) {
   if (rule == FillRule::NonZero) return std::min(a, 1.0);
   const double f = a - 2 * std::floor(a / 2);
   return f > 1 ? 2 - f : f;
+}
+
+Polygons filled_region(const Polygons& polys, FillRule rule) {
+  constexpr double kScale = 4294967296.0;  // 2^32: Clipper works on 64-bit integers
+  ClipperLib::Paths paths;
+  for (std::size_t i = 0; i < polys.count(); ++i) {
+    ClipperLib::Path path;
+    for (Vec2 v : polys.polygon(i))
+      path.push_back({static_cast<ClipperLib::cInt>(std::llround(v.x * kScale)), static_cast<ClipperLib::cInt>(std::llround(v.y * kScale))});
+    paths.push_back(std::move(path));
+  }
+  ClipperLib::Clipper clipper;
+  clipper.AddPaths(paths, ClipperLib::ptSubject, true);
+  ClipperLib::Paths solution;
+  const auto type = rule == FillRule::NonZero ? ClipperLib::pftNonZero : ClipperLib::pftEvenOdd;
+  clipper.Execute(ClipperLib::ctUnion, solution, type, type);
+  Polygons out;
+  for (const ClipperLib::Path& path : solution) {
+    for (const ClipperLib::IntPoint& q : path) out.points.push_back({static_cast<double>(q.X) / kScale, static_cast<double>(q.Y) / kScale});
+    out.ends.push_back(static_cast<std::uint32_t>(out.points.size()));
+  }
+  return out;
 }
 
 namespace {

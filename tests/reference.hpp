@@ -14,8 +14,15 @@ double signed_area(const std::vector<Vec2>& poly);
 
 // Coverage of pixel (px, py) by the polygons: each polygon clipped to the pixel square (Sutherland-Hodgman
 // against the four half-planes), the signed areas summed to the integral of the winding number over the
-// square, then the fill rule: non-zero min(|w|, 1), even-odd |w| folded mod 2.
+// square, then the fill rule: non-zero min(|w|, 1), even-odd |w| folded mod 2. This is what accumulation
+// computes; it is the exact area only where no two contours overlap inside the pixel.
 double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py);
+
+// The region the rule calls inside, as non-overlapping polygons (outer contours and holes of opposite
+// orientation), by Clipper's boolean union (an independent implementation, exact on a 2^-32 px grid):
+// pixel_coverage(filled_region(p, rule), FillRule::NonZero, x, y) is the exact area of p's filled region in
+// the pixel, overlaps included.
+Polygons filled_region(const Polygons& polys, FillRule rule);
 
 // convert_outline against its oracle, FreeType's own FT_Outline_Decompose through callbacks on the outline
 // translated into the canvas frame (and back): the same contours, starts, segments and fill rule bit for

@@ -97,9 +97,13 @@ TEST_CASE("compare_font sweeps both bundled fonts at 8-128 px within the measure
     const char* file;
     int max_diff;
     double mean_diff;
+    int min_overlapping, max_overlapping;  // glyphs whose contours overlap or touch (measured: DejaVu Sans
+                                           // 82-102 by size, composites such as Ǭ ǭ Ơ ơ Ş; Cantarell none)
   };
-  // Achieved with FreeType 2.12.1 (one level of max and 0.02 of mean above what we measured).
-  for (const Case& c : {Case{test::kDejaVu, 38, 2.22}, Case{test::kCantarell, 68, 4.69}}) {
+  // Achieved with FreeType 2.12.1 on the glyphs without overlaps (one level of max and 0.02 of mean above
+  // what we measured); where contours overlap FreeType counts them twice and we do not, so there the
+  // figure that matters is the distance to the exact area.
+  for (const Case& c : {Case{test::kDejaVu, 38, 2.22, 80, 105}, Case{test::kCantarell, 68, 4.69, 0, 0}}) {
     Font font = Font::open(test::font_path(c.file));
     CompareOptions o;
     o.sizes = {8, 12, 16, 24, 32, 48, 64, 128};
@@ -109,15 +113,27 @@ TEST_CASE("compare_font sweeps both bundled fonts at 8-128 px within the measure
     CHECK(r.failed_glyphs == 0);
     REQUIRE(r.sizes.size() == 8);
     CHECK(r.glyphs.size() == 8 * static_cast<std::size_t>(font.num_glyphs()));
-    for (const SizeSummary& s : r.sizes) {
-      MESSAGE(std::string(c.file) << " " << s.px << " px: max " << s.stats.max_diff << ", mean " << s.stats.mean_diff
-                                  << "; truth: ours " << s.ours_truth.max_diff << "/" << s.ours_truth.mean_diff
-                                  << ", FreeType " << s.freetype_truth.max_diff << "/" << s.freetype_truth.mean_diff);
-      CHECK(s.stats.max_diff <= c.max_diff);
-      CHECK(s.stats.mean_diff <= c.mean_diff);
-      // We are closer to the exact coverage than FreeType at every size, and within a level of it.
+    for (std::size_t k = 0; k < r.sizes.size(); ++k) {
+      const SizeSummary& s = r.sizes[k];
+      GlyphGroup plain;
+      for (std::size_t i = 0; i < static_cast<std::size_t>(font.num_glyphs()); ++i)
+        if (const GlyphComparison& g = r.glyphs[k * font.num_glyphs() + i]; !g.overlapping && g.error.empty()) plain.add(g);
+      MESSAGE(std::string(c.file) << " " << s.px << " px, without overlaps: max " << plain.stats.max_diff << ", mean "
+                                  << plain.stats.mean_diff << "; truth: ours " << s.ours_truth.max_diff << "/"
+                                  << s.ours_truth.mean_diff << ", FreeType " << s.freetype_truth.max_diff << "/"
+                                  << s.freetype_truth.mean_diff << "; " << s.overlapping.glyphs << " overlapping, FreeType "
+                                  << s.overlapping.freetype_truth.max_diff << " from the truth there");
+      CHECK(plain.glyphs + s.overlapping.glyphs == s.glyphs);
+      CHECK(s.overlapping.glyphs >= c.min_overlapping);
+      CHECK(s.overlapping.glyphs <= c.max_overlapping);
+      CHECK(plain.stats.max_diff <= c.max_diff);
+      CHECK(plain.stats.mean_diff <= c.mean_diff);
+      // We are closer to the exact coverage than FreeType at every size, and within a level of it,
+      // overlapping glyphs included.
       CHECK(s.ours_truth.mean_diff < s.freetype_truth.mean_diff);
       CHECK(s.ours_truth.max_diff <= 1);
+      CHECK(s.overlapping.ours_truth.max_diff <= 1);
+      if (c.max_overlapping) CHECK(s.overlapping.freetype_truth.max_diff > 32);
     }
   }
 }

@@ -39,6 +39,10 @@ FontAgreement agreement(Font& font, double px, Hinting hinting = Hinting::None, 
     ours.reset(place.width, place.height);
     theirs.reset(place.width, place.height);
     convert_outline(ft, place, outline);
+    // FreeType accumulates overlapping contours (counts them twice and clamps); so does our filler when
+    // told there are none, which makes this a test of conversion, placement, flattening and filling alike
+    // on every glyph. Where contours do overlap our default is the exact area instead (test_compare.cpp).
+    outline.overlap = Overlap::None;
     renderer.render(outline, flattening, ours);
     freetype_render(font.library(), ft, place.origin, std::nullopt, theirs);
     const DiffStats s = diff_stats(ours, theirs);

@@ -2,6 +2,7 @@
 // test against the brute-force reference.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -166,28 +167,64 @@ TEST_CASE("nothing is written outside the polygons' box or the canvas") {
 
 namespace {
 
-// The largest difference from the brute-force reference over `trials` random polygons (1 to 3 of 3 to 12
-// vertices, self-intersecting in general) with vertices in [-margin, w + margin] x [-margin, h + margin],
-// under both fill rules, on a w x h canvas.
-int worst_difference_from_reference(int w, int h, double margin, int trials, unsigned seed) {
+// Random polygon sets on a w x h canvas, vertices in [-margin, w + margin] x [-margin, h + margin], of the
+// kinds where accumulation and the exact area part: random polygons (self-intersecting in general), boxes
+// on a half-pixel grid (so that edges coincide and vertices are shared), triangles sharing a vertex with
+// the polygon before, slivers 0.01 px wide at any angle, each in either direction; 1 to 4 of them, so that
+// overlaps are two- and three-fold.
+Polygons random_overlaps(std::mt19937& rng, int w, int h, double margin) {
+  std::uniform_real_distribution<double> ux(-margin, w + margin), uy(-margin, h + margin), turn(0, 2 * std::numbers::pi);
+  std::uniform_int_distribution<int> count(1, 4), kind(0, 3), nvert(3, 12), coin(0, 1);
+  auto grid = [](double v) { return std::round(v * 2) / 2; };
+  Polygons p;
+  const int n = count(rng);
+  for (int i = 0; i < n; ++i) {
+    std::vector<Vec2> poly;
+    switch (kind(rng)) {
+      case 0:
+        for (int k = nvert(rng); k > 0; --k) poly.push_back({ux(rng), uy(rng)});
+        break;
+      case 1: {
+        const double x0 = grid(ux(rng)), y0 = grid(uy(rng)), x1 = grid(ux(rng)), y1 = grid(uy(rng));
+        poly = rect(std::min(x0, x1), std::min(y0, y1), std::max(x0, x1) + 0.5, std::max(y0, y1) + 0.5);
+        break;
+      }
+      case 2: {
+        const Vec2 shared = p.points.empty() ? Vec2{ux(rng), uy(rng)} : p.points[std::uniform_int_distribution<std::size_t>(0, p.points.size() - 1)(rng)];
+        poly = {shared, {ux(rng), uy(rng)}, {ux(rng), uy(rng)}};
+        break;
+      }
+      default: {
+        const Vec2 a{ux(rng), uy(rng)}, b{ux(rng), uy(rng)};
+        const double t = turn(rng);
+        const Vec2 off{0.01 * std::cos(t), 0.01 * std::sin(t)};
+        poly = {a, b, b + off, a + off};
+      }
+    }
+    if (coin(rng)) std::reverse(poly.begin(), poly.end());
+    p.points.insert(p.points.end(), poly.begin(), poly.end());
+    p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+  }
+  return p;
+}
+
+// The largest difference in levels, over `trials` random sets and both fill rules, between the filler
+// (told `overlap`) and the reference: the exact area of the filled region (Clipper's union) by default,
+// or, with Overlap::None (accumulation only), the brute-force integral of the winding number.
+int worst_difference_from_reference(int w, int h, double margin, int trials, unsigned seed, Overlap overlap = Overlap::Unknown) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ux(-margin, w + margin), uy(-margin, h + margin);
-  std::uniform_int_distribution<int> npoly(1, 3), nvert(3, 12);
   Rasterizer raster;
   int worst = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    Polygons p;
-    const int np = npoly(rng);
-    for (int i = 0; i < np; ++i) {
-      const int nv = nvert(rng);
-      for (int k = 0; k < nv; ++k) p.points.push_back({ux(rng), uy(rng)});
-      p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
-    }
+    const Polygons p = random_overlaps(rng, w, h, margin);
     for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
       GrayImage img(w, h);
-      raster.fill(p, rule, img);
+      raster.fill(p, rule, img, overlap);
+      const Polygons region = overlap == Overlap::None ? p : reference::filled_region(p, rule);
+      const FillRule region_rule = overlap == Overlap::None ? rule : FillRule::NonZero;
       for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) worst = std::max(worst, std::abs(img.at(x, y) - level(reference::pixel_coverage(p, rule, x, y))));
+        for (int x = 0; x < w; ++x)
+          worst = std::max(worst, std::abs(img.at(x, y) - level(reference::pixel_coverage(region, region_rule, x, y))));
     }
   }
   return worst;
@@ -195,10 +232,16 @@ int worst_difference_from_reference(int w, int h, double margin, int trials, uns
 
 }  // namespace
 
-TEST_CASE("differential: the filler matches the brute-force reference within one level") {
-  const int worst = worst_difference_from_reference(24, 20, 4, 300, 2024);
-  MESSAGE("worst difference from the reference: " << worst << " levels");
-  CHECK(worst <= 1);
+TEST_CASE("differential: the filler is the exact area of the filled region (Clipper's union) within one level") {
+  for (Overlap overlap : {Overlap::Unknown, Overlap::Present}) {
+    const int worst = worst_difference_from_reference(24, 20, 4, 600, 2024, overlap);
+    MESSAGE("worst difference from the union: " << worst << " levels");
+    CHECK(worst <= 1);
+  }
+}
+
+TEST_CASE("differential: accumulation alone (Overlap::None) matches the brute-force winding integral within one level") {
+  CHECK(worst_difference_from_reference(24, 20, 4, 300, 2024, Overlap::None) <= 1);
 }
 
 TEST_CASE("differential: wide regions (the sparse resolve, chunk by chunk) match the reference within one level") {
@@ -206,9 +249,11 @@ TEST_CASE("differential: wide regions (the sparse resolve, chunk by chunk) match
   // have spare chunks right of the region; polygons inside the canvas (no clipping) and crossing it.
   for (int w : {61, 86, 87, 93, 95, 97, 131, 200}) {
     for (double margin : {0.0, 5.0}) {
-      CAPTURE(w);
-      CAPTURE(margin);
-      CHECK(worst_difference_from_reference(w, 9, margin, 40, static_cast<unsigned>(w)) <= 1);
+      for (Overlap overlap : {Overlap::Unknown, Overlap::None}) {
+        CAPTURE(w);
+        CAPTURE(margin);
+        CHECK(worst_difference_from_reference(w, 9, margin, 40, static_cast<unsigned>(w), overlap) <= 1);
+      }
     }
   }
 }
@@ -247,8 +292,9 @@ TEST_CASE("regression (fuzz_outline): a nearly horizontal edge clipped at the ba
   Polygons p = polys_of({{{-50, -1e-310}, {50, 0}, {4, 6}}, {{2, 1}, {8, 1 + 1e-310}, {7, 9}}});
   for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
     const GrayImage img = fill(p, rule, 10, 10);
+    const Polygons region = reference::filled_region(p, rule);
     for (int y = 0; y < 10; ++y)
-      for (int x = 0; x < 10; ++x) CHECK(std::abs(img.at(x, y) - level(reference::pixel_coverage(p, rule, x, y))) <= 1);
+      for (int x = 0; x < 10; ++x) CHECK(std::abs(img.at(x, y) - level(reference::pixel_coverage(region, FillRule::NonZero, x, y))) <= 1);
   }
   // And straddling a column boundary by a denormal width.
   const Polygons thin = polys_of({{{3 - 1e-320, 0}, {3 + 1e-320, 5}, {6, 5}, {6, 0}}});

@@ -242,7 +242,7 @@ TEST_CASE("variable fonts take variations and named instances, and refuse unknow
   vf.push_back(Font::open("/usr/share/fonts/truetype/inter-vf/Inter-roman.var.ttf"));
   TextOptions o;
   const double regular = layout_text(vf, u("Bold"), o).line_widths[0];
-  set_variations(vf[0], "wght=900");
+  vf[0].set_variations("wght=900");
   const double black = layout_text(vf, u("Bold"), o).line_widths[0];
   CHECK(black > regular);
   // Clones (one per thread, for long texts) keep the instance: the same long text lays out the same.
@@ -254,9 +254,9 @@ TEST_CASE("variable fonts take variations and named instances, and refuse unknow
   TextOptions two = o;
   two.jobs = 2;
   CHECK(layout_text(vf, many, two).line_widths == layout_text(vf, many, o).line_widths);
-  CHECK_THROWS_WITH_AS(set_variations(vf[0], "wxyz=1"), doctest::Contains("no axis 'wxyz'"), Error);
-  CHECK_THROWS_WITH_AS(set_variations(vf[0], "wght=5000"), doctest::Contains("out of the axis range"), Error);
-  CHECK_NOTHROW(set_named_instance(vf[0], 1));
+  CHECK_THROWS_WITH_AS(vf[0].set_variations("wxyz=1"), doctest::Contains("no axis 'wxyz'"), Error);
+  CHECK_THROWS_WITH_AS(vf[0].set_variations("wght=5000"), doctest::Contains("out of the axis range"), Error);
+  CHECK_NOTHROW(vf[0].set_named_instance(1));
   auto plain = bundled();
-  CHECK_THROWS_WITH_AS(set_variations(plain[0], "wght=700"), doctest::Contains("not a variable font"), Error);
+  CHECK_THROWS_WITH_AS(plain[0].set_variations("wght=700"), doctest::Contains("not a variable font"), Error);
 }

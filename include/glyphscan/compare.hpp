@@ -10,6 +10,7 @@
 
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
+#include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/image.hpp"
 
 namespace glyphscan {
@@ -33,7 +34,8 @@ struct DiffStats {
 // Throws Error when the images differ in size.
 DiffStats diff_stats(const GrayImage& a, const GrayImage& b);
 
-// The exact reference of --truth: our filler on a flattening far finer than any pixel can show.
+// The exact reference of --truth: our filler's exact path (the area of the filled region, overlaps
+// included, whatever the classification says) on a flattening far finer than any pixel can show.
 inline constexpr double kTruthTolerancePx = 0.0002;
 
 struct CompareOptions {
@@ -43,6 +45,7 @@ struct CompareOptions {
   std::vector<unsigned> glyphs;     // empty: every glyph
   std::optional<FillRule> fill;     // overrides the outline's own rule in both engines
   Flattening flattening;
+  FreeTypeOverlap freetype_overlap = FreeTypeOverlap::Auto;
   bool truth = false;
   int jobs = 1;
 };
@@ -53,7 +56,16 @@ struct GlyphComparison {
   int worst_phase = 0;  // the phase whose max_diff is largest
   DiffStats stats;      // ours (a) against FreeType (b), over all phases
   DiffStats ours_truth, freetype_truth;  // with --truth: each engine (a) against the exact reference (b)
+  bool overlapping = false;  // its contours overlap (classify_overlap): accumulation alone is not exact
   std::string error;    // non-empty when the glyph could not be loaded; it is then left out of the figures
+};
+
+// Figures merged over a set of glyphs of one size.
+struct GlyphGroup {
+  int glyphs = 0;
+  DiffStats stats;  // ours against FreeType
+  DiffStats ours_truth, freetype_truth;
+  void add(const GlyphComparison& g);
 };
 
 struct SizeSummary {
@@ -62,6 +74,7 @@ struct SizeSummary {
   DiffStats stats;  // merged over every glyph of the size
   unsigned worst_glyph = 0;
   DiffStats ours_truth, freetype_truth;
+  GlyphGroup overlapping;  // the same figures over the glyphs whose contours overlap
 };
 
 struct CompareReport {
@@ -78,6 +91,7 @@ Placement compare_placement(const FT_Outline& ft, int phase, int phases);
 // engines, and the exact reference when options.truth is set.
 struct GlyphRender {
   GrayImage ours, freetype, truth;
+  Overlap overlap = Overlap::Unknown;  // how our render treated overlaps (None or Present)
 };
 void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const CompareOptions& options,
                        GlyphRender& out);

@@ -79,6 +79,21 @@ class Font {
   void check_glyph_index(long glyph) const;
   std::string glyph_name(unsigned glyph) const;  // empty when the font has no names
 
+  // Variable fonts: the axes with their ranges and the named instances (empty for a static font), and
+  // the instance glyphs are loaded at. set_variations takes "wght=700,wdth=80" (axes not named stay at
+  // their defaults); set_named_instance counts from 1, as FreeType does. Both throw Error naming the font
+  // and the value, listing the axes and their ranges or the instances; clone() keeps the instance.
+  struct Axis {
+    std::string tag;
+    double minimum = 0, default_value = 0, maximum = 0;
+  };
+  std::vector<Axis> axes() const;
+  std::vector<std::string> named_instances() const;
+  void set_variations(const std::string& variations);
+  void set_named_instance(int instance);
+  // "wght=700", "instance 3 (Bold)", or "default" for a static font or one at its default instance.
+  std::string instance_label() const;
+
   // Throws Error for a size outside [kMinPixelSize, kMaxPixelSize] or one the font refuses.
   void set_pixel_size(double px);
   double pixel_size() const;

@@ -9,10 +9,19 @@
 
 namespace glyphscan {
 
+// How FreeType treats overlapping contours. Auto is what applications get from FT_Render_Glyph: glyphs
+// whose outline carries FT_OUTLINE_OVERLAP (TrueType's OVERLAP_SIMPLE / OVERLAP_COMPOUND flags) are
+// rendered 4x4 oversampled, each sub-pixel row still accumulated and clamped, and averaged; others
+// plainly. Off is always plain FT_Outline_Render (overlaps counted twice and clamped); Force always 4x4.
+enum class FreeTypeOverlap { Auto, Off, Force };
+// "auto", "off", "force", as the command line spells them.
+const char* name_of(FreeTypeOverlap mode);
+
 // Renders `outline` (26.6, y up, pen-relative, as Font::load_outline returns it) into `canvas`, which is
-// first cleared. `fill` overrides the outline's own fill rule when given. The outline is translated for
-// the call and restored afterwards (integer arithmetic, so exactly). Throws Error when FreeType fails.
+// first cleared. `fill` overrides the outline's own fill rule when given. The outline is translated (and,
+// oversampled, scaled) for the call and restored afterwards (integer arithmetic, so exactly). Throws
+// Error when FreeType fails, or when the 4x4 path's canvas is wider than FreeType's spans reach.
 void freetype_render(FT_Library library, FT_Outline& outline, GlyphOrigin origin, std::optional<FillRule> fill,
-                     GrayImage& canvas);
+                     GrayImage& canvas, FreeTypeOverlap overlap = FreeTypeOverlap::Auto);
 
 }  // namespace glyphscan

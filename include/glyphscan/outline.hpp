@@ -15,6 +15,12 @@ namespace glyphscan {
 
 enum class FillRule : std::uint8_t { NonZero, EvenOdd };
 
+// Whether a shape's contours may overlap, which decides how the filler finds its coverage (see
+// src/raster.cpp): None, accumulation alone is exact (no two contours meet, and the winding number is 0 or
+// one sign's 1 everywhere); Present, the exact sweep is needed where pieces of different contours meet;
+// Unknown, the filler finds out (classify_overlap in overlap.hpp).
+enum class Overlap : std::uint8_t { Unknown, None, Present };
+
 enum class SegmentKind : std::uint8_t { Line = 1, Quad = 2, Cubic = 3 };  // value = degree
 
 struct Segment {
@@ -36,6 +42,8 @@ inline constexpr double kMaxCoordinatePx = 1 << 24;
 class Outline {
  public:
   FillRule fill_rule = FillRule::NonZero;
+  // What the caller knows of this outline's overlaps; clear() forgets it.
+  Overlap overlap = Overlap::Unknown;
 
   // Builder: move_to starts a contour; each *_to appends a segment from the current point.
   void move_to(Vec2 p);

@@ -4,6 +4,7 @@
 // round(255 * area); no supersampling. See src/raster.cpp for the design.
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "glyphscan/flatten.hpp"
@@ -17,6 +18,9 @@ inline constexpr std::size_t kBandCells = std::size_t{1} << 20;
 // The accumulator is resolved in chunks of this many cells: a chunk no edge touched holds only zeros, so
 // its pixels all take the running sum's level and are written without reading a cell.
 inline constexpr int kChunkCells = 8;
+// Row pieces the exact sweep gathers at once (40 bytes each); a band with more is swept in groups of
+// rows, each group re-walking the edges, so that memory stays bounded for any outline.
+inline constexpr std::size_t kMaxSweepPieces = std::size_t{1} << 19;
 
 // Resolves `n` accumulator cells into levels of 255 under `rule`: `sum` enters as the running total left
 // of the cells and leaves as the total right of them; the cells are left zero. resolve_cells uses SSE2
@@ -37,19 +41,19 @@ struct PixelBox {
 class Rasterizer {
  public:
   // Fills `polygons` with `rule` into `canvas`: every pixel of the polygons' bounding box clipped to the
-  // canvas is overwritten with its coverage, and that box is returned; pixels outside it are left as they
-  // are. Geometry off the canvas is clipped without losing winding. Throws Error for a non-finite
-  // coordinate or one beyond kMaxCoordinatePx. Allocates only when a box is larger than any before it.
-  PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas);
+  // canvas is overwritten with its coverage, the exact area of the region the rule calls inside, and that
+  // box is returned; pixels outside it are left as they are. Geometry off the canvas is clipped without
+  // losing winding. `overlap` says what the caller knows: Unknown classifies the polygons first
+  // (classify_overlap); None trusts the caller and accumulates only (for overlapping polygons that is the
+  // classical result, overlaps counted twice and clamped); Present sweeps where pieces of different
+  // contours meet. Throws Error for a non-finite coordinate or one beyond kMaxCoordinatePx. Allocates
+  // only when a box is larger than any before it (and for the classification).
+  PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas, Overlap overlap = Overlap::Unknown);
 
  private:
   // Sparse: whether to mark touched chunks (a template parameter, so the dense path has no test for it).
   template <bool Sparse, bool Clip>
   void deposit_polygons(const Polygons& polygons, int x0, int y0);
-  template <bool Sparse>
-  void deposit_line(double x0, double y0, double x1, double y1);
-  template <bool Sparse>
-  void deposit_clipped(double x0, double y0, double x1, double y1, double dir);
   template <bool Sparse>
   void deposit_rows(double x0, double y0, double x1, double y1, double dir);
   template <bool Sparse>
@@ -63,6 +67,25 @@ class Rasterizer {
   template <bool Sparse>
   void deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy);
   void mark_touched(std::uint64_t* mask, unsigned first, unsigned last);
+
+  // The exact path (src/raster.cpp, "Overlaps"): the band's edges cut into row pieces, each tagged with
+  // its chain (a maximal run of one polygon's edges going the same way in y).
+  struct RowPiece {
+    double xa, ya, xb, yb;  // ya < yb within one row of the band; x at ya and at yb
+    int dir;                // +1 for an edge going down, 0 for a horizontal one (it bounds regions but adds no height)
+    std::uint32_t chain;
+    int c0, c1;             // the columns it touches, first and last
+  };
+  template <class Visit>
+  void for_each_row_piece(const Polygons& polygons, int x0, int y0, Visit&& visit);
+  template <bool Sparse>
+  void fill_band_exact(const Polygons& polygons, FillRule rule, int x0, int y0);
+  template <bool Sparse>
+  void fill_row_exact(int row, std::span<RowPiece> pieces, FillRule rule);
+  template <bool Sparse>
+  void sweep_group(int row, std::span<RowPiece> pieces, int winding, FillRule rule);
+  template <bool Sparse>
+  void sweep_slab(int row, std::span<const RowPiece> pieces, double y0, double y1, int entering, FillRule rule);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
   template <FillRule Rule>
   void resolve(GrayImage& canvas, int x0, int y0);
@@ -74,6 +97,16 @@ class Rasterizer {
   int words_ = 0;                         // touched_ words per row
   int rows_ = 0;                          // rows of the current band
   bool sparse_ = false;                   // whether touched_ is kept and resolve skips untouched chunks
+  // Scratch of the exact path, kept between calls.
+  std::vector<RowPiece> pieces_;          // a group of rows' pieces, row by row
+  std::vector<std::uint32_t> row_starts_; // where each row's pieces begin (for the band), then a cursor
+  std::vector<std::uint32_t> cursor_;
+  std::vector<double> slab_ys_;           // a row's piece ends, sorted
+  struct Active {
+    double top, bottom;  // x at the slab's top and bottom
+    std::uint32_t piece;
+  };
+  std::vector<Active> active_;            // the pieces spanning the current slab, in x order
 };
 
 // Outline -> polygons -> coverage, with its scratch kept between calls: the whole of our pipeline after
@@ -81,9 +114,11 @@ class Rasterizer {
 class Renderer {
  public:
   // Writes every pixel of `canvas` (the outline's coverage, 0 elsewhere): it needs no clearing first.
-  void render(const Outline& outline, const Flattening& how, GrayImage& canvas);
-  void render(const Outline& outline, double tolerance_px, GrayImage& canvas) {
-    render(outline, Flattening{FlattenMode::Exact, tolerance_px}, canvas);
+  // Returns how the overlaps were treated: outline.overlap, or when that is Unknown, the classification of
+  // the flattened outline (None or Present).
+  Overlap render(const Outline& outline, const Flattening& how, GrayImage& canvas);
+  Overlap render(const Outline& outline, double tolerance_px, GrayImage& canvas) {
+    return render(outline, Flattening{FlattenMode::Exact, tolerance_px}, canvas);
   }
   const Polygons& polygons() const { return polygons_; }
 

@@ -15,6 +15,7 @@
 
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
+#include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/image.hpp"
 
 namespace glyphscan {
@@ -26,10 +27,6 @@ enum class Engine { Ours, FreeType };
 // "#rgb", "#rrggbb", "#rrggbbaa" or "none" (transparent); throws Error naming the value.
 Rgba parse_color(const std::string& text);
 
-// A font of the fallback chain, with its variation settings applied (FreeType and HarfBuzz alike).
-// "wght=700,wdth=80": axis tags and design values; throws Error naming an unknown axis or bad value.
-void set_variations(Font& font, const std::string& variations);
-void set_named_instance(Font& font, int instance);  // 1-based, as FreeType counts them
 // The font file fontconfig picks for a family name, with its face index.
 std::pair<std::string, int> find_font_family(const std::string& family);
 
@@ -47,6 +44,7 @@ struct TextOptions {
   int subpixel = 4;             // phases per pixel for glyph origins (1: whole pixels)
   Hinting hinting = Hinting::None;
   Engine engine = Engine::Ours;
+  FreeTypeOverlap freetype_overlap = FreeTypeOverlap::Auto;  // with Engine::FreeType
   Flattening flattening;
   Rgba fg{0, 0, 0, 255}, bg{255, 255, 255, 255};
   Blend blend = Blend::Linear;

@@ -216,11 +216,27 @@ unsigned glyph_option(const Args& args, const Font& font) {
   return g;
 }
 
+void apply_instance_options(const Args& args, Font& font) {
+  if (const auto v = args.value("--named-instance")) font.set_named_instance(static_cast<int>(parse_integer("--named-instance", *v, 1, 65535)));
+  if (const auto v = args.value("--variations")) font.set_variations(*v);
+}
+
 Font open_font_option(const Args& args) {
   const int face = static_cast<int>(integer_option(args, "--face-index", 0, 0, 65535));
-  if (const auto path = args.value("--font")) return Font::open(*path, face);
-  if (face != 0) throw Error("--face-index: the bundled font has only face 0");
-  return Font::open_default();
+  Font font = [&] {
+    if (const auto path = args.value("--font")) return Font::open(*path, face);
+    if (face != 0) throw Error("--face-index: the bundled font has only face 0");
+    return Font::open_default();
+  }();
+  apply_instance_options(args, font);
+  return font;
+}
+
+FreeTypeOverlap freetype_overlap_option(const Args& args) {
+  const std::string mode = args.value("--freetype-overlap").value_or("auto");
+  for (FreeTypeOverlap m : {FreeTypeOverlap::Auto, FreeTypeOverlap::Off, FreeTypeOverlap::Force})
+    if (mode == name_of(m)) return m;
+  throw Error("--freetype-overlap: '" + mode + "' is not one of auto, off, force");
 }
 
 }  // namespace glyphscan::cli

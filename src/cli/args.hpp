@@ -11,6 +11,7 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
+#include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/geometry.hpp"
 #include "glyphscan/image.hpp"
 
@@ -67,8 +68,13 @@ int jobs_option(const Args& args);
 // --flatten exact|chords|freetype with --tolerance.
 Flattening flattening_option(const Args& args);
 
-// The --font / --face-index pair every font-reading command takes; the bundled font when no --font.
+// The --font / --face-index pair every font-reading command takes, the bundled font when no --font, at
+// the instance --named-instance and --variations name.
 Font open_font_option(const Args& args);
+// --named-instance N, then --variations AXES over it, on a variable font.
+void apply_instance_options(const Args& args, Font& font);
+// --freetype-overlap auto|off|force.
+FreeTypeOverlap freetype_overlap_option(const Args& args);
 // The glyph named by a positional CHAR (one code point) or by --index N; throws naming the value.
 unsigned glyph_option(const Args& args, const Font& font);
 
@@ -76,7 +82,16 @@ unsigned glyph_option(const Args& args, const Font& font);
 #define GLYPHSCAN_FONT_OPTIONS                                                                 \
   OptionSpec{"--font", "PATH", "font file (default: the bundled DejaVu Sans)"},                \
       OptionSpec{"--face-index", "N", "face in a collection (default 0)"},                     \
+      OptionSpec{"--variations", "AXES", "a variable font's instance by axes: \"wght=700,wdth=80\""},          \
+      OptionSpec{"--named-instance", "N", "a variable font's named instance (1-based)"},       \
       OptionSpec{"--hinting", "MODE", "none (default), light or normal: FreeType's hinted outline"}
+
+#define GLYPHSCAN_FREETYPE_OVERLAP_OPTION                                                                          \
+  OptionSpec {                                                                                                    \
+    "--freetype-overlap", "MODE",                                                                                 \
+        "FreeType where contours overlap: auto (default: 4x4 oversampling for glyphs flagged as overlapping, as " \
+        "FT_Render_Glyph does), off (FT_Outline_Render, never) or force (always)"                                 \
+  }
 
 #define GLYPHSCAN_FLATTEN_OPTIONS                                                                       \
   OptionSpec{"--flatten", "MODE", "exact (default: area-balanced polygon), chords (vertices on the curve) or freetype"}, \

@@ -14,6 +14,7 @@
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/json.hpp"
+#include "glyphscan/overlap.hpp"
 #include "glyphscan/raster.hpp"
 
 namespace glyphscan::cli {
@@ -24,6 +25,8 @@ constexpr OptionSpec kOptions[] = {
     {"--sizes", "LIST", "pixel sizes, comma-separated (default 8,12,16,24,32,48,64,128,256)"},
     {"--reps", "N", "interleaved repetitions per size; medians are reported, the ratio as the median of each repetition's (default 5)"},
     GLYPHSCAN_FLATTEN_OPTIONS,
+    GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
+    {"--overlapping", nullptr, "time only the glyphs whose contours overlap (our exact sweep; FreeType's 4x4 path with --freetype-overlap force)"},
     {"--json", "FILE", "also write the figures as JSON"},
     {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
 };
@@ -33,7 +36,9 @@ constexpr CommandSpec kSpec = {
     "Times our pipeline (outline conversion, flattening, filling into a reused buffer) against FreeType's\n"
     "FT_Outline_Render (anti-aliased, into a preallocated cleared buffer of the same size) on the same\n"
     "already-loaded outlines of every glyph, and prints ns per glyph and the ratio ours / FreeType, with\n"
-    "our heap allocations and polygon edges per glyph (--flatten freetype gives FreeType's own edges).",
+    "our heap allocations and polygon edges per glyph (--flatten freetype gives FreeType's own edges).\n"
+    "Whether a glyph's contours overlap is found once per glyph when it is loaded (timed apart, the\n"
+    "classify column) and handed to the renderer, as a font's overlap flag would be.",
     "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--json FILE]",
     kOptions,
 };
@@ -42,6 +47,7 @@ constexpr CommandSpec kSpec = {
 struct LoadedGlyph {
   FT_Outline outline{};
   Placement place;
+  Overlap overlap = Overlap::Unknown;
 };
 
 double median(std::vector<double> v) {
@@ -65,11 +71,14 @@ int run_bench(std::span<const std::string> argv) {
   const std::string which = args.value("--engine").value_or("both");
   if (which != "both" && which != "ours" && which != "freetype") throw Error("--engine: '" + which + "' is not one of both, ours, freetype");
   const bool run_ours = which != "freetype", run_ft = which != "ours";
+  const FreeTypeOverlap ft_overlap = freetype_overlap_option(args);
+  const bool only_overlapping = args.flag("--overlapping");
   using Clock = std::chrono::steady_clock;
-  std::printf("font %s, %d glyphs, %d reps, flattening %s\n", font.name().c_str(), font.num_glyphs(), reps,
-              describe(flattening).c_str());
-  std::printf("%6s %8s %14s %14s %8s %14s %12s\n", "px", "glyphs", "ours ns/glyph", "FT ns/glyph", "ratio", "allocs/glyph",
-              "edges/glyph");
+  std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, FreeType overlap %s%s\n", font.name().c_str(),
+              font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), name_of(ft_overlap),
+              only_overlapping ? ", overlapping glyphs only" : "");
+  std::printf("%6s %8s %8s %14s %14s %8s %14s %12s %12s\n", "px", "glyphs", "overlap", "ours ns/glyph", "FT ns/glyph", "ratio",
+              "allocs/glyph", "edges/glyph", "classify ns");
   JsonWriter json;
   json.begin_array();
   for (std::size_t si = 0; si < sizes.size(); ++si) {
@@ -91,6 +100,23 @@ int run_bench(std::span<const std::string> argv) {
     }
     Outline outline;
     Polygons polygons;
+    // The overlap classification, once per glyph (as a font's own flag would be), timed on its own.
+    const auto c0 = Clock::now();
+    for (LoadedGlyph& g : glyphs) {
+      convert_outline(g.outline, g.place, outline);
+      flatten(outline, flattening, polygons);
+      g.overlap = classify_overlap(polygons);
+    }
+    const double classify_ns =
+        std::chrono::duration<double, std::nano>(Clock::now() - c0).count() / std::max<std::size_t>(glyphs.size(), 1);
+    const std::size_t overlapping = static_cast<std::size_t>(
+        std::count_if(glyphs.begin(), glyphs.end(), [](const LoadedGlyph& g) { return g.overlap == Overlap::Present; }));
+    if (only_overlapping)
+      std::erase_if(glyphs, [&](LoadedGlyph& g) {
+        if (g.overlap == Overlap::Present) return false;
+        FT_Outline_Done(font.library(), &g.outline);
+        return true;
+      });
     Renderer renderer;
     GrayImage canvas;
     std::vector<double> ours_ns, ft_ns, ratios;
@@ -103,6 +129,7 @@ int run_bench(std::span<const std::string> argv) {
         for (LoadedGlyph& g : glyphs) {
           canvas.resize(g.place.width, g.place.height);  // the renderer writes every pixel: no clearing
           convert_outline(g.outline, g.place, outline);
+          outline.overlap = g.overlap;
           renderer.render(outline, flattening, canvas);
         }
       auto t1 = Clock::now();
@@ -111,7 +138,7 @@ int run_bench(std::span<const std::string> argv) {
       if (run_ft)
         for (LoadedGlyph& g : glyphs) {
           canvas.resize(g.place.width, g.place.height);  // freetype_render clears it: the one clear FreeType needs
-          freetype_render(font.library(), g.outline, g.place.origin, std::nullopt, canvas);
+          freetype_render(font.library(), g.outline, g.place.origin, std::nullopt, canvas, ft_overlap);
         }
       auto t2 = Clock::now();
       ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / glyph_count);
@@ -132,11 +159,14 @@ int run_bench(std::span<const std::string> argv) {
     const double ours = median(ours_ns), ft = median(ft_ns), ratio = run_ours && run_ft ? median(ratios) : NAN;
     const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / glyph_count : NAN;
     const double edges_per_glyph = static_cast<double>(edges) / glyph_count;
-    std::printf("%6g %8zu %14.0f %14.0f %8.2f %14.3f %12.1f\n", sizes[si], glyphs.size(), ours, ft, ratio, allocs, edges_per_glyph);
+    std::printf("%6g %8zu %8zu %14.0f %14.0f %8.2f %14.3f %12.1f %12.0f\n", sizes[si], glyphs.size(),
+                only_overlapping ? glyphs.size() : overlapping, ours, ft, ratio, allocs, edges_per_glyph, classify_ns);
     std::fflush(stdout);
     json.begin_object().field("font", font.name()).field("px", sizes[si]).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
     json.field("ours_ns_per_glyph", ours).field("freetype_ns_per_glyph", ft).field("ratio", ratio);
-    json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).field("ours_edges_per_glyph", edges_per_glyph).end_object();
+    json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).field("ours_edges_per_glyph", edges_per_glyph);
+    json.field("overlapping_glyphs", static_cast<std::int64_t>(only_overlapping ? glyphs.size() : overlapping));
+    json.field("classify_ns_per_glyph", classify_ns).field("freetype_overlap", name_of(ft_overlap)).end_object();
   }
   json.end_array();
   if (const auto path = args.value("--json")) write_text_file(*path, json.str());

@@ -18,6 +18,7 @@ namespace {
 
 constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
+    GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--sizes", "LIST", "pixel sizes, comma-separated (default 8,12,16,24,32,48,64,128)"},
     {"--phases", "N", "also shift the origin by k/N px in x and y, k = 0..N-1 (default 1)"},
     {"--glyphs", "SEL", "all (default), index ranges like 0-99,200, or TEXT (its characters; text:TEXT forces)"},
@@ -166,6 +167,7 @@ int run_compare(std::span<const std::string> argv) {
   o.hinting = parse_hinting(args.value("--hinting").value_or("none"));
   o.fill = parse_fill(args.value("--fill").value_or("auto"));
   o.flattening = flattening_option(args);
+  o.freetype_overlap = freetype_overlap_option(args);
   o.truth = args.flag("--truth");
   o.jobs = jobs_option(args);
   const int worst_n = static_cast<int>(integer_option(args, "--worst", 10, 0, 100000));

@@ -20,6 +20,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     {"--size", "PX", "pixel size (em height), default 64"},
     {"--engine", "NAME", "ours (default) or freetype: FreeType's smooth rasterizer on the same outline"},
+    GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--fill", "RULE", "auto (the outline's own, default), nonzero or evenodd"},
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--canvas", "WxH", "canvas size; default: the glyph's pixel box plus a 2 px margin"},
@@ -46,6 +47,7 @@ int run_glyph(std::span<const std::string> argv) {
   if (!output) throw Error("an output file is required: -o FILE.png");
   const std::string engine = args.value("--engine").value_or("ours");
   if (engine != "ours" && engine != "freetype") throw Error("--engine: '" + engine + "' is not one of ours, freetype");
+  if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
   const std::optional<FillRule> fill = parse_fill(args.value("--fill").value_or("auto"));
   const Flattening flattening = flattening_option(args);
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
@@ -69,7 +71,7 @@ int run_glyph(std::span<const std::string> argv) {
 
   GrayImage image(place.width, place.height);
   if (engine == "freetype") {
-    freetype_render(font.library(), ft, place.origin, fill, image);
+    freetype_render(font.library(), ft, place.origin, fill, image, freetype_overlap_option(args));
   } else {
     Outline outline;
     convert_outline(ft, place, outline);

@@ -16,8 +16,7 @@ namespace {
 
 constexpr OptionSpec kOptions[] = {
     {"--index", "N", "glyph index instead of a character (without either: the whole font)"},
-    {"--font", "PATH", "font file (default: the bundled DejaVu Sans)"},
-    {"--face-index", "N", "face in a collection (default 0)"},
+    GLYPHSCAN_FONT_OPTIONS,
     {"--checks", "LIST", "comma-separated checks (default: all; see below)"},
     {"--kink-angle", "DEG", "joins whose tangents differ by less than this (and more than 0.5) are kinks (default 10)"},
     {"--jobs", "N", "threads for a whole font (default: all cores)"},

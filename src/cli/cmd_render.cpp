@@ -20,7 +20,7 @@ constexpr OptionSpec kOptions[] = {
     {"--font", "PATH", "font file; repeat for a fallback chain (default: the bundled DejaVu Sans)"},
     {"--font-family", "NAME", "a family looked up through fontconfig (added to the chain)"},
     {"--face-index", "N", "face in a collection, for every --font (default 0)"},
-    {"--variations", "AXES", "variable-font axes: \"wght=700,wdth=80\""},
+    {"--variations", "AXES", "variable-font axes of the first font: \"wght=700,wdth=80\""},
     {"--named-instance", "N", "a variable font's named instance (1-based)"},
     {"--size", "PX", "pixel size (default 32)"},
     {"--pt", "N", "point size, with --dpi"},
@@ -37,6 +37,7 @@ constexpr OptionSpec kOptions[] = {
     {"--subpixel", "N", "sub-pixel phases per pixel for glyph origins (default 4; 1: whole pixels)"},
     {"--hinting", "MODE", "none (default), light or normal"},
     {"--engine", "NAME", "ours (default) or freetype: the same layout rasterized by FreeType"},
+    GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--fg", "COLOR", "text colour: #rgb, #rrggbb, #rrggbbaa (default #000000)"},
     {"--bg", "COLOR", "background colour or none (default #ffffff)"},
@@ -111,6 +112,8 @@ int run_render(std::span<const std::string> argv) {
   const std::string engine = args.value("--engine").value_or("ours");
   if (engine == "freetype") o.engine = Engine::FreeType;
   else if (engine != "ours") throw Error("--engine: '" + engine + "' is not one of ours, freetype");
+  o.freetype_overlap = freetype_overlap_option(args);
+  if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
   o.flattening = flattening_option(args);
   o.jobs = jobs_option(args);
   o.fg = parse_color(args.value("--fg").value_or("#000000"));
@@ -148,8 +151,7 @@ int run_render(std::span<const std::string> argv) {
     fonts.push_back(Font::open(path, index));
   }
   if (fonts.empty()) fonts.push_back(Font::open_default());
-  if (const auto v = args.value("--named-instance")) set_named_instance(fonts[0], static_cast<int>(parse_integer("--named-instance", *v, 1, 65535)));
-  if (const auto v = args.value("--variations")) set_variations(fonts[0], *v);
+  apply_instance_options(args, fonts[0]);
 
   const auto t0 = std::chrono::steady_clock::now();
   const TextLayout layout = layout_text(fonts, chars, o);
