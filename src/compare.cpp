@@ -116,7 +116,7 @@ void compare_one(Font& font, unsigned glyph, const CompareOptions& options, Glyp
       result.worst_phase = phase;
     }
     result.stats.merge(s);
-    result.overlapping |= r.overlap == Overlap::Present;
+    result.overlapping |= r.overlap != Overlap::None;
     if (options.truth) {
       result.ours_truth.merge(diff_stats(r.ours, r.truth));
       result.freetype_truth.merge(diff_stats(r.freetype, r.truth));

@@ -91,6 +91,7 @@ Overlap classify_overlap(const Polygons& polys) {
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) { return edges[i].x0 < edges[j].x0; });
   std::size_t work = 0;
+  bool contours_meet = false;
   for (std::size_t i = 0; i < order.size(); ++i) {
     const Edge& e = edges[order[i]];
     for (std::size_t j = i + 1; j < order.size(); ++j) {
@@ -98,9 +99,14 @@ Overlap classify_overlap(const Polygons& polys) {
       if (f.x0 > e.x1 + kOverlapTouchPx) break;
       if (++work > kMaxOverlapPairs) return Overlap::Present;
       if (f.y0 > e.y1 + kOverlapTouchPx || e.y0 > f.y1 + kOverlapTouchPx || adjacent(e, f, polygons)) continue;
-      if (segments_meet(e.a, e.b, f.a, f.b, kOverlapTouchPx)) return Overlap::Present;
+      if (contours_meet && e.polygon != f.polygon) continue;  // known already: only self-meetings matter now
+      if (segments_meet(e.a, e.b, f.a, f.b, kOverlapTouchPx)) {
+        if (e.polygon == f.polygon) return Overlap::Present;  // a contour meets itself
+        contours_meet = true;
+      }
     }
   }
+  if (contours_meet) return Overlap::BetweenContours;
 
   // 2. The polygons are now disjoint simple curves: the winding just outside and just inside each one,
   // at its first vertex, must be 0 or s. Inside, the polygon adds its own orientation, which is the
@@ -116,12 +122,12 @@ Overlap classify_overlap(const Polygons& polys) {
       if (o != p) outside += winding_at(q, &edges[polygons[o].begin], polygons[o].count);
     const int inside = outside + (areas[p] > 0 ? -1 : 1);
     for (int w : {outside, inside}) {
-      if (w > 1 || w < -1) return Overlap::Present;
+      if (w > 1 || w < -1) return Overlap::BetweenContours;
       positive |= w > 0;
       negative |= w < 0;
     }
   }
-  return positive && negative ? Overlap::Present : Overlap::None;
+  return positive && negative ? Overlap::BetweenContours : Overlap::None;
 }
 
 }  // namespace glyphscan

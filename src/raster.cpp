@@ -34,6 +34,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #if defined(__SSE2__)
@@ -120,30 +121,30 @@ void clip_edge(double x0, double y0, double x1, double y1, double w, double h, R
 
 // 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries. Inline, since most edges of a finely
 // flattened outline stay within one row.
-template <bool Sparse>
+template <unsigned Mode>
 inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
   const int first = static_cast<int>(y0);
   // The row holding the end; when y1 is a row boundary the row below gets a piece of height zero, which
   // for the band's last row is the spare row below it (no test for it here).
   const int last = static_cast<int>(y1);
   if (first == last)
-    deposit_row<Sparse>(first, x0, x1, (y1 - y0) * dir);
+    deposit_row<Mode>(first, x0, x1, (y1 - y0) * dir);
   else
-    deposit_across<Sparse>(first, last, x0, y0, x1, y1, dir);
+    deposit_across<Mode>(first, last, x0, y0, x1, y1, dir);
 }
 
 // An edge from row `first` to row `last` (first < last). The slope is finite: an edge that crosses a row
 // boundary k >= 1 has y1 - y0 of at least one ulp of k.
-template <bool Sparse>
+template <unsigned Mode>
 void Rasterizer::deposit_across(int first, int last, double x0, double y0, double x1, double y1, double dir) {
   if (x0 == x1) {  // stems: one column, the same two deltas on every whole row
-    deposit_column<Sparse>(first, last, x0, y0, y1, dir);
+    deposit_column<Mode>(first, last, x0, y0, y1, dir);
     return;
   }
   const double dxdy = (x1 - x0) / (y1 - y0), lo = std::min(x0, x1), hi = std::max(x0, x1);
   // The first row, from y0 down to its lower boundary.
   double xa = x0, xb = std::clamp(x0 + (first + 1 - y0) * dxdy, lo, hi);
-  deposit_row<Sparse>(first, xa, xb, (first + 1 - y0) * dir);
+  deposit_row<Mode>(first, xa, xb, (first + 1 - y0) * dir);
   // Whole rows: each of height dir, with x stepping by dxdy (clamped, so that rounding cannot carry it
   // off the edge's span) and the row's cells and mask by one stride: the long edges of large glyphs.
   float* cell = cells_.data() + static_cast<std::size_t>(first + 1) * stride_;
@@ -151,22 +152,23 @@ void Rasterizer::deposit_across(int first, int last, double x0, double y0, doubl
   for (int row = first + 1; row < last; ++row) {
     xa = xb;
     xb = std::clamp(xa + dxdy, lo, hi);
-    deposit_piece<Sparse>(cell, mask, xa, xb, dir);
+    deposit_piece<Mode>(cell, mask, xa, xb, dir);
     cell += stride_;
     mask += words_;
   }
-  deposit_row<Sparse>(last, xb, x1, (y1 - last) * dir);
+  deposit_row<Mode>(last, xb, x1, (y1 - last) * dir);
 }
 
 // A vertical edge at x from y0 in row `first` to y1 in row `last` (first < last).
-template <bool Sparse>
+template <unsigned Mode>
 void Rasterizer::deposit_column(int first, int last, double x, double y0, double y1, double dir) {
   const int c = static_cast<int>(x);
   const double f = x - c;
   float* cell = cells_.data() + static_cast<std::size_t>(first) * stride_ + c;
   std::uint64_t* mask = touched_.data() + static_cast<std::size_t>(first) * words_;
   auto add = [&](double dy) {
-    if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+    if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+    if constexpr (Mode & kTagged) tag_cell(cell);
     cell[0] += static_cast<float>(dy * (1 - f));
     cell[1] += static_cast<float>(dy * f);
     cell += stride_;
@@ -175,7 +177,8 @@ void Rasterizer::deposit_column(int first, int last, double x, double y0, double
   add((first + 1 - y0) * dir);
   const float left = static_cast<float>(dir * (1 - f)), right = static_cast<float>(dir * f);
   for (int row = first + 1; row < last; ++row) {
-    if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+    if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
+    if constexpr (Mode & kTagged) tag_cell(cell);
     cell[0] += left;
     cell[1] += right;
     cell += stride_;
@@ -196,29 +199,40 @@ inline void Rasterizer::mark_touched(std::uint64_t* mask, unsigned first, unsign
   }
 }
 
+// Tags a cell (given by its place in cells_) as holding a piece of the current chain or contour, and flags
+// its row when a piece of another one of this fill is there already. Only the exact path's first pass.
+inline void Rasterizer::tag_cell(const float* cell) {
+  const std::size_t i = static_cast<std::size_t>(cell - cells_.data());
+  std::uint32_t& t = tags_[i];
+  if (t == tag_) return;
+  if (t >= tag_base_) shared_rows_[i / static_cast<std::size_t>(stride_)] = 1;
+  t = tag_;
+}
+
 // A piece within the cell of `column` of a row (given by its cells and mask words): most pieces of a
 // small glyph.
-template <bool Sparse>
+template <unsigned Mode>
 inline void Rasterizer::deposit_cell(float* cell, std::uint64_t* mask, int column, double xa, double xb, double dy) {
-  if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(column), static_cast<unsigned>(column) + 1);
+  if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(column), static_cast<unsigned>(column) + 1);
+  if constexpr (Mode & kTagged) tag_cell(cell + column);
   const double right = dy * ((xa + xb) * 0.5 - column);  // dy times the mean offset within the cell
   cell[column] += static_cast<float>(dy - right);
   cell[column + 1] += static_cast<float>(right);
 }
 
 // One straight piece inside a row, from x = xa to x = xb, with signed height dy.
-template <bool Sparse>
+template <unsigned Mode>
 inline void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
-  deposit_piece<Sparse>(cells_.data() + static_cast<std::size_t>(row) * stride_, touched_.data() + static_cast<std::size_t>(row) * words_,
+  deposit_piece<Mode>(cells_.data() + static_cast<std::size_t>(row) * stride_, touched_.data() + static_cast<std::size_t>(row) * words_,
                         xa, xb, dy);
 }
 
 // The same, given the row's cells and mask words: cut at column boundaries.
-template <bool Sparse>
+template <unsigned Mode>
 inline void Rasterizer::deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy) {
   int c0 = static_cast<int>(xa);
   int c1 = static_cast<int>(xb);
-  if (c0 == c1) return deposit_cell<Sparse>(cell, mask, c0, xa, xb, dy);
+  if (c0 == c1) return deposit_cell<Mode>(cell, mask, c0, xa, xb, dy);
   // The area right of a straight piece does not depend on its direction: order its ends, without a
   // branch (which way a piece runs is data, and a mispredicted swap costs more than the ordering).
   const double lo = ordered_min(xa, xb), hi = ordered_max(xa, xb);
@@ -227,7 +241,9 @@ inline void Rasterizer::deposit_piece(float* cell, std::uint64_t* mask, double x
   const int c_lo = std::min(c0, c1), c_hi = std::max(c0, c1);  // truncation keeps the order
   c0 = c_lo;
   c1 = c_hi;
-  if constexpr (Sparse) mark_touched(mask, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
+  if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
+  if constexpr (Mode & kTagged)
+    for (int c = c0; c <= c1; ++c) tag_cell(cell + c);
   // Height per unit of x. Finite: xb - xa spans a column boundary k >= 1, so it is at least one ulp of k;
   // each part below is that times an x extent no longer than xb - xa.
   const double per_x = dy / (xb - xa);
@@ -484,18 +500,40 @@ Rect checked_bounds(std::span<const Vec2> points) {
 }  // namespace
 
 // Every edge of every polygon, moved by (-x0, -y0) into the band. Without Clip the edges must lie inside
-// it (the common case: a glyph inside its canvas); with Clip they are clipped as the essay says.
-template <bool Sparse, bool Clip>
-void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0) {
+// it (the common case: a glyph inside its canvas); with Clip they are clipped as the essay says. Tagged,
+// each chain (Overlap::Present) or each contour (Overlap::BetweenContours, whose contours are simple) tags
+// the cells its pieces pass through, horizontal edges included: they add no height, but they bound regions.
+template <unsigned Mode, bool Clip>
+void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Overlap overlap) {
   const double dx = x0, dy = y0;
+  [[maybe_unused]] int sense = 0;  // of the current chain, when tagging chains
   for (std::size_t i = 0; i < polygons.count(); ++i) {
     const std::span<const Vec2> poly = polygons.polygon(i);
     if (poly.size() < 2) continue;  // encloses nothing (flatten makes none; a caller's Polygons might)
     Vec2 prev{poly.back().x - dx, poly.back().y - dy};
+    if constexpr (Mode & kTagged) {
+      ++tag_;
+      sense = 0;
+    }
+    // Tagging: a new chain where the edge turns in y; a horizontal edge tags the cells along it.
+    [[maybe_unused]] auto tag_edge = [&](Vec2 a, Vec2 b) {
+      if (overlap == Overlap::Present)
+        if (const int v = (b.y > a.y) - (b.y < a.y); v != 0 && v != sense) {
+          if (sense != 0) ++tag_;
+          sense = v;
+        }
+      if (a.y == b.y && a.y >= 0 && a.y < rows_) {
+        const int c0 = static_cast<int>(std::clamp(std::min(a.x, b.x), 0.0, static_cast<double>(width_)));
+        const int c1 = static_cast<int>(std::clamp(std::max(a.x, b.x), 0.0, static_cast<double>(width_)));
+        float* row = cells_.data() + static_cast<std::size_t>(a.y) * stride_;
+        for (int c = c0; c <= c1; ++c) tag_cell(row + c);
+      }
+    };
     if constexpr (Clip) {
-      auto rows = [this](double xa, double ya, double xb, double yb, double dir) { deposit_rows<Sparse>(xa, ya, xb, yb, dir); };
+      auto rows = [this](double xa, double ya, double xb, double yb, double dir) { deposit_rows<Mode>(xa, ya, xb, yb, dir); };
       for (Vec2 p : poly) {
         p = {p.x - dx, p.y - dy};
+        if constexpr (Mode & kTagged) tag_edge(prev, p);
         clip_edge(prev.x, prev.y, p.x, p.y, width_, rows_, rows);
         prev = p;
       }
@@ -510,17 +548,18 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0) {
       int prev_row = static_cast<int>(prev.y), prev_column = static_cast<int>(prev.x);
       for (Vec2 p : poly) {
         p = {p.x - dx, p.y - dy};
+        if constexpr (Mode & kTagged) tag_edge(prev, p);
         const int row = static_cast<int>(p.y), column = static_cast<int>(p.x);
         // An edge within one row needs neither ordering nor a direction: its signed height says both.
         if (row == prev_row) {
           if (column == prev_column)  // (a horizontal one adds zeros)
-            deposit_cell<Sparse>(cells + row * stride, masks + row * words, column, prev.x, p.x, p.y - prev.y);
+            deposit_cell<Mode>(cells + row * stride, masks + row * words, column, prev.x, p.x, p.y - prev.y);
           else if (p.y != prev.y)  // a horizontal edge adds nothing
-            deposit_piece<Sparse>(cells + row * stride, masks + row * words, prev.x, p.x, p.y - prev.y);
+            deposit_piece<Mode>(cells + row * stride, masks + row * words, prev.x, p.x, p.y - prev.y);
         } else if (prev_row < row) {
-          deposit_across<Sparse>(prev_row, row, prev.x, prev.y, p.x, p.y, 1);
+          deposit_across<Mode>(prev_row, row, prev.x, prev.y, p.x, p.y, 1);
         } else {
-          deposit_across<Sparse>(row, prev_row, p.x, p.y, prev.x, prev.y, -1);
+          deposit_across<Mode>(row, prev_row, p.x, p.y, prev.x, prev.y, -1);
         }
         prev = p;
         prev_row = row;
@@ -582,10 +621,11 @@ void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Vi
         // A horizontal edge adds no height, but it bounds regions inside the cells it runs through (unless
         // it lies on a row boundary), so it takes part in the test for shared cells, with no direction.
         const double lo = std::max(std::min(a.x, b.x), 0.0), hi = std::min(std::max(a.x, b.x), static_cast<double>(width_));
-        if (a.y > 0 && a.y < rows_ && a.y != std::floor(a.y) && lo <= hi)
+        if (a.y > 0 && a.y < rows_ && a.y != std::floor(a.y) && lo <= hi && shared_rows_[static_cast<int>(a.y)])
           visit(static_cast<int>(a.y), RowPiece{lo, a.y, hi, a.y, 0, chain, first_column(lo), last_column(hi)});
         continue;
       }
+      if (!touches_shared_row(a.y, b.y)) continue;
       clip_edge<true>(a.x, a.y, b.x, b.y, width_, rows_, [&](double xa, double ya, double xb, double yb, double dir) {
         // Cut at row boundaries; x by interpolation, clamped to the part's span.
         const double lo = std::min(xa, xb), hi = std::max(xa, xb), per_y = (xb - xa) / (yb - ya);
@@ -593,7 +633,7 @@ void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Vi
         const int last = std::min(static_cast<int>(yb), rows_ - 1);
         for (int row = static_cast<int>(ya); row <= last; ++row) {
           const double top = std::max(ya, static_cast<double>(row)), bottom = std::min(yb, row + 1.0);
-          if (bottom > top) {
+          if (bottom > top && shared_rows_[row]) {
           const double x_top = x_at(top), x_bottom = x_at(bottom);
           visit(row, RowPiece{x_top, top, x_bottom, bottom, static_cast<int>(dir), chain, first_column(std::min(x_top, x_bottom)),
                               last_column(std::max(x_top, x_bottom))});
@@ -615,10 +655,32 @@ inline double piece_x(const auto& p, double y) {
 
 }  // namespace
 
-// The band's rows, each either accumulated (its cells each hold pieces of one chain: exact, see the essay)
-// or swept. Rows are gathered in groups of at most kMaxSweepPieces pieces (one group for any glyph).
-template <bool Sparse>
-void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0, int y0) {
+// The exact path for a band: every edge accumulated as on the fast path, tagging the cells; then the rows
+// where two tags share a cell are cleared and filled again from their row pieces (fill_row_exact), in
+// groups of rows of at most kMaxSweepPieces pieces (one group for any glyph). Every other row is exact as
+// it is (the essay's proof).
+template <unsigned Mode>
+void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0, int y0, bool clip, Overlap overlap) {
+  if (tags_.size() < cells_.size()) tags_.resize(cells_.size(), 0);
+  if (tag_base_ > std::numeric_limits<std::uint32_t>::max() - polygons.points.size() - polygons.count() - 2) {
+    std::fill(tags_.begin(), tags_.end(), 0);  // the tags would wrap around: forget them all
+    tag_base_ = 1;
+  }
+  tag_ = tag_base_;
+  shared_rows_.assign(static_cast<std::size_t>(rows_) + 1, 0);  // and the spare row, which zero-height pieces tag
+  if (clip)
+    deposit_polygons<Mode | kTagged, true>(polygons, x0, y0, overlap);
+  else
+    deposit_polygons<Mode | kTagged, false>(polygons, x0, y0, overlap);
+  tag_base_ = tag_ + 1;
+  shared_rows_[rows_] = 0;
+
+  shared_before_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+  for (int row = 0; row < rows_; ++row) shared_before_[row + 1] = shared_before_[row] + shared_rows_[row];
+  if (shared_before_[rows_] == 0) return;
+  for (int row = 0; row < rows_; ++row)
+    if (shared_rows_[row]) std::fill_n(cells_.data() + static_cast<std::size_t>(row) * stride_, stride_, 0.0f);
+
   row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
   for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece&) { ++row_starts_[static_cast<std::size_t>(row) + 1]; });
   for (int row = 0; row < rows_; ++row) row_starts_[row + 1] += row_starts_[row];
@@ -632,9 +694,18 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0
       if (row >= first && row < end) pieces_[cursor_[row - first]++ - base] = p;
     });
     for (int row = first; row < end; ++row)
-      fill_row_exact<Sparse>(row, std::span<RowPiece>(pieces_).subspan(row_starts_[row] - base, row_starts_[row + 1] - row_starts_[row]), rule);
+      if (shared_rows_[row])
+        fill_row_exact<Mode>(row, std::span<RowPiece>(pieces_).subspan(row_starts_[row] - base, row_starts_[row + 1] - row_starts_[row]), rule);
     first = end;
   }
+}
+
+// Whether an edge from height ya to yb (band rows) reaches a row that fill_band_exact fills again.
+bool Rasterizer::touches_shared_row(double ya, double yb) const {
+  const double top = std::min(ya, yb), bottom = std::max(ya, yb);
+  if (bottom <= 0 || top >= rows_) return false;
+  const int first = top <= 0 ? 0 : static_cast<int>(top), last = bottom >= rows_ ? rows_ - 1 : static_cast<int>(bottom);
+  return shared_before_[static_cast<std::size_t>(last) + 1] > shared_before_[static_cast<std::size_t>(first)];
 }
 
 // A row's pieces fall into groups: runs of pieces whose column spans overlap, so that no cell holds pieces
@@ -643,7 +714,7 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0
 // winding number left of each group is therefore the same at every height of the row. A group of one
 // chain is accumulated, scaled by whether crossing it enters or leaves the rule's inside (its cells are
 // exact, see the essay); a group of several chains is swept.
-template <bool Sparse>
+template <unsigned Mode>
 void Rasterizer::fill_row_exact(int row, std::span<RowPiece> pieces, FillRule rule) {
   std::sort(pieces.begin(), pieces.end(), [](const RowPiece& a, const RowPiece& b) { return a.c0 < b.c0; });
   int winding = 0;  // left of the group
@@ -666,9 +737,9 @@ void Rasterizer::fill_row_exact(int row, std::span<RowPiece> pieces, FillRule ru
       const double scale = static_cast<int>(inside(winding + crossing, rule)) - static_cast<int>(inside(winding, rule));
       if (scale != 0)
         for (const RowPiece& p : group)
-          if (p.dir) deposit_row<Sparse>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir * scale * crossing);
+          if (p.dir) deposit_row<Mode>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir * scale * crossing);
     } else {
-      sweep_group<Sparse>(row, group, winding, rule);
+      sweep_group<Mode>(row, group, winding, rule);
     }
     winding += crossing;
     begin = end;
@@ -677,7 +748,7 @@ void Rasterizer::fill_row_exact(int row, std::span<RowPiece> pieces, FillRule ru
 
 // Sweep: slabs between consecutive piece ends, each swept by sweep_slab (horizontal pieces take no part:
 // the pieces they join end at their height).
-template <bool Sparse>
+template <unsigned Mode>
 void Rasterizer::sweep_group(int row, std::span<RowPiece> pieces, int winding, FillRule rule) {
   slab_ys_.clear();
   for (const RowPiece& p : pieces) {
@@ -695,7 +766,7 @@ void Rasterizer::sweep_group(int row, std::span<RowPiece> pieces, int winding, F
     std::erase_if(active_, [&](const Active& a) { return pieces[a.piece].yb <= top; });
     for (; next < pieces.size() && pieces[next].ya <= top; ++next)
       if (pieces[next].dir) active_.push_back({0, 0, static_cast<std::uint32_t>(next)});
-    if (!active_.empty()) sweep_slab<Sparse>(row, pieces, top, bottom, winding, rule);
+    if (!active_.empty()) sweep_slab<Mode>(row, pieces, top, bottom, winding, rule);
   }
 }
 
@@ -703,7 +774,7 @@ void Rasterizer::sweep_group(int row, std::span<RowPiece> pieces, int winding, F
 // crossing is always between neighbours in x), each part has its pieces in one x order: walking them left
 // to right with the winding number, the pieces where the rule's inside begins or ends bound the filled
 // region exactly, and only they are deposited, with height +dy where it begins and -dy where it ends.
-template <bool Sparse>
+template <unsigned Mode>
 void Rasterizer::sweep_slab(int row, std::span<const RowPiece> pieces, double y0, double y1, int entering, FillRule rule) {
   const std::size_t n = active_.size();
   const std::size_t max_steps = 4 * n * n + 16;  // crossings and tie swaps are finite; this bounds rounding
@@ -734,7 +805,7 @@ void Rasterizer::sweep_slab(int row, std::span<const RowPiece> pieces, double y0
       const RowPiece& p = pieces[a.piece];
       const bool was = inside(winding, rule);
       winding += p.dir;
-      if (inside(winding, rule) != was) deposit_row<Sparse>(row, piece_x(p, y0), piece_x(p, cut), was ? y0 - cut : cut - y0);
+      if (inside(winding, rule) != was) deposit_row<Mode>(row, piece_x(p, y0), piece_x(p, cut), was ? y0 - cut : cut - y0);
     }
     y0 = cut;
   }
@@ -764,16 +835,15 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
   if (touched_.size() < rows_kept * words_) touched_.resize(rows_kept * words_, 0);
 
   if (overlap == Overlap::Unknown) overlap = classify_overlap(polygons);
-  const bool exact = overlap == Overlap::Present;
+  const bool exact = overlap != Overlap::None;
   // The common case, a glyph inside its canvas and one band: no edge needs clipping.
-  const bool inside = !exact && box.x0 >= 0 && box.y0 >= 0 && box.x1 <= canvas.width() && box.y1 <= canvas.height() &&
-                      band_rows == ry1 - ry0;
-  if (inside) {
+  const bool unclipped = box.x0 >= 0 && box.y0 >= 0 && box.x1 <= canvas.width() && box.y1 <= canvas.height() && band_rows == ry1 - ry0;
+  if (unclipped && !exact) {
     rows_ = band_rows;
     if (sparse_)
-      deposit_polygons<true, false>(polygons, rx0, ry0);
+      deposit_polygons<kSparse, false>(polygons, rx0, ry0);
     else
-      deposit_polygons<false, false>(polygons, rx0, ry0);
+      deposit_polygons<0, false>(polygons, rx0, ry0);
     resolve(rule, canvas, rx0, ry0);
     return {rx0, ry0, rx1, ry1};
   }
@@ -781,13 +851,13 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
   for (int band_y = ry0; band_y < ry1; band_y += band_rows) {
     rows_ = std::min(band_rows, ry1 - band_y);
     if (exact && sparse_)
-      fill_band_exact<true>(polygons, rule, rx0, band_y);
+      fill_band_exact<kSparse>(polygons, rule, rx0, band_y, !unclipped, overlap);
     else if (exact)
-      fill_band_exact<false>(polygons, rule, rx0, band_y);
+      fill_band_exact<0>(polygons, rule, rx0, band_y, !unclipped, overlap);
     else if (sparse_)
-      deposit_polygons<true, true>(polygons, rx0, band_y);
+      deposit_polygons<kSparse, true>(polygons, rx0, band_y);
     else
-      deposit_polygons<false, true>(polygons, rx0, band_y);
+      deposit_polygons<0, true>(polygons, rx0, band_y);
     resolve(rule, canvas, rx0, band_y);
   }
   return {rx0, ry0, rx1, ry1};

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/overlap.hpp"
 #include "glyphscan/raster.hpp"
 #include "reference.hpp"
 
@@ -210,13 +211,15 @@ Polygons random_overlaps(std::mt19937& rng, int w, int h, double margin) {
 
 // The largest difference in levels, over `trials` random sets and both fill rules, between the filler
 // (told `overlap`) and the reference: the exact area of the filled region (Clipper's union) by default,
-// or, with Overlap::None (accumulation only), the brute-force integral of the winding number.
+// or, with Overlap::None (accumulation only), the brute-force integral of the winding number. Told
+// BetweenContours (a promise that no contour crosses itself), sets that break the promise are skipped.
 int worst_difference_from_reference(int w, int h, double margin, int trials, unsigned seed, Overlap overlap = Overlap::Unknown) {
   std::mt19937 rng(seed);
   Rasterizer raster;
   int worst = 0;
   for (int trial = 0; trial < trials; ++trial) {
     const Polygons p = random_overlaps(rng, w, h, margin);
+    if (overlap == Overlap::BetweenContours && classify_overlap(p) == Overlap::Present) continue;
     for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
       GrayImage img(w, h);
       raster.fill(p, rule, img, overlap);
@@ -233,7 +236,7 @@ int worst_difference_from_reference(int w, int h, double margin, int trials, uns
 }  // namespace
 
 TEST_CASE("differential: the filler is the exact area of the filled region (Clipper's union) within one level") {
-  for (Overlap overlap : {Overlap::Unknown, Overlap::Present}) {
+  for (Overlap overlap : {Overlap::Unknown, Overlap::BetweenContours, Overlap::Present}) {
     const int worst = worst_difference_from_reference(24, 20, 4, 600, 2024, overlap);
     MESSAGE("worst difference from the union: " << worst << " levels");
     CHECK(worst <= 1);

@@ -17,9 +17,11 @@ enum class FillRule : std::uint8_t { NonZero, EvenOdd };
 
 // Whether a shape's contours may overlap, which decides how the filler finds its coverage (see
 // src/raster.cpp): None, accumulation alone is exact (no two contours meet, and the winding number is 0 or
-// one sign's 1 everywhere); Present, the exact sweep is needed where pieces of different contours meet;
-// Unknown, the filler finds out (classify_overlap in overlap.hpp).
-enum class Overlap : std::uint8_t { Unknown, None, Present };
+// one sign's 1 everywhere); BetweenContours, contours meet or nest the same way round but each is simple,
+// so only cells where two contours meet need the exact sweep; Present, something may cross itself, so
+// cells where two chains (runs of edges going one way in y) meet do; Unknown, the filler finds out
+// (classify_overlap in overlap.hpp).
+enum class Overlap : std::uint8_t { Unknown, None, BetweenContours, Present };
 
 enum class SegmentKind : std::uint8_t { Line = 1, Quad = 2, Cubic = 3 };  // value = degree
 

@@ -51,22 +51,26 @@ class Rasterizer {
   PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas, Overlap overlap = Overlap::Unknown);
 
  private:
-  // Sparse: whether to mark touched chunks (a template parameter, so the dense path has no test for it).
-  template <bool Sparse, bool Clip>
-  void deposit_polygons(const Polygons& polygons, int x0, int y0);
-  template <bool Sparse>
+  // The deposit's mode, a template parameter so that the plain dense path tests for neither: kSparse marks
+  // the touched chunks, kTagged tags cells by chain or contour (the exact path's first pass).
+  static constexpr unsigned kSparse = 1, kTagged = 2;
+  template <unsigned Mode, bool Clip>
+  void deposit_polygons(const Polygons& polygons, int x0, int y0, Overlap overlap = Overlap::None);
+  template <unsigned Mode>
   void deposit_rows(double x0, double y0, double x1, double y1, double dir);
-  template <bool Sparse>
+  template <unsigned Mode>
   void deposit_across(int first, int last, double x0, double y0, double x1, double y1, double dir);
-  template <bool Sparse>
+  template <unsigned Mode>
   void deposit_column(int first, int last, double x, double y0, double y1, double dir);
-  template <bool Sparse>
+  template <unsigned Mode>
   void deposit_row(int row, double xa, double xb, double dy);
-  template <bool Sparse>
+  template <unsigned Mode>
   void deposit_cell(float* cell, std::uint64_t* mask, int column, double xa, double xb, double dy);
-  template <bool Sparse>
+  template <unsigned Mode>
   void deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy);
   void mark_touched(std::uint64_t* mask, unsigned first, unsigned last);
+  void tag_cell(const float* cell);
+  bool touches_shared_row(double ya, double yb) const;
 
   // The exact path (src/raster.cpp, "Overlaps"): the band's edges cut into row pieces, each tagged with
   // its chain (a maximal run of one polygon's edges going the same way in y).
@@ -78,13 +82,13 @@ class Rasterizer {
   };
   template <class Visit>
   void for_each_row_piece(const Polygons& polygons, int x0, int y0, Visit&& visit);
-  template <bool Sparse>
-  void fill_band_exact(const Polygons& polygons, FillRule rule, int x0, int y0);
-  template <bool Sparse>
+  template <unsigned Mode>
+  void fill_band_exact(const Polygons& polygons, FillRule rule, int x0, int y0, bool clip, Overlap overlap);
+  template <unsigned Mode>
   void fill_row_exact(int row, std::span<RowPiece> pieces, FillRule rule);
-  template <bool Sparse>
+  template <unsigned Mode>
   void sweep_group(int row, std::span<RowPiece> pieces, int winding, FillRule rule);
-  template <bool Sparse>
+  template <unsigned Mode>
   void sweep_slab(int row, std::span<const RowPiece> pieces, double y0, double y1, int entering, FillRule rule);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
   template <FillRule Rule>
@@ -101,6 +105,11 @@ class Rasterizer {
   std::vector<RowPiece> pieces_;          // a group of rows' pieces, row by row
   std::vector<std::uint32_t> row_starts_; // where each row's pieces begin (for the band), then a cursor
   std::vector<std::uint32_t> cursor_;
+  std::vector<std::uint32_t> tags_;       // like cells_: the chain or contour whose piece was last there
+  std::uint32_t tag_base_ = 1;            // tags below it are stale (earlier fills or bands)
+  std::uint32_t tag_ = 0;                 // the current one
+  std::vector<std::uint8_t> shared_rows_; // rows_: a cell of the row holds pieces of two tags
+  std::vector<std::uint32_t> shared_before_;  // rows_ + 1: shared rows above each row, to skip edges
   std::vector<double> slab_ys_;           // a row's piece ends, sorted
   struct Active {
     double top, bottom;  // x at the slab's top and bottom

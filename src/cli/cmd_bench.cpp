@@ -27,6 +27,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FLATTEN_OPTIONS,
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--overlapping", nullptr, "time only the glyphs whose contours overlap (our exact sweep; FreeType's 4x4 path with --freetype-overlap force)"},
+    {"--accumulate", nullptr, "fill by accumulation alone, overlaps counted twice as FreeType does: the exact sweep's baseline"},
     {"--json", "FILE", "also write the figures as JSON"},
     {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
 };
@@ -72,11 +73,11 @@ int run_bench(std::span<const std::string> argv) {
   if (which != "both" && which != "ours" && which != "freetype") throw Error("--engine: '" + which + "' is not one of both, ours, freetype");
   const bool run_ours = which != "freetype", run_ft = which != "ours";
   const FreeTypeOverlap ft_overlap = freetype_overlap_option(args);
-  const bool only_overlapping = args.flag("--overlapping");
+  const bool only_overlapping = args.flag("--overlapping"), accumulate = args.flag("--accumulate");
   using Clock = std::chrono::steady_clock;
-  std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, FreeType overlap %s%s\n", font.name().c_str(),
+  std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, FreeType overlap %s%s%s\n", font.name().c_str(),
               font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), name_of(ft_overlap),
-              only_overlapping ? ", overlapping glyphs only" : "");
+              only_overlapping ? ", overlapping glyphs only" : "", accumulate ? ", ours by accumulation alone" : "");
   std::printf("%6s %8s %8s %14s %14s %8s %14s %12s %12s\n", "px", "glyphs", "overlap", "ours ns/glyph", "FT ns/glyph", "ratio",
               "allocs/glyph", "edges/glyph", "classify ns");
   JsonWriter json;
@@ -110,10 +111,10 @@ int run_bench(std::span<const std::string> argv) {
     const double classify_ns =
         std::chrono::duration<double, std::nano>(Clock::now() - c0).count() / std::max<std::size_t>(glyphs.size(), 1);
     const std::size_t overlapping = static_cast<std::size_t>(
-        std::count_if(glyphs.begin(), glyphs.end(), [](const LoadedGlyph& g) { return g.overlap == Overlap::Present; }));
+        std::count_if(glyphs.begin(), glyphs.end(), [](const LoadedGlyph& g) { return g.overlap != Overlap::None; }));
     if (only_overlapping)
       std::erase_if(glyphs, [&](LoadedGlyph& g) {
-        if (g.overlap == Overlap::Present) return false;
+        if (g.overlap != Overlap::None) return false;
         FT_Outline_Done(font.library(), &g.outline);
         return true;
       });
@@ -129,7 +130,7 @@ int run_bench(std::span<const std::string> argv) {
         for (LoadedGlyph& g : glyphs) {
           canvas.resize(g.place.width, g.place.height);  // the renderer writes every pixel: no clearing
           convert_outline(g.outline, g.place, outline);
-          outline.overlap = g.overlap;
+          outline.overlap = accumulate ? Overlap::None : g.overlap;
           renderer.render(outline, flattening, canvas);
         }
       auto t1 = Clock::now();
