@@ -127,9 +127,10 @@ inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1,
   // The row holding the end; when y1 is a row boundary the row below gets a piece of height zero, which
   // for the band's last row is the spare row below it (no test for it here).
   const int last = static_cast<int>(y1);
-  if (first == last)
+  if (first == last) {
+    if constexpr (Mode & kTagged) record_piece(first, x0, y0, x1, y1, dir);
     deposit_row<Mode>(first, x0, x1, (y1 - y0) * dir);
-  else
+  } else
     deposit_across<Mode>(first, last, x0, y0, x1, y1, dir);
 }
 
@@ -144,6 +145,7 @@ void Rasterizer::deposit_across(int first, int last, double x0, double y0, doubl
   const double dxdy = (x1 - x0) / (y1 - y0), lo = std::min(x0, x1), hi = std::max(x0, x1);
   // The first row, from y0 down to its lower boundary.
   double xa = x0, xb = std::clamp(x0 + (first + 1 - y0) * dxdy, lo, hi);
+  if constexpr (Mode & kTagged) record_piece(first, xa, y0, xb, first + 1, dir);
   deposit_row<Mode>(first, xa, xb, (first + 1 - y0) * dir);
   // Whole rows: each of height dir, with x stepping by dxdy (clamped, so that rounding cannot carry it
   // off the edge's span) and the row's cells and mask by one stride: the long edges of large glyphs.
@@ -152,10 +154,12 @@ void Rasterizer::deposit_across(int first, int last, double x0, double y0, doubl
   for (int row = first + 1; row < last; ++row) {
     xa = xb;
     xb = std::clamp(xa + dxdy, lo, hi);
+    if constexpr (Mode & kTagged) record_piece(row, xa, row, xb, row + 1, dir);
     deposit_piece<Mode>(cell, mask, xa, xb, dir);
     cell += stride_;
     mask += words_;
   }
+  if constexpr (Mode & kTagged) record_piece(last, xb, last, x1, y1, dir);
   deposit_row<Mode>(last, xb, x1, (y1 - last) * dir);
 }
 
@@ -174,16 +178,21 @@ void Rasterizer::deposit_column(int first, int last, double x, double y0, double
     cell += stride_;
     mask += words_;
   };
+  if constexpr (Mode & kTagged) record_piece(first, x, y0, x, first + 1, dir);
   add((first + 1 - y0) * dir);
   const float left = static_cast<float>(dir * (1 - f)), right = static_cast<float>(dir * f);
   for (int row = first + 1; row < last; ++row) {
     if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
-    if constexpr (Mode & kTagged) tag_cell(cell);
+    if constexpr (Mode & kTagged) {
+      tag_cell(cell);
+      record_piece(row, x, row, x, row + 1, dir);
+    }
     cell[0] += left;
     cell[1] += right;
     cell += stride_;
     mask += words_;
   }
+  if constexpr (Mode & kTagged) record_piece(last, x, last, x, y1, dir);
   add((y1 - last) * dir);
 }
 
@@ -207,6 +216,16 @@ inline void Rasterizer::tag_cell(const float* cell) {
   if (t == tag_) return;
   if (t >= tag_base_) shared_rows_[i / static_cast<std::size_t>(stride_)] = 1;
   t = tag_;
+}
+
+// Keeps a piece of the exact path's first pass (ya <= yb within `row`, x at each end) for the rows that
+// will be filled again; past kMaxSweepPieces they are gathered again from the edges instead.
+inline void Rasterizer::record_piece(int row, double xa, double ya, double xb, double yb, double dir) {
+  if (ya == yb && dir != 0) return;  // a zero-height piece on a row boundary
+  if (pieces_.size() < kMaxSweepPieces)
+    pieces_.push_back(RowPiece{xa, ya, xb, yb, static_cast<int>(dir), tag_, row, 0, 0});
+  else
+    pieces_overflow_ = true;
 }
 
 // A piece within the cell of `column` of a row (given by its cells and mask words): most pieces of a
@@ -522,11 +541,12 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Over
           if (sense != 0) ++tag_;
           sense = v;
         }
-      if (a.y == b.y && a.y >= 0 && a.y < rows_) {
-        const int c0 = static_cast<int>(std::clamp(std::min(a.x, b.x), 0.0, static_cast<double>(width_)));
-        const int c1 = static_cast<int>(std::clamp(std::max(a.x, b.x), 0.0, static_cast<double>(width_)));
+      if (a.y == b.y && a.y > 0 && a.y < rows_ && a.y != std::floor(a.y)) {
+        const double lo = std::clamp(std::min(a.x, b.x), 0.0, static_cast<double>(width_)),
+                     hi = std::clamp(std::max(a.x, b.x), 0.0, static_cast<double>(width_));
         float* row = cells_.data() + static_cast<std::size_t>(a.y) * stride_;
-        for (int c = c0; c <= c1; ++c) tag_cell(row + c);
+        for (int c = static_cast<int>(lo); c <= static_cast<int>(hi); ++c) tag_cell(row + c);
+        record_piece(static_cast<int>(a.y), lo, a.y, hi, a.y, 0);
       }
     };
     if constexpr (Clip) {
@@ -552,6 +572,10 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Over
         const int row = static_cast<int>(p.y), column = static_cast<int>(p.x);
         // An edge within one row needs neither ordering nor a direction: its signed height says both.
         if (row == prev_row) {
+          if constexpr (Mode & kTagged) {
+            if (prev.y < p.y) record_piece(row, prev.x, prev.y, p.x, p.y, 1);
+            if (prev.y > p.y) record_piece(row, p.x, p.y, prev.x, prev.y, -1);
+          }
           if (column == prev_column)  // (a horizontal one adds zeros)
             deposit_cell<Mode>(cells + row * stride, masks + row * words, column, prev.x, p.x, p.y - prev.y);
           else if (p.y != prev.y)  // a horizontal edge adds nothing
@@ -622,7 +646,7 @@ void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Vi
         // it lies on a row boundary), so it takes part in the test for shared cells, with no direction.
         const double lo = std::max(std::min(a.x, b.x), 0.0), hi = std::min(std::max(a.x, b.x), static_cast<double>(width_));
         if (a.y > 0 && a.y < rows_ && a.y != std::floor(a.y) && lo <= hi && shared_rows_[static_cast<int>(a.y)])
-          visit(static_cast<int>(a.y), RowPiece{lo, a.y, hi, a.y, 0, chain, first_column(lo), last_column(hi)});
+          visit(static_cast<int>(a.y), RowPiece{lo, a.y, hi, a.y, 0, chain, static_cast<int>(a.y), first_column(lo), last_column(hi)});
         continue;
       }
       if (!touches_shared_row(a.y, b.y)) continue;
@@ -635,7 +659,7 @@ void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Vi
           const double top = std::max(ya, static_cast<double>(row)), bottom = std::min(yb, row + 1.0);
           if (bottom > top && shared_rows_[row]) {
           const double x_top = x_at(top), x_bottom = x_at(bottom);
-          visit(row, RowPiece{x_top, top, x_bottom, bottom, static_cast<int>(dir), chain, first_column(std::min(x_top, x_bottom)),
+          visit(row, RowPiece{x_top, top, x_bottom, bottom, static_cast<int>(dir), chain, row, first_column(std::min(x_top, x_bottom)),
                               last_column(std::max(x_top, x_bottom))});
         }
         }
@@ -668,6 +692,8 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0
   }
   tag_ = tag_base_;
   shared_rows_.assign(static_cast<std::size_t>(rows_) + 1, 0);  // and the spare row, which zero-height pieces tag
+  pieces_.clear();
+  pieces_overflow_ = false;
   if (clip)
     deposit_polygons<Mode | kTagged, true>(polygons, x0, y0, overlap);
   else
@@ -681,6 +707,27 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0
   for (int row = 0; row < rows_; ++row)
     if (shared_rows_[row]) std::fill_n(cells_.data() + static_cast<std::size_t>(row) * stride_, stride_, 0.0f);
 
+  if (!pieces_overflow_) {  // the pieces the first pass kept, of the shared rows, in row order
+    row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+    for (const RowPiece& p : pieces_)
+      if (shared_rows_[p.row]) ++row_starts_[static_cast<std::size_t>(p.row) + 1];
+    for (int row = 0; row < rows_; ++row) row_starts_[row + 1] += row_starts_[row];
+    cursor_.assign(row_starts_.begin(), row_starts_.end() - 1);
+    row_pieces_.resize(row_starts_[rows_]);
+    for (const RowPiece& p : pieces_)
+      if (shared_rows_[p.row]) {
+        RowPiece& q = row_pieces_[cursor_[p.row]++];
+        q = p;
+        q.c0 = first_column(std::min(p.xa, p.xb));
+        q.c1 = last_column(std::max(p.xa, p.xb));
+      }
+    for (int row = 0; row < rows_; ++row)
+      if (shared_rows_[row])
+        fill_row_exact<Mode>(row, std::span<RowPiece>(row_pieces_).subspan(row_starts_[row], row_starts_[row + 1] - row_starts_[row]), rule);
+    return;
+  }
+  // Too many pieces to keep: the shared rows' pieces are gathered again from the edges (tagged by chain),
+  // a group of rows at a time.
   row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
   for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece&) { ++row_starts_[static_cast<std::size_t>(row) + 1]; });
   for (int row = 0; row < rows_; ++row) row_starts_[row + 1] += row_starts_[row];
@@ -688,14 +735,14 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0
     int end = first + 1;  // rows [first, end) form the group
     while (end < rows_ && row_starts_[end + 1] - row_starts_[first] <= kMaxSweepPieces) ++end;
     const std::uint32_t base = row_starts_[first];
-    pieces_.resize(row_starts_[end] - base);
+    row_pieces_.resize(row_starts_[end] - base);
     cursor_.assign(row_starts_.begin() + first, row_starts_.begin() + end);
     for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece& p) {
-      if (row >= first && row < end) pieces_[cursor_[row - first]++ - base] = p;
+      if (row >= first && row < end) row_pieces_[cursor_[row - first]++ - base] = p;
     });
     for (int row = first; row < end; ++row)
       if (shared_rows_[row])
-        fill_row_exact<Mode>(row, std::span<RowPiece>(pieces_).subspan(row_starts_[row] - base, row_starts_[row + 1] - row_starts_[row]), rule);
+        fill_row_exact<Mode>(row, std::span<RowPiece>(row_pieces_).subspan(row_starts_[row] - base, row_starts_[row + 1] - row_starts_[row]), rule);
     first = end;
   }
 }
@@ -706,6 +753,37 @@ bool Rasterizer::touches_shared_row(double ya, double yb) const {
   if (bottom <= 0 || top >= rows_) return false;
   const int first = top <= 0 ? 0 : static_cast<int>(top), last = bottom >= rows_ ? rows_ - 1 : static_cast<int>(bottom);
   return shared_before_[static_cast<std::size_t>(last) + 1] > shared_before_[static_cast<std::size_t>(first)];
+}
+
+// The direction of the leftmost piece of a group at a height where no piece of it ends (the middle of the
+// tallest gap between piece ends that some piece spans); 0 for a group of horizontal pieces only.
+int Rasterizer::first_step(std::span<const RowPiece> group) {
+  slab_ys_.clear();
+  for (const RowPiece& p : group)
+    if (p.dir) {
+      slab_ys_.push_back(p.ya);
+      slab_ys_.push_back(p.yb);
+    }
+  std::sort(slab_ys_.begin(), slab_ys_.end());
+  double best_gap = 0, y = 0;
+  for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
+    const double top = slab_ys_[k], bottom = slab_ys_[k + 1];
+    if (bottom - top <= best_gap) continue;
+    for (const RowPiece& p : group)
+      if (p.dir && p.ya <= top && p.yb >= bottom) {
+        best_gap = bottom - top;
+        y = (top + bottom) / 2;
+        break;
+      }
+  }
+  int step = 0;
+  double leftmost = std::numeric_limits<double>::infinity();
+  for (const RowPiece& p : group)
+    if (p.dir && p.ya < y && p.yb > y && piece_x(p, y) < leftmost) {
+      leftmost = piece_x(p, y);
+      step = p.dir;
+    }
+  return step;
 }
 
 // A row's pieces fall into groups: runs of pieces whose column spans overlap, so that no cell holds pieces
@@ -721,23 +799,27 @@ void Rasterizer::fill_row_exact(int row, std::span<RowPiece> pieces, FillRule ru
   for (std::size_t begin = 0; begin < pieces.size();) {
     std::size_t end = begin + 1;
     int last_column = pieces[begin].c1;
-    bool one_chain = true;
+    bool one_tag = true;
     double net = pieces[begin].dir * (pieces[begin].yb - pieces[begin].ya);
     // A group whose winding change is not whole has a chain that ends inside the row without its
     // neighbour: only rounding at a column boundary can cause that, and taking in the next group mends it.
     auto whole = [&] { return std::fabs(net - std::round(net)) < kWholeWinding; };
     for (; end < pieces.size() && (pieces[end].c0 <= last_column || !whole()); ++end) {
       last_column = std::max(last_column, pieces[end].c1);
-      one_chain &= pieces[end].chain == pieces[begin].chain;
+      one_tag &= pieces[end].tag == pieces[begin].tag;
       net += pieces[end].dir * (pieces[end].yb - pieces[end].ya);
     }
     const std::span<RowPiece> group = pieces.subspan(begin, end - begin);
     const int crossing = static_cast<int>(std::lround(net));  // the group's change of winding, at any height
-    if (one_chain) {
-      const double scale = static_cast<int>(inside(winding + crossing, rule)) - static_cast<int>(inside(winding, rule));
+    if (one_tag) {
+      // One chain, or one simple contour: the winding inside the group takes two values, the one left of
+      // it and that plus `step`, the direction of the first piece met going right. The coverage is then
+      // the accumulation of the pieces times (inside(winding + step) - inside(winding)) / step.
+      const int step = crossing != 0 ? crossing : first_step(group);
+      const int scale = (static_cast<int>(inside(winding + step, rule)) - static_cast<int>(inside(winding, rule))) * step;
       if (scale != 0)
         for (const RowPiece& p : group)
-          if (p.dir) deposit_row<Mode>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir * scale * crossing);
+          if (p.dir) deposit_row<Mode>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir * scale);
     } else {
       sweep_group<Mode>(row, group, winding, rule);
     }

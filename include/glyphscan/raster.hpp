@@ -70,6 +70,7 @@ class Rasterizer {
   void deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy);
   void mark_touched(std::uint64_t* mask, unsigned first, unsigned last);
   void tag_cell(const float* cell);
+  void record_piece(int row, double xa, double ya, double xb, double yb, double dir);
   bool touches_shared_row(double ya, double yb) const;
 
   // The exact path (src/raster.cpp, "Overlaps"): the band's edges cut into row pieces, each tagged with
@@ -77,9 +78,11 @@ class Rasterizer {
   struct RowPiece {
     double xa, ya, xb, yb;  // ya < yb within one row of the band; x at ya and at yb
     int dir;                // +1 for an edge going down, 0 for a horizontal one (it bounds regions but adds no height)
-    std::uint32_t chain;
-    int c0, c1;             // the columns it touches, first and last
+    std::uint32_t tag;      // its chain, or its contour (Overlap::BetweenContours)
+    int row;
+    int c0, c1;             // the columns it touches, first and last (set for the rows filled again)
   };
+  int first_step(std::span<const RowPiece> group);
   template <class Visit>
   void for_each_row_piece(const Polygons& polygons, int x0, int y0, Visit&& visit);
   template <unsigned Mode>
@@ -102,7 +105,9 @@ class Rasterizer {
   int rows_ = 0;                          // rows of the current band
   bool sparse_ = false;                   // whether touched_ is kept and resolve skips untouched chunks
   // Scratch of the exact path, kept between calls.
-  std::vector<RowPiece> pieces_;          // a group of rows' pieces, row by row
+  std::vector<RowPiece> pieces_;          // the first pass's pieces, in the order of the edges
+  bool pieces_overflow_ = false;          // more than kMaxSweepPieces: gathered again from the edges
+  std::vector<RowPiece> row_pieces_;      // the shared rows' pieces, row by row
   std::vector<std::uint32_t> row_starts_; // where each row's pieces begin (for the band), then a cursor
   std::vector<std::uint32_t> cursor_;
   std::vector<std::uint32_t> tags_;       // like cells_: the chain or contour whose piece was last there
