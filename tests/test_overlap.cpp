@@ -1,0 +1,170 @@
+// Overlapping contours: the classification, exact values where accumulation would count overlaps twice,
+// and every glyph of a variable font against Clipper's union filled by accumulation.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "glyphscan/font.hpp"
+#include "glyphscan/overlap.hpp"
+#include "glyphscan/raster.hpp"
+#include "reference.hpp"
+#include "test_support.hpp"
+
+using namespace glyphscan;
+
+namespace {
+
+std::vector<Vec2> box(double x0, double y0, double x1, double y1, bool reversed = false) {
+  if (reversed) return {{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}};
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+Polygons polygons(std::initializer_list<std::vector<Vec2>> list) {
+  Polygons p;
+  for (const auto& poly : list) {
+    p.points.insert(p.points.end(), poly.begin(), poly.end());
+    p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+  }
+  return p;
+}
+
+GrayImage filled(const Polygons& p, FillRule rule, int w, int h, Overlap overlap = Overlap::Unknown) {
+  GrayImage img(w, h);
+  Rasterizer().fill(p, rule, img, overlap);
+  return img;
+}
+
+double ink(const GrayImage& img) {
+  double s = 0;
+  for (auto v : img.pixels()) s += v;
+  return s / 255.0;
+}
+
+int level(double coverage) { return static_cast<int>(std::lround(coverage * 255)); }
+
+// Each pixel rounds to the nearest level: at most half a level each.
+bool close_to(double got, double area, int pixels) { return std::fabs(got - area) <= pixels * 0.5 / 255 + 1e-9; }
+
+}  // namespace
+
+TEST_CASE("classify_overlap: holes and separate contours are None; meeting, nesting the same way and crossing are not") {
+  CHECK(classify_overlap(polygons({box(0, 0, 10, 10), box(3, 3, 7, 7, true)})) == Overlap::None);   // a hole
+  CHECK(classify_overlap(polygons({box(0, 0, 4, 4), box(6, 0, 9, 4)})) == Overlap::None);           // apart
+  CHECK(classify_overlap(polygons({box(0, 0, 10, 10), box(3, 3, 7, 7)})) == Overlap::BetweenContours);  // nested, same way
+  CHECK(classify_overlap(polygons({box(0, 0, 6, 6), box(3, 3, 9, 9)})) == Overlap::BetweenContours);    // crossing
+  CHECK(classify_overlap(polygons({box(0, 0, 3, 3), box(3, 0, 6, 3)})) == Overlap::BetweenContours);    // a shared edge
+  CHECK(classify_overlap(polygons({box(0, 0, 4, 4), box(6, 0, 9, 4, true)})) == Overlap::BetweenContours);  // +1 and -1
+  CHECK(classify_overlap(polygons({{{0, 0}, {10, 10}, {10, 0}, {0, 10}}})) == Overlap::Present);        // a bow-tie
+}
+
+TEST_CASE("two overlapping squares give their union's area, pixel by pixel") {
+  // [0.5, 6.5]^2 and [3.25, 9.25]^2 overlap in 3.25 x 3.25; accumulation would count that twice where
+  // the overlap's edges cut pixels, under either rule.
+  const Polygons same = polygons({box(0.5, 0.5, 6.5, 6.5), box(3.25, 3.25, 9.25, 9.25)});
+  const GrayImage nz = filled(same, FillRule::NonZero, 10, 10);
+  CHECK(close_to(ink(nz), 72 - 3.25 * 3.25, 100));
+  CHECK(nz.at(3, 3) == 255);               // inside both
+  CHECK(nz.at(6, 4) == level(1.0));        // the first square's right edge at 6.5 runs inside the second
+  CHECK(nz.at(6, 9) == level(0.25));       // the second's corner pixel: 1 x 0.25
+  CHECK(nz.at(6, 0) == level(0.5 * 0.5));  // the first's corner
+  const GrayImage accumulated = filled(same, FillRule::NonZero, 10, 10, Overlap::None);
+  CHECK(accumulated.at(6, 4) == 255);  // (the classical result is the same here: both clamp) ...
+  CHECK(accumulated.at(3, 6) == level(1.0));
+  // ... but where an edge of one crosses a pixel the other covers in part, only the union is right.
+  const Polygons shifted = polygons({box(0.5, 0.5, 6.3, 6.5), box(6.1, 3.25, 9.25, 9.25)});
+  const GrayImage exact = filled(shifted, FillRule::NonZero, 10, 10), twice = filled(shifted, FillRule::NonZero, 10, 10, Overlap::None);
+  CHECK(exact.at(6, 4) == 255);  // x 6 .. 6.3 from the first and 6.1 .. 7 from the second: all of it
+  // In the row above, the second covers y 3.25 .. 4 only: 0.3 + 0.75 x 0.9 less the 0.2 x 0.75 both cover.
+  CHECK(exact.at(6, 3) == level(0.3 + 0.75 * 0.9 - 0.75 * 0.2));
+  CHECK(twice.at(6, 3) == level(std::min(1.0, 0.3 + 0.75 * 0.9)));
+  // Even-odd: the overlap is a hole.
+  const GrayImage eo = filled(same, FillRule::EvenOdd, 10, 10);
+  CHECK(close_to(ink(eo), 72 - 2 * 3.25 * 3.25, 100));
+  CHECK(eo.at(4, 4) == 0);
+}
+
+TEST_CASE("opposite directions cancel under non-zero: a +1 and a -1 square sharing a pixel") {
+  // Accumulation cancels the two within the shared pixels; their union under non-zero covers both.
+  const Polygons p = polygons({box(0.5, 0.5, 4.5, 4.5), box(4.5, 0.5, 8.5, 4.5, true)});
+  const GrayImage exact = filled(p, FillRule::NonZero, 9, 5);
+  CHECK(close_to(ink(exact), 32, 45));
+  CHECK(exact.at(4, 2) == 255);
+  CHECK(filled(p, FillRule::NonZero, 9, 5, Overlap::None).at(4, 2) == 0);
+}
+
+TEST_CASE("a sliver 0.01 px wide over a square changes nothing; one outside adds its own area") {
+  const Vec2 a{1.3, 1.7}, b{3.9, 4.1};
+  const Vec2 off{-0.01 * (b.y - a.y) / std::hypot(b.x - a.x, b.y - a.y), 0.01 * (b.x - a.x) / std::hypot(b.x - a.x, b.y - a.y)};
+  const std::vector<Vec2> sliver = {a, b, b + off, a + off};
+  const GrayImage covered = filled(polygons({box(1, 1, 5, 5), sliver}), FillRule::NonZero, 6, 6);
+  for (int y = 1; y < 5; ++y)
+    for (int x = 1; x < 5; ++x) CHECK(covered.at(x, y) == 255);
+  const GrayImage beside = filled(polygons({box(4.5, 0, 6, 6), sliver}), FillRule::NonZero, 6, 6);
+  CHECK(close_to(ink(beside), 1.5 * 6 + 0.01 * std::hypot(b.x - a.x, b.y - a.y), 36));
+}
+
+TEST_CASE("coincident edges: an identical copy of a contour adds nothing, a shared edge leaves no seam") {
+  const GrayImage once = filled(polygons({box(0.3, 0.3, 4.7, 4.7)}), FillRule::NonZero, 5, 5);
+  const GrayImage twice = filled(polygons({box(0.3, 0.3, 4.7, 4.7), box(0.3, 0.3, 4.7, 4.7)}), FillRule::NonZero, 5, 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 5; ++x) CHECK(std::abs(once.at(x, y) - twice.at(x, y)) <= 1);
+  CHECK(once.at(0, 2) == level(0.7));
+  const GrayImage seam = filled(polygons({box(0.5, 0.5, 3.3, 3.5), box(3.3, 0.5, 6.5, 3.5)}), FillRule::NonZero, 7, 4);
+  CHECK(seam.at(3, 1) == 255);
+  CHECK(seam.at(3, 0) == level(0.5));
+  // Three squares over one pixel: still the union.
+  const GrayImage three = filled(polygons({box(0.2, 0.2, 1.8, 1.8), box(0.6, 0.4, 2, 2), box(0.4, 0.6, 2, 2)}), FillRule::NonZero, 2, 2);
+  CHECK(three.at(0, 0) == level(0.8 * 0.8));
+  CHECK(three.at(1, 1) == 255);
+}
+
+TEST_CASE("every glyph of Inter (wght 100, 400, 900) at 8-128 px is the area of its union within one level") {
+  const std::string path = "/usr/share/fonts/truetype/inter-vf/Inter.var.ttf";  // Debian's fonts-inter-variable
+  if (!std::filesystem::exists(path)) {
+    MESSAGE("skipped: " << path << " is not installed (bash .ci/install-deps)");
+    return;
+  }
+  Font font = Font::open(path);
+  Outline outline;
+  Polygons polys;
+  Rasterizer raster;
+  GrayImage ours, reference_image;
+  for (const char* weight : {"wght=100", "wght=400", "wght=900"}) {
+    font.set_variations(weight);
+    for (double px : {8.0, 13.0, 24.0, 48.0, 128.0}) {
+      font.set_pixel_size(px);
+      int worst = 0, overlapping = 0, accumulation_worst = 0;
+      for (int g = 0; g < font.num_glyphs(); ++g) {
+        FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
+        if (ft.n_points == 0) continue;
+        const Placement place = fit_canvas(ft, 1);
+        convert_outline(ft, place, outline);
+        flatten(outline, Flattening{}, polys);
+        const Overlap overlap = classify_overlap(polys);
+        if (overlap == Overlap::None) continue;  // accumulation is exact there (the differential tests)
+        ++overlapping;
+        ours.resize(place.width, place.height);
+        reference_image.resize(place.width, place.height);
+        ours.fill(0);
+        reference_image.fill(0);
+        raster.fill(polys, outline.fill_rule, ours, overlap);
+        // The reference: Clipper's union, whose contours do not overlap, filled by accumulation alone.
+        raster.fill(reference::filled_region(polys, outline.fill_rule), FillRule::NonZero, reference_image, Overlap::None);
+        for (std::size_t i = 0; i < ours.pixels().size(); ++i)
+          worst = std::max(worst, std::abs(ours.pixels()[i] - reference_image.pixels()[i]));
+        if (g % 7 == 0) {  // and what accumulation alone gives, on a sample
+          raster.fill(polys, outline.fill_rule, ours, Overlap::None);
+          for (std::size_t i = 0; i < ours.pixels().size(); ++i)
+            accumulation_worst = std::max(accumulation_worst, std::abs(ours.pixels()[i] - reference_image.pixels()[i]));
+        }
+      }
+      MESSAGE(std::string(weight) << " " << px << " px: " << overlapping << " glyphs overlap; worst " << worst
+                     << " levels from the union (accumulation alone, on a sample: " << accumulation_worst << ")");
+      CHECK(overlapping > 500);
+      CHECK(worst <= 1);
+      CHECK(accumulation_worst > 32);
+    }
+  }
+}
