@@ -44,6 +44,8 @@ void GlyphGroup::add(const GlyphComparison& g) {
   stats.merge(g.stats);
   ours_truth.merge(g.ours_truth);
   freetype_truth.merge(g.freetype_truth);
+  ours_truth_over8 += g.ours_truth.max_diff > 8;
+  freetype_truth_over8 += g.freetype_truth.max_diff > 8;
 }
 
 DiffStats diff_stats(const GrayImage& a, const GrayImage& b) {

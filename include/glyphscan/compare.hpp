@@ -65,6 +65,7 @@ struct GlyphGroup {
   int glyphs = 0;
   DiffStats stats;  // ours against FreeType
   DiffStats ours_truth, freetype_truth;
+  int ours_truth_over8 = 0, freetype_truth_over8 = 0;  // glyphs more than 8 levels from the truth somewhere
   void add(const GlyphComparison& g);
 };
 

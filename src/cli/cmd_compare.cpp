@@ -88,6 +88,7 @@ void write_json(const std::string& path, const Font& font, const CompareOptions&
   j.field("hinting", o.hinting == Hinting::None ? "none" : o.hinting == Hinting::Light ? "light" : "normal");
   j.field("phases", o.phases);
   j.field("fill", !o.fill ? "auto" : *o.fill == FillRule::NonZero ? "nonzero" : "evenodd");
+  j.field("instance", font.instance_label()).field("freetype_overlap", name_of(o.freetype_overlap));
   j.key("sizes").begin_array();
   for (const SizeSummary& s : r.sizes) {
     j.begin_object();
@@ -102,6 +103,17 @@ void write_json(const std::string& path, const Font& font, const CompareOptions&
       j.field("closer", s.ours_truth.mean_diff <= s.freetype_truth.mean_diff ? "ours" : "freetype");
       j.end_object();
     }
+    // The glyphs whose contours overlap, apart: where accumulation (FreeType's) counts overlaps twice.
+    const GlyphGroup& v = s.overlapping;
+    j.key("overlapping").begin_object();
+    j.field("glyphs", v.glyphs).field("max_diff", v.stats.max_diff).field("mean_diff", v.stats.mean_diff);
+    j.field("over8", v.stats.over8);
+    if (o.truth) {
+      j.field("ours_truth_max_diff", v.ours_truth.max_diff).field("ours_truth_mean_diff", v.ours_truth.mean_diff);
+      j.field("ours_truth_glyphs_over8", v.ours_truth_over8).field("freetype_truth_max_diff", v.freetype_truth.max_diff);
+      j.field("freetype_truth_mean_diff", v.freetype_truth.mean_diff).field("freetype_truth_glyphs_over8", v.freetype_truth_over8);
+    }
+    j.end_object();
     j.end_object();
   }
   j.end_array();
@@ -116,7 +128,7 @@ void write_json(const std::string& path, const Font& font, const CompareOptions&
     j.field("max_diff", g.stats.max_diff).field("mean_diff", g.stats.mean_diff).field("rms", g.stats.rms);
     j.field("psnr", g.stats.psnr).field("over2", g.stats.over2).field("over8", g.stats.over8);
     j.field("over32", g.stats.over32).field("ink_ours", g.stats.ink_a / o.phases);
-    j.field("ink_freetype", g.stats.ink_b / o.phases).field("worst_phase", g.worst_phase);
+    j.field("ink_freetype", g.stats.ink_b / o.phases).field("worst_phase", g.worst_phase).field("overlapping", g.overlapping);
     if (o.truth) {
       j.field("ours_truth_max_diff", g.ours_truth.max_diff).field("ours_truth_mean_diff", g.ours_truth.mean_diff);
       j.field("freetype_truth_max_diff", g.freetype_truth.max_diff);
@@ -185,9 +197,9 @@ int run_compare(std::span<const std::string> argv) {
     report = compare_font(font, o, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
   }
 
-  std::printf("glyphscan compare: %s, flatten %s, %d phase%s, hinting %s\n\n", font.name().c_str(),
-              describe(o.flattening).c_str(), o.phases, o.phases == 1 ? "" : "s",
-              args.value("--hinting").value_or("none").c_str());
+  std::printf("glyphscan compare: %s (%s), flatten %s, %d phase%s, hinting %s, FreeType overlap %s\n\n", font.name().c_str(),
+              font.instance_label().c_str(), describe(o.flattening).c_str(), o.phases, o.phases == 1 ? "" : "s",
+              args.value("--hinting").value_or("none").c_str(), name_of(o.freetype_overlap));
   std::printf("%8s %8s %12s %5s %8s %9s  %s\n", "px", "glyphs", "pixels", "max", "mean", "within2", "worst glyph");
   for (const SizeSummary& s : report.sizes)
     std::printf("%8g %8d %12lld %5d %8.3f %8.2f%%  %s\n", s.px, s.glyphs, static_cast<long long>(s.stats.pixels),
@@ -200,6 +212,22 @@ int run_compare(std::span<const std::string> argv) {
       std::printf("%8g %10d %10.3f %10d %10.3f  %s\n", s.px, s.ours_truth.max_diff, s.ours_truth.mean_diff,
                   s.freetype_truth.max_diff, s.freetype_truth.mean_diff,
                   s.ours_truth.mean_diff <= s.freetype_truth.mean_diff ? "ours" : "FreeType");
+  }
+  const bool any_overlapping = std::any_of(report.sizes.begin(), report.sizes.end(), [](const SizeSummary& s) { return s.overlapping.glyphs > 0; });
+  if (any_overlapping) {
+    std::printf("\nglyphs whose contours overlap (FreeType counts the overlaps twice; we do not):\n");
+    std::printf("%8s %8s %5s %8s", "px", "glyphs", "max", "mean");
+    if (o.truth) std::printf(" %10s %10s %10s %10s %10s %10s", "ours max", "ours mean", "ours >8", "FT max", "FT mean", "FT >8");
+    std::printf("%s", o.truth ? "   (>8: glyphs more than 8 levels off somewhere)" : "");
+    std::printf("\n");
+    for (const SizeSummary& s : report.sizes) {
+      const GlyphGroup& v = s.overlapping;
+      std::printf("%8g %8d %5d %8.3f", s.px, v.glyphs, v.stats.max_diff, v.stats.mean_diff);
+      if (o.truth)
+        std::printf(" %10d %10.3f %10d %10d %10.3f %10d", v.ours_truth.max_diff, v.ours_truth.mean_diff, v.ours_truth_over8,
+                    v.freetype_truth.max_diff, v.freetype_truth.mean_diff, v.freetype_truth_over8);
+      std::printf("\n");
+    }
   }
 
   std::vector<const GlyphComparison*> ranked;
