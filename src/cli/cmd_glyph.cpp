@@ -4,6 +4,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "glyphscan/compare.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/png.hpp"
@@ -19,7 +20,7 @@ constexpr OptionSpec kOptions[] = {
     {"--index", "N", "glyph index instead of a character"},
     GLYPHSCAN_FONT_OPTIONS,
     {"--size", "PX", "pixel size (em height), default 64"},
-    {"--engine", "NAME", "ours (default) or freetype: FreeType's smooth rasterizer on the same outline"},
+    {"--engine", "NAME", "ours (default), freetype (FreeType's smooth rasterizer on the same outline) or truth (the exact coverage compare --truth uses)"},
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--fill", "RULE", "auto (the outline's own, default), nonzero or evenodd"},
     GLYPHSCAN_FLATTEN_OPTIONS,
@@ -46,7 +47,7 @@ int run_glyph(std::span<const std::string> argv) {
   const auto output = args.value("--output");
   if (!output) throw Error("an output file is required: -o FILE.png");
   const std::string engine = args.value("--engine").value_or("ours");
-  if (engine != "ours" && engine != "freetype") throw Error("--engine: '" + engine + "' is not one of ours, freetype");
+  if (engine != "ours" && engine != "freetype" && engine != "truth") throw Error("--engine: '" + engine + "' is not one of ours, freetype, truth");
   if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
   const std::optional<FillRule> fill = parse_fill(args.value("--fill").value_or("auto"));
   const Flattening flattening = flattening_option(args);
@@ -77,7 +78,12 @@ int run_glyph(std::span<const std::string> argv) {
     convert_outline(ft, place, outline);
     if (fill) outline.fill_rule = *fill;
     Renderer renderer;
-    renderer.render(outline, flattening, image);
+    if (engine == "truth") {
+      outline.overlap = Overlap::Present;
+      renderer.render(outline, Flattening{FlattenMode::Chords, kTruthTolerancePx}, image);
+    } else {
+      renderer.render(outline, flattening, image);
+    }
   }
   if (scale > 1) image = scale_nearest(image, scale);
   if (args.flag("--invert")) image = inverted(image);
