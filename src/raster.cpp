@@ -18,16 +18,46 @@
 // Invariants. The accumulator covers the polygons' bounding box clipped to the canvas, with two spare
 // columns per row (rounded up to whole chunks) so that the piece at the right edge has somewhere to put
 // its remainder, and a spare row below for the zero-height pieces of edges ending on the last boundary;
-// it is all zeros between calls. Edges are clipped, never dropped: the parts above or below the band touch no visible row;
-// the parts right of the region add nothing to any visible pixel; the parts left of it are moved onto its
-// left edge (x = 0), which keeps their full height, and so the winding, for every pixel to their right.
+// it is all zeros between calls. Edges are clipped, never dropped: the parts above or below the band
+// touch no visible row; the parts right of the region add nothing to any visible pixel (the exact path
+// keeps them on x = width, in the spare column, so that its chains stay whole); the parts left of it are
+// moved onto its left edge (x = 0), which keeps their full height, and so the winding, for every pixel to
+// their right.
 // This is exact, because a pixel's coverage depends on an edge only through clamp(x, column, column + 1).
 // Boxes with more than kBandCells cells are filled in bands of rows, each band re-walking the edge list, so
 // memory stays bounded for any glyph size.
 //
-// Known limits. Coverage from overlapping contours inside one pixel is approximate under non-zero (area is
-// summed with sign, then clamped), as in FreeType and every accumulation rasterizer. Floats accumulate the
-// deltas: the error stays far below half a level of 255 for any glyph-sized row.
+// Overlaps. Accumulation integrates the winding number w over each pixel and applies the rule to the
+// integral, so it is the exact area of the filled region only where w takes two values in the pixel that
+// the rule tells apart as accumulation does: {c, c + 1} (even-odd), or {0, +-1} or values of one sign
+// (non-zero). Two contours of the same direction overlapping inside a pixel ({0, 1, 2}) come out too
+// dark, a +1 and a -1 region sharing one ({-1, 0, 1}) too light, as in FreeType and every accumulation
+// rasterizer. The filled region is found exactly in three steps:
+//   1. classify_overlap (overlap.hpp) proves, once per outline, that w is 0 or one sign's 1 everywhere
+//      (no two edges meet, and the contours nest with alternating directions): then this is the fast path
+//      above, untouched. Static fonts are nearly all there (DejaVu Sans: 82-102 of 6190 glyphs are not).
+//   2. Otherwise every edge is accumulated as on the fast path, and each cell is tagged with the contour
+//      its pieces belong to (or the chain, a maximal run of edges going one way in y, when a contour
+//      crosses itself; horizontal edges tag too: they bound regions without adding height). A cell whose
+//      pieces all carry one tag is exact: the other contours are constant across it, and one simple
+//      contour (or one y-monotone chain) splits it into at most two winding values c and c + 1. Only rows
+//      where two tags share a cell are filled again.
+//   3. Such a row is cut into groups, runs of pieces whose column spans overlap, so that no cell holds
+//      pieces of two groups. A chain's pieces in a row are connected, so each chain lies in one group, and a
+//      chain ending inside the row meets its neighbour there, in the same group: the winding left of each
+//      group is therefore one number for the whole row height, carried from group to group by their net
+//      heights. A group of one tag is accumulated, each piece scaled by (inside(w + s) - inside(w)) s, where
+//      w is the winding left of it and s the direction of its first piece (the two values inside it are w
+//      and w + s). A group of several tags is swept: slabs between its pieces' ends, cut again where two
+//      pieces cross (the earliest crossing is always between neighbours in x), pieces ordered by x in each
+//      slab, the winding counted from w across them, and only the pieces where the rule's inside begins or
+//      ends deposited, +height where it begins and -height where it ends: exact trapezoids.
+// Tested against Clipper's boolean union (tests/test_raster.cpp: random sets of crossing, coincident,
+// nested, sliver and self-intersecting polygons, both rules, partly off the canvas; tests/test_overlap.cpp:
+// exact values, and every overlapping glyph of Inter at three weights and five sizes), within one level.
+// Known limits. Floats accumulate the deltas: the error stays far below half a level of 255 for any
+// glyph-sized row. The classification tests the polygon being filled, so an outline whose curves pass
+// within the flattening's deviation of each other without meeting may be classified by polygons that do.
 #include "glyphscan/raster.hpp"
 
 #include <algorithm>
