@@ -74,6 +74,14 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/overlap.hpp"
 
+// The deposit's steps are inlined into its loops whatever the compiler's budget says: called from the
+// exact path too, GCC 12 stopped inlining them into the fast path's vertex loop (+4-10% there).
+#if defined(__GNUC__)
+#define GLYPHSCAN_HOT_INLINE inline __attribute__((always_inline))
+#else
+#define GLYPHSCAN_HOT_INLINE inline
+#endif
+
 namespace glyphscan {
 
 // Regions at least this many cells wide keep the touched-chunk masks and resolve sparsely; narrower
@@ -167,7 +175,7 @@ inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1,
 // An edge from row `first` to row `last` (first < last). The slope is finite: an edge that crosses a row
 // boundary k >= 1 has y1 - y0 of at least one ulp of k.
 template <unsigned Mode>
-void Rasterizer::deposit_across(int first, int last, double x0, double y0, double x1, double y1, double dir) {
+GLYPHSCAN_HOT_INLINE void Rasterizer::deposit_across(int first, int last, double x0, double y0, double x1, double y1, double dir) {
   if (x0 == x1) {  // stems: one column, the same two deltas on every whole row
     deposit_column<Mode>(first, last, x0, y0, y1, dir);
     return;
@@ -261,7 +269,7 @@ inline void Rasterizer::record_piece(int row, double xa, double ya, double xb, d
 // A piece within the cell of `column` of a row (given by its cells and mask words): most pieces of a
 // small glyph.
 template <unsigned Mode>
-inline void Rasterizer::deposit_cell(float* cell, std::uint64_t* mask, int column, double xa, double xb, double dy) {
+GLYPHSCAN_HOT_INLINE void Rasterizer::deposit_cell(float* cell, std::uint64_t* mask, int column, double xa, double xb, double dy) {
   if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(column), static_cast<unsigned>(column) + 1);
   if constexpr (Mode & kTagged) tag_cell(cell + column);
   const double right = dy * ((xa + xb) * 0.5 - column);  // dy times the mean offset within the cell
@@ -271,14 +279,14 @@ inline void Rasterizer::deposit_cell(float* cell, std::uint64_t* mask, int colum
 
 // One straight piece inside a row, from x = xa to x = xb, with signed height dy.
 template <unsigned Mode>
-inline void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
+GLYPHSCAN_HOT_INLINE void Rasterizer::deposit_row(int row, double xa, double xb, double dy) {
   deposit_piece<Mode>(cells_.data() + static_cast<std::size_t>(row) * stride_, touched_.data() + static_cast<std::size_t>(row) * words_,
                         xa, xb, dy);
 }
 
 // The same, given the row's cells and mask words: cut at column boundaries.
 template <unsigned Mode>
-inline void Rasterizer::deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy) {
+GLYPHSCAN_HOT_INLINE void Rasterizer::deposit_piece(float* cell, std::uint64_t* mask, double xa, double xb, double dy) {
   int c0 = static_cast<int>(xa);
   int c1 = static_cast<int>(xb);
   if (c0 == c1) return deposit_cell<Mode>(cell, mask, c0, xa, xb, dy);
@@ -702,6 +710,16 @@ namespace {
 
 inline bool inside(int winding, FillRule rule) { return rule == FillRule::NonZero ? winding != 0 : (winding & 1) != 0; }
 
+// Insertion sort for the few pieces of a row or slab (and the nearly sorted order of one slab after the
+// one above it); std::sort past kSmallSort.
+constexpr std::ptrdiff_t kSmallSort = 24;
+template <class It, class Less>
+void sort_small(It first, It last, Less less) {
+  if (last - first > kSmallSort) return std::sort(first, last, less);
+  for (It i = first; i != last; ++i)
+    for (It j = i; j != first && less(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
+}
+
 // The x of a row piece at height y (within its span), clamped so that rounding cannot carry it off.
 inline double piece_x(const auto& p, double y) {
   return std::clamp(p.xa + (y - p.ya) / (p.yb - p.ya) * (p.xb - p.xa), std::min(p.xa, p.xb), std::max(p.xa, p.xb));
@@ -794,7 +812,7 @@ int Rasterizer::first_step(std::span<const RowPiece> group) {
       slab_ys_.push_back(p.ya);
       slab_ys_.push_back(p.yb);
     }
-  std::sort(slab_ys_.begin(), slab_ys_.end());
+  sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
   double best_gap = 0, y = 0;
   for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
     const double top = slab_ys_[k], bottom = slab_ys_[k + 1];
@@ -824,7 +842,7 @@ int Rasterizer::first_step(std::span<const RowPiece> group) {
 // exact, see the essay); a group of several chains is swept.
 template <unsigned Mode>
 void Rasterizer::fill_row_exact(int row, std::span<RowPiece> pieces, FillRule rule) {
-  std::sort(pieces.begin(), pieces.end(), [](const RowPiece& a, const RowPiece& b) { return a.c0 < b.c0; });
+  sort_small(pieces.begin(), pieces.end(), [](const RowPiece& a, const RowPiece& b) { return a.c0 < b.c0; });
   int winding = 0;  // left of the group
   for (std::size_t begin = 0; begin < pieces.size();) {
     std::size_t end = begin + 1;
@@ -868,17 +886,18 @@ void Rasterizer::sweep_group(int row, std::span<RowPiece> pieces, int winding, F
     slab_ys_.push_back(p.ya);
     slab_ys_.push_back(p.yb);
   }
-  std::sort(slab_ys_.begin(), slab_ys_.end());
+  sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
   slab_ys_.erase(std::unique(slab_ys_.begin(), slab_ys_.end()), slab_ys_.end());
-  std::sort(pieces.begin(), pieces.end(), [](const RowPiece& a, const RowPiece& b) { return a.ya < b.ya; });
+  sort_small(pieces.begin(), pieces.end(), [](const RowPiece& a, const RowPiece& b) { return a.ya < b.ya; });
   active_.clear();
   std::size_t next = 0;
   for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
     const double top = slab_ys_[k], bottom = slab_ys_[k + 1];
-    std::erase_if(active_, [&](const Active& a) { return pieces[a.piece].yb <= top; });
+    std::erase_if(active_, [&](const Active& a) { return a.end <= top; });
     for (; next < pieces.size() && pieces[next].ya <= top; ++next)
-      if (pieces[next].dir) active_.push_back({0, 0, static_cast<std::uint32_t>(next)});
-    if (!active_.empty()) sweep_slab<Mode>(row, pieces, top, bottom, winding, rule);
+      if (const RowPiece& p = pieces[next]; p.dir)
+        active_.push_back(Active{0, 0, p.xa, p.ya, (p.xb - p.xa) / (p.yb - p.ya), std::min(p.xa, p.xb), std::max(p.xa, p.xb), p.yb, p.dir});
+    if (!active_.empty()) sweep_slab<Mode>(row, top, bottom, winding, rule);
   }
 }
 
@@ -887,15 +906,15 @@ void Rasterizer::sweep_group(int row, std::span<RowPiece> pieces, int winding, F
 // to right with the winding number, the pieces where the rule's inside begins or ends bound the filled
 // region exactly, and only they are deposited, with height +dy where it begins and -dy where it ends.
 template <unsigned Mode>
-void Rasterizer::sweep_slab(int row, std::span<const RowPiece> pieces, double y0, double y1, int entering, FillRule rule) {
+void Rasterizer::sweep_slab(int row, double y0, double y1, int entering, FillRule rule) {
   const std::size_t n = active_.size();
   const std::size_t max_steps = 4 * n * n + 16;  // crossings and tie swaps are finite; this bounds rounding
   for (std::size_t step = 0; y0 < y1; ++step) {
     for (Active& a : active_) {
-      a.top = piece_x(pieces[a.piece], y0);
-      a.bottom = piece_x(pieces[a.piece], y1);
+      a.top = a.x_at(y0);
+      a.bottom = a.x_at(y1);
     }
-    std::sort(active_.begin(), active_.end(), [](const Active& a, const Active& b) {
+    sort_small(active_.begin(), active_.end(), [](const Active& a, const Active& b) {
       return a.top < b.top || (a.top == b.top && a.bottom < b.bottom);
     });
     double cut = y1;
@@ -914,10 +933,10 @@ void Rasterizer::sweep_slab(int row, std::span<const RowPiece> pieces, double y0
       }
     int winding = entering;
     for (const Active& a : active_) {
-      const RowPiece& p = pieces[a.piece];
       const bool was = inside(winding, rule);
-      winding += p.dir;
-      if (inside(winding, rule) != was) deposit_row<Mode>(row, piece_x(p, y0), piece_x(p, cut), was ? y0 - cut : cut - y0);
+      winding += a.dir;
+      if (inside(winding, rule) != was)
+        deposit_row<Mode>(row, a.top, cut == y1 ? a.bottom : a.x_at(cut), was ? y0 - cut : cut - y0);
     }
     y0 = cut;
   }

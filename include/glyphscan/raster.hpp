@@ -2,6 +2,7 @@
 // The scanline filler: Polygons (closed polylines, pixels, y down) + fill rule -> 8-bit coverage in a
 // GrayImage. Coverage is the exact area of the filled region inside each pixel square, quantised as
 // round(255 * area); no supersampling. See src/raster.cpp for the design.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -92,7 +93,7 @@ class Rasterizer {
   template <unsigned Mode>
   void sweep_group(int row, std::span<RowPiece> pieces, int winding, FillRule rule);
   template <unsigned Mode>
-  void sweep_slab(int row, std::span<const RowPiece> pieces, double y0, double y1, int entering, FillRule rule);
+  void sweep_slab(int row, double y0, double y1, int entering, FillRule rule);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
   template <FillRule Rule>
   void resolve(GrayImage& canvas, int x0, int y0);
@@ -116,9 +117,12 @@ class Rasterizer {
   std::vector<std::uint8_t> shared_rows_; // rows_: a cell of the row holds pieces of two tags
   std::vector<std::uint32_t> shared_before_;  // rows_ + 1: shared rows above each row, to skip edges
   std::vector<double> slab_ys_;           // a row's piece ends, sorted
-  struct Active {
-    double top, bottom;  // x at the slab's top and bottom
-    std::uint32_t piece;
+  struct Active {  // a piece spanning the current slab
+    double top, bottom;         // its x at the slab's top and bottom
+    double x0, y0, slope, lo, hi;  // x = x0 + (y - y0) slope, within [lo, hi]
+    double end;                 // where it ends (y)
+    int dir;
+    double x_at(double y) const { return std::clamp(x0 + (y - y0) * slope, lo, hi); }
   };
   std::vector<Active> active_;            // the pieces spanning the current slab, in x order
 };

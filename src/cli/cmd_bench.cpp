@@ -26,7 +26,7 @@ constexpr OptionSpec kOptions[] = {
     {"--reps", "N", "interleaved repetitions per size; medians are reported, the ratio as the median of each repetition's (default 5)"},
     GLYPHSCAN_FLATTEN_OPTIONS,
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
-    {"--overlapping", nullptr, "time only the glyphs whose contours overlap (our exact sweep; FreeType's 4x4 path with --freetype-overlap force)"},
+    {"--glyph-set", "SET", "all (default), plain (contours that do not overlap) or overlapping (our exact path; FreeType's 4x4 one with --freetype-overlap force)"},
     {"--accumulate", nullptr, "fill by accumulation alone, overlaps counted twice as FreeType does: the exact sweep's baseline"},
     {"--json", "FILE", "also write the figures as JSON"},
     {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
@@ -73,11 +73,14 @@ int run_bench(std::span<const std::string> argv) {
   if (which != "both" && which != "ours" && which != "freetype") throw Error("--engine: '" + which + "' is not one of both, ours, freetype");
   const bool run_ours = which != "freetype", run_ft = which != "ours";
   const FreeTypeOverlap ft_overlap = freetype_overlap_option(args);
-  const bool only_overlapping = args.flag("--overlapping"), accumulate = args.flag("--accumulate");
+  const std::string glyph_set = args.value("--glyph-set").value_or("all");
+  if (glyph_set != "all" && glyph_set != "plain" && glyph_set != "overlapping")
+    throw Error("--glyph-set: '" + glyph_set + "' is not one of all, plain, overlapping");
+  const bool accumulate = args.flag("--accumulate");
   using Clock = std::chrono::steady_clock;
   std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, FreeType overlap %s%s%s\n", font.name().c_str(),
               font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), name_of(ft_overlap),
-              only_overlapping ? ", overlapping glyphs only" : "", accumulate ? ", ours by accumulation alone" : "");
+              glyph_set == "all" ? "" : (", " + glyph_set + " glyphs only").c_str(), accumulate ? ", ours by accumulation alone" : "");
   std::printf("%6s %8s %8s %14s %14s %8s %14s %12s %12s\n", "px", "glyphs", "overlap", "ours ns/glyph", "FT ns/glyph", "ratio",
               "allocs/glyph", "edges/glyph", "classify ns");
   JsonWriter json;
@@ -112,9 +115,9 @@ int run_bench(std::span<const std::string> argv) {
         std::chrono::duration<double, std::nano>(Clock::now() - c0).count() / std::max<std::size_t>(glyphs.size(), 1);
     const std::size_t overlapping = static_cast<std::size_t>(
         std::count_if(glyphs.begin(), glyphs.end(), [](const LoadedGlyph& g) { return g.overlap != Overlap::None; }));
-    if (only_overlapping)
+    if (glyph_set != "all")
       std::erase_if(glyphs, [&](LoadedGlyph& g) {
-        if (g.overlap != Overlap::None) return false;
+        if ((g.overlap != Overlap::None) == (glyph_set == "overlapping")) return false;
         FT_Outline_Done(font.library(), &g.outline);
         return true;
       });
@@ -161,12 +164,13 @@ int run_bench(std::span<const std::string> argv) {
     const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / glyph_count : NAN;
     const double edges_per_glyph = static_cast<double>(edges) / glyph_count;
     std::printf("%6g %8zu %8zu %14.0f %14.0f %8.2f %14.3f %12.1f %12.0f\n", sizes[si], glyphs.size(),
-                only_overlapping ? glyphs.size() : overlapping, ours, ft, ratio, allocs, edges_per_glyph, classify_ns);
+                glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0, ours, ft, ratio, allocs, edges_per_glyph, classify_ns);
     std::fflush(stdout);
     json.begin_object().field("font", font.name()).field("px", sizes[si]).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
     json.field("ours_ns_per_glyph", ours).field("freetype_ns_per_glyph", ft).field("ratio", ratio);
     json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).field("ours_edges_per_glyph", edges_per_glyph);
-    json.field("overlapping_glyphs", static_cast<std::int64_t>(only_overlapping ? glyphs.size() : overlapping));
+    json.field("glyph_set", glyph_set);
+    json.field("overlapping_glyphs", static_cast<std::int64_t>(glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0));
     json.field("classify_ns_per_glyph", classify_ns).field("freetype_overlap", name_of(ft_overlap)).end_object();
   }
   json.end_array();
