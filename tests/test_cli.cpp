@@ -332,3 +332,36 @@ TEST_CASE("glyphscan render finds a family through fontconfig") {
   test::TempDir tmp;
   CHECK(run("render --font-family 'DejaVu Sans' hello -o " + tmp.path("f.png")).status == 0);
 }
+
+TEST_CASE("variable fonts on every command: --variations, --named-instance, --instances, unknown axes listed") {
+  const std::string inter = "/usr/share/fonts/truetype/inter-vf/Inter.var.ttf";  // Debian's fonts-inter-variable
+  if (!std::filesystem::exists(inter)) return;
+  test::TempDir tmp;
+  const std::string f = " --font " + inter;
+  CHECK(run("glyph A" + f + " --variations wght=900 -o " + tmp.path("a.png")).status == 0);
+  CHECK(run("glyph A" + f + " --named-instance 2 --engine freetype --freetype-overlap force -o " + tmp.path("b.png")).status == 0);
+  CHECK(run("inspect A" + f + " --variations wght=100").status == 0);
+  CHECK(run("bench --sizes 8 --reps 1" + f + " --variations wght=700 --glyph-set overlapping").out.find("wght=700") != std::string::npos);
+  const Run unknown = run("glyph A" + f + " --variations wdth=80 -o " + tmp.path("c.png"));
+  CHECK(unknown.status == 2);
+  CHECK(unknown.out.find("has no axis 'wdth' (its axes: wght 100 to 900") != std::string::npos);
+  CHECK(run("glyph A" + f + " --named-instance 99 -o " + tmp.path("d.png")).out.find("valid: 1 Thin") != std::string::npos);
+  CHECK(run("glyph A --variations wght=700 -o " + tmp.path("e.png")).out.find("not a variable font") != std::string::npos);
+  // Several instances in one command, each reported apart, in the text and in the JSON.
+  const Run c = run("compare" + f + " --instances 'wght=100;wght=900' --sizes 16 --glyphs A --truth --json " + tmp.path("c.json"));
+  CHECK(c.status == 0);
+  CHECK(c.out.find("== instance wght=100") != std::string::npos);
+  CHECK(c.out.find("== instance wght=900") != std::string::npos);
+  CHECK(c.out.find("glyphs whose contours overlap") != std::string::npos);
+  const std::vector<std::uint8_t> bytes = read_file(tmp.path("c.json"), "report");
+  const std::string json(bytes.begin(), bytes.end());
+  CHECK(json.find("\"instances\"") != std::string::npos);
+  CHECK(json.find("\"instance\": \"wght=900\"") != std::string::npos);
+  CHECK(json.find("\"overlapping\": true") != std::string::npos);
+  const Run l = run("lint" + f + " --instances all --index 2 --max-issues 0");
+  CHECK(l.out.find("== instance instance 1 (Thin)") != std::string::npos);
+  CHECK(l.out.find("(Black Italic)") != std::string::npos);
+  CHECK(run("compare" + f + " --instances 'wght=100;wght=5000' --sizes 8").status == 2);  // checked before any work
+  CHECK(run("compare" + f + " --instances all --variations wght=100 --sizes 8").status == 2);
+  CHECK(run("glyph A --freetype-overlap force -o " + tmp.path("f.png")).status == 2);  // goes with --engine freetype
+}

@@ -232,6 +232,33 @@ Font open_font_option(const Args& args) {
   return font;
 }
 
+std::vector<InstanceChoice> instances_option(const Args& args, const Font& font) {
+  const auto list = args.value("--instances");
+  if (!list) return {InstanceChoice{}};
+  if (args.value("--variations") || args.value("--named-instance")) throw Error("--instances replaces --variations and --named-instance");
+  std::vector<InstanceChoice> out;
+  if (*list == "all") {
+    const std::size_t count = font.named_instances().size();
+    if (count == 0) throw Error("--instances all: font '" + font.name() + "' has no named instances");
+    for (std::size_t i = 1; i <= count; ++i) out.push_back({static_cast<int>(i), {}});
+    return out;
+  }
+  std::size_t begin = 0;
+  while (begin <= list->size()) {
+    const std::size_t end = std::min(list->find(';', begin), list->size());
+    out.push_back({0, list->substr(begin, end - begin)});
+    begin = end + 1;
+  }
+  Font probe = font.clone();  // every entry is checked before any work
+  for (const InstanceChoice& choice : out) apply_instance(probe, choice);
+  return out;
+}
+
+void apply_instance(Font& font, const InstanceChoice& instance) {
+  if (instance.named) font.set_named_instance(instance.named);
+  if (!instance.variations.empty()) font.set_variations(instance.variations);
+}
+
 FreeTypeOverlap freetype_overlap_option(const Args& args) {
   const std::string mode = args.value("--freetype-overlap").value_or("auto");
   for (FreeTypeOverlap m : {FreeTypeOverlap::Auto, FreeTypeOverlap::Off, FreeTypeOverlap::Force})

@@ -73,6 +73,15 @@ Flattening flattening_option(const Args& args);
 Font open_font_option(const Args& args);
 // --named-instance N, then --variations AXES over it, on a variable font.
 void apply_instance_options(const Args& args, Font& font);
+// --instances all|AXES;AXES...: the instances of a variable font to run one after another, each reported
+// apart ("all": every named instance; AXES as --variations takes them). One entry, the font as opened
+// (with --variations and --named-instance), when it is not given. apply_instance sets one on the font.
+struct InstanceChoice {
+  int named = 0;           // a named instance, 1-based; 0 for none
+  std::string variations;  // or axes
+};
+std::vector<InstanceChoice> instances_option(const Args& args, const Font& font);
+void apply_instance(Font& font, const InstanceChoice& instance);
 // --freetype-overlap auto|off|force.
 FreeTypeOverlap freetype_overlap_option(const Args& args);
 // The glyph named by a positional CHAR (one code point) or by --index N; throws naming the value.
@@ -85,6 +94,12 @@ unsigned glyph_option(const Args& args, const Font& font);
       OptionSpec{"--variations", "AXES", "a variable font's instance by axes: \"wght=700,wdth=80\""},          \
       OptionSpec{"--named-instance", "N", "a variable font's named instance (1-based)"},       \
       OptionSpec{"--hinting", "MODE", "none (default), light or normal: FreeType's hinted outline"}
+
+#define GLYPHSCAN_INSTANCES_OPTION                                                                        \
+  OptionSpec {                                                                                           \
+    "--instances", "LIST", "run once per instance, each reported apart: all (every named instance) or " \
+                           "axes separated by ';': \"wght=100;wght=400;wght=900\""                        \
+  }
 
 #define GLYPHSCAN_FREETYPE_OVERLAP_OPTION                                                                          \
   OptionSpec {                                                                                                    \

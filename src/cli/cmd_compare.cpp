@@ -18,6 +18,7 @@ namespace {
 
 constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
+    GLYPHSCAN_INSTANCES_OPTION,
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--sizes", "LIST", "pixel sizes, comma-separated (default 8,12,16,24,32,48,64,128)"},
     {"--phases", "N", "also shift the origin by k/N px in x and y, k = 0..N-1 (default 1)"},
@@ -79,8 +80,8 @@ std::string glyph_label(const Font& font, unsigned g) {
   return std::to_string(g) + (name.empty() ? "" : " (" + name + ")");
 }
 
-void write_json(const std::string& path, const Font& font, const CompareOptions& o, const CompareReport& r) {
-  JsonWriter j;
+// The report of one instance as a JSON object.
+void report_json(JsonWriter& j, const Font& font, const CompareOptions& o, const CompareReport& r) {
   j.begin_object();
   j.field("font", font.name());
   j.field("flatten", name_of(o.flattening.mode));
@@ -138,7 +139,6 @@ void write_json(const std::string& path, const Font& font, const CompareOptions&
   }
   j.end_array();
   j.end_object();
-  write_text_file(path, j.str());
 }
 
 void write_pictures(const std::string& dir, Font& font, const CompareOptions& o,
@@ -168,6 +168,9 @@ void write_pictures(const std::string& dir, Font& font, const CompareOptions& o,
 
 }  // namespace
 
+bool compare_instance(Font& font, const CompareOptions& o, const Args& args, JsonWriter& json,
+                      const std::optional<std::string>& diff_dir, bool thresholds, long max_diff, double mean_diff, int worst_n);
+
 int run_compare(std::span<const std::string> argv) {
   const std::optional<Args> parsed = parse_command(argv, kSpec);
   if (!parsed) return 0;
@@ -190,7 +193,27 @@ int run_compare(std::span<const std::string> argv) {
 
   Font font = open_font_option(args);
   o.glyphs = parse_glyphs(args.value("--glyphs").value_or("all"), font);
+  const std::vector<InstanceChoice> instances = instances_option(args, font);
+  const bool several = args.value("--instances").has_value();
+  JsonWriter json;
+  if (several) json.begin_object().key("instances").begin_array();
+  bool failed = false;
+  for (std::size_t k = 0; k < instances.size(); ++k) {
+    apply_instance(font, instances[k]);
+    if (several) std::printf("%s== instance %s\n", k ? "\n" : "", font.instance_label().c_str());
+    std::optional<std::string> diff_dir = args.value("--diff-dir");
+    if (diff_dir && several) diff_dir = (std::filesystem::path(*diff_dir) / ("instance-" + std::to_string(k + 1))).string();
+    failed |= compare_instance(font, o, args, json, diff_dir, thresholds, max_diff, mean_diff, worst_n);
+  }
+  if (several) json.end_array().end_object();
+  if (const auto path = args.value("--json")) write_text_file(*path, json.str());
+  return failed ? 1 : 0;
+}
 
+// One instance: the comparison, its tables and pictures, its JSON object added to `json`; whether a glyph
+// failed the thresholds.
+bool compare_instance(Font& font, const CompareOptions& o, const Args& args, JsonWriter& json,
+                      const std::optional<std::string>& diff_dir, bool thresholds, long max_diff, double mean_diff, int worst_n) {
   CompareReport report;
   {
     Progress progress("compare");
@@ -249,8 +272,8 @@ int run_compare(std::span<const std::string> argv) {
   if (report.failed_glyphs)
     std::printf("\n%d glyph renders could not be loaded by FreeType and were left out (see the JSON).\n", report.failed_glyphs);
 
-  if (const auto path = args.value("--json")) write_json(*path, font, o, report);
-  if (const auto dir = args.value("--diff-dir")) write_pictures(*dir, font, o, ranked);
+  if (args.value("--json")) report_json(json, font, o, report);
+  if (diff_dir) write_pictures(*diff_dir, font, o, ranked);
 
   std::vector<const GlyphComparison*> offenders;
   for (const GlyphComparison& g : report.glyphs)
@@ -266,9 +289,9 @@ int run_compare(std::span<const std::string> argv) {
       std::printf("  glyph %s at %g px: max %d, mean %.3f\n", glyph_label(font, offenders[i]->glyph).c_str(),
                   offenders[i]->px, offenders[i]->stats.max_diff, offenders[i]->stats.mean_diff);
     if (offenders.size() > kListed) std::printf("  ... and %zu more\n", offenders.size() - kListed);
-    return 1;
+    return true;
   }
-  return 0;
+  return false;
 }
 
 }  // namespace glyphscan::cli

@@ -17,6 +17,7 @@ namespace {
 constexpr OptionSpec kOptions[] = {
     {"--index", "N", "glyph index instead of a character (without either: the whole font)"},
     GLYPHSCAN_FONT_OPTIONS,
+    GLYPHSCAN_INSTANCES_OPTION,
     {"--checks", "LIST", "comma-separated checks (default: all; see below)"},
     {"--kink-angle", "DEG", "joins whose tangents differ by less than this (and more than 0.5) are kinks (default 10)"},
     {"--jobs", "N", "threads for a whole font (default: all cores)"},
@@ -34,6 +35,9 @@ constexpr CommandSpec kSpec = {
 };
 
 }  // namespace
+
+bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs, long max_listed,
+                   const Args& args, JsonWriter& j);
 
 int run_lint(std::span<const std::string> argv) {
   const std::optional<Args> parsed = parse_command(argv, kSpec);
@@ -60,6 +64,25 @@ int run_lint(std::span<const std::string> argv) {
   else
     for (int g = 0; g < font.num_glyphs(); ++g) glyphs.push_back(static_cast<unsigned>(g));
 
+  const std::vector<InstanceChoice> instances = instances_option(args, font);
+  const bool several = args.value("--instances").has_value();
+  JsonWriter json;
+  if (several) json.begin_object().key("instances").begin_array();
+  bool failed = false;
+  for (std::size_t k = 0; k < instances.size(); ++k) {
+    apply_instance(font, instances[k]);
+    if (several) std::printf("%s== instance %s\n", k ? "\n" : "", font.instance_label().c_str());
+    failed |= lint_instance(font, glyphs, options, jobs, max_listed, args, json);
+  }
+  if (several) json.end_array().end_object();
+  if (const auto path = args.value("--json")) write_text_file(*path, json.str());
+  return failed ? 1 : 0;
+}
+
+// One instance: its checks, summary and listing on stdout, its JSON object added to `j`; whether a check of
+// error severity fired.
+bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs, long max_listed,
+                   const Args& args, JsonWriter& j) {
   std::vector<LintResult> results;
   {
     Progress progress("lint");
@@ -100,9 +123,8 @@ int run_lint(std::span<const std::string> argv) {
     }
   if (listed > max_listed) std::printf("... %ld more (see --json)\n", listed - max_listed);
 
-  if (const auto path = args.value("--json")) {
-    JsonWriter j;
-    j.begin_object().field("font", font.name()).field("glyphs_checked", static_cast<std::int64_t>(glyphs.size()));
+  if (args.value("--json")) {
+    j.begin_object().field("instance", font.instance_label()).field("font", font.name()).field("glyphs_checked", static_cast<std::int64_t>(glyphs.size()));
     j.field("errors", errors).field("warnings", warnings);
     j.key("joins").begin_object().field("C0", c0).field("G1", g1).field("C1", c1).end_object();
     j.key("summary").begin_object();
@@ -117,9 +139,8 @@ int run_lint(std::span<const std::string> argv) {
         j.field("x", i.at.x).field("y", i.at.y).field("message", i.message).end_object();
       }
     j.end_array().end_object();
-    write_text_file(*path, j.str());
   }
-  return errors > 0 ? 1 : 0;
+  return errors > 0;
 }
 
 }  // namespace glyphscan::cli
