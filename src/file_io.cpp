@@ -4,7 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 
@@ -36,6 +38,63 @@ std::vector<std::uint8_t> read_file(const std::string& path, const char* what) {
   std::fclose(f);
   if (failed) throw Error("cannot read " + std::string(what) + " file '" + path + "'");
   return bytes;
+}
+
+namespace {
+
+// The temporaries of the writes under way, for the signal handler: fixed slots of fixed buffers, so that
+// the handler reads nothing that is being allocated or freed. A slot is in use while `busy` is set.
+constexpr int kTemporarySlots = 16;
+constexpr std::size_t kTemporaryPathMax = 4096;
+struct TemporarySlot {
+  std::atomic<bool> busy{false};
+  char path[kTemporaryPathMax];
+};
+TemporarySlot g_temporaries[kTemporarySlots];
+
+// Registers `path` for removal on a signal; returns the slot, or -1 when every slot is taken or the path
+// is too long (the write then goes on unprotected, as before).
+int register_temporary(const std::string& path) {
+  if (path.size() >= kTemporaryPathMax) return -1;
+  for (int i = 0; i < kTemporarySlots; ++i) {
+    bool expected = false;
+    if (!g_temporaries[i].busy.load() && g_temporaries[i].busy.compare_exchange_strong(expected, true)) {
+      std::memcpy(g_temporaries[i].path, path.c_str(), path.size() + 1);
+      std::atomic_signal_fence(std::memory_order_seq_cst);
+      return i;
+    }
+  }
+  return -1;
+}
+
+void release_temporary(int slot) {
+  if (slot >= 0) g_temporaries[slot].busy.store(false);
+}
+
+extern "C" void remove_temporaries_and_die(int signal_number) {
+  for (TemporarySlot& slot : g_temporaries)
+    if (slot.busy.load()) ::unlink(slot.path);
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
+}  // namespace
+
+void remove_temporaries_on_signals() {
+  struct sigaction action {};
+  action.sa_handler = remove_temporaries_and_die;
+  sigemptyset(&action.sa_mask);
+  for (int s : {SIGINT, SIGTERM}) ::sigaction(s, &action, nullptr);
+}
+
+void refuse_overwriting_inputs(const std::string& output, const std::vector<std::string>& inputs) {
+  struct stat out {};
+  if (output.empty() || output == "-" || ::stat(output.c_str(), &out) != 0) return;  // nothing there to destroy
+  for (const std::string& input : inputs) {
+    struct stat in {};
+    if (::stat(input.c_str(), &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+      throw Error("refusing to write '" + output + "': it is the input '" + input + "'");
+  }
 }
 
 static std::string parent_dir(const std::string& path) {
@@ -73,22 +132,27 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   std::string tmp = path + ".tmp-XXXXXX";
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) throw Error("cannot write '" + path + "': " + std::strerror(errno));
+  const int slot = register_temporary(tmp);
+  auto remove_temporary = [&] {
+    ::unlink(tmp.c_str());
+    release_temporary(slot);
+  };
   std::FILE* f = ::fdopen(fd, "wb");
   if (!f) {
     const int err = errno;
     ::close(fd);
-    ::unlink(tmp.c_str());
+    remove_temporary();
     throw Error("cannot write '" + path + "': " + std::strerror(err));
   }
   auto fail = [&](const std::string& why) {
-    ::unlink(tmp.c_str());
+    remove_temporary();
     throw Error("cannot write '" + path + "': " + why);
   };
   try {
     write(f);
   } catch (...) {
     std::fclose(f);
-    ::unlink(tmp.c_str());
+    remove_temporary();
     throw;
   }
   if (std::fflush(f) != 0 || std::ferror(f) || ::fsync(::fileno(f)) != 0) {
@@ -97,11 +161,16 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     fail(std::strerror(err));
   }
   if (std::fclose(f) != 0) fail(std::strerror(errno));
-  // mkstemp creates the file 0600; give the result the usual permissions.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::chmod(tmp.c_str(), 0666 & ~mask);
+  // mkstemp creates the file 0600; give the result the target's permissions, or the usual ones.
+  mode_t mode = st.st_mode & 07777;
+  if (!exists) {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  ::chmod(tmp.c_str(), mode);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(std::strerror(errno));
+  release_temporary(slot);
 }
 
 void write_text_file(const std::string& path, const std::string& text) {

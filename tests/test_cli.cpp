@@ -6,8 +6,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <chrono>
+#include <csignal>
+#include <random>
 #include <string>
+#include <thread>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/png.hpp"
@@ -364,4 +369,65 @@ TEST_CASE("variable fonts on every command: --variations, --named-instance, --in
   CHECK(run("compare" + f + " --instances 'wght=100;wght=5000' --sizes 8").status == 2);  // checked before any work
   CHECK(run("compare" + f + " --instances all --variations wght=100 --sizes 8").status == 2);
   CHECK(run("glyph A --freetype-overlap force -o " + tmp.path("f.png")).status == 2);  // goes with --engine freetype
+}
+
+TEST_CASE("inputs are never outputs: the same file, a symbolic link or a hard link to it is refused before any work") {
+  test::TempDir tmp;
+  const std::string font = tmp.path("f.ttf"), text = tmp.path("t.txt");
+  std::filesystem::copy_file(test::font_path(test::kDejaVu), font);
+  write_text_file(text, "hello");
+  std::filesystem::create_symlink(font, tmp.path("sym.png"));
+  std::filesystem::create_hard_link(font, tmp.path("hard.json"));
+  const std::vector<std::uint8_t> before = read_file(font, "font");
+  for (const std::string& cmd : {"glyph A --font " + font + " -o " + font, "glyph A --font " + font + " -o " + tmp.path("sym.png"),
+                                 "compare --font " + font + " --json " + tmp.path("hard.json"), "lint --font " + font + " --json " + font,
+                                 "inspect A --font " + font + " -o " + font, "render x --font " + font + " -o " + font,
+                                 "render --text-file " + text + " -o " + text}) {
+    const Run r = run(cmd);
+    CAPTURE(cmd);
+    CHECK(r.status == 2);
+    CHECK(r.out.find("refusing to write") != std::string::npos);
+  }
+  CHECK(read_file(font, "font") == before);
+  CHECK(read_file(text, "text") == std::vector<std::uint8_t>{'h', 'e', 'l', 'l', 'o'});
+  CHECK(tmp.entries() == 4);  // nothing else written
+}
+
+TEST_CASE("an output keeps the permissions of the file it replaces") {
+  test::TempDir tmp;
+  const std::string out = tmp.path("a.png");
+  write_text_file(out, "old");
+  std::filesystem::permissions(out, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  CHECK(run("glyph A -o " + out).status == 0);
+  CHECK(std::filesystem::status(out).permissions() == (std::filesystem::perms::owner_read | std::filesystem::perms::owner_write));
+}
+
+// End to end; the moment inside a write is hit deterministically in test_hostile.cpp.
+TEST_CASE("SIGINT and SIGTERM at random moments leave no temporary and the target as it was") {
+  test::TempDir tmp;
+  const std::string out = tmp.path("big.png");
+  const std::string cmd = std::string(GLYPHSCAN_EXE) + " render --gray --jobs 1 --canvas 12000x12000 x -o " + out;
+  // A finished run, for its duration and the target's bytes.
+  const auto t0 = std::chrono::steady_clock::now();
+  REQUIRE(std::system((cmd + " > /dev/null").c_str()) == 0);
+  const double full_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const std::vector<std::uint8_t> finished = read_file(out, "png");
+  std::mt19937 rng(15);
+  for (int trial = 0; trial < 6; ++trial) {
+    const int signal_number = trial % 2 ? SIGTERM : SIGINT;
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      ::execl("/bin/sh", "sh", "-c", ("exec " + cmd + " > /dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(std::uniform_real_distribution<double>(0, full_ms)(rng)));
+    ::kill(pid, signal_number);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    CAPTURE(trial);
+    CHECK((WIFEXITED(status) ? WEXITSTATUS(status) == 0 : WTERMSIG(status) == signal_number));
+    CHECK(tmp.entries() == 1);                          // no temporary left
+    CHECK(read_file(out, "png") == finished);           // the target whole: the old one or the new one
+  }
 }

@@ -7,12 +7,14 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <filesystem>
 #include <thread>
 #include <vector>
 
 #include "glyphscan/compare.hpp"
 #include "glyphscan/error.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/lint.hpp"
 #include "glyphscan/parallel.hpp"
 #include "glyphscan/raster.hpp"
 #include "test_support.hpp"
@@ -199,4 +201,32 @@ TEST_CASE("parallel_for runs every item once, gives each thread its own state, a
     CHECK(ran.load() < 100000);  // the others stopped taking items
   }
   parallel_for(0, 4, [](std::size_t) { FAIL("no items, no calls"); });
+}
+
+TEST_CASE("threads: compare and lint of a variable font at a non-default instance, and clones made at once") {
+  // FreeType allocates a variable face's blend data lazily, so reading the shared face from workers
+  // raced (a SIGSEGV in Font::clone); clone() now sets the instance from the Font's own record.
+  // ThreadSanitizer runs this test in CI (.ci/sanitize).
+  const std::string path = "/usr/share/fonts/truetype/inter-vf/Inter.var.ttf";
+  if (!std::filesystem::exists(path)) return;
+  Font font = Font::open(path);
+  font.set_variations("wght=700");
+  CompareOptions o;
+  o.sizes = {12, 23};
+  o.jobs = 2;
+  o.truth = true;
+  for (unsigned g = 0; g < 120; ++g) o.glyphs.push_back(g);
+  const CompareReport r = compare_font(font, o);
+  CHECK(r.failed_glyphs == 0);
+  for (const SizeSummary& s : r.sizes) CHECK(s.ours_truth.max_diff <= 1);
+  const std::vector<LintResult> issues = lint_font(font, o.glyphs, LintOptions{}, 2);
+  CHECK(issues.size() == o.glyphs.size());
+  std::vector<std::thread> threads;
+  std::atomic<int> same{0};
+  for (int t = 0; t < 2; ++t)
+    threads.emplace_back([&] {
+      for (int k = 0; k < 20; ++k) same += font.clone().instance_label() == "wght=700";
+    });
+  for (std::thread& t : threads) t.join();
+  CHECK(same == 40);
 }

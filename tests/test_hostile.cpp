@@ -3,8 +3,11 @@
 // runs under AddressSanitizer and UndefinedBehaviorSanitizer in CI).
 #include <doctest/doctest.h>
 
+#include <csignal>
 #include <cstring>
 #include <random>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "glyphscan/compare.hpp"
 #include "glyphscan/error.hpp"
@@ -194,4 +197,30 @@ TEST_CASE("the named limits refuse with the limit in the message") {
   for (int i = 0; i < 3000; ++i) wild.quad_to({1e6, double(i) * 1e3}, {0, double(i + 1)});
   Polygons p;
   CHECK_THROWS_WITH_AS(flatten(wild, kMinTolerancePx, p), doctest::Contains(point_limit.c_str()), Error);
+}
+
+TEST_CASE("a signal in the middle of a write removes the temporary and keeps the target (fork, then raise)") {
+  for (int signal_number : {SIGINT, SIGTERM}) {
+    test::TempDir tmp;
+    const std::string target = tmp.path("out.png");
+    write_text_file(target, "the old contents");
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      remove_temporaries_on_signals();
+      write_file_atomically(target, [&](std::FILE* f) {
+        std::fputs("half of the new", f);
+        std::fflush(f);
+        std::raise(signal_number);  // the handler removes the temporary and ends the process
+      });
+      ::_exit(0);  // not reached
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == signal_number);
+    CHECK(tmp.entries() == 1);
+    const Bytes kept = read_file(target, "target");
+    CHECK(std::string(kept.begin(), kept.end()) == "the old contents");
+  }
 }

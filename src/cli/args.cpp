@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "glyphscan/file_io.hpp"
 #include "glyphscan/parallel.hpp"
 #include "glyphscan/utf8.hpp"
 
@@ -91,7 +92,14 @@ Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
 
 std::optional<Args> parse_command(std::span<const std::string> argv, const CommandSpec& spec) {
   Args args = parse_args(argv, spec);
-  if (!args.help) return args;
+  if (!args.help) {
+    // No output may be an input, whatever the command: checked before any work.
+    std::vector<std::string> inputs = args.values("--font");
+    for (const std::string& t : args.values("--text-file")) inputs.push_back(t);
+    for (const char* output : {"--output", "--json"})
+      for (const std::string& path : args.values(output)) refuse_overwriting_inputs(path, inputs);
+    return args;
+  }
   std::fputs(help_text(spec).c_str(), stdout);
   return std::nullopt;
 }

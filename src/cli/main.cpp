@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "glyphscan/error.hpp"
+#include "glyphscan/file_io.hpp"
 
 namespace {
 
@@ -38,6 +39,7 @@ void print_usage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  glyphscan::remove_temporaries_on_signals();
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     print_usage(stderr);
