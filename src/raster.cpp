@@ -261,7 +261,7 @@ inline void Rasterizer::tag_cell(const float* cell) {
 inline void Rasterizer::record_piece(int row, double xa, double ya, double xb, double yb, double dir) {
   if (ya == yb && dir != 0) return;  // a zero-height piece on a row boundary
   if (pieces_.size() < kMaxSweepPieces)
-    pieces_.push_back(RowPiece{xa, ya, xb, yb, static_cast<int>(dir), tag_, row, 0, 0});
+    pieces_.push_back(RowPiece{xa, ya, xb, yb, static_cast<int>(dir), tag_, chain_, row, 0, 0});
   else
     pieces_overflow_ = true;
 }
@@ -570,15 +570,18 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Over
     Vec2 prev{poly.back().x - dx, poly.back().y - dy};
     if constexpr (Mode & kTagged) {
       ++tag_;
+      ++chain_;
       sense = 0;
     }
     // Tagging: a new chain where the edge turns in y; a horizontal edge tags the cells along it.
     [[maybe_unused]] auto tag_edge = [&](Vec2 a, Vec2 b) {
-      if (overlap == Overlap::Present)
-        if (const int v = (b.y > a.y) - (b.y < a.y); v != 0 && v != sense) {
-          if (sense != 0) ++tag_;
-          sense = v;
+      if (const int v = (b.y > a.y) - (b.y < a.y); v != 0 && v != sense) {
+        if (sense != 0) {
+          ++chain_;
+          if (overlap == Overlap::Present) ++tag_;
         }
+        sense = v;
+      }
       if (a.y == b.y && a.y > 0 && a.y < rows_ && a.y != std::floor(a.y)) {
         const double lo = std::clamp(std::min(a.x, b.x), 0.0, static_cast<double>(width_)),
                      hi = std::clamp(std::max(a.x, b.x), 0.0, static_cast<double>(width_));
@@ -684,7 +687,7 @@ void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Vi
         // it lies on a row boundary), so it takes part in the test for shared cells, with no direction.
         const double lo = std::max(std::min(a.x, b.x), 0.0), hi = std::min(std::max(a.x, b.x), static_cast<double>(width_));
         if (a.y > 0 && a.y < rows_ && a.y != std::floor(a.y) && lo <= hi && shared_rows_[static_cast<int>(a.y)])
-          visit(static_cast<int>(a.y), RowPiece{lo, a.y, hi, a.y, 0, chain, static_cast<int>(a.y), first_column(lo), last_column(hi)});
+          visit(static_cast<int>(a.y), RowPiece{lo, a.y, hi, a.y, 0, chain, chain, static_cast<int>(a.y), first_column(lo), last_column(hi)});
         continue;
       }
       if (!touches_shared_row(a.y, b.y)) continue;
@@ -697,7 +700,7 @@ void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Vi
           const double top = std::max(ya, static_cast<double>(row)), bottom = std::min(yb, row + 1.0);
           if (bottom > top && shared_rows_[row]) {
           const double x_top = x_at(top), x_bottom = x_at(bottom);
-          visit(row, RowPiece{x_top, top, x_bottom, bottom, static_cast<int>(dir), chain, row, first_column(std::min(x_top, x_bottom)),
+          visit(row, RowPiece{x_top, top, x_bottom, bottom, static_cast<int>(dir), chain, chain, row, first_column(std::min(x_top, x_bottom)),
                               last_column(std::max(x_top, x_bottom))});
         }
         }
@@ -805,20 +808,20 @@ bool Rasterizer::touches_shared_row(double ya, double yb) const {
 
 // The direction of the leftmost piece of a group at a height where no piece of it ends (the middle of the
 // tallest gap between piece ends that some piece spans); 0 for a group of horizontal pieces only.
-int Rasterizer::first_step(std::span<const RowPiece> group) {
+int Rasterizer::first_step(std::span<const RowPiece> pieces, std::span<const std::uint32_t> group) {
   slab_ys_.clear();
-  for (const RowPiece& p : group)
-    if (p.dir) {
-      slab_ys_.push_back(p.ya);
-      slab_ys_.push_back(p.yb);
+  for (std::uint32_t i : group)
+    if (pieces[i].dir) {
+      slab_ys_.push_back(pieces[i].ya);
+      slab_ys_.push_back(pieces[i].yb);
     }
   sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
   double best_gap = 0, y = 0;
   for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
     const double top = slab_ys_[k], bottom = slab_ys_[k + 1];
     if (bottom - top <= best_gap) continue;
-    for (const RowPiece& p : group)
-      if (p.dir && p.ya <= top && p.yb >= bottom) {
+    for (std::uint32_t i : group)
+      if (const RowPiece& p = pieces[i]; p.dir && p.ya <= top && p.yb >= bottom) {
         best_gap = bottom - top;
         y = (top + bottom) / 2;
         break;
@@ -826,8 +829,8 @@ int Rasterizer::first_step(std::span<const RowPiece> group) {
   }
   int step = 0;
   double leftmost = std::numeric_limits<double>::infinity();
-  for (const RowPiece& p : group)
-    if (p.dir && p.ya < y && p.yb > y && piece_x(p, y) < leftmost) {
+  for (std::uint32_t i : group)
+    if (const RowPiece& p = pieces[i]; p.dir && p.ya < y && p.yb > y && piece_x(p, y) < leftmost) {
       leftmost = piece_x(p, y);
       step = p.dir;
     }
@@ -842,37 +845,163 @@ int Rasterizer::first_step(std::span<const RowPiece> group) {
 // exact, see the essay); a group of several chains is swept.
 template <unsigned Mode>
 void Rasterizer::fill_row_exact(int row, std::span<RowPiece> pieces, FillRule rule) {
-  sort_small(pieces.begin(), pieces.end(), [](const RowPiece& a, const RowPiece& b) { return a.c0 < b.c0; });
+  // The pieces by first column, as indices (the pieces stay in the order they were cut, which keeps each
+  // chain's pieces together for sweep_chains); insertion sort is stable.
+  std::vector<std::uint32_t>& order = row_order_;
+  order.resize(pieces.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  sort_small(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return pieces[a].c0 < pieces[b].c0; });
   int winding = 0;  // left of the group
-  for (std::size_t begin = 0; begin < pieces.size();) {
+  for (std::size_t begin = 0; begin < order.size();) {
     std::size_t end = begin + 1;
-    int last_column = pieces[begin].c1;
+    const RowPiece& first = pieces[order[begin]];
+    int last_column = first.c1;
     bool one_tag = true;
-    double net = pieces[begin].dir * (pieces[begin].yb - pieces[begin].ya);
+    double net = first.dir * (first.yb - first.ya);
     // A group whose winding change is not whole has a chain that ends inside the row without its
     // neighbour: only rounding at a column boundary can cause that, and taking in the next group mends it.
     auto whole = [&] { return std::fabs(net - std::round(net)) < kWholeWinding; };
-    for (; end < pieces.size() && (pieces[end].c0 <= last_column || !whole()); ++end) {
-      last_column = std::max(last_column, pieces[end].c1);
-      one_tag &= pieces[end].tag == pieces[begin].tag;
-      net += pieces[end].dir * (pieces[end].yb - pieces[end].ya);
+    for (; end < order.size() && (pieces[order[end]].c0 <= last_column || !whole()); ++end) {
+      const RowPiece& p = pieces[order[end]];
+      last_column = std::max(last_column, p.c1);
+      one_tag &= p.tag == first.tag;
+      net += p.dir * (p.yb - p.ya);
     }
-    const std::span<RowPiece> group = pieces.subspan(begin, end - begin);
+    const std::span<const std::uint32_t> group = std::span<const std::uint32_t>(order).subspan(begin, end - begin);
     const int crossing = static_cast<int>(std::lround(net));  // the group's change of winding, at any height
     if (one_tag) {
       // One chain, or one simple contour: the winding inside the group takes two values, the one left of
       // it and that plus `step`, the direction of the first piece met going right. The coverage is then
       // the accumulation of the pieces times (inside(winding + step) - inside(winding)) / step.
-      const int step = crossing != 0 ? crossing : first_step(group);
+      const int step = crossing != 0 ? crossing : first_step(pieces, group);
       const int scale = (static_cast<int>(inside(winding + step, rule)) - static_cast<int>(inside(winding, rule))) * step;
       if (scale != 0)
-        for (const RowPiece& p : group)
-          if (p.dir) deposit_row<Mode>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir * scale);
+        for (std::uint32_t i : group)
+          if (const RowPiece& p = pieces[i]; p.dir) deposit_row<Mode>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir * scale);
+    } else if (reference_sweep_) {
+      reference_pieces_.clear();
+      for (std::uint32_t i : group) reference_pieces_.push_back(pieces[i]);
+      sweep_group<Mode>(row, reference_pieces_, winding, rule);
     } else {
-      sweep_group<Mode>(row, group, winding, rule);
+      sweep_chains<Mode>(row, pieces, group, winding, rule);
     }
     winding += crossing;
     begin = end;
+  }
+}
+
+// The sweep by chains: a chain's connected pieces in a row form one y-monotone polyline, so the x order of
+// the group's chains changes only where a chain begins or ends or two of them cross, far fewer places than
+// its pieces end. Between two such heights each chain where the rule's inside begins or ends is deposited whole
+// (its pieces clipped to the interval), +height or -height; the rest as sweep_slab does. sweep_group,
+// which cuts at every piece end, is its reference (the differential test in tests/test_overlap.cpp).
+template <unsigned Mode>
+void Rasterizer::sweep_chains(int row, std::span<const RowPiece> all, std::span<const std::uint32_t> group, int winding, FillRule rule) {
+  // The chains: the group's pieces in the order they were cut, in which a chain's pieces in the row come
+  // one after the other, going down or up; each run of connected pieces (a horizontal edge inside a chain
+  // makes x jump, and ends a run) is put in y order.
+  std::vector<std::uint32_t>& index = chain_pieces_;
+  index.clear();
+  for (std::uint32_t i : group)
+    if (all[i].dir) index.push_back(i);
+  sort_small(index.begin(), index.end(), std::less<std::uint32_t>());
+  chains_.clear();
+  slab_ys_.clear();
+  for (std::size_t i = 0; i < index.size();) {
+    std::size_t j = i + 1;
+    const RowPiece& first = all[index[i]];
+    bool down = true;
+    if (j < index.size() && all[index[j]].chain == first.chain) down = all[index[j]].ya == first.yb && all[index[j]].xa == first.xb;
+    auto connected = [&](const RowPiece& prev, const RowPiece& next) {
+      return next.chain == prev.chain && (down ? next.ya == prev.yb && next.xa == prev.xb : next.yb == prev.ya && next.xb == prev.xa);
+    };
+    while (j < index.size() && connected(all[index[j - 1]], all[index[j]])) ++j;
+    if (!down) std::reverse(index.begin() + static_cast<std::ptrdiff_t>(i), index.begin() + static_cast<std::ptrdiff_t>(j));
+    const double top = all[index[i]].ya, bottom = all[index[j - 1]].yb;
+    chains_.push_back(Chain{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), top, bottom, first.dir, 0, 0, 0});
+    slab_ys_.push_back(top);
+    slab_ys_.push_back(bottom);
+    i = j;
+  }
+  auto live = [&](std::uint32_t q) -> const RowPiece& { return all[index[q]]; };
+  sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
+  slab_ys_.erase(std::unique(slab_ys_.begin(), slab_ys_.end()), slab_ys_.end());
+  // x of chain c at height y (within its span), moving its cursor forward: heights only grow.
+  auto x_at = [&](Chain& c, double y) {
+    while (c.cursor + 1 < c.end && live(c.cursor).yb < y) ++c.cursor;
+    return piece_x(live(c.cursor), y);
+  };
+  // The height where chain c's next vertex after y lies (its span's end at the last).
+  auto next_vertex = [&](const Chain& c, double y) {
+    std::uint32_t q = c.cursor;
+    while (q + 1 < c.end && live(q).yb <= y) ++q;
+    return live(q).yb;
+  };
+  std::vector<std::uint32_t>& order = chain_order_;
+  for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
+    double y0 = slab_ys_[k];
+    const double y1 = slab_ys_[k + 1];
+    order.clear();
+    for (std::uint32_t c = 0; c < chains_.size(); ++c)
+      if (chains_[c].top <= y0 && chains_[c].bottom >= y1) {
+        chains_[c].cursor = std::max(chains_[c].cursor, chains_[c].begin);
+        order.push_back(c);
+      }
+    if (order.empty()) continue;
+    const std::size_t n = order.size();
+    const std::size_t max_steps = 4 * n * n + 16;  // crossings and tie swaps are finite; this bounds rounding
+    for (std::size_t step = 0; y0 < y1; ++step) {
+      for (std::uint32_t c : order) {
+        Chain& ch = chains_[c];
+        Chain probe = ch;
+        ch.x_top = x_at(ch, y0);
+        ch.x_bottom = x_at(probe, y1);
+      }
+      sort_small(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const Chain &ca = chains_[a], &cb = chains_[b];
+        return ca.x_top < cb.x_top || (ca.x_top == cb.x_top && ca.x_bottom < cb.x_bottom);
+      });
+      // The earliest crossing of neighbours: at each vertex height of either, the gap's sign.
+      double cut = y1;
+      if (step < max_steps)
+        for (std::ptrdiff_t i = 0; i + 1 < static_cast<std::ptrdiff_t>(n); ++i) {
+          Chain left = chains_[order[i]], right = chains_[order[i + 1]];
+          double y_prev = y0, gap_prev = right.x_top - left.x_top;
+          while (y_prev < cut) {
+            // The next vertex height of either chain, or the cut.
+            const double y_next = std::min({cut, std::max(next_vertex(left, y_prev), y_prev), std::max(next_vertex(right, y_prev), y_prev)});
+            if (y_next <= y_prev) break;
+            const double gap = x_at(right, y_next) - x_at(left, y_next);
+            if (gap < 0) {
+              const double y = y_prev + (y_next - y_prev) * (gap_prev / (gap_prev - gap));
+              if (y > y0) {
+                cut = std::min(cut, y);
+              } else {  // they cross at the top itself (rounding): the bottom order is the slab's order
+                std::swap(order[i], order[i + 1]);
+                i = std::max<std::ptrdiff_t>(i - 2, -1);
+              }
+              break;
+            }
+            y_prev = y_next;
+            gap_prev = gap;
+          }
+        }
+      // Emit [y0, cut]: the chains where the inside begins or ends, their pieces clipped.
+      int w = winding;
+      for (std::uint32_t c : order) {
+        const Chain& ch = chains_[c];
+        const bool was = inside(w, rule);
+        w += ch.dir;
+        if (inside(w, rule) == was) continue;
+        const double sign = was ? -1 : 1;
+        for (std::uint32_t q = ch.begin; q < ch.end; ++q) {
+          const RowPiece& p = live(q);
+          const double top = std::max(p.ya, y0), bottom = std::min(p.yb, cut);
+          if (bottom > top) deposit_row<Mode>(row, piece_x(p, top), piece_x(p, bottom), (bottom - top) * sign);
+        }
+      }
+      y0 = cut;
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <string>
 
 #include "glyphscan/font.hpp"
@@ -118,6 +119,50 @@ TEST_CASE("coincident edges: an identical copy of a contour adds nothing, a shar
   const GrayImage three = filled(polygons({box(0.2, 0.2, 1.8, 1.8), box(0.6, 0.4, 2, 2), box(0.4, 0.6, 2, 2)}), FillRule::NonZero, 2, 2);
   CHECK(three.at(0, 0) == level(0.8 * 0.8));
   CHECK(three.at(1, 1) == 255);
+}
+
+TEST_CASE("differential: the sweep by chains matches the sweep by pieces (its reference) on Inter and random sets") {
+  Rasterizer chains, pieces;
+  pieces.use_reference_sweep(true);
+  int worst = 0, compared = 0;
+  auto compare = [&](const Polygons& p, FillRule rule, int w, int h, Overlap overlap) {
+    GrayImage a(w, h), b(w, h);
+    chains.fill(p, rule, a, overlap);
+    pieces.fill(p, rule, b, overlap);
+    for (std::size_t i = 0; i < a.pixels().size(); ++i) worst = std::max(worst, std::abs(a.pixels()[i] - b.pixels()[i]));
+    ++compared;
+  };
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(-2, 26);
+  for (int trial = 0; trial < 400; ++trial) {  // random polygons, self-intersecting in general
+    Polygons p;
+    for (int k = 0, n = 1 + trial % 3; k < n; ++k) {
+      for (int v = 0; v < 4 + trial % 9; ++v) p.points.push_back({u(rng), u(rng)});
+      p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+    }
+    for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) compare(p, rule, 24, 24, Overlap::Present);
+  }
+  const std::string path = "/usr/share/fonts/truetype/inter-vf/Inter.var.ttf";
+  if (std::filesystem::exists(path)) {  // curves: many short pieces per chain
+    Font font = Font::open(path);
+    font.set_variations("wght=900");
+    Outline outline;
+    Polygons polys;
+    for (double px : {8.0, 40.0}) {
+      font.set_pixel_size(px);
+      for (int g = 0; g < font.num_glyphs(); g += 3) {
+        FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
+        if (ft.n_points == 0) continue;
+        const Placement place = fit_canvas(ft, 1);
+        convert_outline(ft, place, outline);
+        flatten(outline, Flattening{}, polys);
+        if (const Overlap overlap = classify_overlap(polys); overlap != Overlap::None)
+          compare(polys, outline.fill_rule, place.width, place.height, overlap);
+      }
+    }
+  }
+  MESSAGE(compared << " fills compared, worst difference " << worst);
+  CHECK(worst <= 1);
 }
 
 TEST_CASE("every glyph of Inter (wght 100, 400, 900) at 8-128 px is the area of its union within one level") {

@@ -50,6 +50,8 @@ class Rasterizer {
   // contours meet. Throws Error for a non-finite coordinate or one beyond kMaxCoordinatePx. Allocates
   // only when a box is larger than any before it (and for the classification).
   PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas, Overlap overlap = Overlap::Unknown);
+  // Tests only: sweep overlapping groups piece by piece, the reference of the sweep by chains.
+  void use_reference_sweep(bool on) { reference_sweep_ = on; }
 
  private:
   // The deposit's mode, a template parameter so that the plain dense path tests for neither: kSparse marks
@@ -80,16 +82,19 @@ class Rasterizer {
     double xa, ya, xb, yb;  // ya < yb within one row of the band; x at ya and at yb
     int dir;                // +1 for an edge going down, 0 for a horizontal one (it bounds regions but adds no height)
     std::uint32_t tag;      // its chain, or its contour (Overlap::BetweenContours)
+    std::uint32_t chain;    // its chain: a maximal run of one polygon's edges going one way in y
     int row;
     int c0, c1;             // the columns it touches, first and last (set for the rows filled again)
   };
-  int first_step(std::span<const RowPiece> group);
+  int first_step(std::span<const RowPiece> pieces, std::span<const std::uint32_t> group);
   template <class Visit>
   void for_each_row_piece(const Polygons& polygons, int x0, int y0, Visit&& visit);
   template <unsigned Mode>
   void fill_band_exact(const Polygons& polygons, FillRule rule, int x0, int y0, bool clip, Overlap overlap);
   template <unsigned Mode>
   void fill_row_exact(int row, std::span<RowPiece> pieces, FillRule rule);
+  template <unsigned Mode>
+  void sweep_chains(int row, std::span<const RowPiece> pieces, std::span<const std::uint32_t> group, int winding, FillRule rule);
   template <unsigned Mode>
   void sweep_group(int row, std::span<RowPiece> pieces, int winding, FillRule rule);
   template <unsigned Mode>
@@ -114,6 +119,7 @@ class Rasterizer {
   std::vector<std::uint32_t> tags_;       // like cells_: the chain or contour whose piece was last there
   std::uint32_t tag_base_ = 1;            // tags below it are stale (earlier fills or bands)
   std::uint32_t tag_ = 0;                 // the current one
+  std::uint32_t chain_ = 0;               // the current chain
   std::vector<std::uint8_t> shared_rows_; // rows_: a cell of the row holds pieces of two tags
   std::vector<std::uint32_t> shared_before_;  // rows_ + 1: shared rows above each row, to skip edges
   std::vector<double> slab_ys_;           // a row's piece ends, sorted
@@ -125,6 +131,19 @@ class Rasterizer {
     double x_at(double y) const { return std::clamp(x0 + (y - y0) * slope, lo, hi); }
   };
   std::vector<Active> active_;            // the pieces spanning the current slab, in x order
+  struct Chain {  // a chain's pieces in a row, for sweep_chains
+    std::uint32_t begin, end;   // its pieces, in y order (in chain_pieces_)
+    double top, bottom;         // the heights it spans
+    int dir;
+    std::uint32_t cursor;       // the piece at the height last asked for
+    double x_top, x_bottom;     // x at the current interval's top and bottom
+  };
+  std::vector<Chain> chains_;
+  std::vector<std::uint32_t> row_order_;     // a row's pieces by first column
+  std::vector<std::uint32_t> chain_pieces_;  // a group's pieces, chain by chain, each in y order
+  std::vector<RowPiece> reference_pieces_;   // a group's pieces for sweep_group
+  std::vector<std::uint32_t> chain_order_;
+  bool reference_sweep_ = false;          // sweep every group piece by piece (sweep_group), for the tests
 };
 
 // Outline -> polygons -> coverage, with its scratch kept between calls: the whole of our pipeline after
