@@ -713,6 +713,13 @@ namespace {
 
 inline bool inside(int winding, FillRule rule) { return rule == FillRule::NonZero ? winding != 0 : (winding & 1) != 0; }
 
+// The least work sweep_chains does on a group of n pieces (at most n chains and 2n intervals, each sorted),
+// in the units of kSweepBudget; the steps at crossings are charged as they happen (8 per chain).
+inline double sweep_cost(std::size_t n) {
+  const double k = static_cast<double>(n);
+  return 2 * k * k * (std::log2(k + 2) + 4);
+}
+
 // Insertion sort for the few pieces of a row or slab (and the nearly sorted order of one slab after the
 // one above it); std::sort past kSmallSort.
 constexpr std::ptrdiff_t kSmallSort = 24;
@@ -809,24 +816,24 @@ bool Rasterizer::touches_shared_row(double ya, double yb) const {
 // The direction of the leftmost piece of a group at a height where no piece of it ends (the middle of the
 // tallest gap between piece ends that some piece spans); 0 for a group of horizontal pieces only.
 int Rasterizer::first_step(std::span<const RowPiece> pieces, std::span<const std::uint32_t> group) {
+  // The height: the middle of the widest gap between piece ends inside the tallest piece, which spans it.
   slab_ys_.clear();
+  const RowPiece* tallest = nullptr;
   for (std::uint32_t i : group)
-    if (pieces[i].dir) {
-      slab_ys_.push_back(pieces[i].ya);
-      slab_ys_.push_back(pieces[i].yb);
+    if (const RowPiece& p = pieces[i]; p.dir) {
+      slab_ys_.push_back(p.ya);
+      slab_ys_.push_back(p.yb);
+      if (!tallest || p.yb - p.ya > tallest->yb - tallest->ya) tallest = &p;
     }
+  if (!tallest) return 0;
   sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
-  double best_gap = 0, y = 0;
-  for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
-    const double top = slab_ys_[k], bottom = slab_ys_[k + 1];
-    if (bottom - top <= best_gap) continue;
-    for (std::uint32_t i : group)
-      if (const RowPiece& p = pieces[i]; p.dir && p.ya <= top && p.yb >= bottom) {
-        best_gap = bottom - top;
-        y = (top + bottom) / 2;
-        break;
-      }
-  }
+  auto k = std::lower_bound(slab_ys_.begin(), slab_ys_.end(), tallest->ya);
+  double best_gap = -1, y = 0;
+  for (; k + 1 != slab_ys_.end() && *(k + 1) <= tallest->yb; ++k)
+    if (*(k + 1) - *k > best_gap) {
+      best_gap = *(k + 1) - *k;
+      y = (*k + *(k + 1)) / 2;
+    }
   int step = 0;
   double leftmost = std::numeric_limits<double>::infinity();
   for (std::uint32_t i : group)
@@ -882,8 +889,11 @@ void Rasterizer::fill_row_exact(int row, std::span<RowPiece> pieces, FillRule ru
       reference_pieces_.clear();
       for (std::uint32_t i : group) reference_pieces_.push_back(pieces[i]);
       sweep_group<Mode>(row, reference_pieces_, winding, rule);
-    } else {
+    } else if (sweep_cost(group.size()) <= sweep_budget_) {
       sweep_chains<Mode>(row, pieces, group, winding, rule);
+    } else {  // past the budget (hostile outlines only): the classical result, overlaps counted twice
+      for (std::uint32_t i : group)
+        if (const RowPiece& p = pieces[i]; p.dir) deposit_row<Mode>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir);
     }
     winding += crossing;
     begin = end;
@@ -962,12 +972,15 @@ void Rasterizer::sweep_chains(int row, std::span<const RowPiece> all, std::span<
         return ca.x_top < cb.x_top || (ca.x_top == cb.x_top && ca.x_bottom < cb.x_bottom);
       });
       // The earliest crossing of neighbours: at each vertex height of either, the gap's sign.
+      // Each step is charged; past the budget the interval keeps its order (hostile outlines only).
+      sweep_budget_ -= static_cast<double>(n) * 8;
       double cut = y1;
-      if (step < max_steps)
+      if (step < max_steps && sweep_budget_ > 0)
         for (std::ptrdiff_t i = 0; i + 1 < static_cast<std::ptrdiff_t>(n); ++i) {
           Chain left = chains_[order[i]], right = chains_[order[i + 1]];
           double y_prev = y0, gap_prev = right.x_top - left.x_top;
           while (y_prev < cut) {
+            sweep_budget_ -= 1;
             // The next vertex height of either chain, or the cut.
             const double y_next = std::min({cut, std::max(next_vertex(left, y_prev), y_prev), std::max(next_vertex(right, y_prev), y_prev)});
             if (y_next <= y_prev) break;
@@ -1096,6 +1109,7 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
 
   if (overlap == Overlap::Unknown) overlap = classify_overlap(polygons);
   const bool exact = overlap != Overlap::None;
+  sweep_budget_ = kSweepBudget;
   // The common case, a glyph inside its canvas and one band: no edge needs clipping.
   const bool unclipped = box.x0 >= 0 && box.y0 >= 0 && box.x1 <= canvas.width() && box.y1 <= canvas.height() && band_rows == ry1 - ry0;
   if (unclipped && !exact) {

@@ -2,6 +2,7 @@
 // and every glyph of a variable font against Clipper's union filled by accumulation.
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -211,5 +212,21 @@ TEST_CASE("every glyph of Inter (wght 100, 400, 900) at 8-128 px is the area of 
       CHECK(worst <= 1);
       CHECK(accumulation_worst > 32);
     }
+  }
+}
+
+TEST_CASE("hostile: thousands of edges crossing in a few rows take bounded time (the sweep's budget)") {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> y(0, 8);
+  for (int n : {300, 20000}) {  // a group swept until the budget runs out; one too large to sweep
+    Polygons p;
+    for (int i = 0; i < n; ++i) p.points.push_back({i % 2 ? 63.5 : 0.5, y(rng)});
+    p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+    GrayImage img(64, 8);
+    const auto t0 = std::chrono::steady_clock::now();
+    Rasterizer().fill(p, FillRule::NonZero, img);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    MESSAGE(n << " edges: " << s << " s");
+    CHECK(s < 20);  // about 0.2 s optimized; the bound is for sanitizer builds
   }
 }

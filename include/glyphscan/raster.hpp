@@ -22,6 +22,10 @@ inline constexpr int kChunkCells = 8;
 // Row pieces the exact sweep gathers at once (40 bytes each); a band with more is swept in groups of
 // rows, each group re-walking the edges, so that memory stays bounded for any outline.
 inline constexpr std::size_t kMaxSweepPieces = std::size_t{1} << 19;
+// Work the exact sweeps of one fill may take (an upper bound per group, about one unit per piece visited):
+// glyphs use a few thousand; a hostile outline whose groups would pass it gets the rest of them
+// accumulated, with overlaps counted twice, so that its time stays bounded.
+inline constexpr double kSweepBudget = 1 << 28;
 
 // Resolves `n` accumulator cells into levels of 255 under `rule`: `sum` enters as the running total left
 // of the cells and leaves as the total right of them; the cells are left zero. resolve_cells uses SSE2
@@ -143,6 +147,7 @@ class Rasterizer {
   std::vector<std::uint32_t> chain_pieces_;  // a group's pieces, chain by chain, each in y order
   std::vector<RowPiece> reference_pieces_;   // a group's pieces for sweep_group
   std::vector<std::uint32_t> chain_order_;
+  double sweep_budget_ = kSweepBudget;    // left for this fill
   bool reference_sweep_ = false;          // sweep every group piece by piece (sweep_group), for the tests
 };
 
