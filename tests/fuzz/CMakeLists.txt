@@ -7,3 +7,5 @@ endforeach()
 # fuzz_outline checks convert_outline against FreeType's own decomposition (the tests' oracle).
 target_sources(fuzz_outline PRIVATE ../reference.cpp)
 target_include_directories(fuzz_outline PRIVATE ..)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # reference.cpp's union reference
+target_link_libraries(fuzz_outline PRIVATE PkgConfig::POLYCLIPPING)
