@@ -9,6 +9,9 @@ namespace glyphscan {
 void check_canvas_size(std::int64_t width, std::int64_t height) {
   if (width <= 0 || height <= 0)
     throw Error("canvas " + std::to_string(width) + "x" + std::to_string(height) + " is empty");
+  if (width > kMaxCanvasSide || height > kMaxCanvasSide)
+    throw Error("canvas " + std::to_string(width) + "x" + std::to_string(height) + " is over the limit of " +
+                std::to_string(kMaxCanvasSide) + " pixels per side (libpng's limit for a PNG)");
   if (width > kMaxCanvasPixels || height > kMaxCanvasPixels || width * height > kMaxCanvasPixels)
     throw Error("canvas " + std::to_string(width) + "x" + std::to_string(height) +
                 " is over the pixel budget of " + std::to_string(kMaxCanvasPixels) + " pixels");

@@ -431,3 +431,11 @@ TEST_CASE("SIGINT and SIGTERM at random moments leave no temporary and the targe
     CHECK(read_file(out, "png") == finished);           // the target whole: the old one or the new one
   }
 }
+
+TEST_CASE("a canvas wider or taller than libpng's limit is refused when it is made, naming the limit") {
+  test::TempDir tmp;
+  const Run r = run("render x --canvas 1000001x10 -o " + tmp.path("w.png"));
+  CHECK(r.status == 2);
+  CHECK(r.out.find("over the limit of 1000000 pixels per side") != std::string::npos);
+  CHECK(tmp.entries() == 0);
+}

@@ -15,6 +15,9 @@
 namespace glyphscan {
 
 inline constexpr std::int64_t kMaxCanvasPixels = std::int64_t{1} << 28;  // 268 M pixels, 256 MiB of gray
+// libpng's default limit on a PNG's width and height (png_set_user_limits): a wider or taller canvas
+// could never be written, so it is refused when it is made, not after the work.
+inline constexpr std::int64_t kMaxCanvasSide = 1000000;
 
 // Throws Error naming the size and the budget when width x height is not a sane canvas.
 void check_canvas_size(std::int64_t width, std::int64_t height);
