@@ -230,7 +230,33 @@ void set_line_breaks(std::u32string paragraph, const std::string& language, std:
 
 }  // namespace
 
-TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, const TextOptions& o) {
+std::u32string stream_safe(const std::u32string& text) {
+  hb_unicode_funcs_t* unicode = hb_unicode_funcs_get_default();
+  std::u32string out;
+  out.reserve(text.size());
+  int run = 0, marks = 0;  // non-starters in a row, combining marks in a row
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char32_t c = text[i];
+    const hb_unicode_general_category_t category = hb_unicode_general_category(unicode, c);
+    const bool mark = category == HB_UNICODE_GENERAL_CATEGORY_NON_SPACING_MARK ||
+                      category == HB_UNICODE_GENERAL_CATEGORY_SPACING_MARK || category == HB_UNICODE_GENERAL_CATEGORY_ENCLOSING_MARK;
+    marks = mark ? marks + 1 : 0;
+    if (marks > kMaxMarksInRow)
+      throw Error("text has more than " + std::to_string(kMaxMarksInRow) + " combining marks in a row, from character " +
+                  std::to_string(i + 1 - marks) + " (the limit kMaxMarksInRow)");
+    if (hb_unicode_combining_class(unicode, c) == HB_UNICODE_COMBINING_CLASS_NOT_REORDERED) {
+      run = 0;
+    } else if (++run > kMaxNonStarters) {
+      out.push_back(U'\u034F');
+      run = 1;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, const TextOptions& o) {
+  const std::u32string text = stream_safe(input);
   if (!(o.size_px >= kMinPixelSize && o.size_px <= kMaxPixelSize))
     throw Error("text size " + std::to_string(o.size_px) + " px is out of range");
   if (!(o.line_height > 0 && o.line_height <= 100)) throw Error("--line-height must be above 0 and at most 100");

@@ -260,3 +260,16 @@ TEST_CASE("variable fonts take variations and named instances, and refuse unknow
   auto plain = bundled();
   CHECK_THROWS_WITH_AS(plain[0].set_variations("wght=700"), doctest::Contains("not a variable font"), Error);
 }
+
+TEST_CASE("combining marks: stream-safe (a CGJ after 30 non-starters), and more than 256 in a row refused") {
+  const std::u32string thirty_one = U"a" + std::u32string(31, U'\u0301');
+  const std::u32string safe = stream_safe(thirty_one);
+  CHECK(safe.size() == thirty_one.size() + 1);
+  CHECK(safe[31] == U'\u034F');
+  CHECK(stream_safe(U"e\u0301 a\u0308") == U"e\u0301 a\u0308");
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open_default());
+  TextOptions o;
+  CHECK_NOTHROW(layout_text(fonts, U"a" + std::u32string(256, U'\u0301'), o));
+  CHECK_THROWS_WITH_AS(layout_text(fonts, U"a" + std::u32string(257, U'\u0301'), o), doctest::Contains("combining marks in a row"), Error);
+}

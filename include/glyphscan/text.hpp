@@ -72,7 +72,19 @@ struct TextLayout {
 inline constexpr std::size_t kParallelTextChars = 4096;
 
 // Shapes and lays out `text` with the fonts (the first one that has a character draws it).
+// Lays the text out in the Stream-Safe Text Format of UAX #15 (stream_safe below), so that a run of
+// combining marks cannot make HarfBuzz's shaping of one cluster take quadratic time.
 TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, const TextOptions& options);
+
+// UAX #15's Stream-Safe Text Format: a U+034F COMBINING GRAPHEME JOINER after every kMaxNonStarters
+// characters of non-zero combining class in a row (it is default-ignorable: nothing is drawn for it).
+// HarfBuzz still shapes a base and all its marks as one cluster, in time quadratic in the marks (100,000
+// took over a minute; a megabyte of text in runs of 256 takes about a second), so more than
+// kMaxMarksInRow combining marks in a row are refused with an Error
+// that names the place.
+inline constexpr int kMaxNonStarters = 30;
+inline constexpr int kMaxMarksInRow = 256;
+std::u32string stream_safe(const std::u32string& text);
 
 // The rendered text as coverage plus the colour of every coverage level: fg over bg, blended once per
 // level. That is exactly a 256-colour palette image, which is how the CLI writes it (1 byte per pixel).
