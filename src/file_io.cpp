@@ -131,7 +131,7 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 
   std::string tmp = path + ".tmp-XXXXXX";
   const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) throw Error("cannot write '" + path + "': " + std::strerror(errno));
+  if (fd < 0) throw Error("cannot write '" + path + "': cannot create a file in '" + dir + "' (" + std::strerror(errno) + ")");
   const int slot = register_temporary(tmp);
   auto remove_temporary = [&] {
     ::unlink(tmp.c_str());

@@ -439,3 +439,16 @@ TEST_CASE("a canvas wider or taller than libpng's limit is refused when it is ma
   CHECK(r.out.find("over the limit of 1000000 pixels per side") != std::string::npos);
   CHECK(tmp.entries() == 0);
 }
+
+TEST_CASE("small refusals name the value: malformed --glyphs ranges, an empty --font-family, an unwritable directory") {
+  for (const char* sel : {"-5", "5-", ",", "1,,2", "1-2-3"}) {
+    const Run r = run(std::string("compare --sizes 8 --glyphs '") + sel + "'");
+    CAPTURE(sel);
+    CHECK(r.status == 2);
+    CHECK(r.out.find("is not a list of indices and ranges") != std::string::npos);
+  }
+  CHECK(run("compare --sizes 8 --glyphs 99999").out.find("glyph indices of 'DejaVu Sans (built in)'") != std::string::npos);
+  CHECK(run("compare --sizes 8 --worst 0 --glyphs text:-5").status == 0);  // the characters '-' and '5'
+  CHECK(run("render x --font-family '' -o /tmp/never.png").out.find("--font-family: the family name is empty") != std::string::npos);
+  CHECK(run("glyph A -o /proc/version").out.find("cannot create a file in '/proc'") != std::string::npos);
+}

@@ -45,16 +45,22 @@ constexpr CommandSpec kSpec = {
 std::vector<unsigned> parse_glyphs(const std::string& sel, const Font& font) {
   std::vector<unsigned> glyphs;
   if (sel == "all") return glyphs;
-  // Index ranges: digits, commas and dashes only ("0-99,200"); anything else is text.
-  const bool ranges = !sel.empty() && sel.find_first_not_of("0123456789,-") == std::string::npos &&
-                      std::isdigit(static_cast<unsigned char>(sel.front())) && std::isdigit(static_cast<unsigned char>(sel.back()));
+  // Index ranges: digits, commas and dashes only ("0-99,200"); anything else is text ("text:" forces it).
+  const bool ranges = !sel.empty() && sel.find_first_not_of("0123456789,-") == std::string::npos;
   if (ranges) {
+    auto bad = [&] { return Error("--glyphs: '" + sel + "' is not a list of indices and ranges like 0-99,200 (text:" + sel + " for its characters)"); };
+    if (!std::isdigit(static_cast<unsigned char>(sel.front())) || !std::isdigit(static_cast<unsigned char>(sel.back())) ||
+        sel.find(",,") != std::string::npos || sel.find("--") != std::string::npos || sel.find(",-") != std::string::npos ||
+        sel.find("-,") != std::string::npos)
+      throw bad();
+    const std::string of = " of '" + font.name() + "'";
     std::stringstream in(sel);
     std::string item;
     while (std::getline(in, item, ',')) {
       const std::size_t dash = item.find('-');
-      const long lo = parse_integer("--glyphs", item.substr(0, dash), 0, font.num_glyphs() - 1);
-      const long hi = dash == std::string::npos ? lo : parse_integer("--glyphs", item.substr(dash + 1), lo, font.num_glyphs() - 1);
+      if (item.find('-', dash == std::string::npos ? 0 : dash + 1) != std::string::npos) throw bad();
+      const long lo = parse_integer("--glyphs (glyph indices" + of + ")", item.substr(0, dash), 0, font.num_glyphs() - 1);
+      const long hi = dash == std::string::npos ? lo : parse_integer("--glyphs (glyph indices" + of + ")", item.substr(dash + 1), lo, font.num_glyphs() - 1);
       for (long g = lo; g <= hi; ++g) glyphs.push_back(static_cast<unsigned>(g));
     }
     return glyphs;

@@ -147,6 +147,7 @@ int run_render(std::span<const std::string> argv) {
   const int face = static_cast<int>(integer_option(args, "--face-index", 0, 0, 65535));
   for (const std::string& path : args.values("--font")) fonts.push_back(Font::open(path, face));
   for (const std::string& family : args.values("--font-family")) {
+    if (family.empty()) throw Error("--font-family: the family name is empty");
     const auto [path, index] = find_font_family(family);
     fonts.push_back(Font::open(path, index));
   }
