@@ -399,7 +399,10 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
     auto it = cache.find(key);
     if (it == cache.end()) {
       Cached c;
-      FT_Outline& ft = fonts[g.font].load_outline(g.glyph, o.hinting);
+      // A glyph that cannot be loaded or drawn becomes the font's .notdef (and, failing that, nothing),
+      // so that one corrupt glyph costs its own place, not the text; the caller warns.
+      auto draw = [&](unsigned glyph) {
+      FT_Outline& ft = fonts[g.font].load_outline(glyph, o.hinting);
       if (ft.n_points > 0) {
         Placement place = fit_canvas(ft, 1);
         const std::int64_t ox = place.origin.x64 / 64, oy = place.origin.y64 / 64;
@@ -419,6 +422,18 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
         out.rasterize_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         c.left = static_cast<int>(-ox);
         c.top = static_cast<int>(-oy);
+      }
+      };
+      try {
+        draw(g.glyph);
+      } catch (const Error& e) {
+        if (out.failed_glyphs++ == 0) out.first_failure = e.what();
+        c = Cached{};
+        try {
+          if (g.glyph != 0) draw(0);
+        } catch (const Error&) {
+          c = Cached{};
+        }
       }
       it = cache.emplace(key, std::move(c)).first;
       ++out.rasterized;

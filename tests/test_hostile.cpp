@@ -14,6 +14,7 @@
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/raster.hpp"
+#include "glyphscan/text.hpp"
 #include "glyphscan/utf8.hpp"
 #include "test_support.hpp"
 
@@ -104,6 +105,22 @@ TEST_CASE("a font with one corrupt glyph: the others still render, the bad one i
   const CompareReport r = compare_font(broken, o);
   CHECK(r.failed_glyphs == 1);
   CHECK(r.sizes[0].glyphs == 2);
+  // In a text, the corrupt glyph becomes .notdef and the rest renders; the image says which failed.
+  std::vector<Font> fonts;
+  fonts.push_back(std::move(broken));
+  TextOptions t;
+  t.size_px = 24;
+  const TextLayout layout = layout_text(fonts, U"BAC", t);
+  const TextImage image = render_text(fonts, layout, t);
+  CHECK(image.failed_glyphs == 1);
+  CHECK(image.first_failure.find(named) != std::string::npos);
+  std::vector<Font> clean_fonts;
+  clean_fonts.push_back(Font::open(test::font_path(test::kDejaVu)));
+  const TextImage without_a = render_text(clean_fonts, layout_text(clean_fonts, U"B C", t), t);
+  long ink = 0, ink_clean = 0;
+  for (auto v : image.coverage.pixels()) ink += v;
+  for (auto v : without_a.coverage.pixels()) ink_clean += v;
+  CHECK(ink > ink_clean);  // B and C, and a .notdef box where A was
 }
 
 TEST_CASE("degenerate contours fill nothing and crash nothing") {

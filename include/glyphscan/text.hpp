@@ -93,6 +93,8 @@ struct TextImage {
   std::array<Rgba, 256> palette;  // colour of each coverage level
   std::size_t rasterized = 0;     // distinct (font, glyph, phase) rendered: the cache's misses
   double rasterize_ms = 0;        // time the engine (ours or FreeType) took for them, glyph loading excluded
+  std::size_t failed_glyphs = 0;  // glyphs that could not be loaded or drawn, drawn as .notdef instead
+  std::string first_failure;      // the first one's error
   RgbaImage to_rgba() const;
 };
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);

@@ -161,6 +161,9 @@ int run_render(std::span<const std::string> argv) {
   if (layout.missing)
     std::fprintf(stderr, "glyphscan render: warning: %d character%s in no font, drawn as .notdef\n", layout.missing,
                  layout.missing == 1 ? "" : "s");
+  if (image.failed_glyphs)
+    std::fprintf(stderr, "glyphscan render: warning: %zu glyph%s could not be drawn and became .notdef (%s)\n", image.failed_glyphs,
+                 image.failed_glyphs == 1 ? "" : "s", image.first_failure.c_str());
   if (args.flag("--gray")) {
     // Rec. 709 luma of each level's blended colour, in linear light; then one table look-up per pixel.
     std::uint8_t luma[256];
