@@ -15,36 +15,10 @@
 #include "test_support.hpp"
 
 using namespace glyphscan;
+using namespace glyphscan::test;  // the filler tests' helpers: box, polygons, filled, ink, level
 
 namespace {
 
-std::vector<Vec2> box(double x0, double y0, double x1, double y1, bool reversed = false) {
-  if (reversed) return {{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}};
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-}
-
-Polygons polygons(std::initializer_list<std::vector<Vec2>> list) {
-  Polygons p;
-  for (const auto& poly : list) {
-    p.points.insert(p.points.end(), poly.begin(), poly.end());
-    p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
-  }
-  return p;
-}
-
-GrayImage filled(const Polygons& p, FillRule rule, int w, int h, Overlap overlap = Overlap::Unknown) {
-  GrayImage img(w, h);
-  Rasterizer().fill(p, rule, img, overlap);
-  return img;
-}
-
-double ink(const GrayImage& img) {
-  double s = 0;
-  for (auto v : img.pixels()) s += v;
-  return s / 255.0;
-}
-
-int level(double coverage) { return static_cast<int>(std::lround(coverage * 255)); }
 
 // Each pixel rounds to the nearest level: at most half a level each.
 bool close_to(double got, double area, int pixels) { return std::fabs(got - area) <= pixels * 0.5 / 255 + 1e-9; }

@@ -11,47 +11,21 @@
 #include "glyphscan/overlap.hpp"
 #include "glyphscan/raster.hpp"
 #include "reference.hpp"
+#include "test_support.hpp"
 
 using namespace glyphscan;
+using namespace glyphscan::test;  // the filler tests' helpers: box, polygons, filled, ink, level
 
 namespace {
 
-Polygons polys_of(std::initializer_list<std::vector<Vec2>> list) {
-  Polygons p;
-  for (const auto& poly : list) {
-    p.points.insert(p.points.end(), poly.begin(), poly.end());
-    p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
-  }
-  return p;
-}
-
-std::vector<Vec2> rect(double x0, double y0, double x1, double y1, bool reversed = false) {
-  if (reversed) return {{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}};
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-}
-
-GrayImage fill(const Polygons& p, FillRule rule, int w, int h) {
-  GrayImage img(w, h);
-  Rasterizer r;
-  r.fill(p, rule, img);
-  return img;
-}
-
-double ink(const GrayImage& img) {
-  double s = 0;
-  for (auto v : img.pixels()) s += v;
-  return s / 255.0;
-}
-
-int level(double coverage) { return static_cast<int>(std::lround(coverage * 255)); }
 
 }  // namespace
 
 TEST_CASE("a half-covered pixel is 128") {
-  const GrayImage img = fill(polys_of({rect(0, 0, 0.5, 1)}), FillRule::NonZero, 2, 1);
+  const GrayImage img = filled(polygons({box(0, 0, 0.5, 1)}), FillRule::NonZero, 2, 1);
   CHECK(img.at(0, 0) == 128);
   CHECK(img.at(1, 0) == 0);
-  const GrayImage diag = fill(polys_of({{{0, 0}, {1, 0}, {0, 1}}}), FillRule::NonZero, 1, 1);
+  const GrayImage diag = filled(polygons({{{0, 0}, {1, 0}, {0, 1}}}), FillRule::NonZero, 1, 1);
   CHECK(diag.at(0, 0) == 128);
 }
 
@@ -59,7 +33,7 @@ TEST_CASE("a unit square at fractional offsets splits its area exactly over four
   // Dyadic offsets keep the expected areas exact in floating point, rounding ties included.
   for (double fx : {0.0, 0.125, 0.25, 0.5, 0.75, 0.875}) {
     for (double fy : {0.0, 0.25, 0.375, 0.625, 0.9375}) {
-      const GrayImage img = fill(polys_of({rect(1 + fx, 1 + fy, 2 + fx, 2 + fy)}), FillRule::NonZero, 4, 4);
+      const GrayImage img = filled(polygons({box(1 + fx, 1 + fy, 2 + fx, 2 + fy)}), FillRule::NonZero, 4, 4);
       CHECK(img.at(1, 1) == level((1 - fx) * (1 - fy)));
       CHECK(img.at(2, 1) == level(fx * (1 - fy)));
       CHECK(img.at(1, 2) == level((1 - fx) * fy));
@@ -75,7 +49,7 @@ TEST_CASE("a triangle's summed coverage equals its area") {
   std::uniform_real_distribution<double> u(0, 40);
   for (int i = 0; i < 200; ++i) {
     const std::vector<Vec2> tri = {{u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)}};
-    const GrayImage img = fill(polys_of({tri}), FillRule::NonZero, 40, 40);
+    const GrayImage img = filled(polygons({tri}), FillRule::NonZero, 40, 40);
     const double area = std::fabs(reference::signed_area(tri));
     // Each pixel rounds to the nearest level: at most half a level per touched pixel.
     const double touched = 2 * 3 * 40 + area;
@@ -91,7 +65,7 @@ TEST_CASE("a circle's coverage is within 1e-3 of pi r^2") {
       const double a = 2 * std::numbers::pi * i / n;
       circle.push_back({50.3 + r * std::cos(a), 50.7 + r * std::sin(a)});
     }
-    Polygons p = polys_of({circle});
+    Polygons p = polygons({circle});
     GrayImage img(101, 102);
     Rasterizer raster;
     raster.fill(p, FillRule::NonZero, img);
@@ -103,28 +77,28 @@ TEST_CASE("a circle's coverage is within 1e-3 of pi r^2") {
 TEST_CASE("fill rules: donut, overlapping squares, bow-tie") {
   // Pixel-aligned shapes: every pixel is fully in or out, so areas are exact.
   SUBCASE("donut with opposite inner contour: a hole under both rules") {
-    const Polygons p = polys_of({rect(0, 0, 10, 10), rect(3, 3, 7, 7, true)});
-    CHECK(ink(fill(p, FillRule::NonZero, 12, 12)) == 84);
-    CHECK(ink(fill(p, FillRule::EvenOdd, 12, 12)) == 84);
+    const Polygons p = polygons({box(0, 0, 10, 10), box(3, 3, 7, 7, true)});
+    CHECK(ink(filled(p, FillRule::NonZero, 12, 12)) == 84);
+    CHECK(ink(filled(p, FillRule::EvenOdd, 12, 12)) == 84);
   }
   SUBCASE("donut with same-direction inner contour: a hole only under even-odd") {
-    const Polygons p = polys_of({rect(0, 0, 10, 10), rect(3, 3, 7, 7)});
-    CHECK(ink(fill(p, FillRule::NonZero, 12, 12)) == 100);
-    CHECK(ink(fill(p, FillRule::EvenOdd, 12, 12)) == 84);
+    const Polygons p = polygons({box(0, 0, 10, 10), box(3, 3, 7, 7)});
+    CHECK(ink(filled(p, FillRule::NonZero, 12, 12)) == 100);
+    CHECK(ink(filled(p, FillRule::EvenOdd, 12, 12)) == 84);
   }
   SUBCASE("two overlapping squares") {
-    const Polygons same = polys_of({rect(0, 0, 6, 6), rect(3, 3, 9, 9)});
-    CHECK(ink(fill(same, FillRule::NonZero, 10, 10)) == 63);
-    CHECK(ink(fill(same, FillRule::EvenOdd, 10, 10)) == 54);
-    const Polygons opposite = polys_of({rect(0, 0, 6, 6), rect(3, 3, 9, 9, true)});
-    CHECK(ink(fill(opposite, FillRule::NonZero, 10, 10)) == 54);
+    const Polygons same = polygons({box(0, 0, 6, 6), box(3, 3, 9, 9)});
+    CHECK(ink(filled(same, FillRule::NonZero, 10, 10)) == 63);
+    CHECK(ink(filled(same, FillRule::EvenOdd, 10, 10)) == 54);
+    const Polygons opposite = polygons({box(0, 0, 6, 6), box(3, 3, 9, 9, true)});
+    CHECK(ink(filled(opposite, FillRule::NonZero, 10, 10)) == 54);
   }
   SUBCASE("bow-tie: two triangles of opposite winding") {
     // The crossing is at a pixel corner, so no pixel holds both windings; the 20 pixels on the diagonals
     // are half covered (128, half a level over 127.5 each).
-    const Polygons p = polys_of({{{0, 0}, {10, 10}, {10, 0}, {0, 10}}});
+    const Polygons p = polygons({{{0, 0}, {10, 10}, {10, 0}, {0, 10}}});
     for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
-      const GrayImage img = fill(p, rule, 10, 10);
+      const GrayImage img = filled(p, rule, 10, 10);
       CHECK(std::fabs(ink(img) - 50) <= 20 * 0.5 / 255 + 1e-9);
       CHECK(img.at(4, 4) == 128);
       CHECK(img.at(5, 4) == 128);
@@ -140,12 +114,12 @@ TEST_CASE("geometry off the canvas is clipped without losing winding") {
   for (int i = 0; i < 100; ++i) {
     std::vector<Vec2> poly;
     for (int k = 0; k < 7; ++k) poly.push_back({u(rng), u(rng)});
-    const Polygons p = polys_of({poly});
+    const Polygons p = polygons({poly});
     Polygons shifted = p;
     for (Vec2& v : shifted.points) v += Vec2{40, 40};
     for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
-      const GrayImage small = fill(p, rule, 20, 20);
-      const GrayImage big = fill(shifted, rule, 120, 120);  // everything on canvas
+      const GrayImage small = filled(p, rule, 20, 20);
+      const GrayImage big = filled(shifted, rule, 120, 120);  // everything on canvas
       for (int y = 0; y < 20; ++y)
         for (int x = 0; x < 20; ++x) REQUIRE(small.at(x, y) == big.at(x + 40, y + 40));
     }
@@ -155,13 +129,13 @@ TEST_CASE("geometry off the canvas is clipped without losing winding") {
 TEST_CASE("nothing is written outside the polygons' box or the canvas") {
   GrayImage img(20, 20, 77);
   Rasterizer r;
-  r.fill(polys_of({rect(5.5, 6.5, 9.25, 8)}), FillRule::NonZero, img);
+  r.fill(polygons({box(5.5, 6.5, 9.25, 8)}), FillRule::NonZero, img);
   for (int y = 0; y < 20; ++y)
     for (int x = 0; x < 20; ++x)
       if (x < 5 || x > 9 || y < 6 || y > 7) CHECK(img.at(x, y) == 77);
-  for (const auto& off_canvas : {rect(-50, -50, -1, 5), rect(11, 0, 30, 30), rect(0, 20, 10, 40), rect(2, -9, 5, -0.5)}) {
+  for (const auto& off_canvas : {box(-50, -50, -1, 5), box(11, 0, 30, 30), box(0, 20, 10, 40), box(2, -9, 5, -0.5)}) {
     GrayImage untouched(10, 10, 9);
-    r.fill(polys_of({off_canvas}), FillRule::NonZero, untouched);
+    r.fill(polygons({off_canvas}), FillRule::NonZero, untouched);
     for (auto v : untouched.pixels()) CHECK(v == 9);
   }
 }
@@ -187,7 +161,7 @@ Polygons random_overlaps(std::mt19937& rng, int w, int h, double margin) {
         break;
       case 1: {
         const double x0 = grid(ux(rng)), y0 = grid(uy(rng)), x1 = grid(ux(rng)), y1 = grid(uy(rng));
-        poly = rect(std::min(x0, x1), std::min(y0, y1), std::max(x0, x1) + 0.5, std::max(y0, y1) + 0.5);
+        poly = box(std::min(x0, x1), std::min(y0, y1), std::max(x0, x1) + 0.5, std::max(y0, y1) + 0.5);
         break;
       }
       case 2: {
@@ -265,7 +239,7 @@ TEST_CASE("boxes larger than one band are filled in bands with the same result")
   // 1500 x 1000 cells is over kBandCells, so this takes several bands.
   const int w = 1500, h = 1000;
   static_assert(std::size_t{1500 + 2} * 1000 > kBandCells);
-  const Polygons p = polys_of({{{-20.3, 3.7}, {1490.2, 500.1}, {700.6, 995.9}}, rect(100.5, 100.25, 300.75, 900.5, true)});
+  const Polygons p = polygons({{{-20.3, 3.7}, {1490.2, 500.1}, {700.6, 995.9}}, box(100.5, 100.25, 300.75, 900.5, true)});
   GrayImage img(w, h);
   Rasterizer raster;
   raster.fill(p, FillRule::NonZero, img);
@@ -284,24 +258,24 @@ TEST_CASE("boxes larger than one band are filled in bands with the same result")
 TEST_CASE("non-finite and out-of-range coordinates are refused, not drawn") {
   GrayImage img(4, 4);
   Rasterizer r;
-  CHECK_THROWS_AS(r.fill(polys_of({{{0, 0}, {NAN, 1}, {1, 1}}}), FillRule::NonZero, img), Error);
-  CHECK_THROWS_AS(r.fill(polys_of({{{0, 0}, {INFINITY, 1}, {1, 1}}}), FillRule::NonZero, img), Error);
-  CHECK_THROWS_AS(r.fill(polys_of({{{0, 0}, {1e30, 1}, {1, 1}}}), FillRule::NonZero, img), Error);
+  CHECK_THROWS_AS(r.fill(polygons({{{0, 0}, {NAN, 1}, {1, 1}}}), FillRule::NonZero, img), Error);
+  CHECK_THROWS_AS(r.fill(polygons({{{0, 0}, {INFINITY, 1}, {1, 1}}}), FillRule::NonZero, img), Error);
+  CHECK_THROWS_AS(r.fill(polygons({{{0, 0}, {1e30, 1}, {1, 1}}}), FillRule::NonZero, img), Error);
   for (auto v : img.pixels()) CHECK(v == 0);
 }
 
 TEST_CASE("regression (fuzz_outline): a nearly horizontal edge clipped at the band does not poison cells with NaN") {
   // dy = 1e-310 (denormal) and dx = 100 made the slope infinite; clipping then computed inf * 0.
-  Polygons p = polys_of({{{-50, -1e-310}, {50, 0}, {4, 6}}, {{2, 1}, {8, 1 + 1e-310}, {7, 9}}});
+  Polygons p = polygons({{{-50, -1e-310}, {50, 0}, {4, 6}}, {{2, 1}, {8, 1 + 1e-310}, {7, 9}}});
   for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
-    const GrayImage img = fill(p, rule, 10, 10);
+    const GrayImage img = filled(p, rule, 10, 10);
     const Polygons region = reference::filled_region(p, rule);
     for (int y = 0; y < 10; ++y)
       for (int x = 0; x < 10; ++x) CHECK(std::abs(img.at(x, y) - level(reference::pixel_coverage(region, FillRule::NonZero, x, y))) <= 1);
   }
   // And straddling a column boundary by a denormal width.
-  const Polygons thin = polys_of({{{3 - 1e-320, 0}, {3 + 1e-320, 5}, {6, 5}, {6, 0}}});
-  const GrayImage t = fill(thin, FillRule::NonZero, 8, 6);
+  const Polygons thin = polygons({{{3 - 1e-320, 0}, {3 + 1e-320, 5}, {6, 5}, {6, 0}}});
+  const GrayImage t = filled(thin, FillRule::NonZero, 8, 6);
   CHECK(t.at(4, 2) == 255);
   CHECK(t.at(2, 2) == 0);
 }

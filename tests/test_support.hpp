@@ -1,5 +1,6 @@
 #pragma once
 // Shared helpers for the tests: bundled font paths, temporary directories.
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
 #include <string>
@@ -8,6 +9,10 @@
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
+
+#include "glyphscan/flatten.hpp"
+#include "glyphscan/image.hpp"
+#include "glyphscan/raster.hpp"
 
 namespace glyphscan::test {
 
@@ -37,6 +42,33 @@ struct HandOutline {
   }
 };
 inline constexpr char kOn = FT_CURVE_TAG_ON, kConic = FT_CURVE_TAG_CONIC, kCubic = FT_CURVE_TAG_CUBIC;
+
+// For the filler's tests: an axis-aligned box (reversed: the other direction), a set of polygons, an
+// image's ink in pixels, a coverage as a level of 255, and a fill into a new canvas.
+inline std::vector<Vec2> box(double x0, double y0, double x1, double y1, bool reversed = false) {
+  if (reversed) return {{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}};
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+inline Polygons polygons(std::initializer_list<std::vector<Vec2>> list) {
+  Polygons p;
+  for (const auto& poly : list) {
+    p.points.insert(p.points.end(), poly.begin(), poly.end());
+    p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+  }
+  return p;
+}
+inline double ink(const GrayImage& img) {
+  double s = 0;
+  for (auto v : img.pixels()) s += v;
+  return s / 255.0;
+}
+inline int level(double coverage) { return static_cast<int>(std::lround(coverage * 255)); }
+// The polygons filled into a new w x h canvas.
+inline GrayImage filled(const Polygons& p, FillRule rule, int w, int h, Overlap overlap = Overlap::Unknown) {
+  GrayImage img(w, h);
+  Rasterizer().fill(p, rule, img, overlap);
+  return img;
+}
 
 // A fresh empty directory under the system temporary directory, removed when the object goes.
 class TempDir {

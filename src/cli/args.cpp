@@ -267,6 +267,22 @@ void apply_instance(Font& font, const InstanceChoice& instance) {
   if (!instance.variations.empty()) font.set_variations(instance.variations);
 }
 
+bool run_instances(const Args& args, Font& font, const std::function<bool(std::size_t index, JsonWriter& json)>& one) {
+  const std::vector<InstanceChoice> instances = instances_option(args, font);
+  const bool several = args.value("--instances").has_value();
+  JsonWriter json;
+  if (several) json.begin_object().key("instances").begin_array();
+  bool failed = false;
+  for (std::size_t k = 0; k < instances.size(); ++k) {
+    apply_instance(font, instances[k]);
+    if (several) std::printf("%s== instance %s\n", k ? "\n" : "", font.instance_label().c_str());
+    failed |= one(k, json);
+  }
+  if (several) json.end_array().end_object();
+  if (const auto path = args.value("--json")) write_text_file(*path, json.str());
+  return failed;
+}
+
 FreeTypeOverlap freetype_overlap_option(const Args& args) {
   const std::string mode = args.value("--freetype-overlap").value_or("auto");
   for (FreeTypeOverlap m : {FreeTypeOverlap::Auto, FreeTypeOverlap::Off, FreeTypeOverlap::Force})

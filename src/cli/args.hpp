@@ -2,6 +2,7 @@
 // A small, strict command-line parser shared by every subcommand: each command declares its options
 // (name, value or flag, help line), gets --help for free, and any unknown option or malformed value is a
 // usage error (exit status 2) whose message names the option and the value.
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -14,6 +15,7 @@
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/geometry.hpp"
 #include "glyphscan/image.hpp"
+#include "glyphscan/json.hpp"
 
 namespace glyphscan::cli {
 
@@ -82,6 +84,10 @@ struct InstanceChoice {
 };
 std::vector<InstanceChoice> instances_option(const Args& args, const Font& font);
 void apply_instance(Font& font, const InstanceChoice& instance);
+// Runs `one` at each instance of --instances (once without it), each headed "== instance LABEL" when
+// there are several; `one` adds its JSON object to the writer it is given, and the document (a list under
+// "instances" when there are several) goes to --json. Returns whether any run found failures.
+bool run_instances(const Args& args, Font& font, const std::function<bool(std::size_t index, JsonWriter& json)>& one);
 // --freetype-overlap auto|off|force.
 FreeTypeOverlap freetype_overlap_option(const Args& args);
 // The glyph named by a positional CHAR (one code point) or by --index N; throws naming the value.

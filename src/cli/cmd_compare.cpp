@@ -199,20 +199,12 @@ int run_compare(std::span<const std::string> argv) {
 
   Font font = open_font_option(args);
   o.glyphs = parse_glyphs(args.value("--glyphs").value_or("all"), font);
-  const std::vector<InstanceChoice> instances = instances_option(args, font);
   const bool several = args.value("--instances").has_value();
-  JsonWriter json;
-  if (several) json.begin_object().key("instances").begin_array();
-  bool failed = false;
-  for (std::size_t k = 0; k < instances.size(); ++k) {
-    apply_instance(font, instances[k]);
-    if (several) std::printf("%s== instance %s\n", k ? "\n" : "", font.instance_label().c_str());
+  const bool failed = run_instances(args, font, [&](std::size_t k, JsonWriter& json) {
     std::optional<std::string> diff_dir = args.value("--diff-dir");
     if (diff_dir && several) diff_dir = (std::filesystem::path(*diff_dir) / ("instance-" + std::to_string(k + 1))).string();
-    failed |= compare_instance(font, o, args, json, diff_dir, thresholds, max_diff, mean_diff, worst_n);
-  }
-  if (several) json.end_array().end_object();
-  if (const auto path = args.value("--json")) write_text_file(*path, json.str());
+    return compare_instance(font, o, args, json, diff_dir, thresholds, max_diff, mean_diff, worst_n);
+  });
   return failed ? 1 : 0;
 }
 

@@ -64,18 +64,9 @@ int run_lint(std::span<const std::string> argv) {
   else
     for (int g = 0; g < font.num_glyphs(); ++g) glyphs.push_back(static_cast<unsigned>(g));
 
-  const std::vector<InstanceChoice> instances = instances_option(args, font);
-  const bool several = args.value("--instances").has_value();
-  JsonWriter json;
-  if (several) json.begin_object().key("instances").begin_array();
-  bool failed = false;
-  for (std::size_t k = 0; k < instances.size(); ++k) {
-    apply_instance(font, instances[k]);
-    if (several) std::printf("%s== instance %s\n", k ? "\n" : "", font.instance_label().c_str());
-    failed |= lint_instance(font, glyphs, options, jobs, max_listed, args, json);
-  }
-  if (several) json.end_array().end_object();
-  if (const auto path = args.value("--json")) write_text_file(*path, json.str());
+  const bool failed = run_instances(args, font, [&](std::size_t, JsonWriter& json) {
+    return lint_instance(font, glyphs, options, jobs, max_listed, args, json);
+  });
   return failed ? 1 : 0;
 }
 
