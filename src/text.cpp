@@ -225,6 +225,11 @@ bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == 0x3000 || c == 
 // which breaks the same way (class AI/XX both resolve to AL).
 void set_line_breaks(std::u32string paragraph, const std::string& language, std::vector<char>& brks) {
   std::replace(paragraph.begin(), paragraph.end(), U'\uFFFF', U'\uFFFD');
+  // libunibreak 1.1 knows the regional indicators' class (RI) but has no row for it in its pair table,
+  // and asserts: a flag's two indicators are given a letter's class (AL) instead, so that they stay
+  // together (two flags in a row then do too).
+  for (char32_t& c : paragraph)
+    if (c >= 0x1F1E6 && c <= 0x1F1FF) c = U'A';
   set_linebreaks_utf32(reinterpret_cast<const utf32_t*>(paragraph.data()), paragraph.size(), language.empty() ? nullptr : language.c_str(), brks.data());
 }
 

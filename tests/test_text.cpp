@@ -273,3 +273,14 @@ TEST_CASE("combining marks: stream-safe (a CGJ after 30 non-starters), and more 
   CHECK_NOTHROW(layout_text(fonts, U"a" + std::u32string(256, U'\u0301'), o));
   CHECK_THROWS_WITH_AS(layout_text(fonts, U"a" + std::u32string(257, U'\u0301'), o), doctest::Contains("combining marks in a row"), Error);
 }
+
+TEST_CASE("regression: a regional-indicator flag with --width no longer aborts in libunibreak 1.1") {
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open_default());
+  TextOptions o;
+  o.width = 700;
+  CHECK_NOTHROW(layout_text(fonts, U"\U0001F1EF\U0001F1F5 and \U0001F1E8\U0001F1ED, flags", o));
+  o.width = 60;  // one flag wide: the lines break at the space, never between a flag's two indicators
+  const TextLayout layout = layout_text(fonts, U"\U0001F1EF\U0001F1F5 \U0001F1E8\U0001F1ED", o);
+  CHECK(layout.line_widths.size() == 2);
+}
