@@ -204,3 +204,20 @@ TEST_CASE("hostile: thousands of edges crossing in a few rows take bounded time 
     CHECK(s < 20);  // about 0.2 s optimized; the bound is for sanitizer builds
   }
 }
+
+TEST_CASE("past kMaxSweepPieces the shared rows' pieces are gathered again from the edges, with the same result") {
+  // Three overlapping boxes 400000 rows tall: 6 vertical edges x 131072 rows per band is more row pieces
+  // than kMaxSweepPieces. Their union covers x 0.25 .. 2.5: pixels 0.75, 1 and 0.5 in every row (the
+  // classical result is 1 in pixel 0: 0.5 + 0.75 clamped).
+  const int h = 400000;
+  static_assert(6 * (kBandCells / 8) > kMaxSweepPieces);
+  const Polygons p = polygons({box(0.5, 0, 2.5, h), box(1, 0, 2, h), box(0.25, 0, 1.5, h)});
+  const GrayImage img = filled(p, FillRule::NonZero, 3, h);
+  for (int y : {0, 1, 131071, 131072, 200000, h - 1}) {
+    CAPTURE(y);
+    CHECK(img.at(0, y) == level(0.75));
+    CHECK(img.at(1, y) == 255);
+    CHECK(img.at(2, y) == level(0.5));
+  }
+  CHECK(filled(p, FillRule::NonZero, 3, h, Overlap::None).at(0, 7) == 255);
+}
