@@ -116,6 +116,8 @@ struct Shaper {
   const TextOptions& options;
   std::vector<hb_feature_t> features;
   int missing = 0;
+  int controls = 0;      // control characters met (not drawn)
+  double tab_px = -1;    // the tab stops' spacing, found at the first tab
 
   Shaper(std::vector<Font>& f, const TextOptions& o) : fonts(f), options(o), features(parse_features(o.features)) {
     if (fonts.empty()) throw Error("no font to set the text in");
@@ -129,6 +131,18 @@ struct Shaper {
         throw Error("--direction: '" + d + "' is not one of ltr, rtl, ttb, btt");
     if (!o.script.empty() && hb_script_from_string(o.script.c_str(), -1) == HB_SCRIPT_UNKNOWN)
       throw Error("--script: '" + o.script + "' is not an ISO 15924 script tag (like Latn, Arab, Hebr)");
+  }
+
+  static bool is_control(char32_t c) { return c < 0x20 || (c >= 0x7F && c <= 0x9F); }
+
+  // The first tab stop after x: every options.tab_width advances of the first font's space.
+  double next_tab_stop(double x) {
+    if (tab_px < 0) {
+      const hb_codepoint_t space = fonts[0].glyph_index(U' ');
+      tab_px = options.tab_width * hb_font_get_glyph_h_advance(hb[0]->font, space) / 64.0;
+    }
+    if (!(tab_px > 0)) return x;
+    return tab_px * (std::floor(x / tab_px + 1e-9) + 1);
   }
 
   // The glyphs of text[begin, end) in visual order: bidi levels from FriBiDi, runs of one level and one
@@ -208,6 +222,19 @@ struct Shaper {
         out.push_back({f, info[g].codepoint, pos[g].x_advance / 64.0, pos[g].x_offset / 64.0, pos[g].y_offset / 64.0, info[g].cluster});
     }
     hb_buffer_destroy(buf);
+    // A tab advances the pen to the next tab stop from the line's start; other control characters take no
+    // room. Both draw nothing: they become the font's space glyph.
+    double x = 0;
+    for (ShapedGlyph& g : out) {
+      const char32_t c = text[g.cluster];
+      if (c == U'\t' || is_control(c)) {
+        g.glyph = fonts[g.font].glyph_index(U' ');
+        g.x_offset = g.y_offset = 0;
+        g.advance = c == U'\t' ? next_tab_stop(x) - x : 0;
+        if (c != U'\t' && count_missing) ++controls;
+      }
+      x += g.advance;
+    }
     return out;
   }
 };
@@ -234,6 +261,12 @@ void set_line_breaks(std::u32string paragraph, const std::string& language, std:
 }
 
 }  // namespace
+
+std::size_t line_end_length(const std::u32string& text, std::size_t i) {
+  const char32_t c = text[i];
+  if (c == U'\r') return i + 1 < text.size() && text[i + 1] == U'\n' ? 2 : 1;
+  return c == U'\n' || c == 0x0B || c == 0x0C || c == 0x85 || c == 0x2028 || c == 0x2029 ? 1 : 0;
+}
 
 std::u32string stream_safe(const std::u32string& text) {
   hb_unicode_funcs_t* unicode = hb_unicode_funcs_get_default();
@@ -275,20 +308,20 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
   // Paragraphs, from newlines: each is wrapped and shaped on its own, so long texts are shaped in parallel.
   std::vector<std::pair<std::size_t, std::size_t>> paragraphs;
   for (std::size_t p = 0;;) {
-    std::size_t e = text.find(U'\n', p);
-    if (e == std::u32string::npos) e = text.size();
-    paragraphs.emplace_back(p, e > p && text[e - 1] == U'\r' ? e - 1 : e);
+    std::size_t e = p, length = 0;
+    while (e < text.size() && (length = line_end_length(text, e)) == 0) ++e;
+    paragraphs.emplace_back(p, e);
     if (e == text.size()) break;
-    p = e + 1;
+    p = e + length;
   }
   struct Paragraph {
     std::vector<std::vector<ShapedGlyph>> lines;
-    int missing = 0;
+    int missing = 0, controls = 0;
   };
   std::vector<Paragraph> laid(paragraphs.size());
   auto lay_out = [&](Shaper& sh, std::size_t k) {
     const auto [p, line_end] = paragraphs[k];
-    const int missing_before = sh.missing;
+    const int missing_before = sh.missing, controls_before = sh.controls;
     auto add_line = [&](std::size_t a, std::size_t b) { laid[k].lines.push_back(sh.shape(text, a, b, true)); };
     if (!o.width || line_end == p) {
       add_line(p, line_end);
@@ -318,6 +351,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
       }
     }
     laid[k].missing = sh.missing - missing_before;
+    laid[k].controls = sh.controls - controls_before;
   };
   if (o.jobs <= 1 || text.size() < kParallelTextChars || paragraphs.size() < 2) {
     for (std::size_t k = 0; k < paragraphs.size(); ++k) lay_out(shaper, k);
@@ -342,6 +376,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
   double box = o.width.value_or(0);
   for (Paragraph& para : laid) {
     layout.missing += para.missing;
+    layout.controls += para.controls;
     for (std::vector<ShapedGlyph>& line : para.lines) {
       layout.line_widths.push_back(advance_sum(line));
       if (!o.width) box = std::max(box, layout.line_widths.back());

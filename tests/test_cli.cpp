@@ -452,3 +452,20 @@ TEST_CASE("small refusals name the value: malformed --glyphs ranges, an empty --
   CHECK(run("render x --font-family '' -o /tmp/never.png").out.find("--font-family: the family name is empty") != std::string::npos);
   CHECK(run("glyph A -o /proc/version").out.find("cannot create a file in '/proc'") != std::string::npos);
 }
+
+TEST_CASE("render: trailing line ends keep their empty lines (a final one adds none), --tab-width, controls warned") {
+  test::TempDir tmp;
+  const std::string out = tmp.path("t.png"), text = tmp.path("t.txt");
+  auto render_text_file = [&](const std::string& contents, const std::string& options = "") {
+    write_text_file(text, contents);
+    return run("render --text-file " + text + options + " -o " + out);
+  };
+  CHECK(render_text_file("a\n\n\n\n").out.find("4 lines") != std::string::npos);
+  CHECK(render_text_file("a\n").out.find("1 line,") != std::string::npos);
+  CHECK(render_text_file("a\r\n\r\n").out.find("2 lines") != std::string::npos);
+  const Run tab = render_text_file("Name:\tAlice\nAge:\t42\n", " --tab-width 4");
+  CHECK(tab.status == 0);
+  CHECK(tab.out.find("2 lines") != std::string::npos);
+  CHECK(tab.out.find("warning") == std::string::npos);
+  CHECK(render_text_file("bell\a").out.find("1 control character not drawn") != std::string::npos);
+}

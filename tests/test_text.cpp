@@ -284,3 +284,28 @@ TEST_CASE("regression: a regional-indicator flag with --width no longer aborts i
   const TextLayout layout = layout_text(fonts, U"\U0001F1EF\U0001F1F5 \U0001F1E8\U0001F1ED", o);
   CHECK(layout.line_widths.size() == 2);
 }
+
+TEST_CASE("every character a user types: tabs to tab stops, Unicode's line ends, controls not drawn") {
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open_default());
+  TextOptions o;
+  o.size_px = 20;
+  fonts[0].set_pixel_size(o.size_px);
+  // Tab stops every 8 spaces from the line's start: "ab\tc" puts c on the first stop, "\tc" too.
+  const TextLayout tabbed = layout_text(fonts, U"ab\tc\n\tc", o);
+  REQUIRE(tabbed.line_widths.size() == 2);
+  const unsigned c = fonts[0].glyph_index(U'c');
+  std::vector<double> c_x;
+  for (const PlacedGlyph& g : tabbed.glyphs) {
+    CHECK(g.glyph != 0);  // no .notdef box for the tab
+    if (g.glyph == c) c_x.push_back(g.x);
+  }
+  REQUIRE(c_x.size() == 2);
+  CHECK(c_x[0] == doctest::Approx(c_x[1]));
+  CHECK(tabbed.line_widths[1] > 8 * 0.3 * o.size_px);  // at least eight spaces' width (DejaVu's is 0.32 em)
+  // CR LF, CR, VT, FF, NEL, U+2028 and U+2029 each end a line; BEL is not drawn, and counted.
+  const TextLayout lines = layout_text(fonts, U"a\r\nb\rc\vd\fe\u0085f\u2028g\u2029h\u0007i", o);
+  CHECK(lines.line_widths.size() == 8);
+  CHECK(lines.controls == 1);
+  for (const PlacedGlyph& g : lines.glyphs) CHECK(g.glyph != 0);
+}

@@ -39,6 +39,7 @@ struct TextOptions {
   std::optional<double> width;  // wrap lines to this many pixels
   Align align = Align::Left;
   double line_height = 1.0;     // factor of the font's line spacing
+  double tab_width = 8;         // tab stops every this many widths of the first font's space
   double margin[4] = {16, 16, 16, 16};  // top, right, bottom, left
   std::optional<std::pair<int, int>> canvas;
   int subpixel = 4;             // phases per pixel for glyph origins (1: whole pixels)
@@ -64,6 +65,7 @@ struct TextLayout {
   std::vector<double> line_x;       // where each line starts (after alignment)
   int width = 0, height = 0;        // canvas
   int missing = 0;                  // characters no font has (drawn as .notdef)
+  int controls = 0;                 // control characters (other than tabs and line ends), not drawn
   double line_spacing = 0;
 };
 
@@ -75,6 +77,11 @@ inline constexpr std::size_t kParallelTextChars = 4096;
 // Lays the text out in the Stream-Safe Text Format of UAX #15 (stream_safe below), so that a run of
 // combining marks cannot make HarfBuzz's shaping of one cluster take quadratic time.
 TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, const TextOptions& options);
+
+// Lines end, as Unicode says (UAX #14's mandatory breaks), at LF, CR LF, CR, VT, FF, NEL, U+2028 and
+// U+2029: the length of the line end at text[i], 0 for none. Tabs advance to tab stops; other control
+// characters are not drawn (TextLayout::controls counts them).
+std::size_t line_end_length(const std::u32string& text, std::size_t i);
 
 // UAX #15's Stream-Safe Text Format: a U+034F COMBINING GRAPHEME JOINER after every kMaxNonStarters
 // characters of non-zero combining class in a row (it is default-ignorable: nothing is drawn for it).

@@ -32,6 +32,7 @@ constexpr OptionSpec kOptions[] = {
     {"--width", "PX", "wrap lines to this width"},
     {"--align", "WHERE", "left (default), center or right"},
     {"--line-height", "K", "line spacing as a factor of the font's (default 1)"},
+    {"--tab-width", "N", "tab stops every N spaces' width (default 8)"},
     {"--margin", "M", "1 to 4 numbers, CSS order (top right bottom left), default 16"},
     {"--canvas", "WxH", "canvas size (default: the text's logical box plus the margins)"},
     {"--subpixel", "N", "sub-pixel phases per pixel for glyph origins (default 4; 1: whole pixels)"},
@@ -94,6 +95,7 @@ int run_render(std::span<const std::string> argv) {
   else if (align == "right") o.align = Align::Right;
   else if (align != "left") throw Error("--align: '" + align + "' is not one of left, center, right");
   o.line_height = number_option(args, "--line-height", 1, 0.01, 100);
+  o.tab_width = number_option(args, "--tab-width", 8, 0, 1000);
   if (const auto m = args.value("--margin")) {
     std::vector<double> v;
     std::istringstream in(*m);
@@ -140,7 +142,11 @@ int run_render(std::span<const std::string> argv) {
     std::fprintf(stderr, "glyphscan render: warning: %zu invalid UTF-8 sequence%s replaced by U+FFFD (the first at byte %zu)\n",
                  text.invalid_count, text.invalid_count == 1 ? "" : "s", text.first_invalid_offset);
   std::u32string chars = text.text;
-  while (!chars.empty() && (chars.back() == U'\n' || chars.back() == U'\r')) chars.pop_back();  // a final newline adds no line
+  // A final line end adds no line; the ones before it keep their empty lines.
+  if (chars.size() >= 2 && chars[chars.size() - 2] == U'\r' && chars.back() == U'\n')
+    chars.resize(chars.size() - 2);
+  else if (!chars.empty() && line_end_length(chars, chars.size() - 1))
+    chars.pop_back();
 
   // The fonts.
   std::vector<Font> fonts;
@@ -161,6 +167,9 @@ int run_render(std::span<const std::string> argv) {
   if (layout.missing)
     std::fprintf(stderr, "glyphscan render: warning: %d character%s in no font, drawn as .notdef\n", layout.missing,
                  layout.missing == 1 ? "" : "s");
+  if (layout.controls)
+    std::fprintf(stderr, "glyphscan render: warning: %d control character%s not drawn\n", layout.controls,
+                 layout.controls == 1 ? "" : "s");
   if (image.failed_glyphs)
     std::fprintf(stderr, "glyphscan render: warning: %zu glyph%s could not be drawn and became .notdef (%s)\n", image.failed_glyphs,
                  image.failed_glyphs == 1 ? "" : "s", image.first_failure.c_str());
