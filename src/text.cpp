@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <sstream>
@@ -117,6 +118,7 @@ struct Shaper {
   std::vector<hb_feature_t> features;
   int missing = 0;
   int controls = 0;      // control characters met (not drawn)
+  bool right_to_left = false;  // the base direction of the text shaped last
   double tab_px = -1;    // the tab stops' spacing, found at the first tab
 
   Shaper(std::vector<Font>& f, const TextOptions& o) : fonts(f), options(o), features(parse_features(o.features)) {
@@ -150,6 +152,7 @@ struct Shaper {
   std::vector<ShapedGlyph> shape(const std::u32string& text, std::size_t begin, std::size_t end, bool count_missing) {
     const std::size_t n = end - begin;
     std::vector<ShapedGlyph> out;
+    right_to_left = options.direction == "rtl";
     if (n == 0) return out;
     std::vector<FriBidiCharType> types(n);
     std::vector<FriBidiBracketType> brackets(n);
@@ -160,6 +163,7 @@ struct Shaper {
     FriBidiParType base = options.direction == "rtl" ? FRIBIDI_PAR_RTL : options.direction == "ltr" ? FRIBIDI_PAR_LTR : FRIBIDI_PAR_ON;
     if (!fribidi_get_par_embedding_levels_ex(types.data(), brackets.data(), static_cast<FriBidiStrIndex>(n), &base, levels.data()))
       std::fill(levels.begin(), levels.end(), 0);
+    right_to_left = base == FRIBIDI_PAR_RTL;
     std::vector<int> font_of(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       const char32_t c = text[begin + i];
@@ -316,13 +320,17 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
   }
   struct Paragraph {
     std::vector<std::vector<ShapedGlyph>> lines;
+    std::vector<bool> right_to_left;  // each line's base direction
     int missing = 0, controls = 0;
   };
   std::vector<Paragraph> laid(paragraphs.size());
   auto lay_out = [&](Shaper& sh, std::size_t k) {
     const auto [p, line_end] = paragraphs[k];
     const int missing_before = sh.missing, controls_before = sh.controls;
-    auto add_line = [&](std::size_t a, std::size_t b) { laid[k].lines.push_back(sh.shape(text, a, b, true)); };
+    auto add_line = [&](std::size_t a, std::size_t b) {
+      laid[k].lines.push_back(sh.shape(text, a, b, true));
+      laid[k].right_to_left.push_back(sh.right_to_left);
+    };
     if (!o.width || line_end == p) {
       add_line(p, line_end);
     } else {
@@ -373,14 +381,16 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
   TextLayout layout;
   layout.line_spacing = spacing;
   std::vector<std::vector<ShapedGlyph>> shaped;
+  std::vector<bool> right_to_left;
   double box = o.width.value_or(0);
   for (Paragraph& para : laid) {
     layout.missing += para.missing;
     layout.controls += para.controls;
-    for (std::vector<ShapedGlyph>& line : para.lines) {
-      layout.line_widths.push_back(advance_sum(line));
+    for (std::size_t l = 0; l < para.lines.size(); ++l) {
+      layout.line_widths.push_back(advance_sum(para.lines[l]));
       if (!o.width) box = std::max(box, layout.line_widths.back());
-      shaped.push_back(std::move(line));
+      shaped.push_back(std::move(para.lines[l]));
+      right_to_left.push_back(para.right_to_left[l]);
     }
   }
   const double left = o.margin[3], top = o.margin[0];
@@ -390,14 +400,23 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
     if (!o.width) box = layout.width - o.margin[1] - o.margin[3];
   } else {
     const double w = std::ceil(box + o.margin[1] + o.margin[3]), h = std::ceil(shaped.size() * spacing + o.margin[0] + o.margin[2]);
-    if (!(w <= static_cast<double>(kMaxCanvasPixels)) || !(h <= static_cast<double>(kMaxCanvasPixels))) check_canvas_size(kMaxCanvasPixels, 2);
+    if (!(w <= static_cast<double>(kMaxCanvasSide)) || !(h <= static_cast<double>(kMaxCanvasSide))) {
+      char size[64];
+      std::snprintf(size, sizeof size, "%.0fx%.0f", w, h);
+      throw Error(std::string("the text's canvas, ") + size + " px, is over the limit of " + std::to_string(kMaxCanvasSide) +
+                  " pixels per side (libpng's limit for a PNG)");
+    }
     layout.width = std::max(1, static_cast<int>(w));
     layout.height = std::max(1, static_cast<int>(h));
   }
   check_canvas_size(layout.width, layout.height);
   for (std::size_t l = 0; l < shaped.size(); ++l) {
     const double slack = box - layout.line_widths[l];
-    const double x0 = left + (o.align == Align::Left ? 0 : o.align == Align::Center ? slack / 2 : slack);
+    // Start and end follow the line's base direction: a right-to-left paragraph starts at the right.
+    Align align = o.align;
+    if (align == Align::Start) align = right_to_left[l] ? Align::Right : Align::Left;
+    if (align == Align::End) align = right_to_left[l] ? Align::Left : Align::Right;
+    const double x0 = left + (align == Align::Left ? 0 : align == Align::Center ? slack / 2 : slack);
     layout.line_x.push_back(x0);
     double x = x0;
     const double baseline = top + ascender + l * spacing;

@@ -309,3 +309,29 @@ TEST_CASE("every character a user types: tabs to tab stops, Unicode's line ends,
   CHECK(lines.controls == 1);
   for (const PlacedGlyph& g : lines.glyphs) CHECK(g.glyph != 0);
 }
+
+TEST_CASE("alignment: start and end follow each paragraph's direction; a right-to-left paragraph starts at the right") {
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open_default());
+  TextOptions o;
+  o.width = 400;
+  const std::u32string text = U"Hello\n\u05E9\u05DC\u05D5\u05DD";  // a Latin line, then a Hebrew one
+  const TextLayout start = layout_text(fonts, text, o);
+  REQUIRE(start.line_x.size() == 2);
+  CHECK(start.line_x[0] == doctest::Approx(o.margin[3]));  // left
+  CHECK(start.line_x[1] == doctest::Approx(o.margin[3] + 400 - start.line_widths[1]));  // right
+  o.align = Align::End;
+  const TextLayout end = layout_text(fonts, text, o);
+  CHECK(end.line_x[0] == doctest::Approx(o.margin[3] + 400 - end.line_widths[0]));
+  CHECK(end.line_x[1] == doctest::Approx(o.margin[3]));
+  o.align = Align::Left;
+  CHECK(layout_text(fonts, text, o).line_x[1] == doctest::Approx(o.margin[3]));
+}
+
+TEST_CASE("a text whose canvas would pass libpng's limit is refused naming its real size") {
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open_default());
+  TextOptions o;
+  o.size_px = 10000;
+  CHECK_THROWS_WITH_AS(layout_text(fonts, std::u32string(200, U'W'), o), doctest::Contains("px, is over the limit of 1000000 pixels per side"), Error);
+}

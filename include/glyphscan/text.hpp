@@ -20,7 +20,8 @@
 
 namespace glyphscan {
 
-enum class Align { Left, Center, Right };
+// Start and End: the side a line's base direction starts or ends on (left and right for left-to-right).
+enum class Align { Start, End, Left, Center, Right };
 enum class Blend { Linear, Srgb };
 enum class Engine { Ours, FreeType };
 
@@ -37,7 +38,7 @@ struct TextOptions {
   std::string direction;  // "ltr", "rtl", "ttb", "btt"; empty: from the text (bidi)
   std::string language;   // BCP 47; empty: HarfBuzz's default
   std::optional<double> width;  // wrap lines to this many pixels
-  Align align = Align::Left;
+  Align align = Align::Start;
   double line_height = 1.0;     // factor of the font's line spacing
   double tab_width = 8;         // tab stops every this many widths of the first font's space
   double margin[4] = {16, 16, 16, 16};  // top, right, bottom, left

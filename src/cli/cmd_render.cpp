@@ -30,7 +30,7 @@ constexpr OptionSpec kOptions[] = {
     {"--direction", "DIR", "ltr, rtl, ttb or btt (default: from the text)"},
     {"--language", "LANG", "BCP 47 language (default: HarfBuzz's)"},
     {"--width", "PX", "wrap lines to this width"},
-    {"--align", "WHERE", "left (default), center or right"},
+    {"--align", "WHERE", "start (default: left, or right for a right-to-left paragraph), end, left, center or right"},
     {"--line-height", "K", "line spacing as a factor of the font's (default 1)"},
     {"--tab-width", "N", "tab stops every N spaces' width (default 8)"},
     {"--margin", "M", "1 to 4 numbers, CSS order (top right bottom left), default 16"},
@@ -90,10 +90,12 @@ int run_render(std::span<const std::string> argv) {
   o.direction = args.value("--direction").value_or("");
   o.language = args.value("--language").value_or("");
   if (const auto w = args.value("--width")) o.width = parse_number("--width", *w, 1, kMaxCanvasPixels);
-  const std::string align = args.value("--align").value_or("left");
+  const std::string align = args.value("--align").value_or("start");
   if (align == "center") o.align = Align::Center;
   else if (align == "right") o.align = Align::Right;
-  else if (align != "left") throw Error("--align: '" + align + "' is not one of left, center, right");
+  else if (align == "left") o.align = Align::Left;
+  else if (align == "end") o.align = Align::End;
+  else if (align != "start") throw Error("--align: '" + align + "' is not one of start, end, left, center, right");
   o.line_height = number_option(args, "--line-height", 1, 0.01, 100);
   o.tab_width = number_option(args, "--tab-width", 8, 0, 1000);
   if (const auto m = args.value("--margin")) {
