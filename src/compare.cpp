@@ -85,6 +85,11 @@ Placement compare_placement(const FT_Outline& ft, int phase, int phases) {
   return place;
 }
 
+void render_truth(Renderer& renderer, Outline& outline, GrayImage& canvas) {
+  outline.overlap = Overlap::Present;
+  renderer.render(outline, Flattening{FlattenMode::Chords, kTruthTolerancePx}, canvas);
+}
+
 void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const CompareOptions& options,
                        GlyphRender& out) {
   thread_local Outline outline;
@@ -97,8 +102,7 @@ void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const
   freetype_render(font.library(), ft, place.origin, options.fill, out.freetype, options.freetype_overlap);
   if (options.truth) {
     out.truth.resize(place.width, place.height);
-    outline.overlap = Overlap::Present;
-    renderer.render(outline, Flattening{FlattenMode::Chords, kTruthTolerancePx}, out.truth);
+    render_truth(renderer, outline, out.truth);
   }
 }
 

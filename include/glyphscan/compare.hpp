@@ -12,6 +12,7 @@
 #include "glyphscan/font.hpp"
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/image.hpp"
+#include "glyphscan/raster.hpp"
 
 namespace glyphscan {
 
@@ -37,6 +38,9 @@ DiffStats diff_stats(const GrayImage& a, const GrayImage& b);
 // The exact reference of --truth: our filler's exact path (the area of the filled region, overlaps
 // included, whatever the classification says) on a flattening far finer than any pixel can show.
 inline constexpr double kTruthTolerancePx = 0.0002;
+// The exact reference of one outline (converted onto `canvas`'s placement): every pixel of the canvas.
+// It marks the outline Overlap::Present, so that the truth never rests on the classification.
+void render_truth(Renderer& renderer, Outline& outline, GrayImage& canvas);
 
 struct CompareOptions {
   std::vector<double> sizes = {8, 12, 16, 24, 32, 48, 64, 128};

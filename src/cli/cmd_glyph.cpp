@@ -78,12 +78,10 @@ int run_glyph(std::span<const std::string> argv) {
     convert_outline(ft, place, outline);
     if (fill) outline.fill_rule = *fill;
     Renderer renderer;
-    if (engine == "truth") {
-      outline.overlap = Overlap::Present;
-      renderer.render(outline, Flattening{FlattenMode::Chords, kTruthTolerancePx}, image);
-    } else {
+    if (engine == "truth")
+      render_truth(renderer, outline, image);
+    else
       renderer.render(outline, flattening, image);
-    }
   }
   if (scale > 1) image = scale_nearest(image, scale);
   if (args.flag("--invert")) image = inverted(image);
