@@ -6,10 +6,6 @@
 namespace glyphscan {
 namespace {
 
-bool boxes_overlap(const Rect& a, const Rect& b, double slack) {
-  return a.x0 <= b.x1 + slack && b.x0 <= a.x1 + slack && a.y0 <= b.y1 + slack && b.y0 <= a.y1 + slack;
-}
-
 struct Piece {
   Bezier curve;
   double t0, t1;
@@ -43,7 +39,7 @@ std::vector<Intersection> intersect_pieces(const Piece& first, const Piece& seco
     std::vector<std::pair<Piece, Piece>> next;
     for (auto& [a, b] : level) {
       if (--work < 0) break;
-      if (!boxes_overlap(control_box(a.curve), control_box(b.curve), slack)) continue;
+      if (!control_box(a.curve).meets(control_box(b.curve), slack)) continue;
       if ((a.t1 - a.t0 <= tolerance && b.t1 - b.t0 <= tolerance) || depth == kMaxIntersectionDepth) {
         const double t = (a.t0 + a.t1) / 2, u = (b.t0 + b.t1) / 2;
         hits.push_back({t, u, lerp(eval(a.curve, 0.5), eval(b.curve, 0.5), 0.5)});
@@ -83,9 +79,24 @@ bool turns_less_than_half(const Bezier& c) {
 
 }  // namespace
 
-std::vector<Intersection> intersect(const Bezier& a, const Bezier& b, double tolerance) {
+std::vector<Intersection> intersect_by_subdivision(const Bezier& a, const Bezier& b, double tolerance) {
   long work = kMaxIntersectionWork;
   return intersect_pieces({a, 0, 1}, {b, 0, 1}, tolerance, work);
+}
+
+std::vector<Intersection> intersect(const Bezier& a, const Bezier& b, double tolerance) {
+  // Two straight segments that are not parallel meet at most once, solved directly: most segments of a CJK
+  // glyph are lines, and subdividing down to the end point that neighbours share took most of lint's time.
+  if (a.degree() == 1 && b.degree() == 1) {
+    const Vec2 p = a.points[0], d = a.points[1] - p, q = b.points[0], e = b.points[1] - q;
+    const double denom = cross(d, e);
+    if (denom != 0) {
+      const double t = cross(q - p, e) / denom, u = cross(q - p, d) / denom;
+      if (t < 0 || t > 1 || u < 0 || u > 1) return {};
+      return {{t, u, lerp(p + d * t, q + e * u, 0.5)}};
+    }
+  }
+  return intersect_by_subdivision(a, b, tolerance);
 }
 
 std::vector<Intersection> self_intersections(const Bezier& c, double tolerance) {

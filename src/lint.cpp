@@ -57,6 +57,31 @@ int winding(const std::vector<Segment>& contour, Vec2 p) {
   return w;
 }
 
+// A contour's segments of non-zero length as curves with their control boxes, for the pair tests. Zero-length
+// segments (from duplicate points) would make true neighbours look apart. Two curves can meet only where their
+// boxes do, and most pairs of a big glyph are far apart: the box test spares intersect() (lint of a 29k-glyph CJK
+// font went from 33 s to a few).
+struct BoxedCurves {
+  std::vector<const Segment*> segments;
+  std::vector<Bezier> curves;
+  std::vector<Rect> boxes;
+  Rect box;
+};
+
+BoxedCurves boxed_curves(const ContourInfo& c) {
+  BoxedCurves b;
+  for (const Segment& seg : c.segments) {
+    bool degenerate = true;
+    for (int k = 1; k <= seg.degree(); ++k) degenerate &= seg.p[k] == seg.p[0];
+    if (degenerate) continue;
+    b.segments.push_back(&seg);
+    b.curves.push_back(bezier_of(seg));
+    b.boxes.push_back(control_box(b.curves.back()));
+    b.box.include(b.boxes.back());
+  }
+  return b;
+}
+
 // The raw point index nearest to a position on the contour, for reporting.
 int point_at(const ContourInfo& c, Vec2 at) {
   int best = -1;
@@ -81,6 +106,9 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
     r.issues.push_back({check, severity, glyph, contour, point, at, std::move(message)});
   };
   const double em = std::max(1, units_per_em);
+  std::vector<BoxedCurves> boxed;
+  if (on("self-intersection") || on("overlap"))
+    for (const ContourInfo& c : contours) boxed.push_back(boxed_curves(c));
 
   for (std::size_t ci = 0; ci < contours.size(); ++ci) {
     const ContourInfo& c = contours[ci];
@@ -162,29 +190,25 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       }
 
     if (on("self-intersection") && c.points.size() >= 3) {  // shorter ones are short-contour errors
-      // Zero-length segments (from duplicate points) would make true neighbours look apart.
-      std::vector<Segment> segs;
-      for (const Segment& seg : c.segments) {
-        bool degenerate = true;
-        for (int k = 1; k <= seg.degree(); ++k) degenerate &= seg.p[k] == seg.p[0];
-        if (!degenerate) segs.push_back(seg);
-      }
-      const std::size_t n = segs.size();
+      const BoxedCurves& b = boxed[ci];
+      const std::size_t n = b.curves.size();
       bool found = false;
       for (std::size_t i = 0; i < n && !found; ++i) {
-        const Bezier bi = bezier_of(segs[i]);
-        if (bi.degree() == 3)
-          for (const Intersection& x : self_intersections(bi)) {
+        if (b.curves[i].degree() == 3)
+          for (const Intersection& x : self_intersections(b.curves[i])) {
             report("self-intersection", "error", cn, point_at(c, x.point), x.point, "segment crosses itself at " + coords(x.point));
             found = true;
           }
         for (std::size_t k = i + 1; k < n && !found; ++k) {
+          if (!b.boxes[i].meets(b.boxes[k])) continue;
           const bool neighbours = k == i + 1 || (i == 0 && k == n - 1);
-          for (const Intersection& x : intersect(bi, bezier_of(segs[k]), 1e-7)) {
+          for (const Intersection& x : intersect(b.curves[i], b.curves[k], 1e-7)) {
             // Neighbours meet at their shared end points; only a crossing elsewhere counts.
             const double near = 1e-3 * em;
-            const bool at_shared = (distance(x.point, segs[i].end()) < near && distance(x.point, segs[k].start()) < near) ||
-                                   (distance(x.point, segs[i].start()) < near && distance(x.point, segs[k].end()) < near);
+            const Segment& si = *b.segments[i];
+            const Segment& sk = *b.segments[k];
+            const bool at_shared = (distance(x.point, si.end()) < near && distance(x.point, sk.start()) < near) ||
+                                   (distance(x.point, si.start()) < near && distance(x.point, sk.end()) < near);
             if (neighbours && at_shared) continue;
             report("self-intersection", "error", cn, point_at(c, x.point), x.point, "contour crosses itself at " + coords(x.point));
             found = true;
@@ -198,17 +222,19 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
   if (on("overlap"))
     for (std::size_t a = 0; a < contours.size(); ++a)
       for (std::size_t b = a + 1; b < contours.size(); ++b) {
+        const BoxedCurves &ca = boxed[a], &cb = boxed[b];
+        if (!ca.box.meets(cb.box)) continue;
         bool found = false;
-        for (const Segment& sa : contours[a].segments) {
-          for (const Segment& sb : contours[b].segments) {
-            const auto hits = intersect(bezier_of(sa), bezier_of(sb), 1e-7);
+        for (std::size_t i = 0; i < ca.curves.size() && !found; ++i) {
+          if (!ca.boxes[i].meets(cb.box)) continue;
+          for (std::size_t k = 0; k < cb.curves.size() && !found; ++k) {
+            if (!ca.boxes[i].meets(cb.boxes[k])) continue;
+            const auto hits = intersect(ca.curves[i], cb.curves[k], 1e-7);
             if (hits.empty()) continue;
             report("overlap", "warning", static_cast<int>(a), point_at(contours[a], hits[0].point), hits[0].point,
                    "contours " + std::to_string(a) + " and " + std::to_string(b) + " cross at " + coords(hits[0].point));
             found = true;
-            break;
           }
-          if (found) break;
         }
       }
 

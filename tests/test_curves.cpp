@@ -279,6 +279,26 @@ TEST_CASE("every reported intersection lies on both curves, and dense sampling f
   CHECK(total > 20);  // the random curves do cross often enough for this to mean something
 }
 
+TEST_CASE("two lines: the closed form agrees with the subdivision, shared end points and grid-aligned lines included") {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> coord(0, 6);  // a small grid: shared ends, touching and axis-aligned lines are common
+  int met = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    auto point = [&] { return Vec2{double(coord(rng)), double(coord(rng))}; };
+    const Bezier a{{point(), point()}}, b{{point(), point()}};
+    if (cross(a.points[1] - a.points[0], b.points[1] - b.points[0]) == 0) continue;  // parallel: both take the subdivision
+    const auto exact = intersect(a, b, 1e-7), reference = intersect_by_subdivision(a, b, 1e-7);
+    REQUIRE(exact.size() == reference.size());
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      CHECK(distance(exact[i].point, reference[i].point) < 1e-5);
+      CHECK(std::fabs(exact[i].t - reference[i].t) < 1e-5);
+      CHECK(std::fabs(exact[i].u - reference[i].u) < 1e-5);
+    }
+    met += !exact.empty();
+  }
+  CHECK(met > 500);
+}
+
 TEST_CASE("tangent and overlapping curves end with bounded work") {
   const Bezier a{{{0, 0}, {50, 100}, {100, 0}}};
   const auto same = intersect(a, a);  // overlapping everywhere

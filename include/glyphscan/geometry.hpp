@@ -55,6 +55,10 @@ struct Rect {
     include(Vec2{r.x0, r.y0});
     include(Vec2{r.x1, r.y1});
   }
+  // Whether the boxes share a point (touching counts), each grown by slack.
+  bool meets(const Rect& r, double slack = 0) const {
+    return x0 <= r.x1 + slack && r.x0 <= x1 + slack && y0 <= r.y1 + slack && r.y0 <= y1 + slack;
+  }
   bool contains(Vec2 p, double slack = 0) const {
     return p.x >= x0 - slack && p.x <= x1 + slack && p.y >= y0 - slack && p.y <= y1 + slack;
   }

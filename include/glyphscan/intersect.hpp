@@ -23,7 +23,10 @@ struct Intersection {
 };
 
 // Points where curve a meets curve b, sorted by t, duplicates within `tolerance` in t or u merged.
+// Two lines that are not parallel are solved in closed form; everything else is subdivided.
 std::vector<Intersection> intersect(const Bezier& a, const Bezier& b, double tolerance = 1e-9);
+// The subdivision alone: the reference twin of intersect's closed form.
+std::vector<Intersection> intersect_by_subdivision(const Bezier& a, const Bezier& b, double tolerance = 1e-9);
 // Where the curve crosses itself: pairs t < u with P(t) = P(u) (a cubic has at most one).
 std::vector<Intersection> self_intersections(const Bezier& c, double tolerance = 1e-9);
 // Where the infinite line through p0 and p1 meets the curve (u is the parameter along p0 -> p1).
