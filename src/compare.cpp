@@ -207,10 +207,15 @@ Rgba heat(int d) {
 
 }  // namespace
 
+std::pair<std::int64_t, std::int64_t> diff_triptych_size(int width, int height, int scale) {
+  return {3 * std::int64_t{width} * scale + 2 * kPanelGapPx, std::int64_t{height} * scale};
+}
+
 RgbaImage diff_triptych(const GrayImage& ours, const GrayImage& freetype, int scale) {
   if (ours.width() != freetype.width() || ours.height() != freetype.height()) throw Error("images differ in size");
   const int w = ours.width() * scale, h = ours.height() * scale;
-  RgbaImage out(3 * w + 2 * kPanelGapPx, h, kSheetBackground);
+  const auto [width, height] = diff_triptych_size(ours.width(), ours.height(), scale);
+  RgbaImage out(static_cast<int>(width), static_cast<int>(height), kSheetBackground);
   for (int panel = 0; panel < 3; ++panel) {
     const int x0 = panel * (w + kPanelGapPx);
     for (int y = 0; y < h; ++y)
@@ -232,19 +237,25 @@ RgbaImage diff_triptych(const GrayImage& ours, const GrayImage& freetype, int sc
 
 RgbaImage contact_sheet(const std::vector<RgbaImage>& tiles, int columns) {
   if (tiles.empty()) return RgbaImage(1, 1, kSheetBackground);
+  const std::size_t count = std::min(tiles.size(), std::size_t{kSheetTiles});
+  // Each tile's whole shrink factor to fit a cell (nearest pixel: the pictures are already enlarged).
+  std::vector<int> shrink(count);
   int cw = 0, ch = 0;
-  for (const RgbaImage& t : tiles) {
-    cw = std::max(cw, t.width());
-    ch = std::max(ch, t.height());
+  for (std::size_t i = 0; i < count; ++i) {
+    const RgbaImage& t = tiles[i];
+    shrink[i] = std::max((t.width() + kSheetCellWidth - 1) / kSheetCellWidth, (t.height() + kSheetCellHeight - 1) / kSheetCellHeight);
+    cw = std::max(cw, t.width() / shrink[i]);
+    ch = std::max(ch, t.height() / shrink[i]);
   }
-  columns = std::clamp(columns, 1, static_cast<int>(tiles.size()));
-  const int rows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
+  columns = std::clamp(columns, 1, static_cast<int>(count));
+  const int rows = (static_cast<int>(count) + columns - 1) / columns;
   const int gap = 2 * kPanelGapPx;
   RgbaImage sheet(columns * (cw + gap) + gap, rows * (ch + gap) + gap, kSheetBackground);
-  for (std::size_t i = 0; i < tiles.size(); ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     const int x0 = gap + static_cast<int>(i % columns) * (cw + gap), y0 = gap + static_cast<int>(i / columns) * (ch + gap);
-    for (int y = 0; y < tiles[i].height(); ++y)
-      for (int x = 0; x < tiles[i].width(); ++x) sheet.at(x0 + x, y0 + y) = tiles[i].at(x, y);
+    const int f = shrink[i];
+    for (int y = 0; y < tiles[i].height() / f; ++y)
+      for (int x = 0; x < tiles[i].width() / f; ++x) sheet.at(x0 + x, y0 + y) = tiles[i].at(x * f, y * f);
   }
   return sheet;
 }

@@ -43,7 +43,7 @@ std::vector<Vec2> circle_polygon(Vec2 c, double r) {
   std::vector<Vec2> p;
   for (int i = 0; i < n; ++i) {
     const double a = 2 * std::numbers::pi * i / n;
-    p.push_back({c.x + r * std::cos(a), c.y - r * std::sin(a)});
+    p.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});  // the way the capsules turn, for paint_union
   }
   return p;
 }
@@ -158,27 +158,12 @@ namespace {
 // Paints coverage masks onto the image: straight-alpha source-over in sRGB values.
 class Painter {
  public:
-  Painter(RgbaImage& image) : image_(image), mask_(image.width(), image.height()), piece_(image.width(), image.height()) {}
+  Painter(RgbaImage& image) : image_(image), mask_(image.width(), image.height()) {}
 
-  // The union of the polygons (each filled alone, coverage combined by max), painted once in `color`:
-  // overlapping pieces of one stroke do not darken each other.
-  void paint_union(const Polygons& pieces, Rgba color) {
-    Rect box;
-    for (std::size_t i = 0; i < pieces.count(); ++i) {
-      Polygons one;
-      const auto poly = pieces.polygon(i);
-      one.points.assign(poly.begin(), poly.end());
-      one.ends.push_back(static_cast<std::uint32_t>(one.points.size()));
-      const Rect b = bounds_of(one.points);
-      box.include(b);
-      raster_.fill(one, FillRule::NonZero, piece_);
-      for_box(b, [&](int x, int y) {
-        mask_.at(x, y) = std::max(mask_.at(x, y), piece_.at(x, y));
-        piece_.at(x, y) = 0;
-      });
-    }
-    composite(box, color);
-  }
+  // The union of the polygons, painted once in `color`: overlapping pieces of one stroke do not darken each
+  // other. The filler's coverage is the exact area of the non-zero union (all pieces turn the same way), in
+  // time that grows with the edges, not with the pieces' boxes (3000 long diagonal strokes took minutes).
+  void paint_union(const Polygons& pieces, Rgba color) { paint_fill(pieces, FillRule::NonZero, color); }
 
   void paint_fill(const Polygons& polys, FillRule rule, Rgba color) {
     raster_.fill(polys, rule, mask_);
@@ -211,7 +196,7 @@ class Painter {
   }
 
   RgbaImage& image_;
-  GrayImage mask_, piece_;
+  GrayImage mask_;
   Rasterizer raster_;
 };
 

@@ -44,8 +44,8 @@ namespace {
 
 // The temporaries of the writes under way, for the signal handler: fixed slots of fixed buffers, so that
 // the handler reads nothing that is being allocated or freed. A slot is in use while `busy` is set.
-constexpr int kTemporarySlots = 16;
-constexpr std::size_t kTemporaryPathMax = 4096;
+constexpr int kTemporarySlots = 1024;  // an OutputBatch holds up to a few hundred (compare's pictures)
+constexpr std::size_t kTemporaryPathMax = 1024;
 struct TemporarySlot {
   std::atomic<bool> busy{false};
   char path[kTemporaryPathMax];
@@ -100,6 +100,56 @@ void refuse_overwriting_inputs(const std::string& output, const std::vector<std:
 static std::string parent_dir(const std::string& path) {
   const auto parent = std::filesystem::path(path).parent_path();
   return parent.empty() ? std::string(".") : parent.string();
+}
+
+static bool is_directory(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+void check_output_path(const std::string& path, bool directory) {
+  if (path.empty()) throw Error("output file name is empty");
+  if (path == "-") return;
+  if (directory) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) throw Error("'" + path + "' is not a directory");
+    if (is_directory(path)) return;
+  } else if (is_directory(path)) {
+    throw Error("output '" + path + "' is a directory");
+  }
+  const std::string dir = parent_dir(path);
+  if (!is_directory(dir)) throw Error("cannot write '" + path + "': directory '" + dir + "' does not exist");
+}
+
+namespace {
+thread_local OutputBatch* t_batch = nullptr;
+}
+
+OutputBatch::OutputBatch() : outer_(t_batch) { t_batch = this; }
+
+OutputBatch::~OutputBatch() {
+  t_batch = outer_;
+  for (const Pending& p : pending_) {
+    ::unlink(p.temporary.c_str());
+    release_temporary(p.slot);
+  }
+}
+
+void OutputBatch::commit() {
+  t_batch = outer_;
+  std::vector<std::string> written;
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    const Pending& p = pending_[i];
+    if (std::rename(p.temporary.c_str(), p.target.c_str()) != 0) {
+      std::string message = "cannot write '" + p.target + "': " + std::strerror(errno);
+      if (!written.empty()) message += "; written before it: " + std::to_string(written.size()) + " file" + (written.size() == 1 ? "" : "s") + " ('" + written.front() + "' first)";
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(i));
+      throw Error(message);  // the destructor removes the temporaries not renamed
+    }
+    release_temporary(p.slot);
+    written.push_back(p.target);
+  }
+  pending_.clear();
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
@@ -169,6 +219,10 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     mode = 0666 & ~mask;
   }
   ::chmod(tmp.c_str(), mode);
+  if (t_batch) {
+    t_batch->pending_.push_back({tmp, path, slot});
+    return;
+  }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(std::strerror(errno));
   release_temporary(slot);
 }

@@ -469,3 +469,43 @@ TEST_CASE("render: trailing line ends keep their empty lines (a final one adds n
   CHECK(tab.out.find("warning") == std::string::npos);
   CHECK(render_text_file("bell\a").out.find("1 control character not drawn") != std::string::npos);
 }
+
+TEST_CASE("an output that cannot be written where it is asked for is refused before any work") {
+  test::TempDir tmp;
+  write_text_file(tmp.path("file"), "x");
+  for (const std::string& cmd : {std::string("lint --json /nonexistent-dir/l.json"), std::string("compare --json /nonexistent-dir/r.json"),
+                                 "compare --diff-dir " + tmp.path("file"), std::string("compare --diff-dir /nonexistent-dir/d"),
+                                 "glyph A -o " + tmp.path(""), std::string("render x -o /nonexistent-dir/x.png")}) {
+    CAPTURE(cmd);
+    const Run r = run(cmd);
+    CHECK(r.status == 2);
+    CHECK(lines(r.out) == 1);  // the refusal alone: no report was printed before it
+  }
+  CHECK(tmp.entries() == 1);
+}
+
+TEST_CASE("the drawing of a CFF glyph whose coordinates accumulate past 16 bits finishes (3000 crossing strokes)") {
+  test::TempDir tmp;
+  const std::string font = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/cff-coordinates-accumulate.otf";
+  const auto start = std::chrono::steady_clock::now();
+  const Run r = run("inspect A --font " + font + " --show outline,polyline -o " + tmp.path("i.png"));
+  CHECK(r.status == 0);
+  CHECK(std::filesystem::exists(tmp.path("i.png")));
+  // Minutes before the strokes were filled as one union; about 2 s now, 60 s leaves room for the sanitizers.
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(60));
+}
+
+TEST_CASE("compare --diff-dir with a huge glyph: the contact sheet shrinks its tiles, and --json and the pictures land together") {
+  test::TempDir tmp;
+  const std::string font = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/cff-coordinates-accumulate.otf";
+  const Run r = run("compare --font " + font + " --sizes 8,64 --worst 3 --diff-dir " + tmp.path("d") + " --json " + tmp.path("r.json"));
+  CHECK(r.status == 0);
+  CHECK(std::filesystem::exists(tmp.path("r.json")));
+  CHECK(std::filesystem::exists(tmp.path("d/contact-sheet.png")));
+  int pictures = 0;
+  for (const auto& e : std::filesystem::directory_iterator(tmp.path("d"))) {
+    CHECK(e.path().string().find(".tmp-") == std::string::npos);
+    ++pictures;
+  }
+  CHECK(pictures == 4);
+}

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <csignal>
+#include <filesystem>
 #include <cstring>
 #include <random>
 #include <sys/wait.h>
@@ -13,6 +14,8 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/inspect.hpp"
+#include "glyphscan/lint.hpp"
 #include "glyphscan/raster.hpp"
 #include "glyphscan/text.hpp"
 #include "glyphscan/utf8.hpp"
@@ -82,6 +85,29 @@ TEST_CASE("truncated and random-byte font files give errors, not crashes") {
     for (int k = 0; k < 200; ++k) damaged[400 + rng() % (damaged.size() - 400)] = static_cast<std::uint8_t>(rng());
     try_font(damaged);
   }
+}
+
+TEST_CASE("every hostile seed font (tests/fuzz/make-hostile-fonts.py) opens or is refused, and its glyphs render, inspect and lint") {
+  int fonts = 0, opened = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font")) {
+    const std::string path = entry.path().string();
+    CAPTURE(path);
+    ++fonts;
+    const Bytes bytes = read_file(path, "font");
+    if (!try_font(bytes)) continue;
+    ++opened;
+    Font f = Font::from_memory(std::make_shared<const Bytes>(bytes), path);
+    for (unsigned g = 0; g < std::min(8u, static_cast<unsigned>(f.num_glyphs())); ++g) {
+      try {
+        (void)lint_glyph(f, g, {});
+        const GlyphInfo info = inspect_glyph(f, g, 20, Hinting::None, kDefaultTolerancePx);
+        (void)inspect_json(info);
+      } catch (const Error&) {
+      }
+    }
+  }
+  CHECK(fonts >= 14);
+  CHECK(opened >= 8);  // most are valid enough to open: the hostility is inside
 }
 
 TEST_CASE("a font with one corrupt glyph: the others still render, the bad one is reported") {
@@ -240,4 +266,38 @@ TEST_CASE("a signal in the middle of a write removes the temporary and keeps the
     const Bytes kept = read_file(target, "target");
     CHECK(std::string(kept.begin(), kept.end()) == "the old contents");
   }
+}
+
+TEST_CASE("an OutputBatch writes all of its files or none, and says what was kept when a rename fails") {
+  test::TempDir tmp;
+  write_text_file(tmp.path("a.json"), "old");
+  {
+    OutputBatch batch;
+    write_text_file(tmp.path("a.json"), "new");
+    write_text_file(tmp.path("b.json"), "b");
+    CHECK(tmp.entries() == 3);  // a.json as it was, and two temporaries
+    CHECK(read_file(tmp.path("a.json"), "json") == Bytes{'o', 'l', 'd'});
+    CHECK_THROWS_AS(write_file_atomically(tmp.path("c.json"), [](std::FILE*) { throw Error("failed on the way"); }), Error);
+  }  // no commit: the error ends the batch
+  CHECK(tmp.entries() == 1);
+  CHECK(read_file(tmp.path("a.json"), "json") == Bytes{'o', 'l', 'd'});
+  {
+    OutputBatch batch;
+    write_text_file(tmp.path("a.json"), "new");
+    std::filesystem::create_directory(tmp.path("sub"));
+    write_text_file(tmp.path("sub/b.json"), "b");
+    write_text_file(tmp.path("c.json"), "c");
+    for (const auto& e : std::filesystem::directory_iterator(tmp.path("sub"))) std::filesystem::rename(e.path(), tmp.path("moved"));
+    std::filesystem::remove(tmp.path("sub"));  // the second file's directory is gone before the commit
+    CHECK_THROWS_WITH_AS(batch.commit(), doctest::Contains("written before it: 1 file"), Error);
+    std::filesystem::remove(tmp.path("moved"));
+  }
+  CHECK(read_file(tmp.path("a.json"), "json") == Bytes{'n', 'e', 'w'});
+  CHECK(tmp.entries() == 1);  // c.json's temporary is removed
+  {
+    OutputBatch batch;
+    write_text_file(tmp.path("d.json"), "d");
+    batch.commit();
+  }
+  CHECK(read_file(tmp.path("d.json"), "json") == Bytes{'d'});
 }

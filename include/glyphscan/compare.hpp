@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "glyphscan/flatten.hpp"
@@ -108,7 +109,12 @@ CompareReport compare_font(const Font& font, const CompareOptions& options,
 // Pictures: ours | FreeType | signed difference (red where ours has more ink, blue where FreeType has),
 // enlarged `scale` times, with a pixel grid from scale 6 up.
 RgbaImage diff_triptych(const GrayImage& ours, const GrayImage& freetype, int scale);
-// Tiles in rows of `columns`, each cell as large as the largest tile, on a light background.
+// The size of that picture for a glyph canvas of width x height, known before anything is rendered.
+std::pair<std::int64_t, std::int64_t> diff_triptych_size(int width, int height, int scale);
+// The first kSheetTiles tiles in rows of `columns`, each cell as large as the largest tile but at most
+// kSheetCell (larger tiles are shrunk by a whole factor), on a light background.
+inline constexpr int kSheetTiles = 100;
+inline constexpr int kSheetCellWidth = 3 * 240 + 12, kSheetCellHeight = 240;
 RgbaImage contact_sheet(const std::vector<RgbaImage>& tiles, int columns);
 
 }  // namespace glyphscan

@@ -20,9 +20,36 @@ inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{1} << 30;  /
 // `what` names the kind of file in messages ("font", "text").
 std::vector<std::uint8_t> read_file(const std::string& path, const char* what);
 
-// An existing target keeps its permission bits.
+// An existing target keeps its permission bits. Inside an OutputBatch, the rename waits for its commit().
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& write);
 void write_text_file(const std::string& path, const std::string& text);
+
+// All or nothing for a command with several outputs: while a batch is alive on this thread, each write
+// leaves its finished temporary beside its target, and commit() renames them all into place. A batch that
+// ends without commit() (an error on the way) removes its temporaries, so every target stays as it was.
+// Writes to devices and pipes cannot wait and go through at once, as outside a batch.
+class OutputBatch {
+ public:
+  OutputBatch();
+  ~OutputBatch();
+  OutputBatch(const OutputBatch&) = delete;
+  OutputBatch& operator=(const OutputBatch&) = delete;
+  void commit();
+
+ private:
+  friend void write_file_atomically(const std::string&, const std::function<void(std::FILE*)>&);
+  struct Pending {
+    std::string temporary, target;
+    int slot;
+  };
+  std::vector<Pending> pending_;
+  OutputBatch* outer_;
+};
+
+// Throws Error before any work when an output cannot be written where it is asked for: its directory is
+// missing, or the path is a directory. With `directory`, the path is a folder of outputs: it exists as a
+// directory or its parent does.
+void check_output_path(const std::string& path, bool directory = false);
 
 // Throws Error when `output` is one of `inputs`: the same file by device and inode, so that symbolic and
 // hard links to an input count too. For commands to call before any work.

@@ -93,11 +93,16 @@ Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
 std::optional<Args> parse_command(std::span<const std::string> argv, const CommandSpec& spec) {
   Args args = parse_args(argv, spec);
   if (!args.help) {
-    // No output may be an input, whatever the command: checked before any work.
+    // No output may be an input, and each must be writable where it is asked for, whatever the command:
+    // checked before any work.
     std::vector<std::string> inputs = args.values("--font");
     for (const std::string& t : args.values("--text-file")) inputs.push_back(t);
     for (const char* output : {"--output", "--json"})
-      for (const std::string& path : args.values(output)) refuse_overwriting_inputs(path, inputs);
+      for (const std::string& path : args.values(output)) {
+        check_output_path(path);
+        refuse_overwriting_inputs(path, inputs);
+      }
+    for (const std::string& dir : args.values("--diff-dir")) check_output_path(dir, true);
     return args;
   }
   std::fputs(help_text(spec).c_str(), stdout);

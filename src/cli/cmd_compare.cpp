@@ -27,7 +27,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--truth", nullptr, "also measure both engines against the exact coverage"},
     {"--jobs", "N", "threads (default: all cores)"},
-    {"--worst", "N", "list (and draw) the N worst glyphs (default 10)"},
+    {"--worst", "N", "list (and draw) the N worst glyphs (default 10, at most 1000; the contact sheet shows the first 100)"},
     {"--json", "FILE", "write the whole report as JSON"},
     {"--diff-dir", "DIR", "write ours | FreeType | difference pictures of the worst glyphs, and a contact sheet"},
     {"--max-diff", "N", "exit 1 when a glyph's max difference exceeds N levels"},
@@ -159,9 +159,11 @@ void write_pictures(const std::string& dir, Font& font, const CompareOptions& o,
     font.set_pixel_size(g->px);
     FT_Outline& ft = font.load_outline(g->glyph, o.hinting);
     const Placement place = compare_placement(ft, g->worst_phase, o.phases);
-    render_glyph_both(font, ft, place, o, r);
     constexpr int kTargetPx = 240, kMaxScale = 24;
     const int scale = std::clamp(kTargetPx / std::max(place.width, place.height), 1, kMaxScale);
+    const auto [width, height] = diff_triptych_size(place.width, place.height, scale);
+    check_canvas_size(width, height);  // before the glyph is rendered again
+    render_glyph_both(font, ft, place, o, r);
     RgbaImage picture = diff_triptych(r.ours, r.freetype, scale);
     char name[96];
     std::snprintf(name, sizeof name, "worst-%02d-glyph-%u-%gpx.png", ++rank, g->glyph, g->px);
@@ -177,6 +179,8 @@ void write_pictures(const std::string& dir, Font& font, const CompareOptions& o,
 bool compare_instance(Font& font, const CompareOptions& o, const Args& args, JsonWriter& json,
                       const std::optional<std::string>& diff_dir, bool thresholds, long max_diff, double mean_diff, int worst_n);
 
+constexpr int kMaxWorst = 1000;  // pictures that one command writes, all or none
+
 int run_compare(std::span<const std::string> argv) {
   const std::optional<Args> parsed = parse_command(argv, kSpec);
   if (!parsed) return 0;
@@ -191,7 +195,7 @@ int run_compare(std::span<const std::string> argv) {
   o.freetype_overlap = freetype_overlap_option(args);
   o.truth = args.flag("--truth");
   o.jobs = jobs_option(args);
-  const int worst_n = static_cast<int>(integer_option(args, "--worst", 10, 0, 100000));
+  const int worst_n = static_cast<int>(integer_option(args, "--worst", 10, 0, kMaxWorst));
   // Thresholds; a glyph fails when it exceeds either (255 and above: never).
   const bool thresholds = args.value("--max-diff") || args.value("--mean-diff");
   const long max_diff = integer_option(args, "--max-diff", 255, 0, 255);
@@ -200,11 +204,13 @@ int run_compare(std::span<const std::string> argv) {
   Font font = open_font_option(args);
   o.glyphs = parse_glyphs(args.value("--glyphs").value_or("all"), font);
   const bool several = args.value("--instances").has_value();
+  OutputBatch outputs;  // the JSON and the pictures: all of them or none
   const bool failed = run_instances(args, font, [&](std::size_t k, JsonWriter& json) {
     std::optional<std::string> diff_dir = args.value("--diff-dir");
     if (diff_dir && several) diff_dir = (std::filesystem::path(*diff_dir) / ("instance-" + std::to_string(k + 1))).string();
     return compare_instance(font, o, args, json, diff_dir, thresholds, max_diff, mean_diff, worst_n);
   });
+  outputs.commit();
   return failed ? 1 : 0;
 }
 
