@@ -14,7 +14,7 @@
 
 namespace glyphscan {
 
-std::vector<std::uint8_t> read_file(const std::string& path, const char* what) {
+std::vector<std::uint8_t> read_file(const std::string& path, const char* what, std::uintmax_t max_bytes) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) throw Error(std::string(what) + " file '" + path + "' does not exist");
@@ -27,10 +27,9 @@ std::vector<std::uint8_t> read_file(const std::string& path, const char* what) {
   for (;;) {
     const std::size_t n = std::fread(chunk, 1, sizeof chunk, f);
     bytes.insert(bytes.end(), chunk, chunk + n);
-    if (bytes.size() > kMaxInputFileBytes) {
+    if (bytes.size() > max_bytes) {
       std::fclose(f);
-      throw Error(std::string(what) + " file '" + path + "' is over the limit of " +
-                  std::to_string(kMaxInputFileBytes) + " bytes");
+      throw Error(std::string(what) + " file '" + path + "' is over the limit of " + std::to_string(max_bytes) + " bytes");
     }
     if (n < sizeof chunk) break;
   }

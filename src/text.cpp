@@ -7,6 +7,7 @@
 #include <linebreak.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -297,7 +298,25 @@ std::u32string stream_safe(const std::u32string& text) {
   return out;
 }
 
+// The text's canvas for `lines` lines, the widest `widest` px, refused when it cannot be a PNG. With
+// `at_least`, more lines are still to come and the message says so.
+std::pair<double, double> text_canvas(const TextOptions& o, double spacing, std::size_t lines, double widest, bool at_least) {
+  const double w = std::ceil(o.width.value_or(widest) + o.margin[1] + o.margin[3]);
+  const double h = std::ceil(static_cast<double>(lines) * spacing + o.margin[0] + o.margin[2]);
+  char size[64];
+  std::snprintf(size, sizeof size, "%s%.0fx%.0f", at_least ? "at least " : "", w, h);
+  if (!(w <= static_cast<double>(kMaxCanvasSide)) || !(h <= static_cast<double>(kMaxCanvasSide)))
+    throw Error(std::string("the text's canvas, ") + size + " px, is over the limit of " + std::to_string(kMaxCanvasSide) +
+                " pixels per side (libpng's limit for a PNG)");
+  if (!(w * h <= static_cast<double>(kMaxCanvasPixels)))
+    throw Error(std::string("the text's canvas, ") + size + " px, is over the pixel budget of " + std::to_string(kMaxCanvasPixels) + " pixels");
+  return {w, h};
+}
+
 TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, const TextOptions& o) {
+  if (input.size() > kMaxTextChars)
+    throw Error("text has " + std::to_string(input.size()) + " characters, over the limit of " + std::to_string(kMaxTextChars) +
+                " (kMaxTextChars)");
   const std::u32string text = stream_safe(input);
   if (!(o.size_px >= kMinPixelSize && o.size_px <= kMaxPixelSize))
     throw Error("text size " + std::to_string(o.size_px) + " px is out of range");
@@ -314,10 +333,18 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
   for (std::size_t p = 0;;) {
     std::size_t e = p, length = 0;
     while (e < text.size() && (length = line_end_length(text, e)) == 0) ++e;
+    if (e - p > kMaxParagraphChars)
+      throw Error("paragraph " + std::to_string(paragraphs.size() + 1) + " (from character " + std::to_string(p + 1) + ") has " +
+                  std::to_string(e - p) + " characters, over the limit of " + std::to_string(kMaxParagraphChars) +
+                  " (kMaxParagraphChars; a line end starts a new paragraph)");
     paragraphs.emplace_back(p, e);
     if (e == text.size()) break;
     p = e + length;
   }
+  // Lines laid out so far, from any thread, and the widest: the canvas is refused as soon as they overflow it.
+  std::atomic<std::size_t> lines_so_far{0}, paragraphs_begun{0};
+  std::atomic<double> widest_so_far{0};
+  if (!o.canvas) text_canvas(o, spacing, paragraphs.size(), 0, paragraphs.size() > 1);
   struct Paragraph {
     std::vector<std::vector<ShapedGlyph>> lines;
     std::vector<bool> right_to_left;  // each line's base direction
@@ -330,6 +357,15 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
     auto add_line = [&](std::size_t a, std::size_t b) {
       laid[k].lines.push_back(sh.shape(text, a, b, true));
       laid[k].right_to_left.push_back(sh.right_to_left);
+      if (o.canvas) return;  // a canvas of the user's: the text is cut to it
+      const double width = advance_sum(laid[k].lines.back());
+      double widest = widest_so_far.load();
+      while (width > widest && !widest_so_far.compare_exchange_weak(widest, width)) {
+      }
+      // Each paragraph has at least one line: the ones not begun yet count too.
+      const std::size_t begun = laid[k].lines.size() == 1 ? paragraphs_begun.fetch_add(1) + 1 : paragraphs_begun.load();
+      const std::size_t lines = lines_so_far.fetch_add(1) + 1;
+      text_canvas(o, spacing, lines + (paragraphs.size() - std::min(begun, paragraphs.size())), std::max(width, widest), true);
     };
     if (!o.width || line_end == p) {
       add_line(p, line_end);
@@ -399,13 +435,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
     layout.height = o.canvas->second;
     if (!o.width) box = layout.width - o.margin[1] - o.margin[3];
   } else {
-    const double w = std::ceil(box + o.margin[1] + o.margin[3]), h = std::ceil(shaped.size() * spacing + o.margin[0] + o.margin[2]);
-    if (!(w <= static_cast<double>(kMaxCanvasSide)) || !(h <= static_cast<double>(kMaxCanvasSide))) {
-      char size[64];
-      std::snprintf(size, sizeof size, "%.0fx%.0f", w, h);
-      throw Error(std::string("the text's canvas, ") + size + " px, is over the limit of " + std::to_string(kMaxCanvasSide) +
-                  " pixels per side (libpng's limit for a PNG)");
-    }
+    const auto [w, h] = text_canvas(o, spacing, shaped.size(), box, false);
     layout.width = std::max(1, static_cast<int>(w));
     layout.height = std::max(1, static_cast<int>(h));
   }
@@ -424,6 +454,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
       layout.glyphs.push_back({g.font, g.glyph, x + g.x_offset, baseline - g.y_offset, g.cluster});
       x += g.advance;
     }
+    std::vector<ShapedGlyph>().swap(shaped[l]);  // placed: its memory goes back before the next line's is needed
   }
   return layout;
 }

@@ -2,6 +2,7 @@
 // rendered text with the same layout rasterized by FreeType.
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "glyphscan/compare.hpp"
@@ -334,4 +335,25 @@ TEST_CASE("a text whose canvas would pass libpng's limit is refused naming its r
   TextOptions o;
   o.size_px = 10000;
   CHECK_THROWS_WITH_AS(layout_text(fonts, std::u32string(200, U'W'), o), doctest::Contains("px, is over the limit of 1000000 pixels per side"), Error);
+}
+
+TEST_CASE("a text too large for a PNG is refused before it is shaped, or as soon as its lines overflow the canvas") {
+  std::vector<Font> fonts = bundled();
+  TextOptions o;
+  o.size_px = 40;
+  auto refused = [&](const std::u32string& text, const char* says) {
+    CHECK_THROWS_WITH_AS(layout_text(fonts, text, o), doctest::Contains(says), Error);
+  };
+  refused(std::u32string(kMaxTextChars + 1, U'a'), "over the limit of 8388608 (kMaxTextChars)");
+  refused(U"ab\n" + std::u32string(kMaxParagraphChars + 1, U'a'), "paragraph 2 (from character 4) has 1048577 characters");
+  // Line ends alone overflow the canvas's height: refused from their count, before any shaping.
+  refused(std::u32string(30000, U'\n'), "the text's canvas, at least 32x");
+  // A wrapped paragraph: refused at the first line past the limit ("at least"), not after the whole text.
+  o.width = 800;
+  std::u32string words;
+  while (words.size() < kMaxParagraphChars - 16) words += U"glyph scan ";
+  refused(words, "the text's canvas, at least 832x");
+  // Without a wrap, one line wider than the limit is refused with the width it has so far.
+  o.width.reset();
+  refused(words.substr(0, 50000) + U"\n" + words.substr(0, 10), "the text's canvas, at least");
 }

@@ -16,9 +16,9 @@ namespace glyphscan {
 
 inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{1} << 30;  // 1 GiB
 
-// The whole file; throws Error naming `path` when it is missing, a directory, unreadable or too large.
-// `what` names the kind of file in messages ("font", "text").
-std::vector<std::uint8_t> read_file(const std::string& path, const char* what);
+// The whole file; throws Error naming `path` when it is missing, a directory, unreadable or over
+// `max_bytes`. `what` names the kind of file in messages ("font", "text").
+std::vector<std::uint8_t> read_file(const std::string& path, const char* what, std::uintmax_t max_bytes = kMaxInputFileBytes);
 
 // An existing target keeps its permission bits. Inside an OutputBatch, the rename waits for its commit().
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& write);

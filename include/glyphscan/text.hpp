@@ -74,6 +74,15 @@ struct TextLayout {
 // clones of the fonts); below it a thread's own font faces cost more than they save.
 inline constexpr std::size_t kParallelTextChars = 4096;
 
+// Bounds on a text, refused with an Error before any shaping: the characters in all and in one paragraph
+// (the text between two line ends, which HarfBuzz shapes as one buffer). Memory for a layout is about
+// 100 bytes per character at most (README: limits). The canvas is refused as soon as the lines laid out so
+// far cannot fit kMaxCanvasSide per side and kMaxCanvasPixels in all, so a text far too large for a PNG
+// costs only the part that fits; the line ends alone are counted before any shaping.
+inline constexpr std::size_t kMaxTextChars = std::size_t{1} << 23;       // 8,388,608
+inline constexpr std::size_t kMaxParagraphChars = std::size_t{1} << 20;  // 1,048,576
+inline constexpr std::size_t kMaxTextBytes = 4 * kMaxTextChars;          // UTF-8 input: 4 bytes a character at most
+
 // Shapes and lays out `text` with the fonts (the first one that has a character draws it).
 // Lays the text out in the Stream-Safe Text Format of UAX #15 (stream_safe below), so that a run of
 // combining marks cannot make HarfBuzz's shaping of one cluster take quadratic time.

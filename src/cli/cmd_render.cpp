@@ -63,7 +63,7 @@ std::string read_stdin() {
     const ssize_t n = ::read(0, buf, sizeof buf);
     if (n <= 0) break;
     s.append(buf, static_cast<std::size_t>(n));
-    if (s.size() > kMaxInputFileBytes) throw Error("standard input is over the limit of " + std::to_string(kMaxInputFileBytes) + " bytes");
+    if (s.size() > kMaxTextBytes) throw Error("standard input is over the limit of " + std::to_string(kMaxTextBytes) + " bytes of text");
   }
   return s;
 }
@@ -130,7 +130,7 @@ int run_render(std::span<const std::string> argv) {
   std::string bytes;
   if (const auto file = args.value("--text-file")) {
     if (!args.positional.empty()) throw Error("give the text or --text-file, not both");
-    const auto data = read_file(*file, "text");
+    const auto data = read_file(*file, "text", kMaxTextBytes);
     bytes.assign(data.begin(), data.end());
   } else if (args.positional.size() == 1) {
     bytes = args.positional[0] == "-" ? read_stdin() : args.positional[0];
