@@ -17,6 +17,7 @@
 #include "glyphscan/lint.hpp"
 #include "glyphscan/parallel.hpp"
 #include "glyphscan/raster.hpp"
+#include "glyphscan/text.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;
@@ -203,30 +204,52 @@ TEST_CASE("parallel_for runs every item once, gives each thread its own state, a
   parallel_for(0, 4, [](std::size_t) { FAIL("no items, no calls"); });
 }
 
-TEST_CASE("threads: compare and lint of a variable font at a non-default instance, and clones made at once") {
+TEST_CASE("threads: compare, lint and text of a variable font at a non-default instance, a collection and a CFF font") {
   // FreeType allocates a variable face's blend data lazily, so reading the shared face from workers
   // raced (a SIGSEGV in Font::clone); clone() now sets the instance from the Font's own record.
   // ThreadSanitizer runs this test in CI (.ci/sanitize).
-  const std::string path = "/usr/share/fonts/truetype/inter-vf/Inter.var.ttf";
-  if (!std::filesystem::exists(path)) return;
-  Font font = Font::open(path);
-  font.set_variations("wght=700");
-  CompareOptions o;
-  o.sizes = {12, 23};
-  o.jobs = 2;
-  o.truth = true;
-  for (unsigned g = 0; g < 120; ++g) o.glyphs.push_back(g);
-  const CompareReport r = compare_font(font, o);
-  CHECK(r.failed_glyphs == 0);
-  for (const SizeSummary& s : r.sizes) CHECK(s.ours_truth.max_diff <= 1);
-  const std::vector<LintResult> issues = lint_font(font, o.glyphs, LintOptions{}, 2);
-  CHECK(issues.size() == o.glyphs.size());
-  std::vector<std::thread> threads;
-  std::atomic<int> same{0};
-  for (int t = 0; t < 2; ++t)
-    threads.emplace_back([&] {
-      for (int k = 0; k < 20; ++k) same += font.clone().instance_label() == "wght=700";
-    });
-  for (std::thread& t : threads) t.join();
-  CHECK(same == 40);
+  struct Case {
+    std::string path;
+    int face;
+    const char* variations;
+  };
+  const Case cases[] = {{"/usr/share/fonts/truetype/inter-vf/Inter.var.ttf", 0, "wght=700"},
+                        {"/usr/share/fonts/truetype/wqy/wqy-microhei.ttc", 1, nullptr},
+                        {test::font_path(test::kCantarell), 0, nullptr}};
+  for (const Case& c : cases) {
+    CAPTURE(c.path);
+    REQUIRE(std::filesystem::exists(c.path));  // .ci/install-deps installs them
+    Font font = Font::open(c.path, c.face);
+    if (c.variations) font.set_variations(c.variations);
+    CompareOptions o;
+    o.sizes = {12, 23};
+    o.jobs = 2;
+    o.truth = true;
+    for (unsigned g = 0; g < 120; ++g) o.glyphs.push_back(g);
+    const CompareReport r = compare_font(font, o);
+    CHECK(r.failed_glyphs == 0);
+    for (const SizeSummary& s : r.sizes) CHECK(s.ours_truth.max_diff <= 1);
+    const std::vector<LintResult> issues = lint_font(font, o.glyphs, LintOptions{}, 2);
+    CHECK(issues.size() == o.glyphs.size());
+    // Text: paragraphs shaped on two threads, each with its own clones of the fonts, then composited on two.
+    std::vector<Font> fonts;
+    fonts.push_back(font.clone());
+    TextOptions t;
+    t.size_px = 14;
+    t.width = 300;
+    t.jobs = 2;
+    std::u32string text;
+    while (text.size() < 2 * kParallelTextChars) text += U"Glyph scan 字形 ffi\n";
+    const TextImage image = render_text(fonts, layout_text(fonts, text, t), t);
+    CHECK(image.coverage.height() > 100);
+    std::vector<std::thread> threads;
+    std::atomic<int> same{0};
+    const std::string label = font.instance_label();
+    for (int k = 0; k < 2; ++k)
+      threads.emplace_back([&] {
+        for (int n = 0; n < 20; ++n) same += font.clone().instance_label() == label;
+      });
+    for (std::thread& th : threads) th.join();
+    CHECK(same == 40);
+  }
 }
