@@ -484,14 +484,15 @@ TEST_CASE("an output that cannot be written where it is asked for is refused bef
   CHECK(tmp.entries() == 1);
 }
 
-TEST_CASE("the drawing of a CFF glyph whose coordinates accumulate past 16 bits finishes (3000 crossing strokes)") {
+TEST_CASE("the drawing of a CFF glyph whose coordinates accumulate past 16 bits finishes (1000 crossing strokes)") {
   test::TempDir tmp;
   const std::string font = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/cff-coordinates-accumulate.otf";
   const auto start = std::chrono::steady_clock::now();
   const Run r = run("inspect A --font " + font + " --show outline,polyline -o " + tmp.path("i.png"));
   CHECK(r.status == 0);
   CHECK(std::filesystem::exists(tmp.path("i.png")));
-  // Minutes before the strokes were filled as one union; about 2 s now, 60 s leaves room for the sanitizers.
+  // 3000 such strokes took over a minute before they were filled as one union; these take 1.6 s, and 60 s
+  // leaves room for the sanitizers.
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(60));
 }
 

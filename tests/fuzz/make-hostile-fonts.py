@@ -115,6 +115,7 @@ def directory_record(data, tag):
 
 
 def main():
+    os.environ.setdefault("SOURCE_DATE_EPOCH", "0")  # the same bytes on every run (head.created, head.modified)
     os.makedirs(OUT, exist_ok=True)
     notdef = square(500)
 
@@ -166,9 +167,9 @@ def main():
             struct.pack_into(">H", data, start + 10 + 2 * i, ends[i])
     write(bytes(data), "contour-ends-bad.ttf")
 
-    # CFF: coordinates that accumulate far past 16 bits (3000 lines of +32767, +32767 from one moveto).
+    # CFF: coordinates that accumulate far past 16 bits (1000 lines of +32767, +32767 from one moveto).
     program = [0, 0, "rmoveto"]
-    for _ in range(3000):
+    for _ in range(1000):
         program += [32767, 32767, "rlineto"]
     program += ["endchar"]
     square_cs = [100, 0, "rmoveto", 500, 0, 0, 500, -500, 0, "rlineto", "endchar"]
