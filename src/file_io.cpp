@@ -158,8 +158,17 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   if (exists && S_ISDIR(st.st_mode)) throw Error("output '" + path + "' is a directory");
 
   if (exists && !S_ISREG(st.st_mode)) {  // a device or a pipe: write in place
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) throw Error("cannot write '" + path + "': " + std::strerror(errno));
+    // A pipe that no process reads would block the open for ever: opened without blocking, it says so.
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd < 0 && errno == ENXIO) throw Error("cannot write '" + path + "': no process is reading the pipe");
+    if (fd < 0) throw Error("cannot write '" + path + "': " + std::strerror(errno));
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    std::FILE* f = ::fdopen(fd, "wb");
+    if (!f) {
+      const int err = errno;
+      ::close(fd);
+      throw Error("cannot write '" + path + "': " + std::strerror(err));
+    }
     try {
       write(f);
     } catch (...) {

@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -509,4 +510,12 @@ TEST_CASE("compare --diff-dir with a huge glyph: the contact sheet shrinks its t
     ++pictures;
   }
   CHECK(pictures == 4);
+}
+
+TEST_CASE("an output pipe that no process reads is refused at once, not waited for") {
+  test::TempDir tmp;
+  REQUIRE(::mkfifo(tmp.path("pipe").c_str(), 0600) == 0);
+  const Run r = run("glyph A -o " + tmp.path("pipe"));
+  CHECK(r.status == 2);
+  CHECK(r.out.find("no process is reading the pipe") != std::string::npos);
 }
