@@ -110,6 +110,50 @@ TEST_CASE("every hostile seed font (tests/fuzz/make-hostile-fonts.py) opens or i
   CHECK(opened >= 8);  // most are valid enough to open: the hostility is inside
 }
 
+TEST_CASE("a variable font with its gvar, HVAR or fvar cut short: errors or outlines, no leak (ASan in CI), clones agree") {
+  const std::string path = "/usr/share/fonts/truetype/inter-vf/Inter-roman.var.ttf";
+  REQUIRE(std::filesystem::exists(path));  // .ci/install-deps installs fonts-inter-variable
+  const Bytes whole = read_file(path, "font");
+  for (const char* tag : {"gvar", "HVAR", "fvar"}) {
+    for (int eighths : {0, 1, 4, 7}) {
+      CAPTURE(tag);
+      CAPTURE(eighths);
+      Bytes cut = whole;
+      bool found = false;
+      for (int i = 0; i < be16(cut, 4); ++i) {
+        const std::size_t rec = 12 + 16 * static_cast<std::size_t>(i);
+        if (std::memcmp(&cut[rec], tag, 4) != 0) continue;
+        const std::uint32_t length = be32(cut, rec + 12) / 8 * static_cast<std::uint32_t>(eighths);
+        for (int b = 0; b < 4; ++b) cut[rec + 12 + static_cast<std::size_t>(b)] = static_cast<std::uint8_t>(length >> (24 - 8 * b));
+        found = true;
+      }
+      REQUIRE(found);
+      try {
+        Font f = Font::from_memory(std::make_shared<const Bytes>(cut), "cut.ttf");
+        try {
+          f.set_variations("wght=700");
+        } catch (const Error&) {  // no axes left to set
+        }
+        f.set_pixel_size(16);
+        Font twin = f.clone();
+        for (unsigned g = 0; g < 30; ++g) {
+          try {
+            FT_Outline& ft = f.load_outline(g);
+            const Placement p = fit_canvas(ft, 1);
+            Outline o;
+            convert_outline(ft, p, o);
+            GrayImage img(p.width, p.height);
+            Renderer().render(o, kDefaultTolerancePx, img);
+            CHECK(twin.load_outline(g).n_points == f.load_outline(g).n_points);
+          } catch (const Error&) {
+          }
+        }
+      } catch (const Error&) {
+      }
+    }
+  }
+}
+
 TEST_CASE("a font with one corrupt glyph: the others still render, the bad one is reported") {
   Bytes font = dejavu();
   const std::size_t head = table_offset(font, "head"), loca = table_offset(font, "loca"), glyf = table_offset(font, "glyf");
