@@ -19,8 +19,8 @@ find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)  # PNG compression in parallel bands (png.cpp)
 find_package(PkgConfig REQUIRED)
-# Text: HarfBuzz shaping, FriBiDi bidi, libunibreak line breaks, fontconfig family look-up (Debian packages).
-pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi libunibreak fontconfig)
+# Text: HarfBuzz shaping, FriBiDi bidi, ICU line breaks and grapheme clusters, fontconfig family look-up (Debian packages).
+pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi icu-uc fontconfig)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports -Wrestrict for `"literal" + std::string` (a false positive, GCC bug 105329).
@@ -64,7 +64,13 @@ add_library(glyphscan
   src/inspect.cpp
   src/lint.cpp
   src/parallel.cpp
-  src/text.cpp)
+  src/text/bidi.cpp
+  src/text/breaking.cpp
+  src/text/color.cpp
+  src/text/composite.cpp
+  src/text/fonts.cpp
+  src/text/layout.cpp
+  src/text/shaping.cpp)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -113,7 +119,7 @@ find_dependency(PNG)
 find_dependency(ZLIB)
 find_dependency(Threads)
 find_dependency(PkgConfig)
-pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi libunibreak fontconfig)
+pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi icu-uc fontconfig)
 include("${CMAKE_CURRENT_LIST_DIR}/glyphscanTargets.cmake")
 ]=])
 configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in

@@ -15,6 +15,7 @@ add_executable(glyphscan_tests
   test_draw.cpp
   test_inspect.cpp
   test_text.cpp
+  test_text_stages.cpp
   test_hostile.cpp
   test_overlap.cpp
   test_support.cpp)

@@ -357,3 +357,23 @@ TEST_CASE("a text too large for a PNG is refused before it is shaped, or as soon
   o.width.reset();
   refused(words.substr(0, 50000) + U"\n" + words.substr(0, 10), "the text's canvas, at least");
 }
+
+TEST_CASE("a word longer than the width is cut between grapheme clusters: no flag or base and mark cut in two") {
+  std::vector<Font> fonts = bundled();
+  TextOptions o;
+  o.size_px = 20;
+  for (const std::u32string& text : {std::u32string(U"\U0001F1EF\U0001F1F5\U0001F1E8\U0001F1ED\U0001F1EB\U0001F1F7"),
+                                     std::u32string(U"e\u0301e\u0301e\u0301e\u0301e\u0301e\u0301"), std::u32string(U"abcdefghij")})
+  for (double width : {10, 20, 30, 40, 50}) {  // cuts after every count of characters
+    o.width = width;
+    const TextLayout layout = layout_text(fonts, text, o);
+    const std::vector<bool> starts = grapheme_starts(text);
+    CHECK(layout.line_widths.size() >= 2);
+    // Each line's first glyph (a new baseline) begins at a grapheme cluster's start.
+    double baseline = -1;
+    for (const PlacedGlyph& g : layout.glyphs) {
+      if (g.y != baseline) CHECK(starts.at(g.cluster));
+      baseline = g.y;
+    }
+  }
+}

@@ -1,0 +1,29 @@
+#pragma once
+// Compositing: every glyph rasterized once per (font, glyph, sub-pixel phase) through our pipeline (or
+// FreeType's), their coverages united on the canvas, and the colour of every coverage level blended once.
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "glyphscan/font.hpp"
+#include "glyphscan/image.hpp"
+#include "glyphscan/text/layout.hpp"
+#include "glyphscan/text/options.hpp"
+
+namespace glyphscan {
+
+// The rendered text as coverage plus the colour of every coverage level: fg over bg, blended once per
+// level. That is exactly a 256-colour palette image, which is how the CLI writes it (1 byte per pixel).
+struct TextImage {
+  GrayImage coverage;             // the ink, 0 = none
+  std::array<Rgba, 256> palette;  // colour of each coverage level
+  std::size_t rasterized = 0;     // distinct (font, glyph, phase) rendered: the cache's misses
+  double rasterize_ms = 0;        // time the engine (ours or FreeType) took for them, glyph loading excluded
+  std::size_t failed_glyphs = 0;  // glyphs that could not be loaded or drawn, drawn as .notdef instead
+  std::string first_failure;      // the first one's error
+  RgbaImage to_rgba() const;
+};
+TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
+
+}  // namespace glyphscan

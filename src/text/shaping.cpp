@@ -1,0 +1,137 @@
+#include "shaping.hpp"
+
+#include <hb-ft.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "glyphscan/error.hpp"
+#include "glyphscan/text/bidi.hpp"
+
+namespace glyphscan {
+
+double advance_sum(const std::vector<ShapedGlyph>& glyphs) {
+  double w = 0;
+  for (const ShapedGlyph& g : glyphs) w += g.advance;
+  return w;
+}
+
+HbFont::HbFont(Font& f, Hinting hinting) {
+  font = hb_ft_font_create_referenced(f.face());
+  hb_ft_font_set_load_flags(font, FT_LOAD_NO_BITMAP | (hinting == Hinting::None ? FT_LOAD_NO_HINTING
+                                                        : hinting == Hinting::Light ? FT_LOAD_TARGET_LIGHT
+                                                                                    : FT_LOAD_TARGET_NORMAL));
+}
+
+HbFont::~HbFont() { hb_font_destroy(font); }
+
+namespace {
+
+std::vector<hb_feature_t> parse_features(const std::string& text) {
+  std::vector<hb_feature_t> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (item.empty()) continue;
+    hb_feature_t f;
+    if (!hb_feature_from_string(item.c_str(), static_cast<int>(item.size()), &f))
+      throw Error("--features: '" + item + "' is not a HarfBuzz feature (like -liga, kern, +smcp or ss01=1)");
+    out.push_back(f);
+  }
+  return out;
+}
+
+bool is_control(char32_t c) { return c < 0x20 || (c >= 0x7F && c <= 0x9F); }
+
+}  // namespace
+
+Shaper::Shaper(std::vector<Font>& fonts, const TextOptions& o) : fonts_(fonts), options_(o), features_(parse_features(o.features)) {
+  if (fonts_.empty()) throw Error("no font to set the text in");
+  if (fonts_.size() > static_cast<std::size_t>(kMaxFonts)) throw Error("too many fonts (the limit is 255)");
+  for (Font& font : fonts_) {
+    font.set_pixel_size(o.size_px);
+    hb_.push_back(std::make_unique<HbFont>(font, o.hinting));
+  }
+  if (!o.direction.empty() && hb_direction_from_string(o.direction.c_str(), -1) == HB_DIRECTION_INVALID)
+    throw Error("--direction: '" + o.direction + "' is not one of ltr, rtl, ttb, btt");
+  if (!o.script.empty() && hb_script_from_string(o.script.c_str(), -1) == HB_SCRIPT_UNKNOWN)
+    throw Error("--script: '" + o.script + "' is not an ISO 15924 script tag (like Latn, Arab, Hebr)");
+}
+
+// The first tab stop after x: every options.tab_width advances of the first font's space.
+double Shaper::next_tab_stop(double x) {
+  if (tab_px_ < 0) {
+    const hb_codepoint_t space = fonts_[0].glyph_index(U' ');
+    tab_px_ = options_.tab_width * hb_font_get_glyph_h_advance(hb_[0]->font, space) / 64.0;
+  }
+  if (!(tab_px_ > 0)) return x;
+  return tab_px_ * (std::floor(x / tab_px_ + 1e-9) + 1);
+}
+
+std::vector<ShapedGlyph> Shaper::shape(const std::u32string& text, std::size_t begin, std::size_t end, bool count_missing) {
+  const std::size_t n = end - begin;
+  std::vector<ShapedGlyph> out;
+  right_to_left = options_.direction == "rtl";
+  if (n == 0) return out;
+  const BidiLevels bidi = bidi_levels(std::u32string_view(text).substr(begin, n), options_.direction);
+  right_to_left = bidi.right_to_left;
+  std::vector<int> font_of(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const char32_t c = text[begin + i];
+    int chosen = -1;
+    for (std::size_t f = 0; f < fonts_.size() && chosen < 0; ++f)
+      if (fonts_[f].glyph_index(c) != 0) chosen = static_cast<int>(f);
+    // Controls and marks that no font has stay with the previous character's font.
+    if (chosen < 0) {
+      const bool invisible = c < 0x20 || (c >= 0x200B && c <= 0x200F) || c == 0xFEFF;
+      if (!invisible && count_missing) ++missing;
+      chosen = i ? font_of[i - 1] : 0;
+    }
+    font_of[i] = chosen;
+  }
+  std::vector<BidiRun> runs;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i + 1;
+    while (j < n && bidi.levels[j] == bidi.levels[i] && font_of[j] == font_of[i]) ++j;
+    runs.push_back({i, j, bidi.levels[i]});
+    i = j;
+  }
+  reorder_runs(runs);
+  hb_buffer_t* buf = hb_buffer_create();
+  for (const BidiRun& r : runs) {
+    hb_buffer_clear_contents(buf);
+    hb_buffer_add_utf32(buf, reinterpret_cast<const std::uint32_t*>(text.data()), static_cast<int>(text.size()),
+                        static_cast<unsigned>(begin + r.begin), static_cast<int>(r.end - r.begin));
+    hb_buffer_set_direction(buf, options_.direction == "ttb" || options_.direction == "btt"
+                                     ? hb_direction_from_string(options_.direction.c_str(), -1)
+                                     : (r.level % 2 ? HB_DIRECTION_RTL : HB_DIRECTION_LTR));
+    if (!options_.script.empty()) hb_buffer_set_script(buf, hb_script_from_string(options_.script.c_str(), -1));
+    if (!options_.language.empty()) hb_buffer_set_language(buf, hb_language_from_string(options_.language.c_str(), -1));
+    hb_buffer_guess_segment_properties(buf);
+    const int f = font_of[r.begin];
+    hb_shape(hb_[f]->font, buf, features_.data(), static_cast<unsigned>(features_.size()));
+    unsigned count = 0;
+    const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &count);
+    const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &count);
+    for (unsigned g = 0; g < count; ++g)
+      out.push_back({f, info[g].codepoint, pos[g].x_advance / 64.0, pos[g].x_offset / 64.0, pos[g].y_offset / 64.0, info[g].cluster});
+  }
+  hb_buffer_destroy(buf);
+  // A tab advances the pen to the next tab stop from the line's start; other control characters take no
+  // room. Both draw nothing: they become the font's space glyph.
+  double x = 0;
+  for (ShapedGlyph& g : out) {
+    const char32_t c = text[g.cluster];
+    if (c == U'\t' || is_control(c)) {
+      g.glyph = fonts_[g.font].glyph_index(U' ');
+      g.x_offset = g.y_offset = 0;
+      g.advance = c == U'\t' ? next_tab_stop(x) - x : 0;
+      if (c != U'\t' && count_missing) ++controls;
+    }
+    x += g.advance;
+  }
+  return out;
+}
+
+}  // namespace glyphscan
