@@ -70,7 +70,8 @@ add_library(glyphscan
   src/text/composite.cpp
   src/text/fonts.cpp
   src/text/layout.cpp
-  src/text/shaping.cpp)
+  src/text/shaping.cpp
+  src/text/svg.cpp)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -347,8 +347,8 @@ std::string Scene::svg() const {
   return s + "</svg>\n";
 }
 
-void Scene::write(const std::string& path) const {
-  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0)
+void Scene::write(const std::string& path, bool as_svg) const {
+  if (as_svg)
     write_text_file(path, svg());
   else
     write_png(path, render());

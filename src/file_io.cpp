@@ -153,6 +153,11 @@ void OutputBatch::commit() {
 
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& write) {
   if (path.empty()) throw Error("output file name is empty");
+  if (path == "-") {  // standard output
+    write(stdout);
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) throw Error(std::string("cannot write to standard output: ") + std::strerror(errno));
+    return;
+  }
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) throw Error("output '" + path + "' is a directory");

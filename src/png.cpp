@@ -2,6 +2,8 @@
 // every function here turns it into a glyphscan::Error before any C++ frame is unwound.
 #include "glyphscan/png.hpp"
 
+#include <unistd.h>
+
 #include <png.h>
 #include <zlib.h>
 
@@ -182,6 +184,7 @@ void write_png_file(const std::string& path, int width, int height, int color_ty
   } catch (const Error& e) {
     throw Error("cannot write '" + path + "': " + e.what());
   }
+  if (path == "-" && ::isatty(STDOUT_FILENO)) throw Error("refusing to write a PNG to a terminal: redirect standard output, or name a file");
   write_file_atomically(path, [&](std::FILE* f) {
     char why[kMessageSize] = "write error";
     if (!write_png_stream(f, width, height, color_type, compressed, why, palette))

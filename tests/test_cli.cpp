@@ -451,7 +451,7 @@ TEST_CASE("small refusals name the value: malformed --glyphs ranges, an empty --
   CHECK(run("compare --sizes 8 --glyphs 99999").out.find("glyph indices of 'DejaVu Sans (built in)'") != std::string::npos);
   CHECK(run("compare --sizes 8 --worst 0 --glyphs text:-5").status == 0);  // the characters '-' and '5'
   CHECK(run("render x --font-family '' -o /tmp/never.png").out.find("--font-family: the family name is empty") != std::string::npos);
-  CHECK(run("glyph A -o /proc/version").out.find("cannot create a file in '/proc'") != std::string::npos);
+  CHECK(run("glyph A -o /proc/x.png").out.find("cannot create a file in '/proc'") != std::string::npos);
 }
 
 TEST_CASE("render: trailing line ends keep their empty lines (a final one adds none), --tab-width, controls warned") {
@@ -518,4 +518,36 @@ TEST_CASE("an output pipe that no process reads is refused at once, not waited f
   const Run r = run("glyph A -o " + tmp.path("pipe"));
   CHECK(r.status == 2);
   CHECK(r.out.find("no process is reading the pipe") != std::string::npos);
+}
+
+TEST_CASE("outputs by extension: .png and .svg (any case), - for PNG on standard output, any other refused before any work") {
+  test::TempDir tmp;
+  // render -o x.svg: real SVG, one path per glyph with ink, from our own outline segments.
+  const Run svg = run("render \"Hi fi\" -o " + tmp.path("t.svg"));
+  CHECK(svg.status == 0);
+  const std::vector<std::uint8_t> bytes = read_file(tmp.path("t.svg"), "svg");
+  const std::string text(bytes.begin(), bytes.end());
+  CHECK(text.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0) == 0);
+  std::size_t paths = 0;
+  for (std::size_t at = text.find("<path"); at != std::string::npos; at = text.find("<path", at + 1)) ++paths;
+  CHECK(paths == 3);  // H, i and the fi ligature; the space has no outline
+  CHECK(text.find(" Q") != std::string::npos);  // quadratic segments kept as curves
+  // -o -: the PNG on standard output, the report on standard error.
+  std::FILE* p = ::popen((std::string(GLYPHSCAN_EXE) + " render Hi -o - 2>/dev/null").c_str(), "r");
+  std::string png;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) png.append(buf.data(), n);
+  CHECK(::pclose(p) == 0);
+  CHECK(png.rfind("\x89PNG\r\n\x1a\n", 0) == 0);
+  CHECK(run("glyph A -o " + tmp.path("UPPER.PNG")).status == 0);
+  CHECK(run("curve --bezier \"0,0 50,100 100,0\" -o " + tmp.path("c.svg")).status == 0);
+  for (const std::string& cmd : {"render x -o " + tmp.path("x.jpg"), "glyph A -o " + tmp.path("g.svg"), "inspect A -o " + tmp.path("i.pdf"),
+                                 "curve --bezier \"0,0 1,1\" -o " + tmp.path("c.gif"), "render x --gray -o " + tmp.path("g2.svg"),
+                                 "render x --engine freetype -o " + tmp.path("f.svg")}) {
+    CAPTURE(cmd);
+    const Run r = run(cmd);
+    CHECK(r.status == 2);
+    CHECK(lines(r.out) == 1);
+  }
+  CHECK(tmp.entries() == 3);  // t.svg, UPPER.PNG and c.svg
 }

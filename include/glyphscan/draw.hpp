@@ -37,8 +37,8 @@ class Scene {
   int height() const { return height_; }
   RgbaImage render() const;
   std::string svg() const;
-  // .svg writes SVG, anything else a PNG; atomically, like every output.
-  void write(const std::string& path) const;
+  // SVG or PNG, atomically like every output ("-": standard output).
+  void write(const std::string& path, bool svg) const;
 
  private:
   // One primitive; which fields mean something depends on the kind.

@@ -21,6 +21,7 @@ inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{1} << 30;  /
 std::vector<std::uint8_t> read_file(const std::string& path, const char* what, std::uintmax_t max_bytes = kMaxInputFileBytes);
 
 // An existing target keeps its permission bits. Inside an OutputBatch, the rename waits for its commit().
+// "-" writes to standard output.
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& write);
 void write_text_file(const std::string& path, const std::string& text);
 

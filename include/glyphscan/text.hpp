@@ -7,6 +7,7 @@
 //   shaping    runs of one level and one font shaped by HarfBuzz on our FreeType faces (src/text only)
 //   layout     lines wrapped, aligned and placed on a canvas sized before anything is drawn
 //   composite  every glyph rasterized once per sub-pixel phase through our pipeline, united, coloured
+//   svg        or every glyph as a vector path of our own outline segments
 //   color      colours as users write them, and linear-light blending
 //
 // Coordinates: pixels, y down. The canvas is the logical box of the text (the pen advances and the
@@ -18,3 +19,4 @@
 #include "glyphscan/text/fonts.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
+#include "glyphscan/text/svg.hpp"

@@ -1,12 +1,15 @@
 #include "args.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <cerrno>
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <thread>
+
+#include <sys/stat.h>
 
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/parallel.hpp"
@@ -294,5 +297,30 @@ FreeTypeOverlap freetype_overlap_option(const Args& args) {
     if (mode == name_of(m)) return m;
   throw Error("--freetype-overlap: '" + mode + "' is not one of auto, off, force");
 }
+
+OutputFormat output_format(const std::string& path, std::initializer_list<OutputFormat> writes) {
+  struct Known {
+    OutputFormat format;
+    const char* extension;
+  };
+  static constexpr Known kKnown[] = {{OutputFormat::Png, ".png"}, {OutputFormat::Svg, ".svg"}, {OutputFormat::Json, ".json"}, {OutputFormat::Text, ".txt"}};
+  std::string lower = path;
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  auto writes_format = [&](OutputFormat f) { return std::find(writes.begin(), writes.end(), f) != writes.end(); };
+  if (path == "-" && writes_format(OutputFormat::Png)) return OutputFormat::Png;
+  // A device or a pipe (/dev/stdout, a FIFO) has no extension to say: it takes the command's first format.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) return *writes.begin();
+  std::string names;
+  for (const Known& k : kKnown) {
+    if (!writes_format(k.format)) continue;
+    if (lower.size() > std::strlen(k.extension) && lower.ends_with(k.extension)) return k.format;
+    names += std::string(names.empty() ? "" : ", ") + (k.extension + 1);
+  }
+  throw Error("output '" + path + "': the extension names no format this command writes (" + names +
+              (writes_format(OutputFormat::Png) ? "; '-' for PNG on standard output)" : ")"));
+}
+
+std::FILE* status_stream(const std::string& output) { return output == "-" ? stderr : stdout; }
 
 }  // namespace glyphscan::cli

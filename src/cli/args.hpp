@@ -2,7 +2,9 @@
 // A small, strict command-line parser shared by every subcommand: each command declares its options
 // (name, value or flag, help line), gets --help for free, and any unknown option or malformed value is a
 // usage error (exit status 2) whose message names the option and the value.
+#include <cstdio>
 #include <functional>
+#include <initializer_list>
 #include <optional>
 #include <span>
 #include <string>
@@ -92,6 +94,14 @@ bool run_instances(const Args& args, Font& font, const std::function<bool(std::s
 FreeTypeOverlap freetype_overlap_option(const Args& args);
 // The glyph named by a positional CHAR (one code point) or by --index N; throws naming the value.
 unsigned glyph_option(const Args& args, const Font& font);
+
+// What an output's file name asks for, by its extension (any case); "-" is PNG on standard output, and a
+// device or a pipe takes the first of the formats the command writes.
+// Throws Error naming the path and the formats the command writes when the extension names none of them.
+enum class OutputFormat { Png, Svg, Json, Text };
+OutputFormat output_format(const std::string& path, std::initializer_list<OutputFormat> writes);
+// Where a command's one-line report goes: standard error when the output itself goes to standard output.
+std::FILE* status_stream(const std::string& output);
 
 // Options shared by the font-reading commands, for their option tables.
 #define GLYPHSCAN_FONT_OPTIONS                                                                 \

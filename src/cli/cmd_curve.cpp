@@ -29,7 +29,7 @@ constexpr OptionSpec kOptions[] = {
     {"--show-tangents", nullptr, "tangent vectors (Hermite, Catmull-Rom)"},
     {"--basis", "KIND", "plot basis functions instead: bernstein:N or hermite"},
     {"--canvas", "WxH", "picture size in pixels (default 800x600)"},
-    {"--output,-o", "FILE", ".png (our filler) or .svg"},
+    {"--output,-o", "FILE", ".png (our filler), .svg, or - for PNG on standard output"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -152,7 +152,8 @@ int run_curve(std::span<const std::string> argv) {
   if (!parsed) return 0;
   const Args& args = *parsed;
   const auto output = args.value("--output");
-  if (!output) throw Error("an output file is required: -o FILE.png or FILE.svg");
+  if (!output) throw Error("an output file is required: -o FILE.png or FILE.svg (- for PNG on standard output)");
+  const bool svg = output_format(*output, {OutputFormat::Png, OutputFormat::Svg}) == OutputFormat::Svg;
   int w = 800, h = 600;
   if (const auto c = args.value("--canvas")) std::tie(w, h) = parse_dimensions("--canvas", *c);
   Scene scene(w, h, {255, 255, 255, 255});
@@ -160,8 +161,8 @@ int run_curve(std::span<const std::string> argv) {
 
   if (const auto basis = args.value("--basis")) {
     draw_basis(scene, *basis, legend);
-    scene.write(*output);
-    std::printf("%s: %s basis functions\n", output->c_str(), basis->c_str());
+    scene.write(*output, svg);
+    std::fprintf(status_stream(*output), "%s: %s basis functions\n", output->c_str(), basis->c_str());
     return 0;
   }
 
@@ -271,7 +272,7 @@ int run_curve(std::span<const std::string> argv) {
       found += static_cast<int>(hits.size());
     }
     legend.push_back(std::to_string(found) + " intersection" + (found == 1 ? "" : "s"));
-    std::printf("%d intersection%s\n", found, found == 1 ? "" : "s");
+    std::fprintf(status_stream(*output), "%d intersection%s\n", found, found == 1 ? "" : "s");
   }
 
   for (const Hermite& hm : hermites) {
@@ -297,8 +298,8 @@ int run_curve(std::span<const std::string> argv) {
     legend.push_back("Chaikin, " + std::to_string(chaikin_n) + " iteration" + (chaikin_n == 1 ? "" : "s"));
   }
   for (std::size_t i = 0; i < legend.size(); ++i) scene.label({12, 22.0 + 18 * i}, legend[i], 13, kBlack);
-  scene.write(*output);
-  std::printf("%s: %dx%d\n", output->c_str(), w, h);
+  scene.write(*output, svg);
+  std::fprintf(status_stream(*output), "%s: %dx%d\n", output->c_str(), w, h);
   return 0;
 }
 

@@ -28,7 +28,7 @@ constexpr OptionSpec kOptions[] = {
     {"--origin", "X,Y", "pen position on the canvas in pixels, y down (with --canvas; fractions allowed)"},
     {"--scale", "K", "enlarge the result K times, nearest neighbour, for viewing"},
     {"--invert", nullptr, "dark ink on white instead of coverage (0 = no ink)"},
-    {"--output,-o", "FILE", "the PNG to write (required)"},
+    {"--output,-o", "FILE", "the PNG to write (required; - for standard output)"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -45,7 +45,8 @@ int run_glyph(std::span<const std::string> argv) {
   if (!parsed) return 0;
   const Args& args = *parsed;
   const auto output = args.value("--output");
-  if (!output) throw Error("an output file is required: -o FILE.png");
+  if (!output) throw Error("an output file is required: -o FILE.png, or -o - for PNG on standard output");
+  output_format(*output, {OutputFormat::Png});
   const std::string engine = args.value("--engine").value_or("ours");
   if (engine != "ours" && engine != "freetype" && engine != "truth") throw Error("--engine: '" + engine + "' is not one of ours, freetype, truth");
   if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
@@ -86,7 +87,7 @@ int run_glyph(std::span<const std::string> argv) {
   if (scale > 1) image = scale_nearest(image, scale);
   if (args.flag("--invert")) image = inverted(image);
   write_png(*output, image);
-  std::printf("%s: glyph %u at %g px, %dx%d, engine %s\n", output->c_str(), glyph, size, image.width(), image.height(),
+  std::fprintf(status_stream(*output), "%s: glyph %u at %g px, %dx%d, engine %s\n", output->c_str(), glyph, size, image.width(), image.height(),
               engine.c_str());
   return 0;
 }

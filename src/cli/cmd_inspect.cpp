@@ -18,7 +18,7 @@ constexpr OptionSpec kOptions[] = {
     {"--format", "FMT", "text (default) or json, for the listing"},
     {"--show", "LAYERS", "drawing layers, comma-separated: fill,outline,points,handles,numbers,start,grid,metrics,polyline,hull,legend (or all)"},
     {"--zoom", "Z", "drawing pixels per glyph pixel (default: about 600 px tall)"},
-    {"--output,-o", "FILE", ".svg or .png: a drawing; .json or .txt: the listing; default: the listing on stdout"},
+    {"--output,-o", "FILE", ".svg or .png (- for PNG on standard output): a drawing; .json or .txt: the listing; default: the listing on stdout"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -30,11 +30,6 @@ constexpr CommandSpec kSpec = {
 };
 
 constexpr double kDefaultDrawingHeightPx = 600;
-
-bool ends_with(const std::string& s, const char* suffix) {
-  const std::string x = suffix;
-  return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
-}
 
 }  // namespace
 
@@ -66,15 +61,17 @@ int run_inspect(std::span<const std::string> argv) {
   const GlyphInfo info = inspect_glyph(font, glyph, size, hinting, tolerance);
 
   const auto output = args.value("--output");
-  if (output && (ends_with(*output, ".svg") || ends_with(*output, ".png"))) {
+  const OutputFormat out_format = output ? output_format(*output, {OutputFormat::Png, OutputFormat::Svg, OutputFormat::Json, OutputFormat::Text})
+                                         : OutputFormat::Text;
+  if (output && (out_format == OutputFormat::Png || out_format == OutputFormat::Svg)) {
     const double extent = std::max({info.bbox_px.height(), info.px, 1.0});
     const double zoom = number_option(args, "--zoom", std::max(1.0, kDefaultDrawingHeightPx / extent), 0.01, 1000);
     const Scene scene = draw_glyph(font, info, layers, zoom);
-    scene.write(*output);
-    std::printf("%s: glyph %u, %dx%d\n", output->c_str(), glyph, scene.width(), scene.height());
+    scene.write(*output, out_format == OutputFormat::Svg);
+    std::fprintf(status_stream(*output), "%s: glyph %u, %dx%d\n", output->c_str(), glyph, scene.width(), scene.height());
     return 0;
   }
-  const bool json = format == "json" || (output && ends_with(*output, ".json"));
+  const bool json = format == "json" || (output && out_format == OutputFormat::Json);
   const std::string text = json ? inspect_json(info) : inspect_text(info);
   if (output)
     write_text_file(*output, text);

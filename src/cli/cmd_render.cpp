@@ -45,7 +45,7 @@ constexpr OptionSpec kOptions[] = {
     {"--blend", "MODE", "linear (default: blend in linear light) or srgb (naive)"},
     {"--gray", nullptr, "write an 8-bit gray PNG instead of RGBA"},
     {"--jobs", "N", "threads for compositing and PNG compression (default: all cores)"},
-    {"--output,-o", "FILE", "the PNG to write (required)"},
+    {"--output,-o", "FILE", "the picture to write (required): .png, .svg (each glyph a path of our outline segments), or - for PNG on standard output"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -75,7 +75,9 @@ int run_render(std::span<const std::string> argv) {
   if (!parsed) return 0;
   const Args& args = *parsed;
   const auto output = args.value("--output");
-  if (!output) throw Error("an output file is required: -o FILE.png");
+  if (!output) throw Error("an output file is required: -o FILE.png, -o FILE.svg, or -o - for PNG on standard output");
+  const bool svg = output_format(*output, {OutputFormat::Png, OutputFormat::Svg}) == OutputFormat::Svg;
+  if (svg && args.flag("--gray")) throw Error("--gray goes with a PNG output, not SVG");
   TextOptions o;
   if (args.value("--pt")) {
     const double pt = parse_number("--pt", *args.value("--pt"), 0.1, 10000);
@@ -116,6 +118,7 @@ int run_render(std::span<const std::string> argv) {
   const std::string engine = args.value("--engine").value_or("ours");
   if (engine == "freetype") o.engine = Engine::FreeType;
   else if (engine != "ours") throw Error("--engine: '" + engine + "' is not one of ours, freetype");
+  if (svg && engine == "freetype") throw Error("--engine freetype rasterizes: it goes with a PNG output, not SVG");
   o.freetype_overlap = freetype_overlap_option(args);
   if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
   o.flattening = flattening_option(args);
@@ -164,36 +167,50 @@ int run_render(std::span<const std::string> argv) {
 
   const auto t0 = std::chrono::steady_clock::now();
   const TextLayout layout = layout_text(fonts, chars, o);
-  const TextImage image = render_text(fonts, layout, o);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (layout.missing)
     std::fprintf(stderr, "glyphscan render: warning: %d character%s in no font, drawn as .notdef\n", layout.missing,
                  layout.missing == 1 ? "" : "s");
   if (layout.controls)
     std::fprintf(stderr, "glyphscan render: warning: %d control character%s not drawn\n", layout.controls,
                  layout.controls == 1 ? "" : "s");
-  if (image.failed_glyphs)
-    std::fprintf(stderr, "glyphscan render: warning: %zu glyph%s could not be drawn and became .notdef (%s)\n", image.failed_glyphs,
-                 image.failed_glyphs == 1 ? "" : "s", image.first_failure.c_str());
-  if (args.flag("--gray")) {
-    // Rec. 709 luma of each level's blended colour, in linear light; then one table look-up per pixel.
-    std::uint8_t luma[256];
-    for (int i = 0; i < 256; ++i) {
-      const Rgba c = image.palette[i];
-      luma[i] = static_cast<std::uint8_t>(std::lround(255 * linear_to_srgb(0.2126 * srgb_to_linear(c.r / 255.0) +
-                                                                           0.7152 * srgb_to_linear(c.g / 255.0) +
-                                                                           0.0722 * srgb_to_linear(c.b / 255.0))));
-    }
-    GrayImage gray = image.coverage;
-    for (std::uint8_t& v : gray.pixels()) v = luma[v];
-    write_png(*output, gray, o.jobs);
+  auto warn_failed = [](std::size_t failed, const std::string& first) {
+    if (failed)
+      std::fprintf(stderr, "glyphscan render: warning: %zu glyph%s could not be drawn and became .notdef (%s)\n", failed,
+                   failed == 1 ? "" : "s", first.c_str());
+  };
+  std::size_t rasterized = 0;
+  double rasterize_ms = 0, ms = 0;  // ms: layout and drawing, the writing not included
+  auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
+  if (svg) {
+    const TextSvg vector = text_svg(fonts, layout, o);
+    ms = elapsed();
+    warn_failed(vector.failed_glyphs, vector.first_failure);
+    write_text_file(*output, vector.svg);
   } else {
-    write_png(*output, image.coverage, image.palette, o.jobs);  // a palette PNG: exact colours, 1 byte per pixel
+    const TextImage image = render_text(fonts, layout, o);
+    ms = elapsed();
+    warn_failed(image.failed_glyphs, image.first_failure);
+    rasterized = image.rasterized;
+    rasterize_ms = image.rasterize_ms;
+    if (args.flag("--gray")) {
+      // Rec. 709 luma of each level's blended colour, in linear light; then one table look-up per pixel.
+      std::uint8_t luma[256];
+      for (int i = 0; i < 256; ++i) {
+        const Rgba c = image.palette[i];
+        luma[i] = static_cast<std::uint8_t>(std::lround(255 * linear_to_srgb(0.2126 * srgb_to_linear(c.r / 255.0) +
+                                                                             0.7152 * srgb_to_linear(c.g / 255.0) +
+                                                                             0.0722 * srgb_to_linear(c.b / 255.0))));
+      }
+      GrayImage gray = image.coverage;
+      for (std::uint8_t& v : gray.pixels()) v = luma[v];
+      write_png(*output, gray, o.jobs);
+    } else {
+      write_png(*output, image.coverage, image.palette, o.jobs);  // a palette PNG: exact colours, 1 byte per pixel
+    }
   }
-  std::printf("%s: %dx%d, %zu line%s, %zu glyphs (%zu rasterized in %.3f ms), %.1f ms%s\n", output->c_str(), layout.width,
-              layout.height, layout.line_widths.size(), layout.line_widths.size() == 1 ? "" : "s", layout.glyphs.size(),
-              image.rasterized, image.rasterize_ms, ms,
-              chars.empty() ? " (empty text: a blank canvas)" : "");
+  std::fprintf(status_stream(*output), "%s: %dx%d, %zu line%s, %zu glyphs (%zu rasterized in %.3f ms), %.1f ms%s\n", output->c_str(),
+               layout.width, layout.height, layout.line_widths.size(), layout.line_widths.size() == 1 ? "" : "s", layout.glyphs.size(),
+               rasterized, rasterize_ms, ms, chars.empty() ? " (empty text: a blank canvas)" : "");
   return 0;
 }
 

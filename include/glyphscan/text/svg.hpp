@@ -1,0 +1,21 @@
+#pragma once
+// The text as SVG, the vector counterpart of compositing: each glyph a path of our own outline segments
+// (lines, quadratic and cubic Beziers, as convert_outline gives them) at its exact pen position, filled
+// in the foreground colour over the background, by the outline's own fill rule.
+#include <string>
+#include <vector>
+
+#include "glyphscan/font.hpp"
+#include "glyphscan/text/layout.hpp"
+#include "glyphscan/text/options.hpp"
+
+namespace glyphscan {
+
+struct TextSvg {
+  std::string svg;
+  std::size_t failed_glyphs = 0;  // glyphs that could not be loaded, drawn as .notdef instead
+  std::string first_failure;
+};
+TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
+
+}  // namespace glyphscan
