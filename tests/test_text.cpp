@@ -377,3 +377,36 @@ TEST_CASE("a word longer than the width is cut between grapheme clusters: no fla
     }
   }
 }
+
+TEST_CASE("ink: the default blend is sRGB's (half coverage of black on white is 128); --darken follows FreeType's curve and adds ink") {
+  std::vector<Font> fonts = bundled();
+  TextOptions o;
+  o.size_px = 12;
+  const TextLayout l = layout_text(fonts, u("Hello, world"), o);
+  const TextImage srgb = render_text(fonts, l, o);
+  CHECK(srgb.palette[128].r == 127);  // 255 - 128: blended in sRGB values
+  o.blend = Blend::Linear;
+  const TextImage linear = render_text(fonts, l, o);
+  CHECK(linear.palette[128].r == 187);  // linear light: about half the light (128/255 covered)
+  // FreeType's CFF darkening curve at its corners and between them.
+  CHECK(stem_darkening_px(0.2) == doctest::Approx(0.4));
+  CHECK(stem_darkening_px(0.75) == doctest::Approx(0.3375));
+  CHECK(stem_darkening_px(1.3) == doctest::Approx(0.275));
+  CHECK(stem_darkening_px(2.0) == doctest::Approx(0.1375).epsilon(0.01));
+  CHECK(stem_darkening_px(3.0) == 0);
+  // Darkening adds ink at small sizes and none from where the stems reach 2.333 px; the layout is the same.
+  auto ink_of = [&](double size, bool darken) {
+    TextOptions t = o;
+    t.size_px = size;
+    t.darken = darken;
+    const TextLayout layout = layout_text(fonts, u("Hello, world"), t);
+    long sum = 0;
+    for (std::uint8_t v : render_text(fonts, layout, t).coverage.pixels()) sum += v;
+    return std::pair{sum, layout.line_widths[0]};
+  };
+  const auto [plain, width] = ink_of(12, false);
+  const auto [dark, dark_width] = ink_of(12, true);
+  CHECK(dark > plain * 1.2);
+  CHECK(dark_width == width);
+  CHECK(ink_of(48, true).first == ink_of(48, false).first);  // 0.075 em at 48 px is 3.6 px: no darkening
+}

@@ -42,7 +42,8 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--fg", "COLOR", "text colour: #rgb, #rrggbb, #rrggbbaa (default #000000)"},
     {"--bg", "COLOR", "background colour or none (default #ffffff)"},
-    {"--blend", "MODE", "linear (default: blend in linear light) or srgb (naive)"},
+    {"--blend", "MODE", "srgb (default: text as heavy as hb-view, pango-view and browsers draw it) or linear (linear light; lighter dark-on-light text, see --darken)"},
+    {"--darken", nullptr, "stem darkening (FreeType's CFF curve): thin stems grown by up to 0.4 px, for linear light"},
     {"--gray", nullptr, "write an 8-bit gray PNG instead of RGBA"},
     {"--jobs", "N", "threads for compositing and PNG compression (default: all cores)"},
     {"--output,-o", "FILE", "the picture to write (required): .png, .svg (each glyph a path of our outline segments), or - for PNG on standard output"},
@@ -125,9 +126,10 @@ int run_render(std::span<const std::string> argv) {
   o.jobs = jobs_option(args);
   o.fg = parse_color(args.value("--fg").value_or("#000000"));
   o.bg = parse_color(args.value("--bg").value_or("#ffffff"));
-  const std::string blend = args.value("--blend").value_or("linear");
-  if (blend == "srgb") o.blend = Blend::Srgb;
-  else if (blend != "linear") throw Error("--blend: '" + blend + "' is not one of linear, srgb");
+  const std::string blend = args.value("--blend").value_or("srgb");
+  if (blend == "linear") o.blend = Blend::Linear;
+  else if (blend != "srgb") throw Error("--blend: '" + blend + "' is not one of srgb, linear");
+  o.darken = args.flag("--darken");
 
   // The text.
   std::string bytes;

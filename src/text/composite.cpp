@@ -1,5 +1,7 @@
 #include "glyphscan/text/composite.hpp"
 
+#include FT_OUTLINE_H
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +15,26 @@
 #include "glyphscan/text/color.hpp"
 
 namespace glyphscan {
+
+double stem_darkening_px(double stem_px) {
+  struct Point {
+    double stem, amount;
+  };
+  static constexpr Point kCurve[] = {{0.5, 0.4}, {1.0, 0.275}, {1.667, 0.275}, {2.333, 0}};  // FreeType's defaults
+  if (!(stem_px > kCurve[0].stem)) return kCurve[0].amount;
+  for (std::size_t i = 1; i < std::size(kCurve); ++i)
+    if (stem_px < kCurve[i].stem) {
+      const Point a = kCurve[i - 1], b = kCurve[i];
+      return a.amount + (b.amount - a.amount) * (stem_px - a.stem) / (b.stem - a.stem);
+    }
+  return 0;
+}
+
+void darken_outline(FT_Outline& outline, double size_px) {
+  constexpr double kVerticalStemEm = 0.075, kHorizontalStemEm = 0.110;
+  const double x = stem_darkening_px(kVerticalStemEm * size_px), y = stem_darkening_px(kHorizontalStemEm * size_px);
+  if (x > 0 || y > 0) FT_Outline_EmboldenXY(&outline, std::lround(64 * x), std::lround(64 * y));
+}
 
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& o) {
   if (o.subpixel < 1 || o.subpixel > 64) throw Error("--subpixel must be 1 to 64");
@@ -48,6 +70,7 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
       // so that one corrupt glyph costs its own place, not the text; the caller warns.
       auto draw = [&](unsigned glyph) {
       FT_Outline& ft = fonts[g.font].load_outline(glyph, o.hinting);
+      if (o.darken) darken_outline(ft, o.size_px);
       if (ft.n_points > 0) {
         Placement place = fit_canvas(ft, 1);
         const std::int64_t ox = place.origin.x64 / 64, oy = place.origin.y64 / 64;

@@ -2,6 +2,7 @@
 
 #include "glyphscan/draw.hpp"
 #include "glyphscan/error.hpp"
+#include "glyphscan/text/composite.hpp"
 
 namespace glyphscan {
 
@@ -12,7 +13,8 @@ TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextO
   for (const PlacedGlyph& g : layout.glyphs) {
     const Placement place{layout.width, layout.height, GlyphOrigin::from_pixels({g.x, g.y})};
     auto add = [&](unsigned glyph) {
-      const FT_Outline& ft = fonts[g.font].load_outline(glyph, o.hinting);
+      FT_Outline& ft = fonts[g.font].load_outline(glyph, o.hinting);
+      if (o.darken) darken_outline(ft, o.size_px);
       if (ft.n_points == 0) return;
       Outline outline;
       convert_outline(ft, place, outline);

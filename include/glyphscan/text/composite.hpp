@@ -24,6 +24,15 @@ struct TextImage {
   std::string first_failure;      // the first one's error
   RgbaImage to_rgba() const;
 };
+// Stem darkening (--darken), after FreeType's CFF engine: a stem of `stem_px` pixels is darkened by this
+// many pixels in all (0.4 up to half a pixel, 0.275 from 1 to 1.667 px, none from 2.333 px, linear between),
+// so that text blended in linear light is not thin at small sizes.
+double stem_darkening_px(double stem_px);
+// The outline grown by that amount (half on each side) for the font's dominant stems at `size_px`: the
+// vertical ones taken as 75/1000 em and the horizontal ones as 110/1000 em, the CFF engine's defaults
+// when a font has no StdVW. The advance is not changed.
+void darken_outline(FT_Outline& outline, double size_px);
+
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
 
 }  // namespace glyphscan

@@ -34,7 +34,8 @@ struct TextOptions {
   FreeTypeOverlap freetype_overlap = FreeTypeOverlap::Auto;  // with Engine::FreeType
   Flattening flattening;
   Rgba fg{0, 0, 0, 255}, bg{255, 255, 255, 255};
-  Blend blend = Blend::Linear;
+  Blend blend = Blend::Srgb;     // as hb-view, pango-view and browsers blend (README: ink)
+  bool darken = false;          // stem darkening (darken_outline), for linear-light blending
   int jobs = 1;                 // threads for shaping long texts and for compositing
 };
 
