@@ -551,3 +551,21 @@ TEST_CASE("outputs by extension: .png and .svg (any case), - for PNG on standard
   }
   CHECK(tmp.entries() == 3);  // t.svg, UPPER.PNG and c.svg
 }
+
+TEST_CASE("fonts as users name them: PATH:INDEX, --face-index with one font, generic families, fallback to the system's fonts") {
+  test::TempDir tmp;
+  const std::string ttc = "/usr/share/fonts/truetype/wqy/wqy-microhei.ttc";
+  CHECK(run("glyph A --font " + ttc + ":1 -o " + tmp.path("a.png")).status == 0);
+  const Run range = run("glyph A --font " + ttc + ":7 -o " + tmp.path("b.png"));
+  CHECK(range.status == 2);
+  CHECK(range.out.find("valid: 0..1") != std::string::npos);
+  CHECK(run("render x --font " + ttc + " --font " + ttc + " --face-index 1 -o " + tmp.path("c.png")).status == 2);
+  CHECK(run("render x --font-family monospace -o " + tmp.path("d.png")).status == 0);
+  // A CJK character the bundled font lacks: drawn from a system font, or named in the warning without one.
+  const Run fallback = run("render \"a \xE6\xBC\xA2\" -o " + tmp.path("e.png"));
+  CHECK(fallback.status == 0);
+  CHECK(fallback.out.find("warning") == std::string::npos);
+  const Run none = run("render \"a \xE6\xBC\xA2\" --no-fallback -o " + tmp.path("f.png"));
+  CHECK(none.status == 0);
+  CHECK(none.out.find("1 character in no font, drawn as .notdef: U+6F22") != std::string::npos);
+}

@@ -1,9 +1,13 @@
-// The text layer's stages on their own: breaking (line ends, break opportunities, stream-safe text) and
-// bidi (levels and the visual order of runs). Layout and compositing are tested in test_text.cpp.
+// The text layer's stages on their own: breaking (line ends, break opportunities, stream-safe text), bidi
+// (levels and the visual order of runs) and fonts (names, families, fallback). Layout and compositing are tested in test_text.cpp.
 #include <doctest/doctest.h>
 
+#include <filesystem>
+
+#include "glyphscan/error.hpp"
 #include "glyphscan/text/bidi.hpp"
 #include "glyphscan/text/breaking.hpp"
+#include "glyphscan/text/fonts.hpp"
 
 using namespace glyphscan;
 
@@ -64,4 +68,25 @@ TEST_CASE("grapheme clusters: a base with its marks, a flag, an emoji ZWJ sequen
   const std::vector<bool> starts = grapheme_starts(text);
   REQUIRE(starts.size() == text.size());
   CHECK(starts == std::vector<bool>{true, false, true, false, true, false, false, true});
+}
+
+TEST_CASE("fonts: PATH:INDEX, generic families and styles, and the characters no font has") {
+  const std::string ttc = "/usr/share/fonts/truetype/wqy/wqy-microhei.ttc";  // .ci/install-deps installs it
+  REQUIRE(std::filesystem::exists(ttc));
+  CHECK(parse_font_spec(ttc + ":1") == std::pair<std::string, int>{ttc, 1});
+  CHECK(parse_font_spec(ttc) == std::pair<std::string, int>{ttc, 0});
+  CHECK(parse_font_spec("no:such") == std::pair<std::string, int>{"no:such", 0});  // not an index: a path
+  CHECK_THROWS_WITH_AS(parse_font_spec(ttc + ":99999999"), doctest::Contains("out of range"), Error);
+  for (const char* generic : {"sans-serif", "serif", "monospace"}) CHECK_FALSE(find_font_family(generic).first.empty());
+  CHECK(find_font_family("DejaVu Sans:bold").first.find("Bold") != std::string::npos);
+  CHECK_THROWS_WITH_AS(find_font_family("No Such Family"), doctest::Contains("would substitute"), Error);
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open_default());
+  // Joiners, variation selectors and controls need no glyph; the CJK ideographs are missing, each once.
+  CHECK(characters_without_font(fonts, U"a\u200D\uFE0F\t\u6F22b\u6F22\u5B57") == std::vector<char32_t>{0x6F22, 0x5B57});
+  const Fallback fallback = fallback_fonts({0x6F22, 0x10FFFD});
+  REQUIRE(fallback.fonts.size() == 1);
+  CHECK(Font::open(fallback.fonts[0].first, fallback.fonts[0].second).glyph_index(0x6F22) != 0);
+  CHECK(fallback.uncovered == std::vector<char32_t>{0x10FFFD});  // a private-use plane no font covers
+  CHECK(describe_characters({0x6F22, 0x200D}) == "U+6F22 '\xE6\xBC\xA2', U+200D");
 }

@@ -13,6 +13,7 @@
 
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/parallel.hpp"
+#include "glyphscan/text/fonts.hpp"
 #include "glyphscan/utf8.hpp"
 
 namespace glyphscan::cli {
@@ -237,11 +238,19 @@ void apply_instance_options(const Args& args, Font& font) {
   if (const auto v = args.value("--variations")) font.set_variations(*v);
 }
 
+Font open_font_spec(const Args& args, const std::string& spec) {
+  auto [path, face] = parse_font_spec(spec);
+  if (const auto index = args.value("--face-index")) {
+    if (path != spec) throw Error("font '" + spec + "' names its face: --face-index is not needed with it");
+    face = static_cast<int>(parse_integer("--face-index", *index, 0, 65535));
+  }
+  return Font::open(path, face);
+}
+
 Font open_font_option(const Args& args) {
-  const int face = static_cast<int>(integer_option(args, "--face-index", 0, 0, 65535));
   Font font = [&] {
-    if (const auto path = args.value("--font")) return Font::open(*path, face);
-    if (face != 0) throw Error("--face-index: the bundled font has only face 0");
+    if (const auto spec = args.value("--font")) return open_font_spec(args, *spec);
+    if (integer_option(args, "--face-index", 0, 0, 65535) != 0) throw Error("--face-index: the bundled font has only face 0");
     return Font::open_default();
   }();
   apply_instance_options(args, font);

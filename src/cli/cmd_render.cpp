@@ -17,9 +17,10 @@ namespace {
 
 constexpr OptionSpec kOptions[] = {
     {"--text-file", "FILE", "read the text from FILE (TEXT '-' reads standard input)"},
-    {"--font", "PATH", "font file; repeat for a fallback chain (default: the bundled DejaVu Sans)"},
-    {"--font-family", "NAME", "a family looked up through fontconfig (added to the chain)"},
-    {"--face-index", "N", "face in a collection, for every --font (default 0)"},
+    {"--font", "PATH[:INDEX]", "font file and its face in a collection; repeat for a fallback chain (default: the bundled DejaVu Sans)"},
+    {"--font-family", "NAME", "a family through fontconfig, added to the chain: \"DejaVu Sans\", \"DejaVu Sans:bold\", sans-serif, serif, monospace"},
+    {"--face-index", "N", "face in a collection, with one --font (default 0)"},
+    {"--no-fallback", nullptr, "no system fonts for characters the fonts given do not have (default: fontconfig's choice joins the chain)"},
     {"--variations", "AXES", "variable-font axes of the first font: \"wght=700,wdth=80\""},
     {"--named-instance", "N", "a variable font's named instance (1-based)"},
     {"--size", "PX", "pixel size (default 32)"},
@@ -157,21 +158,34 @@ int run_render(std::span<const std::string> argv) {
 
   // The fonts.
   std::vector<Font> fonts;
-  const int face = static_cast<int>(integer_option(args, "--face-index", 0, 0, 65535));
-  for (const std::string& path : args.values("--font")) fonts.push_back(Font::open(path, face));
+  const std::vector<std::string> specs = args.values("--font");
+  if (args.value("--face-index") && specs.size() > 1) throw Error("--face-index goes with one --font; give each font as PATH:INDEX");
+  for (const std::string& spec : specs) fonts.push_back(open_font_spec(args, spec));
   for (const std::string& family : args.values("--font-family")) {
-    if (family.empty()) throw Error("--font-family: the family name is empty");
     const auto [path, index] = find_font_family(family);
     fonts.push_back(Font::open(path, index));
   }
   if (fonts.empty()) fonts.push_back(Font::open_default());
   apply_instance_options(args, fonts[0]);
+  // Characters no font given has: the system's fonts that have them join the chain (fontconfig's choice),
+  // unless --no-fallback. Fonts without outlines (colour bitmaps) cannot draw here and are left out.
+  std::vector<char32_t> without = characters_without_font(fonts, chars);
+  if (!without.empty() && !args.flag("--no-fallback")) {
+    for (const auto& [path, index] : fallback_fonts(without).fonts) {
+      if (fonts.size() >= kMaxFonts) break;
+      try {
+        fonts.push_back(Font::open(path, index));
+      } catch (const Error&) {
+      }
+    }
+    without = characters_without_font(fonts, chars);
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   const TextLayout layout = layout_text(fonts, chars, o);
   if (layout.missing)
-    std::fprintf(stderr, "glyphscan render: warning: %d character%s in no font, drawn as .notdef\n", layout.missing,
-                 layout.missing == 1 ? "" : "s");
+    std::fprintf(stderr, "glyphscan render: warning: %d character%s in no font, drawn as .notdef: %s\n", layout.missing,
+                 layout.missing == 1 ? "" : "s", describe_characters(without).c_str());
   if (layout.controls)
     std::fprintf(stderr, "glyphscan render: warning: %d control character%s not drawn\n", layout.controls,
                  layout.controls == 1 ? "" : "s");

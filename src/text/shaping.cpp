@@ -8,6 +8,7 @@
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/text/bidi.hpp"
+#include "glyphscan/text/fonts.hpp"
 
 namespace glyphscan {
 
@@ -48,7 +49,7 @@ bool is_control(char32_t c) { return c < 0x20 || (c >= 0x7F && c <= 0x9F); }
 
 Shaper::Shaper(std::vector<Font>& fonts, const TextOptions& o) : fonts_(fonts), options_(o), features_(parse_features(o.features)) {
   if (fonts_.empty()) throw Error("no font to set the text in");
-  if (fonts_.size() > static_cast<std::size_t>(kMaxFonts)) throw Error("too many fonts (the limit is 255)");
+  if (fonts_.size() > kMaxFonts) throw Error("too many fonts (the limit is " + std::to_string(kMaxFonts) + ")");
   for (Font& font : fonts_) {
     font.set_pixel_size(o.size_px);
     hb_.push_back(std::make_unique<HbFont>(font, o.hinting));
@@ -84,8 +85,7 @@ std::vector<ShapedGlyph> Shaper::shape(const std::u32string& text, std::size_t b
       if (fonts_[f].glyph_index(c) != 0) chosen = static_cast<int>(f);
     // Controls and marks that no font has stay with the previous character's font.
     if (chosen < 0) {
-      const bool invisible = c < 0x20 || (c >= 0x200B && c <= 0x200F) || c == 0xFEFF;
-      if (!invisible && count_missing) ++missing;
+      if (!needs_no_glyph(c) && count_missing) ++missing;
       chosen = i ? font_of[i - 1] : 0;
     }
     font_of[i] = chosen;

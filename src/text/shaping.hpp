@@ -14,8 +14,6 @@
 
 namespace glyphscan {
 
-inline constexpr int kMaxFonts = 255;
-
 struct ShapedGlyph {
   int font;
   unsigned glyph;

@@ -1,11 +1,43 @@
 #pragma once
-// Font selection: families as users name them, through fontconfig.
+// Font selection: fonts as users name them (a file with a face, a family through fontconfig, generic
+// families and styles), and fallback to the system's fonts for characters no given font has.
+#include <cstddef>
 #include <string>
 #include <utility>
+#include <vector>
+
+#include "glyphscan/font.hpp"
 
 namespace glyphscan {
 
-// The font file fontconfig picks for a family name, with its face index.
+inline constexpr std::size_t kMaxFonts = 255;  // a text's fonts, given and fallback
+
+// "PATH" or "PATH:INDEX" (a face of a collection). A path that exists as given is taken whole, so that a
+// file name with a colon still opens; otherwise a trailing ":N" is the face index.
+std::pair<std::string, int> parse_font_spec(const std::string& spec);
+
+// The font file fontconfig picks for a family name with its face index. Fontconfig's syntax: a family,
+// a generic family (sans-serif, serif, monospace, ...), with styles after a colon ("DejaVu Sans:bold").
+// A named family that fontconfig would replace by another is refused, naming the substitute.
 std::pair<std::string, int> find_font_family(const std::string& family);
+
+// Characters that draw nothing and need no font: controls, line ends and default-ignorable code points
+// (joiners, variation selectors, tags, bidi controls: Unicode's Default_Ignorable_Code_Point).
+bool needs_no_glyph(char32_t c);
+
+// The distinct characters of `text` that none of `fonts` has, in order of first appearance.
+std::vector<char32_t> characters_without_font(std::vector<Font>& fonts, const std::u32string& text);
+
+// Fonts fontconfig has for the characters (each file and face once, at most kMaxFallbackFonts), and the
+// characters no installed font has.
+inline constexpr std::size_t kMaxFallbackFonts = 32;
+struct Fallback {
+  std::vector<std::pair<std::string, int>> fonts;
+  std::vector<char32_t> uncovered;
+};
+Fallback fallback_fonts(const std::vector<char32_t>& characters);
+
+// "U+1F600 '😀', U+0378" and so on: the first few characters, for a warning; "and N more" past them.
+std::string describe_characters(const std::vector<char32_t>& characters);
 
 }  // namespace glyphscan
