@@ -64,7 +64,10 @@ struct Font::Impl {
   std::string name;
   int face_index = 0;
   int face_count = 0;
+  FontNeeds needs = FontNeeds::Outlines;
+  bool outlines = true;
   double pixel_size = 0;
+  double bitmap_scale = 1;
   // The instance, kept here so that clone() sets it on its own face without reading the shared one
   // (FreeType allocates a face's blend data lazily, so even FT_Get_MM_Var on it races another thread).
   std::vector<FT_Fixed> coords;  // design coordinates set by set_variations; empty: none set
@@ -86,7 +89,7 @@ Font::~Font() = default;
 
 std::unique_ptr<Font::Impl> Font::open_face(std::shared_ptr<const std::vector<std::uint8_t>> owned,
                                        std::span<const std::uint8_t> bytes, const std::string& name,
-                                             int face_index) {
+                                             int face_index, FontNeeds needs) {
   auto impl = std::make_unique<Font::Impl>();
   impl->owned = std::move(owned);
   impl->bytes = bytes;
@@ -111,28 +114,31 @@ std::unique_ptr<Font::Impl> Font::open_face(std::shared_ptr<const std::vector<st
 
   FT_Face face = impl->face;
   const bool colour = FT_HAS_COLOR(face);
-  if (!FT_IS_SCALABLE(face) || (FT_IS_SFNT(face) && !sfnt_has_outline_table(face)))
+  impl->needs = needs;
+  impl->outlines = FT_IS_SCALABLE(face) && !(FT_IS_SFNT(face) && !sfnt_has_outline_table(face));
+  const bool colour_bitmaps = colour && FT_HAS_FIXED_SIZES(face);
+  if (!impl->outlines && !(needs == FontNeeds::OutlinesOrColor && colour_bitmaps))
     throw Error("font '" + name + "' has no outlines (" + (colour ? "colour-bitmap" : "bitmap-only") + " font)");
   if (face->num_glyphs <= 0) throw Error("font '" + name + "' has no glyphs");
   return impl;
 }
 
-Font Font::open(const std::string& path, int face_index) {
+Font Font::open(const std::string& path, int face_index, FontNeeds needs) {
   auto bytes = std::make_shared<const std::vector<std::uint8_t>>(read_file(path, "font"));
-  return from_memory(std::move(bytes), path, face_index);
+  return from_memory(std::move(bytes), path, face_index, needs);
 }
 
 Font Font::from_memory(std::shared_ptr<const std::vector<std::uint8_t>> bytes, const std::string& name,
-                       int face_index) {
+                       int face_index, FontNeeds needs) {
   if (!bytes) throw Error("font '" + name + "' has no data");
   std::span<const std::uint8_t> view(*bytes);
-  return Font(open_face(std::move(bytes), view, name, face_index));
+  return Font(open_face(std::move(bytes), view, name, face_index, needs));
 }
 
-Font Font::open_default() { return Font(open_face(nullptr, default_font_bytes(), kDefaultFontName, 0)); }
+Font Font::open_default() { return Font(open_face(nullptr, default_font_bytes(), kDefaultFontName, 0, FontNeeds::Outlines)); }
 
 Font Font::clone() const {
-  Font copy(open_face(impl_->owned, impl_->bytes, impl_->name, impl_->face_index));
+  Font copy(open_face(impl_->owned, impl_->bytes, impl_->name, impl_->face_index, impl_->needs));
   if (impl_->pixel_size > 0) copy.set_pixel_size(impl_->pixel_size);
   if (impl_->named_instance) copy.set_named_instance(impl_->named_instance);
   if (!impl_->coords.empty() &&
@@ -319,11 +325,30 @@ void Font::set_pixel_size(double px) {
   if (!std::isfinite(px) || px < kMinPixelSize || px > kMaxPixelSize)
     throw Error("pixel size " + std::to_string(px) + " is out of range (valid: " + std::to_string(kMinPixelSize) +
                 " to " + std::to_string(static_cast<int>(kMaxPixelSize)) + ")");
+  FT_Face face = impl_->face;
+  if (!impl_->outlines) {
+    // The strike nearest above px, else the largest: bitmaps are scaled down better than up.
+    int best = 0;
+    for (int i = 0; i < face->num_fixed_sizes; ++i) {
+      const double ppem = face->available_sizes[i].y_ppem / 64.0, best_ppem = face->available_sizes[best].y_ppem / 64.0;
+      if ((ppem >= px && (best_ppem < px || ppem < best_ppem)) || (best_ppem < px && ppem > best_ppem)) best = i;
+    }
+    if (FT_Error e = FT_Select_Size(face, best))
+      throw Error("font '" + impl_->name + "' refuses its bitmap strike " + std::to_string(best) + ": " + ft_error_text(e));
+    impl_->bitmap_scale = px / (face->available_sizes[best].y_ppem / 64.0);
+    impl_->pixel_size = px;
+    return;
+  }
   const auto size64 = static_cast<FT_F26Dot6>(std::lround(px * 64));
-  if (FT_Error e = FT_Set_Char_Size(impl_->face, 0, size64, 72, 72))
+  if (FT_Error e = FT_Set_Char_Size(face, 0, size64, 72, 72))
     throw Error("font '" + impl_->name + "' refuses pixel size " + std::to_string(px) + ": " + ft_error_text(e));
   impl_->pixel_size = px;
+  impl_->bitmap_scale = 1;
 }
+
+double Font::bitmap_scale() const { return impl_->bitmap_scale; }
+bool Font::has_outlines() const { return impl_->outlines; }
+bool Font::has_color() const { return FT_HAS_COLOR(impl_->face); }
 
 FT_Outline& Font::load_outline(unsigned glyph, Hinting hinting) {
   check_glyph_index(glyph);

@@ -18,6 +18,7 @@ add_executable(glyphscan_tests
   test_text_stages.cpp
   test_hostile.cpp
   test_overlap.cpp
+  test_paint.cpp
   test_support.cpp)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(BROTLI_ENC REQUIRED IMPORTED_TARGET libbrotlienc)  # to build a WOFF2 file in test_formats

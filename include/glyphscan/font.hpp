@@ -53,12 +53,16 @@ struct GlyphMetrics {
   Rect bbox_px;           // control box of the outline relative to the pen, pixels, y down
 };
 
+// What a command needs of a font: outlines (every command but render), or colour glyphs as well, so that
+// a colour-bitmap font (CBDT, sbix: Noto Color Emoji) opens too.
+enum class FontNeeds { Outlines, OutlinesOrColor };
+
 class Font {
  public:
-  static Font open(const std::string& path, int face_index = 0);
+  static Font open(const std::string& path, int face_index = 0, FontNeeds needs = FontNeeds::Outlines);
   // `name` is used in messages. The bytes are shared, not copied, between clones.
   static Font from_memory(std::shared_ptr<const std::vector<std::uint8_t>> bytes, const std::string& name,
-                          int face_index = 0);
+                          int face_index = 0, FontNeeds needs = FontNeeds::Outlines);
   static Font open_default();
   // The same face on its own FT_Library, for another thread, with the same pixel size and variation
   // coordinates.
@@ -95,8 +99,13 @@ class Font {
   std::string instance_label() const;
 
   // Throws Error for a size outside [kMinPixelSize, kMaxPixelSize] or one the font refuses.
+  // A font without outlines (colour bitmaps) is set to its strike nearest above px (else its largest):
+  // bitmap_scale() is then px over the strike's size, by which its bitmaps and metrics are to be scaled.
   void set_pixel_size(double px);
   double pixel_size() const;
+  double bitmap_scale() const;
+  bool has_outlines() const;
+  bool has_color() const;  // colour glyphs: CBDT/sbix bitmaps or COLR layers
 
   // Loads `glyph` at the current size into FreeType's glyph slot and returns its outline (26.6, y up,
   // relative to the pen). Valid until the next load. Throws Error naming the glyph when it cannot be
@@ -121,7 +130,8 @@ class Font {
   struct Impl;
   explicit Font(std::unique_ptr<Impl> impl);
   static std::unique_ptr<Impl> open_face(std::shared_ptr<const std::vector<std::uint8_t>> owned,
-                                         std::span<const std::uint8_t> bytes, const std::string& name, int face_index);
+                                         std::span<const std::uint8_t> bytes, const std::string& name, int face_index,
+                                         FontNeeds needs);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -6,6 +6,7 @@
 //   bidi       embedding levels and visual order of runs (FriBiDi)
 //   shaping    runs of one level and one font shaped by HarfBuzz on our FreeType faces (src/text only)
 //   layout     lines wrapped, aligned and placed on a canvas sized before anything is drawn
+//   paint      colour glyphs: colour bitmaps scaled, COLR layers through our filler
 //   composite  every glyph rasterized once per sub-pixel phase through our pipeline, united, coloured
 //   svg        or every glyph as a vector path of our own outline segments
 //   color      colours as users write them, and linear-light blending
@@ -19,4 +20,5 @@
 #include "glyphscan/text/fonts.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
+#include "glyphscan/text/paint.hpp"
 #include "glyphscan/text/svg.hpp"

@@ -238,13 +238,13 @@ void apply_instance_options(const Args& args, Font& font) {
   if (const auto v = args.value("--variations")) font.set_variations(*v);
 }
 
-Font open_font_spec(const Args& args, const std::string& spec) {
+Font open_font_spec(const Args& args, const std::string& spec, FontNeeds needs) {
   auto [path, face] = parse_font_spec(spec);
   if (const auto index = args.value("--face-index")) {
     if (path != spec) throw Error("font '" + spec + "' names its face: --face-index is not needed with it");
     face = static_cast<int>(parse_integer("--face-index", *index, 0, 65535));
   }
-  return Font::open(path, face);
+  return Font::open(path, face, needs);
 }
 
 Font open_font_option(const Args& args) {

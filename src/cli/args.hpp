@@ -73,7 +73,7 @@ int jobs_option(const Args& args);
 Flattening flattening_option(const Args& args);
 
 // One font as the user names it: PATH or PATH:INDEX (--face-index, when given, for a PATH alone).
-Font open_font_spec(const Args& args, const std::string& spec);
+Font open_font_spec(const Args& args, const std::string& spec, FontNeeds needs = FontNeeds::Outlines);
 // The --font / --face-index pair every font-reading command takes, the bundled font when no --font, at
 // the instance --named-instance and --variations name.
 Font open_font_option(const Args& args);

@@ -44,6 +44,7 @@ constexpr OptionSpec kOptions[] = {
     {"--fg", "COLOR", "text colour: #rgb, #rrggbb, #rrggbbaa (default #000000)"},
     {"--bg", "COLOR", "background colour or none (default #ffffff)"},
     {"--blend", "MODE", "srgb (default: text as heavy as hb-view, pango-view and browsers draw it) or linear (linear light; lighter dark-on-light text, see --darken)"},
+    {"--palette", "N", "the CPAL palette of colour (COLR) glyphs (default 0)"},
     {"--darken", nullptr, "stem darkening (FreeType's CFF curve): thin stems grown by up to 0.4 px, for linear light"},
     {"--gray", nullptr, "write an 8-bit gray PNG instead of RGBA"},
     {"--jobs", "N", "threads for compositing and PNG compression (default: all cores)"},
@@ -131,6 +132,7 @@ int run_render(std::span<const std::string> argv) {
   if (blend == "linear") o.blend = Blend::Linear;
   else if (blend != "srgb") throw Error("--blend: '" + blend + "' is not one of srgb, linear");
   o.darken = args.flag("--darken");
+  o.palette = static_cast<int>(integer_option(args, "--palette", 0, 0, 65535));
 
   // The text.
   std::string bytes;
@@ -160,26 +162,31 @@ int run_render(std::span<const std::string> argv) {
   std::vector<Font> fonts;
   const std::vector<std::string> specs = args.values("--font");
   if (args.value("--face-index") && specs.size() > 1) throw Error("--face-index goes with one --font; give each font as PATH:INDEX");
-  for (const std::string& spec : specs) fonts.push_back(open_font_spec(args, spec));
+  // Colour-bitmap fonts (Noto Color Emoji) take part too: their glyphs are painted in colour.
+  for (const std::string& spec : specs) fonts.push_back(open_font_spec(args, spec, FontNeeds::OutlinesOrColor));
   for (const std::string& family : args.values("--font-family")) {
     const auto [path, index] = find_font_family(family);
-    fonts.push_back(Font::open(path, index));
+    fonts.push_back(Font::open(path, index, FontNeeds::OutlinesOrColor));
   }
   if (fonts.empty()) fonts.push_back(Font::open_default());
   apply_instance_options(args, fonts[0]);
   // Characters no font given has: the system's fonts that have them join the chain (fontconfig's choice),
-  // unless --no-fallback. Fonts without outlines (colour bitmaps) cannot draw here and are left out.
+  // unless --no-fallback.
+  // Emoji that no font has in colour look for a colour font first, as pango does.
   std::vector<char32_t> without = characters_without_font(fonts, chars);
-  if (!without.empty() && !args.flag("--no-fallback")) {
-    for (const auto& [path, index] : fallback_fonts(without).fonts) {
-      if (fonts.size() >= kMaxFonts) break;
-      try {
-        fonts.push_back(Font::open(path, index));
-      } catch (const Error&) {
+  if (!args.flag("--no-fallback"))
+    for (const bool color : {true, false}) {
+      const std::vector<char32_t> wanted = characters_without_font(fonts, chars, color);
+      if (wanted.empty()) continue;
+      for (const auto& [path, index] : fallback_fonts(wanted, color).fonts) {
+        if (fonts.size() >= kMaxFonts) break;
+        try {
+          fonts.push_back(Font::open(path, index, FontNeeds::OutlinesOrColor));
+        } catch (const Error&) {  // a font fontconfig lists that FreeType cannot use is passed over
+        }
       }
+      without = characters_without_font(fonts, chars);
     }
-    without = characters_without_font(fonts, chars);
-  }
 
   const auto t0 = std::chrono::steady_clock::now();
   const TextLayout layout = layout_text(fonts, chars, o);
@@ -208,7 +215,22 @@ int run_render(std::span<const std::string> argv) {
     warn_failed(image.failed_glyphs, image.first_failure);
     rasterized = image.rasterized;
     rasterize_ms = image.rasterize_ms;
-    if (args.flag("--gray")) {
+    if (image.color.width() > 0) {
+      // Colour glyphs: the whole picture in RGBA (a palette cannot hold their colours), or its luma.
+      const RgbaImage rgba = image.to_rgba();
+      if (args.flag("--gray")) {
+        GrayImage gray(rgba.width(), rgba.height());
+        for (std::size_t i = 0; i < rgba.pixels().size(); ++i) {
+          const Rgba c = rgba.pixels()[i];
+          gray.pixels()[i] = static_cast<std::uint8_t>(std::lround(255 * linear_to_srgb(0.2126 * srgb_to_linear(c.r / 255.0) +
+                                                                                         0.7152 * srgb_to_linear(c.g / 255.0) +
+                                                                                         0.0722 * srgb_to_linear(c.b / 255.0))));
+        }
+        write_png(*output, gray, o.jobs);
+      } else {
+        write_png(*output, rgba, o.jobs);
+      }
+    } else if (args.flag("--gray")) {
       // Rec. 709 luma of each level's blended colour, in linear light; then one table look-up per pixel.
       std::uint8_t luma[256];
       for (int i = 0; i < 256; ++i) {

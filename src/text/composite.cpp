@@ -13,6 +13,7 @@
 #include "glyphscan/parallel.hpp"
 #include "glyphscan/raster.hpp"
 #include "glyphscan/text/color.hpp"
+#include "glyphscan/text/paint.hpp"
 
 namespace glyphscan {
 
@@ -42,6 +43,7 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
   out.coverage.resize(layout.width, layout.height);  // uncleared: each band below clears its rows first
   struct Cached {
     GrayImage bitmap;
+    RgbaImage color;        // a colour glyph (premultiplied) instead of a coverage bitmap
     int left = 0, top = 0;  // canvas offset of the bitmap from the glyph's whole-pixel pen position
   };
   std::unordered_map<std::uint64_t, Cached> cache;  // node-based: the stamps' pointers stay valid
@@ -50,6 +52,16 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
     const GrayImage* bitmap;
     std::int64_t x0, y0;
   };
+  struct ColorStamp {
+    const RgbaImage* pixels;
+    std::int64_t x0, y0;
+  };
+  std::vector<ColorStamp> color_stamps;  // in layout order, painted over the text after it
+  PaintOptions paint;
+  paint.foreground = o.fg;
+  paint.palette = o.palette;
+  paint.hinting = o.hinting;
+  paint.flattening = o.flattening;
   constexpr int kBandRows = 64;
   std::vector<std::vector<Stamp>> bands(static_cast<std::size_t>((layout.height + kBandRows - 1) / kBandRows));
   Outline outline;
@@ -69,6 +81,13 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
       // A glyph that cannot be loaded or drawn becomes the font's .notdef (and, failing that, nothing),
       // so that one corrupt glyph costs its own place, not the text; the caller warns.
       auto draw = [&](unsigned glyph) {
+      if (auto colored = paint_color_glyph(fonts[g.font], glyph, {double(px) / n, double(py) / n}, paint)) {
+        c.color = std::move(colored->pixels);
+        c.left = colored->left;
+        c.top = colored->top;
+        return;
+      }
+      if (!fonts[g.font].has_outlines()) return;  // a colour-bitmap font's glyph without a bitmap (a space) is blank
       FT_Outline& ft = fonts[g.font].load_outline(glyph, o.hinting);
       if (o.darken) darken_outline(ft, o.size_px);
       if (ft.n_points > 0) {
@@ -107,6 +126,10 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
       ++out.rasterized;
     }
     const Cached& c = it->second;
+    if (c.color.width() > 0) {
+      color_stamps.push_back({&c.color, ix + c.left, iy + c.top});
+      continue;
+    }
     if (c.bitmap.width() == 0) continue;
     const std::int64_t x0 = ix + c.left, y0 = iy + c.top;
     if (y0 >= layout.height || y0 + c.bitmap.height() <= 0 || x0 >= layout.width || x0 + c.bitmap.width() <= 0) continue;
@@ -134,6 +157,22 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
     }
   });
 
+  // Colour glyphs over the text, source-over in premultiplied values, clipped to the canvas.
+  if (!color_stamps.empty()) out.color = RgbaImage(layout.width, layout.height);
+  for (const ColorStamp& s : color_stamps)
+    for (int y = 0; y < s.pixels->height(); ++y) {
+      const std::int64_t cy = s.y0 + y;
+      if (cy < 0 || cy >= layout.height) continue;
+      for (int x = 0; x < s.pixels->width(); ++x) {
+        const std::int64_t cx = s.x0 + x;
+        if (cx < 0 || cx >= layout.width) continue;
+        const Rgba src = s.pixels->at(x, y);
+        Rgba& dst = out.color.at(static_cast<int>(cx), static_cast<int>(cy));
+        auto over = [&](std::uint8_t sc, std::uint8_t dc) { return static_cast<std::uint8_t>(sc + (dc * (255 - src.a) + 127) / 255); };
+        dst = {over(src.r, dst.r), over(src.g, dst.g), over(src.b, dst.b), over(src.a, dst.a)};
+      }
+    }
+
   // Colour once per coverage level: a 256-entry table of fg over bg, blended in linear light (or sRGB).
   auto& table = out.palette;
   const bool linear = o.blend == Blend::Linear;
@@ -158,6 +197,17 @@ RgbaImage TextImage::to_rgba() const {
   const auto cov = coverage.pixels();
   const auto px = rgba.pixels();
   for (std::size_t i = 0; i < cov.size(); ++i) px[i] = palette[cov[i]];
+  if (color.width() == 0) return rgba;
+  // The colour glyphs (premultiplied) over the text (straight alpha), back to straight alpha.
+  const auto top = color.pixels();
+  for (std::size_t i = 0; i < px.size(); ++i) {
+    const Rgba c = top[i];
+    if (c.a == 0) continue;
+    const Rgba b = px[i];
+    const double ca = c.a / 255.0, ba = b.a / 255.0 * (1 - ca), a = ca + ba;
+    auto mix = [&](std::uint8_t cc, std::uint8_t bc) { return static_cast<std::uint8_t>(std::lround(std::clamp((cc + bc * ba) / a, 0.0, 255.0))); };
+    px[i] = {mix(c.r, b.r), mix(c.g, b.g), mix(c.b, b.b), static_cast<std::uint8_t>(std::lround(a * 255))};
+  }
   return rgba;
 }
 

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/text/paint.hpp"
 #include "glyphscan/utf8.hpp"
 
 namespace glyphscan {
@@ -97,17 +98,34 @@ bool needs_no_glyph(char32_t c) {
          u_hasBinaryProperty(static_cast<UChar32>(c), UCHAR_DEFAULT_IGNORABLE_CODE_POINT);
 }
 
-std::vector<char32_t> characters_without_font(std::vector<Font>& fonts, const std::u32string& text) {
+bool wants_color(const std::u32string& text, std::size_t i) {
+  const auto c = static_cast<UChar32>(text[i]);
+  return u_hasBinaryProperty(c, UCHAR_EMOJI_PRESENTATION) || (i + 1 < text.size() && text[i + 1] == 0xFE0F);
+}
+
+bool continues_cluster(char32_t c) {
+  const auto u = static_cast<UChar32>(c);
+  const auto type = static_cast<UCharCategory>(u_charType(u));
+  return needs_no_glyph(c) || type == U_NON_SPACING_MARK || type == U_ENCLOSING_MARK || type == U_COMBINING_SPACING_MARK ||
+         u_hasBinaryProperty(u, UCHAR_EMOJI_MODIFIER);
+}
+
+std::vector<char32_t> characters_without_font(std::vector<Font>& fonts, const std::u32string& text, bool color) {
   std::vector<char32_t> out;
   std::set<char32_t> seen;
-  for (char32_t c : text) {
-    if (needs_no_glyph(c) || !seen.insert(c).second) continue;
-    if (std::none_of(fonts.begin(), fonts.end(), [&](Font& f) { return f.glyph_index(c) != 0; })) out.push_back(c);
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char32_t c = text[i];
+    if (needs_no_glyph(c) || (color && !wants_color(text, i)) || !seen.insert(c).second) continue;
+    const bool found = std::any_of(fonts.begin(), fonts.end(), [&](Font& f) {
+      const unsigned g = f.glyph_index(c);
+      return g != 0 && (!color || has_color_glyph(f, g));
+    });
+    if (!found) out.push_back(c);
   }
   return out;
 }
 
-Fallback fallback_fonts(const std::vector<char32_t>& characters) {
+Fallback fallback_fonts(const std::vector<char32_t>& characters, bool color) {
   Fallback out;
   if (characters.empty()) return out;
   const Config config = load_config();
@@ -117,7 +135,10 @@ Fallback fallback_fonts(const std::vector<char32_t>& characters) {
     FcCharSet* wanted = FcCharSetCreate();
     FcCharSetAddChar(wanted, c);
     FcPatternAddCharSet(pattern, FC_CHARSET, wanted);
-    FcPatternAddBool(pattern, FC_SCALABLE, FcTrue);  // an outline to draw, not a bitmap strike
+    if (color)
+      FcPatternAddBool(pattern, FC_COLOR, FcTrue);
+    else
+      FcPatternAddBool(pattern, FC_SCALABLE, FcTrue);  // an outline to draw, not a bitmap strike
     bool covered = false;
     with_match(config.get(), pattern, [&](const Match& m) {
       // Fontconfig returns its best font even when none has the character: its charset says.

@@ -46,7 +46,8 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
   if (o.width && !(*o.width >= 1)) throw Error("--width must be at least 1 px");
   Shaper shaper(fonts, o);  // also checks the options, before any thread starts
   const FT_Size_Metrics& m = fonts[0].face()->size->metrics;
-  const double ascender = m.ascender / 64.0, spacing = m.height / 64.0 * o.line_height;
+  const double scale = fonts[0].bitmap_scale();  // a colour-bitmap font's metrics are its strike's
+  const double ascender = m.ascender / 64.0 * scale, spacing = m.height / 64.0 * scale * o.line_height;
 
   // Paragraphs, from newlines: each is wrapped and shaped on its own, so long texts are shaped in parallel.
   std::vector<std::pair<std::size_t, std::size_t>> paragraphs;

@@ -9,6 +9,7 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/text/bidi.hpp"
 #include "glyphscan/text/fonts.hpp"
+#include "glyphscan/text/paint.hpp"
 
 namespace glyphscan {
 
@@ -19,6 +20,16 @@ double advance_sum(const std::vector<ShapedGlyph>& glyphs) {
 }
 
 HbFont::HbFont(Font& f, Hinting hinting) {
+  if (!f.has_outlines()) {
+    // Colour bitmaps: FreeType's face is set to a strike, not to the size; HarfBuzz's own metrics scale
+    // the advances to the size.
+    hb_face_t* face = hb_ft_face_create_referenced(f.face());
+    font = hb_font_create(face);
+    hb_face_destroy(face);
+    const int scale = static_cast<int>(std::lround(f.pixel_size() * 64));
+    hb_font_set_scale(font, scale, scale);
+    return;
+  }
   font = hb_ft_font_create_referenced(f.face());
   hb_ft_font_set_load_flags(font, FT_LOAD_NO_BITMAP | (hinting == Hinting::None ? FT_LOAD_NO_HINTING
                                                         : hinting == Hinting::Light ? FT_LOAD_TARGET_LIGHT
@@ -81,6 +92,14 @@ std::vector<ShapedGlyph> Shaper::shape(const std::u32string& text, std::size_t b
   for (std::size_t i = 0; i < n; ++i) {
     const char32_t c = text[begin + i];
     int chosen = -1;
+    // A cluster or an emoji sequence stays in its first character's font when that font has the rest (or
+    // the rest draws nothing: HarfBuzz hides default-ignorables itself).
+    if (i && continues_cluster(c) && (needs_no_glyph(c) || fonts_[static_cast<std::size_t>(font_of[i - 1])].glyph_index(c) != 0))
+      chosen = font_of[i - 1];
+    // An emoji comes from the first font that has it in colour, when one does.
+    if (chosen < 0 && wants_color(text, begin + i))
+      for (std::size_t f = 0; f < fonts_.size() && chosen < 0; ++f)
+        if (const unsigned g = fonts_[f].glyph_index(c); g != 0 && has_color_glyph(fonts_[f], g)) chosen = static_cast<int>(f);
     for (std::size_t f = 0; f < fonts_.size() && chosen < 0; ++f)
       if (fonts_[f].glyph_index(c) != 0) chosen = static_cast<int>(f);
     // Controls and marks that no font has stay with the previous character's font.

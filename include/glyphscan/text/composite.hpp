@@ -18,11 +18,12 @@ namespace glyphscan {
 struct TextImage {
   GrayImage coverage;             // the ink, 0 = none
   std::array<Rgba, 256> palette;  // colour of each coverage level
+  RgbaImage color;                // colour glyphs, premultiplied, over the rest; empty when the text has none
   std::size_t rasterized = 0;     // distinct (font, glyph, phase) rendered: the cache's misses
   double rasterize_ms = 0;        // time the engine (ours or FreeType) took for them, glyph loading excluded
   std::size_t failed_glyphs = 0;  // glyphs that could not be loaded or drawn, drawn as .notdef instead
   std::string first_failure;      // the first one's error
-  RgbaImage to_rgba() const;
+  RgbaImage to_rgba() const;  // the whole picture, straight alpha
 };
 // Stem darkening (--darken), after FreeType's CFF engine: a stem of `stem_px` pixels is darkened by this
 // many pixels in all (0.4 up to half a pixel, 0.275 from 1 to 1.667 px, none from 2.333 px, linear between),

@@ -25,17 +25,26 @@ std::pair<std::string, int> find_font_family(const std::string& family);
 // (joiners, variation selectors, tags, bidi controls: Unicode's Default_Ignorable_Code_Point).
 bool needs_no_glyph(char32_t c);
 
-// The distinct characters of `text` that none of `fonts` has, in order of first appearance.
-std::vector<char32_t> characters_without_font(std::vector<Font>& fonts, const std::u32string& text);
+// Whether text[i] is drawn as an emoji, in colour where a font has it so: characters of emoji presentation
+// (Unicode's Emoji_Presentation: 😀, the regional indicators of flags, skin-tone modifiers) and any that a
+// VS16 (U+FE0F) follows.
+bool wants_color(const std::u32string& text, std::size_t i);
+// Whether text[i] belongs with the character before it in one font (marks, joiners, variation selectors,
+// tags, skin-tone modifiers), so that a cluster or an emoji sequence is shaped by one font.
+bool continues_cluster(char32_t c);
 
-// Fonts fontconfig has for the characters (each file and face once, at most kMaxFallbackFonts), and the
-// characters no installed font has.
+// The distinct characters of `text` that none of `fonts` has, in order of first appearance; with
+// `color`, those that want colour and that no font has in colour.
+std::vector<char32_t> characters_without_font(std::vector<Font>& fonts, const std::u32string& text, bool color = false);
+
+// Fonts fontconfig has for the characters (each file and face once, at most kMaxFallbackFonts; with
+// `color`, colour fonts only), and the characters no installed font has.
 inline constexpr std::size_t kMaxFallbackFonts = 32;
 struct Fallback {
   std::vector<std::pair<std::string, int>> fonts;
   std::vector<char32_t> uncovered;
 };
-Fallback fallback_fonts(const std::vector<char32_t>& characters);
+Fallback fallback_fonts(const std::vector<char32_t>& characters, bool color = false);
 
 // "U+1F600 '😀', U+0378" and so on: the first few characters, for a warning; "and N more" past them.
 std::string describe_characters(const std::vector<char32_t>& characters);

@@ -35,6 +35,7 @@ struct TextOptions {
   Flattening flattening;
   Rgba fg{0, 0, 0, 255}, bg{255, 255, 255, 255};
   Blend blend = Blend::Srgb;     // as hb-view, pango-view and browsers blend (README: ink)
+  int palette = 0;              // CPAL palette of colour (COLR) glyphs
   bool darken = false;          // stem darkening (darken_outline), for linear-light blending
   int jobs = 1;                 // threads for shaping long texts and for compositing
 };

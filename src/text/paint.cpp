@@ -1,0 +1,163 @@
+#include "glyphscan/text/paint.hpp"
+
+#include FT_COLOR_H
+#include FT_OUTLINE_H
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "glyphscan/error.hpp"
+#include "glyphscan/raster.hpp"
+
+namespace glyphscan {
+
+namespace {
+
+// Source-over of a colour of `coverage` (0..255) onto a premultiplied pixel.
+void paint_over(Rgba& dst, Rgba straight, int coverage) {
+  const int a = (straight.a * coverage + 127) / 255;
+  auto channel = [&](std::uint8_t d, std::uint8_t s) { return static_cast<std::uint8_t>((s * a + 127) / 255 + (d * (255 - a) + 127) / 255); };
+  dst = {channel(dst.r, straight.r), channel(dst.g, straight.g), channel(dst.b, straight.b),
+         static_cast<std::uint8_t>(a + (dst.a * (255 - a) + 127) / 255)};
+}
+
+// One axis of the area average: for each destination cell [i, i + 1), the source cells it covers with
+// their overlap, the source cell k spanning [offset + k * scale, offset + (k + 1) * scale).
+struct Weights {
+  std::vector<int> first;       // the first source cell of each destination cell
+  std::vector<std::vector<double>> weight;
+  Weights(int source, int destination, double scale, double offset) : first(static_cast<std::size_t>(destination)), weight(first.size()) {
+    for (int i = 0; i < destination; ++i) {
+      const double a = (i - offset) / scale, b = (i + 1 - offset) / scale;  // in source cells
+      const int k0 = std::max(0, static_cast<int>(std::floor(a))), k1 = std::min(source, static_cast<int>(std::ceil(b)));
+      first[static_cast<std::size_t>(i)] = k0;
+      for (int k = k0; k < k1; ++k) weight[static_cast<std::size_t>(i)].push_back((std::min(b, k + 1.0) - std::max(a, double(k))) / (b - a));
+    }
+  }
+};
+
+std::optional<ColorGlyph> paint_bitmap(Font& font, unsigned glyph, Vec2 phase) {
+  FT_Face face = font.face();
+  if (FT_Load_Glyph(face, glyph, FT_LOAD_COLOR) != 0) return std::nullopt;
+  const FT_GlyphSlot slot = face->glyph;
+  const FT_Bitmap& bitmap = slot->bitmap;
+  if (slot->format != FT_GLYPH_FORMAT_BITMAP || bitmap.pixel_mode != FT_PIXEL_MODE_BGRA || bitmap.width == 0 || bitmap.rows == 0)
+    return std::nullopt;
+  RgbaImage source(static_cast<int>(bitmap.width), static_cast<int>(bitmap.rows));
+  for (int y = 0; y < source.height(); ++y) {
+    const std::uint8_t* row = bitmap.buffer + static_cast<std::ptrdiff_t>(y) * bitmap.pitch;
+    for (int x = 0; x < source.width(); ++x) source.at(x, y) = {row[4 * x + 2], row[4 * x + 1], row[4 * x], row[4 * x + 3]};
+  }
+  // Where the scaled bitmap lies from the pen: its left and top edges in destination pixels.
+  const double scale = font.bitmap_scale();
+  const double x0 = slot->bitmap_left * scale + phase.x, y0 = -slot->bitmap_top * scale + phase.y;
+  ColorGlyph out;
+  out.left = static_cast<int>(std::floor(x0));
+  out.top = static_cast<int>(std::floor(y0));
+  const int width = static_cast<int>(std::ceil(x0 + source.width() * scale)) - out.left;
+  const int height = static_cast<int>(std::ceil(y0 + source.height() * scale)) - out.top;
+  out.pixels = resample_area(source, scale, {x0 - out.left, y0 - out.top}, width, height);
+  return out;
+}
+
+std::optional<ColorGlyph> paint_layers(Font& font, unsigned glyph, Vec2 phase, const PaintOptions& o) {
+  FT_Face face = font.face();
+  struct Layer {
+    unsigned glyph;
+    unsigned color;
+  };
+  std::vector<Layer> layers;
+  FT_LayerIterator it{};
+  FT_UInt layer_glyph = 0, color = 0;
+  while (FT_Get_Color_Glyph_Layer(face, glyph, &layer_glyph, &color, &it)) layers.push_back({layer_glyph, color});
+  if (layers.empty()) return std::nullopt;
+  FT_Palette_Data data{};
+  FT_Color* palette = nullptr;
+  if (FT_Palette_Data_Get(face, &data) == 0 && data.num_palettes > 0) {
+    if (o.palette < 0 || o.palette >= data.num_palettes)
+      throw Error("--palette " + std::to_string(o.palette) + ": font '" + font.name() + "' has palettes 0.." + std::to_string(data.num_palettes - 1));
+    if (FT_Palette_Select(face, static_cast<FT_UShort>(o.palette), &palette) != 0) palette = nullptr;
+  }
+  // The canvas: the union of the layers' control boxes, whole pixels around the pen at its phase.
+  FT_BBox box{};
+  bool any = false;
+  for (const Layer& l : layers) {
+    FT_BBox b;
+    FT_Outline_Get_CBox(&font.load_outline(l.glyph, o.hinting), &b);
+    if (!any) box = b;
+    box = {std::min(box.xMin, b.xMin), std::min(box.yMin, b.yMin), std::max(box.xMax, b.xMax), std::max(box.yMax, b.yMax)};
+    any = true;
+  }
+  ColorGlyph out;
+  out.left = static_cast<int>(std::floor(box.xMin / 64.0 + phase.x));
+  out.top = static_cast<int>(std::floor(-box.yMax / 64.0 + phase.y));
+  const int width = static_cast<int>(std::ceil(box.xMax / 64.0 + phase.x)) - out.left + 1;
+  const int height = static_cast<int>(std::ceil(-box.yMin / 64.0 + phase.y)) - out.top + 1;
+  out.pixels = RgbaImage(width, height);
+  const Placement place{width, height, GlyphOrigin::from_pixels({phase.x - out.left, phase.y - out.top})};
+  Outline outline;
+  Renderer renderer;
+  GrayImage coverage(width, height);
+  for (const Layer& l : layers) {
+    convert_outline(font.load_outline(l.glyph, o.hinting), place, outline);
+    renderer.render(outline, o.flattening, coverage);
+    Rgba c = o.foreground;
+    if (l.color != 0xFFFF && palette && l.color < data.num_palette_entries) {
+      const FT_Color p = palette[l.color];
+      c = {p.red, p.green, p.blue, p.alpha};
+    }
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        if (const int cov = coverage.at(x, y)) paint_over(out.pixels.at(x, y), c, cov);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool has_color_glyph(Font& font, unsigned glyph) {
+  if (!font.has_color()) return false;
+  FT_LayerIterator it{};
+  FT_UInt layer_glyph = 0, color = 0;
+  if (FT_Get_Color_Glyph_Layer(font.face(), glyph, &layer_glyph, &color, &it)) return true;
+  return FT_HAS_FIXED_SIZES(font.face()) && !font.has_outlines();
+}
+
+std::optional<ColorGlyph> paint_color_glyph(Font& font, unsigned glyph, Vec2 phase, const PaintOptions& options) {
+  if (!font.has_color()) return std::nullopt;
+  font.check_glyph_index(glyph);
+  if (auto layered = paint_layers(font, glyph, phase, options)) return layered;
+  return paint_bitmap(font, glyph, phase);
+}
+
+RgbaImage resample_area(const RgbaImage& source, double scale, Vec2 offset, int width, int height) {
+  const Weights wx(source.width(), width, scale, offset.x), wy(source.height(), height, scale, offset.y);
+  // Horizontally into floating point, then vertically, in premultiplied values.
+  std::vector<std::array<double, 4>> rows(static_cast<std::size_t>(width) * source.height());
+  for (int y = 0; y < source.height(); ++y)
+    for (int x = 0; x < width; ++x) {
+      std::array<double, 4> sum{};
+      const auto& w = wx.weight[static_cast<std::size_t>(x)];
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const Rgba p = source.at(wx.first[static_cast<std::size_t>(x)] + static_cast<int>(k), y);
+        sum[0] += w[k] * p.r, sum[1] += w[k] * p.g, sum[2] += w[k] * p.b, sum[3] += w[k] * p.a;
+      }
+      rows[static_cast<std::size_t>(y) * width + x] = sum;
+    }
+  RgbaImage out(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      std::array<double, 4> sum{};
+      const auto& w = wy.weight[static_cast<std::size_t>(y)];
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const auto& r = rows[static_cast<std::size_t>(wy.first[static_cast<std::size_t>(y)] + static_cast<int>(k)) * width + x];
+        for (int c = 0; c < 4; ++c) sum[static_cast<std::size_t>(c)] += w[k] * r[static_cast<std::size_t>(c)];
+      }
+      auto byte = [](double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); };
+      out.at(x, y) = {byte(sum[0]), byte(sum[1]), byte(sum[2]), byte(sum[3])};
+    }
+  return out;
+}
+
+}  // namespace glyphscan

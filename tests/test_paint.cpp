@@ -1,0 +1,116 @@
+// The paint stage: colour glyphs. COLR v0 layers with exact colours (a font made by
+// tests/data/make-color-fonts.py), colour bitmaps from Noto Color Emoji (Debian's fonts-noto-color-emoji),
+// the area-averaging resampler, and colour glyphs in a text.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "glyphscan/error.hpp"
+#include "glyphscan/text.hpp"
+#include "test_support.hpp"
+
+using namespace glyphscan;
+
+namespace {
+
+const std::string kColr = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0.ttf";
+const std::string kNotoEmoji = "/usr/share/fonts/truetype/noto/NotoColorEmoji.ttf";
+
+// The pixel of a painted glyph at a point in font units of a 1000-unit em at 100 px (y up from the baseline).
+Rgba at_units(const ColorGlyph& g, double ux, double uy) {
+  const int x = static_cast<int>(std::floor(ux / 10)) - g.left, y = static_cast<int>(std::floor(-uy / 10)) - g.top;
+  return g.pixels.at(x, y);
+}
+
+}  // namespace
+
+TEST_CASE("COLR v0: each layer through our filler in its palette colour, the foreground for 0xFFFF, later layers on top") {
+  Font font = Font::open(kColr);
+  font.set_pixel_size(100);
+  PaintOptions o;
+  o.foreground = {255, 0, 255, 255};
+  const auto a = paint_color_glyph(font, font.glyph_index(U'A'), {0, 0}, o);
+  REQUIRE(a);
+  CHECK(a->pixels.width() >= 90);
+  CHECK(at_units(*a, 150, 150) == Rgba{255, 0, 0, 255});   // red alone
+  CHECK(at_units(*a, 450, 450) == Rgba{0, 0, 255, 255});   // blue over red
+  CHECK(at_units(*a, 750, 750) == Rgba{255, 0, 255, 255});  // the foreground layer over blue
+  CHECK(at_units(*a, 150, 850) == Rgba{0, 0, 0, 0});        // outside every layer
+  // An edge half across a pixel: the layer's exact coverage, premultiplied.
+  const auto shifted = paint_color_glyph(font, font.glyph_index(U'A'), {0.5, 0}, o);
+  REQUIRE(shifted);
+  const Rgba edge = shifted->pixels.at(-shifted->left, 80);  // the red square's left edge lies half into this pixel
+  CHECK(std::abs(edge.a - 128) <= 1);
+  CHECK(edge.r == edge.a);
+  o.palette = 1;
+  const auto green = paint_color_glyph(font, font.glyph_index(U'A'), {0, 0}, o);
+  CHECK(at_units(*green, 150, 150) == Rgba{0, 255, 0, 255});
+  o.palette = 2;
+  CHECK_THROWS_WITH_AS(paint_color_glyph(font, font.glyph_index(U'A'), {0, 0}, o), doctest::Contains("has palettes 0..1"), Error);
+  o.palette = 0;
+  CHECK_FALSE(paint_color_glyph(font, font.glyph_index(U'B'), {0, 0}, o));  // no layers: drawn as an outline
+  CHECK_FALSE(has_color_glyph(font, font.glyph_index(U'B')));
+}
+
+TEST_CASE("colour bitmaps (CBDT): scaled to the size by area averaging, premultiplied, placed on the baseline") {
+  REQUIRE(std::filesystem::exists(kNotoEmoji));  // .ci/install-deps installs fonts-noto-color-emoji
+  CHECK_THROWS_WITH_AS(Font::open(kNotoEmoji), doctest::Contains("has no outlines (colour-bitmap font)"), Error);
+  Font font = Font::open(kNotoEmoji, 0, FontNeeds::OutlinesOrColor);
+  CHECK_FALSE(font.has_outlines());
+  font.set_pixel_size(32);
+  CHECK(font.bitmap_scale() == doctest::Approx(32.0 / 109));
+  const auto smile = paint_color_glyph(font, font.glyph_index(0x1F600), {0.25, 0}, PaintOptions{});
+  REQUIRE(smile);
+  CHECK(smile->pixels.width() == doctest::Approx(40).epsilon(0.1));
+  CHECK(smile->top < -20);  // above the baseline
+  bool colourful = false;
+  for (const Rgba p : smile->pixels.pixels()) {
+    CHECK((p.r <= p.a && p.g <= p.a && p.b <= p.a));
+    colourful |= p.a == 255 && p.r > p.b + 100;  // the yellow face
+  }
+  CHECK(colourful);
+}
+
+TEST_CASE("area averaging keeps the total of every channel (times the scale squared) and is the identity at scale 1") {
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 40; ++trial) {
+    RgbaImage src(1 + static_cast<int>(rng() % 30), 1 + static_cast<int>(rng() % 30));
+    for (Rgba& p : src.pixels()) {
+      const auto a = static_cast<std::uint8_t>(rng());
+      p = {static_cast<std::uint8_t>(rng() % (a + 1)), static_cast<std::uint8_t>(rng() % (a + 1)), 0, a};
+    }
+    const double scale = trial ? 0.1 + (rng() % 1000) / 500.0 : 1.0;
+    const Vec2 offset = trial ? Vec2{(rng() % 100) / 100.0, (rng() % 100) / 100.0} : Vec2{};
+    const int w = static_cast<int>(std::ceil(offset.x + src.width() * scale)), h = static_cast<int>(std::ceil(offset.y + src.height() * scale));
+    const RgbaImage out = resample_area(src, scale, offset, w, h);
+    double in_sum = 0, out_sum = 0;
+    for (const Rgba p : src.pixels()) in_sum += p.a;
+    for (const Rgba p : out.pixels()) {
+      out_sum += p.a;
+      CHECK(p.r <= p.a);
+    }
+    CAPTURE(scale);
+    CHECK(out_sum == doctest::Approx(in_sum * scale * scale).epsilon(0.01).scale(out.pixels().size()));
+    if (trial == 0) CHECK(std::equal(out.pixels().begin(), out.pixels().end(), src.pixels().begin()));
+  }
+}
+
+TEST_CASE("colour glyphs in a text: an emoji comes from the colour font even after a font that has it in black") {
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open_default());  // DejaVu Sans has a monochrome U+1F600
+  fonts.push_back(Font::open(kNotoEmoji, 0, FontNeeds::OutlinesOrColor));
+  REQUIRE(fonts[0].glyph_index(0x1F600) != 0);
+  TextOptions o;
+  o.size_px = 24;
+  const TextLayout layout = layout_text(fonts, U"a\U0001F600b\U0001F44D\U0001F3FD", o);
+  int from_color = 0;
+  for (const PlacedGlyph& g : layout.glyphs) from_color += g.font == 1;
+  CHECK(from_color == 2);  // the smile, and the thumb with its skin tone as one glyph
+  const TextImage image = render_text(fonts, layout, o);
+  REQUIRE(image.color.width() == layout.width);
+  const RgbaImage rgba = image.to_rgba();
+  bool yellow = false;
+  for (const Rgba p : rgba.pixels()) yellow |= p.r > 200 && p.g > 150 && p.b < 80;
+  CHECK(yellow);
+}
