@@ -1,5 +1,7 @@
 #include "glyphscan/compare.hpp"
 
+#include "glyphscan/text/paint.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -142,6 +144,8 @@ CompareReport compare_font(const Font& font, const CompareOptions& options,
   for (unsigned g : glyphs) font.check_glyph_index(g);
 
   CompareReport report;
+  if (font.has_color())
+    for (unsigned g : glyphs) report.color_glyphs += has_color_glyph(font, g);
   report.glyphs.resize(options.sizes.size() * glyphs.size());
   for (std::size_t s = 0; s < options.sizes.size(); ++s)
     for (std::size_t i = 0; i < glyphs.size(); ++i) {

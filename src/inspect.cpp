@@ -104,6 +104,7 @@ GlyphInfo inspect_glyph(Font& font, unsigned glyph, double px, Hinting hinting, 
   info.ascender = fm.ascender;
   info.descender = fm.descender;
   info.components = font.components(glyph);
+  if (font.has_color()) info.color_layers = color_layers(font, glyph, 0);
 
   FT_Outline& raw = font.load_unscaled(glyph);
   std::tie(info.advance, info.lsb) = font.unscaled_advance_lsb();
@@ -144,6 +145,16 @@ GlyphInfo inspect_glyph(Font& font, unsigned glyph, double px, Hinting hinting, 
   return info;
 }
 
+namespace {
+
+std::string hex_color(Rgba c) {
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "#%02x%02x%02x%02x", c.r, c.g, c.b, c.a);
+  return hex;
+}
+
+}  // namespace
+
 std::string inspect_text(const GlyphInfo& g) {
   std::string s;
   s += "font: " + g.font + " (" + g.format + ")\n";
@@ -162,6 +173,12 @@ std::string inspect_text(const GlyphInfo& g) {
   if (!g.components.empty()) {
     s += "composite of glyphs:";
     for (unsigned c : g.components) s += " " + std::to_string(c);
+    s += "\n";
+  }
+  for (std::size_t i = 0; i < g.color_layers.size(); ++i) {
+    const ColorLayer& l = g.color_layers[i];
+    s += "colour layer " + std::to_string(i) + ": glyph " + std::to_string(l.glyph) + ", ";
+    s += l.color ? "palette entry " + std::to_string(l.palette_index) + " " + hex_color(*l.color) : std::string("the foreground (0xFFFF)");
     s += "\n";
   }
   if (g.contours.empty()) s += "no contours (an empty glyph)\n";
@@ -216,6 +233,13 @@ std::string inspect_json(const GlyphInfo& g) {
   j.end_object();
   j.key("components").begin_array();
   for (unsigned c : g.components) j.value(c);
+  j.end_array();
+  j.key("color_layers").begin_array();
+  for (const ColorLayer& l : g.color_layers) {
+    j.begin_object().field("glyph", l.glyph).field("palette_index", l.palette_index);
+    j.field("color", l.color ? hex_color(*l.color) : std::string("foreground"));
+    j.end_object();
+  }
   j.end_array();
   j.key("contours").begin_array();
   for (const ContourInfo& ci : g.contours) {

@@ -569,3 +569,21 @@ TEST_CASE("fonts as users name them: PATH:INDEX, --face-index with one font, gen
   CHECK(none.status == 0);
   CHECK(none.out.find("1 character in no font, drawn as .notdef: U+6F22") != std::string::npos);
 }
+
+TEST_CASE("colour glyphs at the CLI: render and glyph --color in RGBA, inspect lists the layers, compare counts them") {
+  test::TempDir tmp;
+  const std::string colr = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0.ttf";
+  const std::string emoji = "/usr/share/fonts/truetype/noto/NotoColorEmoji.ttf";
+  CHECK(run("glyph --color --font " + emoji + " \xF0\x9F\x98\x80 --size 32 -o " + tmp.path("e.png")).status == 0);
+  CHECK(run("glyph --color --font " + colr + " A --palette 1 -o " + tmp.path("a.png")).status == 0);
+  CHECK(run("glyph --color A -o " + tmp.path("x.png")).out.find("has no colour form") != std::string::npos);
+  CHECK(run("glyph --color --font " + colr + " A --palette 5 -o " + tmp.path("y.png")).out.find("has palettes 0..1") != std::string::npos);
+  const Run text = run("render \"smile \xF0\x9F\x98\x80\" --font " + emoji + " --font-family sans-serif -o " + tmp.path("r.png"));
+  CHECK(text.status == 0);
+  CHECK(read_file(tmp.path("r.png"), "png")[25] == 6);  // colour type 6: RGBA, since a palette cannot hold the emoji
+  CHECK(run("inspect A --font " + colr).out.find("colour layer 2: glyph 5, the foreground (0xFFFF)") != std::string::npos);
+  CHECK(run("compare --font " + colr + " --sizes 16 --json " + tmp.path("c.json")).status == 0);
+  const std::vector<std::uint8_t> json = read_file(tmp.path("c.json"), "json");
+  CHECK(std::string(json.begin(), json.end()).find("\"color_glyphs\": 1") != std::string::npos);
+  CHECK(run("compare --font " + emoji).out.find("has no outlines (colour-bitmap font)") != std::string::npos);
+}

@@ -87,6 +87,7 @@ struct CompareReport {
   std::vector<GlyphComparison> glyphs;  // size-major, in the order of options.sizes then glyph index
   std::vector<SizeSummary> sizes;
   int failed_glyphs = 0;  // glyphs FreeType could not load
+  int color_glyphs = 0;   // glyphs with a colour form (COLR layers), compared by their outlines
 };
 
 // The placement compare uses for a glyph at a phase: its pixel box with a 2 px margin, the origin moved

@@ -9,6 +9,7 @@
 
 #include "glyphscan/draw.hpp"
 #include "glyphscan/font.hpp"
+#include "glyphscan/text/paint.hpp"
 #include "glyphscan/outline.hpp"
 
 namespace glyphscan {
@@ -44,6 +45,7 @@ struct GlyphInfo {
   Rect bbox_px;  // pixels, y down, pen at (0, 0)
   std::vector<ContourInfo> contours;
   std::vector<unsigned> components;  // glyph indices a composite glyph is made of
+  std::vector<ColorLayer> color_layers;  // COLR v0 layers with their colours in palette 0
   double tolerance_px = 0;
 };
 

@@ -96,6 +96,7 @@ void report_json(JsonWriter& j, const Font& font, const CompareOptions& o, const
   j.field("phases", o.phases);
   j.field("fill", !o.fill ? "auto" : *o.fill == FillRule::NonZero ? "nonzero" : "evenodd");
   j.field("instance", font.instance_label()).field("freetype_overlap", name_of(o.freetype_overlap));
+  j.field("color_glyphs", r.color_glyphs);
   j.key("sizes").begin_array();
   for (const SizeSummary& s : r.sizes) {
     j.begin_object();
@@ -275,6 +276,10 @@ bool compare_instance(Font& font, const CompareOptions& o, const Args& args, Jso
   }
   if (report.failed_glyphs)
     std::printf("\n%d glyph renders could not be loaded by FreeType and were left out (see the JSON).\n", report.failed_glyphs);
+  if (report.color_glyphs)
+    std::printf("\n%d glyph%s a colour form (COLR layers): compared by %s outlines; render and glyph --color draw %s in colour.\n",
+                report.color_glyphs, report.color_glyphs == 1 ? " has" : "s have", report.color_glyphs == 1 ? "its" : "their",
+                report.color_glyphs == 1 ? "it" : "them");
 
   if (args.value("--json")) report_json(json, font, o, report);
   if (diff_dir) write_pictures(*diff_dir, font, o, ranked);

@@ -9,6 +9,7 @@
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/png.hpp"
 #include "glyphscan/raster.hpp"
+#include "glyphscan/text/paint.hpp"
 
 namespace glyphscan::cli {
 namespace {
@@ -28,6 +29,8 @@ constexpr OptionSpec kOptions[] = {
     {"--origin", "X,Y", "pen position on the canvas in pixels, y down (with --canvas; fractions allowed)"},
     {"--scale", "K", "enlarge the result K times, nearest neighbour, for viewing"},
     {"--invert", nullptr, "dark ink on white instead of coverage (0 = no ink)"},
+    {"--color", nullptr, "the glyph's colour form (COLR layers, colour bitmaps) as an RGBA PNG; fonts of colour bitmaps alone open too"},
+    {"--palette", "N", "with --color: the CPAL palette (default 0)"},
     {"--output,-o", "FILE", "the PNG to write (required; - for standard output)"},
 };
 
@@ -37,6 +40,41 @@ constexpr CommandSpec kSpec = {
     "glyphscan glyph [CHAR] [--index N] [--font PATH] [--size PX] [--engine ours|freetype] -o FILE.png",
     kOptions,
 };
+
+// --color: the colour form over a transparent canvas (the glyph's box and the margin), straight alpha.
+int run_color_glyph(const Args& args, const std::string& output, double size, Hinting hinting, const Flattening& flattening) {
+  for (const char* other : {"--engine", "--canvas", "--origin", "--fill", "--invert", "--freetype-overlap"})
+    if (args.value(other) || args.flag(other)) throw Error(std::string(other) + " does not go with --color");
+  const std::string spec = args.value("--font").value_or("");
+  Font font = spec.empty() ? Font::open_default() : open_font_spec(args, spec, FontNeeds::OutlinesOrColor);
+  apply_instance_options(args, font);
+  const unsigned glyph = glyph_option(args, font);
+  font.set_pixel_size(size);
+  PaintOptions paint;
+  paint.palette = static_cast<int>(integer_option(args, "--palette", 0, 0, 65535));
+  paint.hinting = hinting;
+  paint.flattening = flattening;
+  const std::optional<ColorGlyph> painted = paint_color_glyph(font, glyph, {0, 0}, paint);
+  if (!painted) throw Error("glyph " + std::to_string(glyph) + " of '" + font.name() + "' has no colour form (no COLR layers or colour bitmap)");
+  RgbaImage image(painted->pixels.width() + 2 * kGlyphMarginPx, painted->pixels.height() + 2 * kGlyphMarginPx);
+  for (int y = 0; y < painted->pixels.height(); ++y)
+    for (int x = 0; x < painted->pixels.width(); ++x) {
+      const Rgba p = painted->pixels.at(x, y);
+      auto straight = [&](std::uint8_t c) { return static_cast<std::uint8_t>(p.a ? (c * 255 + p.a / 2) / p.a : 0); };
+      image.at(x + kGlyphMarginPx, y + kGlyphMarginPx) = {straight(p.r), straight(p.g), straight(p.b), p.a};
+    }
+  const int scale = static_cast<int>(integer_option(args, "--scale", 1, 1, 64));
+  if (scale > 1) {
+    check_canvas_size(std::int64_t{image.width()} * scale, std::int64_t{image.height()} * scale);
+    RgbaImage big(image.width() * scale, image.height() * scale);
+    for (int y = 0; y < big.height(); ++y)
+      for (int x = 0; x < big.width(); ++x) big.at(x, y) = image.at(x / scale, y / scale);
+    image = std::move(big);
+  }
+  write_png(output, image);
+  std::fprintf(status_stream(output), "%s: glyph %u at %g px in colour, %dx%d\n", output.c_str(), glyph, size, image.width(), image.height());
+  return 0;
+}
 
 }  // namespace
 
@@ -56,6 +94,8 @@ int run_glyph(std::span<const std::string> argv) {
   const int scale = static_cast<int>(integer_option(args, "--scale", 1, 1, 64));
   const double size = number_option(args, "--size", kDefaultGlyphSizePx, kMinPixelSize, kMaxPixelSize);
 
+  if (args.flag("--color")) return run_color_glyph(args, *output, size, hinting, flattening);
+  if (args.value("--palette")) throw Error("--palette goes with --color");
   Font font = open_font_option(args);
   const unsigned glyph = glyph_option(args, font);
   font.set_pixel_size(size);

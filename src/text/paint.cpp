@@ -62,27 +62,12 @@ std::optional<ColorGlyph> paint_bitmap(Font& font, unsigned glyph, Vec2 phase) {
 }
 
 std::optional<ColorGlyph> paint_layers(Font& font, unsigned glyph, Vec2 phase, const PaintOptions& o) {
-  FT_Face face = font.face();
-  struct Layer {
-    unsigned glyph;
-    unsigned color;
-  };
-  std::vector<Layer> layers;
-  FT_LayerIterator it{};
-  FT_UInt layer_glyph = 0, color = 0;
-  while (FT_Get_Color_Glyph_Layer(face, glyph, &layer_glyph, &color, &it)) layers.push_back({layer_glyph, color});
+  const std::vector<ColorLayer> layers = color_layers(font, glyph, o.palette);
   if (layers.empty()) return std::nullopt;
-  FT_Palette_Data data{};
-  FT_Color* palette = nullptr;
-  if (FT_Palette_Data_Get(face, &data) == 0 && data.num_palettes > 0) {
-    if (o.palette < 0 || o.palette >= data.num_palettes)
-      throw Error("--palette " + std::to_string(o.palette) + ": font '" + font.name() + "' has palettes 0.." + std::to_string(data.num_palettes - 1));
-    if (FT_Palette_Select(face, static_cast<FT_UShort>(o.palette), &palette) != 0) palette = nullptr;
-  }
   // The canvas: the union of the layers' control boxes, whole pixels around the pen at its phase.
   FT_BBox box{};
   bool any = false;
-  for (const Layer& l : layers) {
+  for (const ColorLayer& l : layers) {
     FT_BBox b;
     FT_Outline_Get_CBox(&font.load_outline(l.glyph, o.hinting), &b);
     if (!any) box = b;
@@ -99,14 +84,10 @@ std::optional<ColorGlyph> paint_layers(Font& font, unsigned glyph, Vec2 phase, c
   Outline outline;
   Renderer renderer;
   GrayImage coverage(width, height);
-  for (const Layer& l : layers) {
+  for (const ColorLayer& l : layers) {
     convert_outline(font.load_outline(l.glyph, o.hinting), place, outline);
     renderer.render(outline, o.flattening, coverage);
-    Rgba c = o.foreground;
-    if (l.color != 0xFFFF && palette && l.color < data.num_palette_entries) {
-      const FT_Color p = palette[l.color];
-      c = {p.red, p.green, p.blue, p.alpha};
-    }
+    const Rgba c = l.color.value_or(o.foreground);
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x)
         if (const int cov = coverage.at(x, y)) paint_over(out.pixels.at(x, y), c, cov);
@@ -116,7 +97,30 @@ std::optional<ColorGlyph> paint_layers(Font& font, unsigned glyph, Vec2 phase, c
 
 }  // namespace
 
-bool has_color_glyph(Font& font, unsigned glyph) {
+std::vector<ColorLayer> color_layers(Font& font, unsigned glyph, int palette_index) {
+  FT_Face face = font.face();
+  std::vector<ColorLayer> layers;
+  FT_LayerIterator it{};
+  FT_UInt layer_glyph = 0, color = 0;
+  while (FT_Get_Color_Glyph_Layer(face, glyph, &layer_glyph, &color, &it)) layers.push_back({layer_glyph, color, std::nullopt});
+  if (layers.empty()) return layers;
+  FT_Palette_Data data{};
+  FT_Color* palette = nullptr;
+  if (FT_Palette_Data_Get(face, &data) == 0 && data.num_palettes > 0) {
+    if (palette_index < 0 || palette_index >= data.num_palettes)
+      throw Error("--palette " + std::to_string(palette_index) + ": font '" + font.name() + "' has palettes 0.." +
+                  std::to_string(data.num_palettes - 1));
+    if (FT_Palette_Select(face, static_cast<FT_UShort>(palette_index), &palette) != 0) palette = nullptr;
+  }
+  for (ColorLayer& l : layers)
+    if (l.palette_index != 0xFFFF && palette && l.palette_index < data.num_palette_entries) {
+      const FT_Color p = palette[l.palette_index];
+      l.color = Rgba{p.red, p.green, p.blue, p.alpha};
+    }
+  return layers;
+}
+
+bool has_color_glyph(const Font& font, unsigned glyph) {
   if (!font.has_color()) return false;
   FT_LayerIterator it{};
   FT_UInt layer_glyph = 0, color = 0;

@@ -24,8 +24,18 @@ struct ColorGlyph {
   int left = 0, top = 0;  // where pixels(0, 0) lies from the pen's whole pixel, y down
 };
 
+// A COLR v0 layer: its glyph and its colour in the palette (nullopt for 0xFFFF, the foreground).
+struct ColorLayer {
+  unsigned glyph;
+  unsigned palette_index;
+  std::optional<Rgba> color;
+};
+// The glyph's layers, bottom first, with their colours from `palette` (empty: none). Throws Error for a
+// palette the font does not have.
+std::vector<ColorLayer> color_layers(Font& font, unsigned glyph, int palette);
+
 // Whether the font's glyph has a colour form: a bitmap in a colour strike, or COLR v0 layers.
-bool has_color_glyph(Font& font, unsigned glyph);
+bool has_color_glyph(const Font& font, unsigned glyph);
 
 // The colour form at the font's current size, the pen at sub-pixel `phase` (in [0, 1) each way, y down);
 // nullopt when the glyph has none (its outline is drawn as usual). Throws Error for a palette the font
