@@ -410,3 +410,54 @@ TEST_CASE("ink: the default blend is sRGB's (half coverage of black on white is 
   CHECK(dark_width == width);
   CHECK(ink_of(48, true).first == ink_of(48, false).first);  // 0.075 em at 48 px is 3.6 px: no darkening
 }
+
+TEST_CASE("vertical text: columns from the right, CJK upright and Latin sideways (UAX #50), wrapped by --height") {
+  std::vector<Font> fonts = bundled();
+  fonts.push_back(Font::open("/usr/share/fonts/truetype/wqy/wqy-microhei.ttc"));  // .ci/install-deps installs it
+  TextOptions o;
+  o.size_px = 32;
+  o.direction = "ttb";
+  const std::u32string text = U"\u6F22\u5B57ll\u6F22";
+  const TextLayout one = layout_text(fonts, text, o);
+  CHECK(one.height > 2 * one.width);  // a column
+  REQUIRE(one.glyphs.size() == 5);
+  for (std::size_t i = 0; i < one.glyphs.size(); ++i) {
+    CHECK(one.glyphs[i].rotated == (text[one.glyphs[i].cluster] == U'l'));
+    // Down the column (an upright glyph's origin lies below its pen, a sideways one's on it: like with like).
+    if (i > 1 && one.glyphs[i].rotated == one.glyphs[i - 2].rotated) CHECK(one.glyphs[i].y > one.glyphs[i - 2].y);
+  }
+  CHECK(one.glyphs[4].y > one.glyphs[1].y);
+  // Sideways, an "l" is wider than tall: its ink turned a quarter.
+  TextOptions h = o;
+  h.direction.clear();
+  auto ink_box = [&](const TextOptions& t) {
+    const TextLayout l = layout_text(fonts, U"l", t);
+    const TextImage img = render_text(fonts, l, t);
+    int x0 = img.coverage.width(), x1 = -1, y0 = img.coverage.height(), y1 = -1;
+    for (int y = 0; y < img.coverage.height(); ++y)
+      for (int x = 0; x < img.coverage.width(); ++x)
+        if (img.coverage.at(x, y) > 128) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    return std::pair{x1 - x0 + 1, y1 - y0 + 1};
+  };
+  const auto [hw, hh] = ink_box(h);
+  const auto [vw, vh] = ink_box(o);
+  CHECK(hh > 3 * hw);
+  CHECK(vw == hh);
+  CHECK(vh == hw);
+  // Wrapped by a height: the second column lies left of the first.
+  o.height = 80;
+  const TextLayout wrapped = layout_text(fonts, U"\u6F22\u5B57\u6F22\u5B57\u6F22\u5B57", o);
+  REQUIRE(wrapped.line_widths.size() >= 2);
+  CHECK(wrapped.glyphs.back().x < wrapped.glyphs.front().x);
+  CHECK(wrapped.height <= 80 + o.margin[0] + o.margin[2]);
+  // The options that do not fit.
+  o.width = 100;
+  CHECK_THROWS_WITH_AS(layout_text(fonts, U"x", o), doctest::Contains("wraps its columns with --height"), Error);
+  o.width.reset();
+  o.height.reset();
+  o.direction = "btt";
+  CHECK_THROWS_WITH_AS(layout_text(fonts, U"x", o), doctest::Contains("no script is written bottom to top"), Error);
+  o.direction.clear();
+  o.height = 80;
+  CHECK_THROWS_WITH_AS(layout_text(fonts, U"x", o), doctest::Contains("give --direction ttb"), Error);
+}

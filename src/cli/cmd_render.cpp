@@ -28,7 +28,8 @@ constexpr OptionSpec kOptions[] = {
     {"--dpi", "D", "resolution for --pt (default 96)"},
     {"--features", "LIST", "OpenType features in HarfBuzz's syntax: \"-liga,kern,+smcp\""},
     {"--script", "TAG", "ISO 15924 script (default: guessed)"},
-    {"--direction", "DIR", "ltr, rtl, ttb or btt (default: from the text)"},
+    {"--direction", "DIR", "ltr, rtl (default: from the text) or ttb: vertical, columns from the right, CJK upright and Latin sideways"},
+    {"--height", "PX", "with --direction ttb: wrap the columns to this many pixels"},
     {"--language", "LANG", "BCP 47 language (default: HarfBuzz's)"},
     {"--width", "PX", "wrap lines to this width"},
     {"--align", "WHERE", "start (default: left, or right for a right-to-left paragraph), end, left, center or right"},
@@ -95,6 +96,7 @@ int run_render(std::span<const std::string> argv) {
   o.direction = args.value("--direction").value_or("");
   o.language = args.value("--language").value_or("");
   if (const auto w = args.value("--width")) o.width = parse_number("--width", *w, 1, kMaxCanvasPixels);
+  if (const auto h = args.value("--height")) o.height = parse_number("--height", *h, 1, kMaxCanvasPixels);
   const std::string align = args.value("--align").value_or("start");
   if (align == "center") o.align = Align::Center;
   else if (align == "right") o.align = Align::Right;

@@ -37,6 +37,16 @@ void darken_outline(FT_Outline& outline, double size_px) {
   if (x > 0 || y > 0) FT_Outline_EmboldenXY(&outline, std::lround(64 * x), std::lround(64 * y));
 }
 
+FT_Outline& text_outline(Font& font, unsigned glyph, const TextOptions& o, bool rotated) {
+  FT_Outline& ft = font.load_outline(glyph, o.hinting);
+  if (o.darken) darken_outline(ft, o.size_px);
+  if (rotated) {
+    FT_Matrix quarter_clockwise{0, 0x10000, -0x10000, 0};  // (x, y) -> (y, -x), y up
+    FT_Outline_Transform(&ft, &quarter_clockwise);
+  }
+  return ft;
+}
+
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& o) {
   if (o.subpixel < 1 || o.subpixel > 64) throw Error("--subpixel must be 1 to 64");
   TextImage out;
@@ -74,7 +84,8 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
     if (!std::isfinite(sx) || std::fabs(sx) > kMaxCoordinatePx * n || std::fabs(sy) > kMaxCoordinatePx * n) continue;
     const auto ix = static_cast<std::int64_t>(std::floor(sx / n)), iy = static_cast<std::int64_t>(std::floor(sy / n));
     const int px = static_cast<int>(static_cast<std::int64_t>(sx) - ix * n), py = static_cast<int>(static_cast<std::int64_t>(sy) - iy * n);
-    const std::uint64_t key = (std::uint64_t(g.font) << 56) | (std::uint64_t(g.glyph) << 16) | (std::uint64_t(px) << 8) | std::uint64_t(py);
+    const std::uint64_t key = (std::uint64_t(g.font) << 56) | (std::uint64_t(g.rotated) << 48) | (std::uint64_t(g.glyph) << 16) |
+                              (std::uint64_t(px) << 8) | std::uint64_t(py);
     auto it = cache.find(key);
     if (it == cache.end()) {
       Cached c;
@@ -88,8 +99,7 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
         return;
       }
       if (!fonts[g.font].has_outlines()) return;  // a colour-bitmap font's glyph without a bitmap (a space) is blank
-      FT_Outline& ft = fonts[g.font].load_outline(glyph, o.hinting);
-      if (o.darken) darken_outline(ft, o.size_px);
+      FT_Outline& ft = text_outline(fonts[g.font], glyph, o, g.rotated);
       if (ft.n_points > 0) {
         Placement place = fit_canvas(ft, 1);
         const std::int64_t ox = place.origin.x64 / 64, oy = place.origin.y64 / 64;

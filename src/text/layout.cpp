@@ -20,9 +20,12 @@ bool is_space(char32_t c) { return c == ' ' || c == '\t' || c == 0x3000 || c == 
 
 // The text's canvas for `lines` lines, the widest `widest` px, refused when it cannot be a PNG. With
 // `at_least`, more lines are still to come and the message says so.
+// Vertical text has columns for lines: its lines' length runs down, and they stack leftwards.
 std::pair<double, double> text_canvas(const TextOptions& o, double spacing, std::size_t lines, double widest, bool at_least) {
-  const double w = std::ceil(o.width.value_or(widest) + o.margin[1] + o.margin[3]);
-  const double h = std::ceil(static_cast<double>(lines) * spacing + o.margin[0] + o.margin[2]);
+  const bool vertical = o.direction == "ttb";
+  const double length = (vertical ? o.height : o.width).value_or(widest), stack = static_cast<double>(lines) * spacing;
+  const double w = std::ceil((vertical ? stack : length) + o.margin[1] + o.margin[3]);
+  const double h = std::ceil((vertical ? length : stack) + o.margin[0] + o.margin[2]);
   char size[64];
   std::snprintf(size, sizeof size, "%s%.0fx%.0f", at_least ? "at least " : "", w, h);
   if (!(w <= static_cast<double>(kMaxCanvasSide)) || !(h <= static_cast<double>(kMaxCanvasSide)))
@@ -44,6 +47,11 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
     throw Error("text size " + std::to_string(o.size_px) + " px is out of range");
   if (!(o.line_height > 0 && o.line_height <= 100)) throw Error("--line-height must be above 0 and at most 100");
   if (o.width && !(*o.width >= 1)) throw Error("--width must be at least 1 px");
+  if (o.height && !(*o.height >= 1)) throw Error("--height must be at least 1 px");
+  const bool vertical = o.direction == "ttb";
+  if (vertical && o.width) throw Error("--width wraps horizontal lines: vertical text (--direction ttb) wraps its columns with --height");
+  if (!vertical && o.height) throw Error("--height wraps the columns of vertical text: give --direction ttb, or --width for lines");
+  const std::optional<double> wrap = vertical ? o.height : o.width;  // the line length to wrap at
   Shaper shaper(fonts, o);  // also checks the options, before any thread starts
   const FT_Size_Metrics& m = fonts[0].face()->size->metrics;
   const double scale = fonts[0].bitmap_scale();  // a colour-bitmap font's metrics are its strike's
@@ -88,7 +96,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
       const std::size_t lines = lines_so_far.fetch_add(1) + 1;
       text_canvas(o, spacing, lines + (paragraphs.size() - std::min(begun, paragraphs.size())), std::max(width, widest), true);
     };
-    if (!o.width || line_end == p) {
+    if (!wrap || line_end == p) {
       add_line(p, line_end);
     } else {
       // Advance of each character (a ligature's goes to its first), from shaping the paragraph.
@@ -102,7 +110,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
         double w = 0;
         std::size_t last_break = 0, i = start;
         for (; i < n; ++i) {
-          if (!is_space(text[p + i]) && w + adv[i] > *o.width && i > start) break;
+          if (!is_space(text[p + i]) && w + adv[i] > *wrap && i > start) break;
           w += adv[i];
           if (breaks[i]) last_break = i + 1;
         }
@@ -147,13 +155,13 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
   layout.line_spacing = spacing;
   std::vector<std::vector<ShapedGlyph>> shaped;
   std::vector<bool> right_to_left;
-  double box = o.width.value_or(0);
+  double box = wrap.value_or(0);  // the length lines are aligned in
   for (Paragraph& para : laid) {
     layout.missing += para.missing;
     layout.controls += para.controls;
     for (std::size_t l = 0; l < para.lines.size(); ++l) {
       layout.line_widths.push_back(advance_sum(para.lines[l]));
-      if (!o.width) box = std::max(box, layout.line_widths.back());
+      if (!wrap) box = std::max(box, layout.line_widths.back());
       shaped.push_back(std::move(para.lines[l]));
       right_to_left.push_back(para.right_to_left[l]);
     }
@@ -162,15 +170,33 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
   if (o.canvas) {
     layout.width = o.canvas->first;
     layout.height = o.canvas->second;
-    if (!o.width) box = layout.width - o.margin[1] - o.margin[3];
+    if (!wrap) box = vertical ? layout.height - o.margin[0] - o.margin[2] : layout.width - o.margin[1] - o.margin[3];
   } else {
     const auto [w, h] = text_canvas(o, spacing, shaped.size(), box, false);
     layout.width = std::max(1, static_cast<int>(w));
     layout.height = std::max(1, static_cast<int>(h));
   }
   check_canvas_size(layout.width, layout.height);
+  // A sideways glyph's em box (descender to ascender) is centred on its column.
+  const double descender = m.descender / 64.0 * scale, column_em_centre = (ascender + descender) / 2;
   for (std::size_t l = 0; l < shaped.size(); ++l) {
     const double slack = box - layout.line_widths[l];
+    if (vertical) {
+      // Columns from the right; start and end are the top and the bottom.
+      const double centre = layout.width - o.margin[1] - (l + 0.5) * spacing;
+      const double y0 = top + (o.align == Align::Start || o.align == Align::Left ? 0 : o.align == Align::Center ? slack / 2 : slack);
+      layout.line_x.push_back(y0);
+      double y = y0;
+      for (const ShapedGlyph& g : shaped[l]) {
+        if (g.rotated)  // turned a quarter clockwise: along the line is down, the glyph's up is right
+          layout.glyphs.push_back({g.font, g.glyph, centre - column_em_centre + g.y_offset, y + g.x_offset, g.cluster, true});
+        else  // HarfBuzz's vertical offsets put the glyph's horizontal origin about the column's centre line
+          layout.glyphs.push_back({g.font, g.glyph, centre + g.x_offset, y - g.y_offset, g.cluster, false});
+        y += g.advance;
+      }
+      std::vector<ShapedGlyph>().swap(shaped[l]);
+      continue;
+    }
     // Start and end follow the line's base direction: a right-to-left paragraph starts at the right.
     Align align = o.align;
     if (align == Align::Start) align = right_to_left[l] ? Align::Right : Align::Left;

@@ -1,6 +1,7 @@
 #include "shaping.hpp"
 
 #include <hb-ft.h>
+#include <unicode/uchar.h>
 
 #include <algorithm>
 #include <cmath>
@@ -65,8 +66,10 @@ Shaper::Shaper(std::vector<Font>& fonts, const TextOptions& o) : fonts_(fonts), 
     font.set_pixel_size(o.size_px);
     hb_.push_back(std::make_unique<HbFont>(font, o.hinting));
   }
-  if (!o.direction.empty() && hb_direction_from_string(o.direction.c_str(), -1) == HB_DIRECTION_INVALID)
-    throw Error("--direction: '" + o.direction + "' is not one of ltr, rtl, ttb, btt");
+  if (o.direction == "btt")
+    throw Error("--direction btt: no script is written bottom to top; vertical text is ttb (columns from the right)");
+  if (!o.direction.empty() && o.direction != "ltr" && o.direction != "rtl" && o.direction != "ttb")
+    throw Error("--direction: '" + o.direction + "' is not one of ltr, rtl, ttb");
   if (!o.script.empty() && hb_script_from_string(o.script.c_str(), -1) == HB_SCRIPT_UNKNOWN)
     throw Error("--script: '" + o.script + "' is not an ISO 15924 script tag (like Latn, Arab, Hebr)");
 }
@@ -109,22 +112,29 @@ std::vector<ShapedGlyph> Shaper::shape(const std::u32string& text, std::size_t b
     }
     font_of[i] = chosen;
   }
+  // In vertical text, UAX #50: characters of orientation R (Latin, Arabic) are set sideways, the others
+  // (CJK; the transformed Tu and Tr through the fonts' vert forms) upright.
+  const bool vertical = options_.direction == "ttb";
+  std::vector<bool> sideways(n, false);
+  if (vertical)
+    for (std::size_t i = 0; i < n; ++i)
+      sideways[i] = u_getIntPropertyValue(static_cast<UChar32>(text[begin + i]), UCHAR_VERTICAL_ORIENTATION) == U_VO_ROTATED &&
+                    !(i && continues_cluster(text[begin + i]) && !sideways[i - 1]);
   std::vector<BidiRun> runs;
   for (std::size_t i = 0; i < n;) {
     std::size_t j = i + 1;
-    while (j < n && bidi.levels[j] == bidi.levels[i] && font_of[j] == font_of[i]) ++j;
+    while (j < n && bidi.levels[j] == bidi.levels[i] && font_of[j] == font_of[i] && sideways[j] == sideways[i]) ++j;
     runs.push_back({i, j, bidi.levels[i]});
     i = j;
   }
   reorder_runs(runs);
   hb_buffer_t* buf = hb_buffer_create();
   for (const BidiRun& r : runs) {
+    const bool upright = vertical && !sideways[r.begin];
     hb_buffer_clear_contents(buf);
     hb_buffer_add_utf32(buf, reinterpret_cast<const std::uint32_t*>(text.data()), static_cast<int>(text.size()),
                         static_cast<unsigned>(begin + r.begin), static_cast<int>(r.end - r.begin));
-    hb_buffer_set_direction(buf, options_.direction == "ttb" || options_.direction == "btt"
-                                     ? hb_direction_from_string(options_.direction.c_str(), -1)
-                                     : (r.level % 2 ? HB_DIRECTION_RTL : HB_DIRECTION_LTR));
+    hb_buffer_set_direction(buf, upright ? HB_DIRECTION_TTB : r.level % 2 ? HB_DIRECTION_RTL : HB_DIRECTION_LTR);
     if (!options_.script.empty()) hb_buffer_set_script(buf, hb_script_from_string(options_.script.c_str(), -1));
     if (!options_.language.empty()) hb_buffer_set_language(buf, hb_language_from_string(options_.language.c_str(), -1));
     hb_buffer_guess_segment_properties(buf);
@@ -133,8 +143,10 @@ std::vector<ShapedGlyph> Shaper::shape(const std::u32string& text, std::size_t b
     unsigned count = 0;
     const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &count);
     const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &count);
+    // Upright in a column, the advance is HarfBuzz's downward y advance; sideways, the horizontal one.
     for (unsigned g = 0; g < count; ++g)
-      out.push_back({f, info[g].codepoint, pos[g].x_advance / 64.0, pos[g].x_offset / 64.0, pos[g].y_offset / 64.0, info[g].cluster});
+      out.push_back({f, info[g].codepoint, (upright ? -pos[g].y_advance : pos[g].x_advance) / 64.0, pos[g].x_offset / 64.0,
+                     pos[g].y_offset / 64.0, info[g].cluster, vertical && !upright});
   }
   hb_buffer_destroy(buf);
   // A tab advances the pen to the next tab stop from the line's start; other control characters take no

@@ -17,8 +17,9 @@ namespace glyphscan {
 struct ShapedGlyph {
   int font;
   unsigned glyph;
-  double advance, x_offset, y_offset;  // pixels; y offset up
+  double advance, x_offset, y_offset;  // pixels: the advance along the line, the offsets as HarfBuzz gives them (y up)
   std::uint32_t cluster;               // index of its first character in the text
+  bool rotated = false;                // in vertical text, a glyph set sideways (UAX #50's R: Latin), shaped horizontally
 };
 
 double advance_sum(const std::vector<ShapedGlyph>& glyphs);

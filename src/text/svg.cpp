@@ -13,8 +13,7 @@ TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextO
   for (const PlacedGlyph& g : layout.glyphs) {
     const Placement place{layout.width, layout.height, GlyphOrigin::from_pixels({g.x, g.y})};
     auto add = [&](unsigned glyph) {
-      FT_Outline& ft = fonts[g.font].load_outline(glyph, o.hinting);
-      if (o.darken) darken_outline(ft, o.size_px);
+      const FT_Outline& ft = text_outline(fonts[g.font], glyph, o, g.rotated);
       if (ft.n_points == 0) return;
       Outline outline;
       convert_outline(ft, place, outline);

@@ -34,6 +34,10 @@ double stem_darkening_px(double stem_px);
 // when a font has no StdVW. The advance is not changed.
 void darken_outline(FT_Outline& outline, double size_px);
 
+// A glyph's outline as a text draws it: loaded at the font's size with the options' hinting, darkened
+// with --darken, and turned a quarter clockwise when `rotated` (sideways in vertical text).
+FT_Outline& text_outline(Font& font, unsigned glyph, const TextOptions& options, bool rotated);
+
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
 
 }  // namespace glyphscan

@@ -16,12 +16,13 @@ struct PlacedGlyph {
   unsigned glyph = 0;
   double x = 0, y = 0;  // pen position of the glyph on the canvas, pixels, y down
   std::uint32_t cluster = 0;  // index of its first character in the text
+  bool rotated = false;       // vertical text: turned a quarter clockwise (a Latin run in a column)
 };
 
 struct TextLayout {
   std::vector<PlacedGlyph> glyphs;  // in visual order, line by line
-  std::vector<double> line_widths;  // advance sum of each line
-  std::vector<double> line_x;       // where each line starts (after alignment)
+  std::vector<double> line_widths;  // advance sum of each line (of each column, in vertical text)
+  std::vector<double> line_x;       // where each line starts (after alignment; its top, in vertical text)
   int width = 0, height = 0;        // canvas
   int missing = 0;                  // characters no font has (drawn as .notdef)
   int controls = 0;                 // control characters (other than tabs and line ends), not drawn

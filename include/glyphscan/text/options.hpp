@@ -20,9 +20,10 @@ struct TextOptions {
   double size_px = 32;
   std::string features;   // HarfBuzz syntax: "-liga,kern,+smcp"
   std::string script;     // ISO 15924, e.g. "Arab"; empty: guessed per run
-  std::string direction;  // "ltr", "rtl", "ttb", "btt"; empty: from the text (bidi)
+  std::string direction;  // "ltr", "rtl" or "ttb" (vertical: columns right to left); empty: from the text (bidi)
   std::string language;   // BCP 47; empty: HarfBuzz's default
-  std::optional<double> width;  // wrap lines to this many pixels
+  std::optional<double> width;   // wrap lines to this many pixels
+  std::optional<double> height;  // wrap the columns of vertical text to this many pixels
   Align align = Align::Start;
   double line_height = 1.0;     // factor of the font's line spacing
   double tab_width = 8;         // tab stops every this many widths of the first font's space
