@@ -153,6 +153,13 @@ void Scene::label(Vec2 at, std::string text, double size, Rgba color) {
   i.color = color;
 }
 
+void Scene::image(int left, int top, RgbaImage pixels) {
+  Item& i = items_.emplace_back();
+  i.kind = Item::Kind::Image;
+  i.at = {double(left), double(top)};
+  i.pixels = std::move(pixels);
+}
+
 namespace {
 
 // Paints coverage masks onto the image: straight-alpha source-over in sRGB values.
@@ -170,6 +177,17 @@ class Painter {
     composite(bounds_of(polys.points), color);
   }
 
+  // A straight-alpha picture over the image, source-over, at whole pixels.
+  void paint_image(int left, int top, const RgbaImage& pixels) {
+    for (int y = 0; y < pixels.height(); ++y)
+      for (int x = 0; x < pixels.width(); ++x) {
+        const int cx = left + x, cy = top + y;
+        if (cx < 0 || cy < 0 || cx >= image_.width() || cy >= image_.height()) continue;
+        const Rgba c = pixels.at(x, y);
+        if (c.a) blend(image_.at(cx, cy), c, c.a / 255.0);
+      }
+  }
+
  private:
   template <class F>
   void for_box(const Rect& b, F f) {
@@ -180,18 +198,21 @@ class Painter {
       for (int x = x0; x < x1; ++x) f(x, y);
   }
 
+  // Source-over of colour c at alpha a onto d, straight alpha.
+  static void blend(Rgba& d, Rgba c, double a) {
+    const double da = d.a / 255.0, oa = a + da * (1 - a);
+    auto mix = [&](std::uint8_t s, std::uint8_t t) {
+      return static_cast<std::uint8_t>(std::lround(oa > 0 ? (s * a + t * da * (1 - a)) / oa : 0));
+    };
+    d = {mix(c.r, d.r), mix(c.g, d.g), mix(c.b, d.b), static_cast<std::uint8_t>(std::lround(oa * 255))};
+  }
+
   void composite(const Rect& box, Rgba c) {
     for_box(box, [&](int x, int y) {
       const int cov = mask_.at(x, y);
       mask_.at(x, y) = 0;
       if (cov == 0) return;
-      const double a = cov / 255.0 * c.a / 255.0;
-      Rgba& d = image_.at(x, y);
-      const double da = d.a / 255.0, oa = a + da * (1 - a);
-      auto mix = [&](std::uint8_t s, std::uint8_t t) {
-        return static_cast<std::uint8_t>(std::lround(oa > 0 ? (s * a + t * da * (1 - a)) / oa : 0));
-      };
-      d = {mix(c.r, d.r), mix(c.g, d.g), mix(c.b, d.b), static_cast<std::uint8_t>(std::lround(oa * 255))};
+      blend(image_.at(x, y), c, cov / 255.0 * c.a / 255.0);
     });
   }
 
@@ -235,6 +256,9 @@ RgbaImage Scene::render() const {
         if (item.ring_width > 0 && item.ring.a)
           painter.paint_union(stroke_polyline(circle_polygon(item.at, item.size), item.ring_width, true), item.ring);
         break;
+      case Item::Kind::Image:
+        painter.paint_image(static_cast<int>(item.at.x), static_cast<int>(item.at.y), item.pixels);
+        break;
       case Item::Kind::Label: {
         if (!font) font = Font::open_default();
         font->set_pixel_size(item.size);
@@ -275,6 +299,20 @@ std::string num(double v) {
   return s;
 }
 std::string pt(Vec2 p) { return num(p.x) + "," + num(p.y); }
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t n = std::uint32_t{bytes[i]} << 16 | (i + 1 < bytes.size() ? std::uint32_t{bytes[i + 1]} << 8 : 0) |
+                            (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+    out += kAlphabet[n >> 18 & 63];
+    out += kAlphabet[n >> 12 & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[n >> 6 & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[n & 63] : '=';
+  }
+  return out;
+}
 
 std::string xml_escape(const std::string& s) {
   std::string out;
@@ -337,6 +375,10 @@ std::string Scene::svg() const {
         s += "/>\n";
         break;
       }
+      case Item::Kind::Image:
+        s += "<image x=\"" + num(item.at.x) + "\" y=\"" + num(item.at.y) + "\" width=\"" + std::to_string(item.pixels.width()) +
+             "\" height=\"" + std::to_string(item.pixels.height()) + "\" href=\"data:image/png;base64," + base64(encode_png(item.pixels)) + "\"/>\n";
+        break;
       case Item::Kind::Label:
         s += "<text x=\"" + num(item.at.x) + "\" y=\"" + num(item.at.y) + "\" font-family=\"DejaVu Sans\" font-size=\"" +
              num(item.size) + "\" fill=\"" + svg_color(item.color) + "\" fill-opacity=\"" + svg_opacity(item.color) + "\">" +

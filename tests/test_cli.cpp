@@ -587,3 +587,15 @@ TEST_CASE("colour glyphs at the CLI: render and glyph --color in RGBA, inspect l
   CHECK(std::string(json.begin(), json.end()).find("\"color_glyphs\": 1") != std::string::npos);
   CHECK(run("compare --font " + emoji).out.find("has no outlines (colour-bitmap font)") != std::string::npos);
 }
+
+TEST_CASE("render -o x.svg with colour glyphs: COLR layers as paths in their colours, colour bitmaps as embedded PNG") {
+  test::TempDir tmp;
+  const std::string colr = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0.ttf";
+  REQUIRE(run("render \"A \xF0\x9F\x98\x80\" --font " + colr + " --font-family sans-serif -o " + tmp.path("c.svg")).status == 0);
+  const std::vector<std::uint8_t> bytes = read_file(tmp.path("c.svg"), "svg");
+  const std::string svg(bytes.begin(), bytes.end());
+  CHECK(svg.find("fill=\"#ff0000\"") != std::string::npos);
+  CHECK(svg.find("fill=\"#0000ff\"") != std::string::npos);
+  CHECK(svg.find("<image x=") != std::string::npos);
+  CHECK(svg.find("href=\"data:image/png;base64,iVBORw0KGgo") != std::string::npos);  // the PNG signature in base64
+}

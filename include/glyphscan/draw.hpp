@@ -32,6 +32,8 @@ class Scene {
   void fill(Outline outline, Rgba color);
   void dot(Vec2 centre, double radius, Rgba fill, Rgba ring = {}, double ring_width = 0);
   void label(Vec2 baseline_start, std::string text, double size_px, Rgba color);
+  // A picture (straight alpha) with its top left corner at a whole pixel; embedded as PNG in SVG.
+  void image(int left, int top, RgbaImage pixels);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -43,7 +45,7 @@ class Scene {
  private:
   // One primitive; which fields mean something depends on the kind.
   struct Item {
-    enum class Kind { Stroke, Fill, Dot, Label } kind;
+    enum class Kind { Stroke, Fill, Dot, Label, Image } kind;
     std::vector<Vec2> points;  // Stroke
     Outline outline;           // Fill
     Vec2 at;                   // Dot centre, Label baseline start
@@ -52,6 +54,7 @@ class Scene {
     double ring_width = 0;
     bool closed = false, dashed = false;
     std::string text;
+    RgbaImage pixels;          // Image, at `at`
   };
   int width_, height_;
   Rgba background_;

@@ -5,6 +5,7 @@
 // A target that exists and is not a regular file (a device such as /dev/full, a pipe) is written directly.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "glyphscan/image.hpp"
 
@@ -12,6 +13,8 @@ namespace glyphscan {
 
 // `jobs` threads compress the image data (in bands of 512 KiB; the file is the same for any number of jobs).
 void write_png(const std::string& path, const GrayImage& image, int jobs = 1);
+// The PNG file's bytes in memory (for an image embedded in an SVG).
+std::vector<std::uint8_t> encode_png(const RgbaImage& image);
 void write_png(const std::string& path, const RgbaImage& image, int jobs = 1);
 // An 8-bit palette PNG: each pixel of `indices` names one of the 256 colours (with alpha, via tRNS).
 void write_png(const std::string& path, const GrayImage& indices, const std::array<Rgba, 256>& palette, int jobs = 1);

@@ -56,13 +56,10 @@ int run_color_glyph(const Args& args, const std::string& output, double size, Hi
   paint.flattening = flattening;
   const std::optional<ColorGlyph> painted = paint_color_glyph(font, glyph, {0, 0}, paint);
   if (!painted) throw Error("glyph " + std::to_string(glyph) + " of '" + font.name() + "' has no colour form (no COLR layers or colour bitmap)");
-  RgbaImage image(painted->pixels.width() + 2 * kGlyphMarginPx, painted->pixels.height() + 2 * kGlyphMarginPx);
-  for (int y = 0; y < painted->pixels.height(); ++y)
-    for (int x = 0; x < painted->pixels.width(); ++x) {
-      const Rgba p = painted->pixels.at(x, y);
-      auto straight = [&](std::uint8_t c) { return static_cast<std::uint8_t>(p.a ? (c * 255 + p.a / 2) / p.a : 0); };
-      image.at(x + kGlyphMarginPx, y + kGlyphMarginPx) = {straight(p.r), straight(p.g), straight(p.b), p.a};
-    }
+  const RgbaImage straight = unpremultiplied(painted->pixels);
+  RgbaImage image(straight.width() + 2 * kGlyphMarginPx, straight.height() + 2 * kGlyphMarginPx);
+  for (int y = 0; y < straight.height(); ++y)
+    for (int x = 0; x < straight.width(); ++x) image.at(x + kGlyphMarginPx, y + kGlyphMarginPx) = straight.at(x, y);
   const int scale = static_cast<int>(integer_option(args, "--scale", 1, 1, 64));
   if (scale > 1) {
     check_canvas_size(std::int64_t{image.width()} * scale, std::int64_t{image.height()} * scale);

@@ -135,6 +135,15 @@ std::optional<ColorGlyph> paint_color_glyph(Font& font, unsigned glyph, Vec2 pha
   return paint_bitmap(font, glyph, phase);
 }
 
+RgbaImage unpremultiplied(RgbaImage image) {
+  for (Rgba& p : image.pixels())
+    if (p.a) {
+      auto straight = [&](std::uint8_t c) { return static_cast<std::uint8_t>(std::min(255, (c * 255 + p.a / 2) / p.a)); };
+      p = {straight(p.r), straight(p.g), straight(p.b), p.a};
+    }
+  return image;
+}
+
 RgbaImage resample_area(const RgbaImage& source, double scale, Vec2 offset, int width, int height) {
   const Weights wx(source.width(), width, scale, offset.x), wy(source.height(), height, scale, offset.y);
   // Horizontally into floating point, then vertically, in premultiplied values.

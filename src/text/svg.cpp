@@ -1,8 +1,11 @@
 #include "glyphscan/text/svg.hpp"
 
+#include <cmath>
+
 #include "glyphscan/draw.hpp"
 #include "glyphscan/error.hpp"
 #include "glyphscan/text/composite.hpp"
+#include "glyphscan/text/paint.hpp"
 
 namespace glyphscan {
 
@@ -11,13 +14,29 @@ TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextO
   Scene scene(layout.width, layout.height, o.bg);
   for (Font& f : fonts) f.set_pixel_size(o.size_px);
   for (const PlacedGlyph& g : layout.glyphs) {
+    Font& font = fonts[g.font];
     const Placement place{layout.width, layout.height, GlyphOrigin::from_pixels({g.x, g.y})};
-    auto add = [&](unsigned glyph) {
-      const FT_Outline& ft = text_outline(fonts[g.font], glyph, o, g.rotated);
+    auto fill = [&](unsigned glyph, Rgba color) {
+      const FT_Outline& ft = text_outline(font, glyph, o, g.rotated);
       if (ft.n_points == 0) return;
       Outline outline;
       convert_outline(ft, place, outline);
-      scene.fill(std::move(outline), o.fg);
+      scene.fill(std::move(outline), color);
+    };
+    auto add = [&](unsigned glyph) {
+      // Colour glyphs: COLR layers as paths in their colours, colour bitmaps as embedded PNG pictures.
+      if (const std::vector<ColorLayer> layers = font.has_color() ? color_layers(font, glyph, o.palette) : std::vector<ColorLayer>{};
+          !layers.empty()) {
+        for (const ColorLayer& l : layers) fill(l.glyph, l.color.value_or(o.fg));
+        return;
+      }
+      const double ix = std::floor(g.x), iy = std::floor(g.y);
+      if (const auto bitmap = has_color_glyph(font, glyph) ? paint_color_glyph(font, glyph, {g.x - ix, g.y - iy}, PaintOptions{}) : std::nullopt) {
+        scene.image(static_cast<int>(ix) + bitmap->left, static_cast<int>(iy) + bitmap->top, unpremultiplied(bitmap->pixels));
+        return;
+      }
+      if (!font.has_outlines()) return;  // a colour-bitmap font's glyph without a bitmap (a space)
+      fill(glyph, o.fg);
     };
     try {  // as in compositing: a glyph that cannot be loaded becomes .notdef, and the caller warns
       add(g.glyph);

@@ -42,6 +42,9 @@ bool has_color_glyph(const Font& font, unsigned glyph);
 // does not have.
 std::optional<ColorGlyph> paint_color_glyph(Font& font, unsigned glyph, Vec2 phase, const PaintOptions& options);
 
+// Premultiplied colours back to straight alpha (for a PNG or an SVG picture).
+RgbaImage unpremultiplied(RgbaImage image);
+
 // A premultiplied image resampled by area averaging: each destination pixel the mean of the source area it
 // covers, the source scaled by `scale` and moved by `offset` (destination pixels). For colour bitmaps.
 RgbaImage resample_area(const RgbaImage& source, double scale, Vec2 offset, int width, int height);
