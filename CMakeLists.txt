@@ -70,6 +70,7 @@ add_library(glyphscan
   src/text/composite.cpp
   src/text/fonts.cpp
   src/text/layout.cpp
+  src/text/colr.cpp
   src/text/paint.cpp
   src/text/shaping.cpp
   src/text/svg.cpp)

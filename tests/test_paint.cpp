@@ -4,9 +4,11 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <memory>
 #include <random>
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/file_io.hpp"
 #include "glyphscan/text.hpp"
 #include "test_support.hpp"
 
@@ -113,4 +115,77 @@ TEST_CASE("colour glyphs in a text: an emoji comes from the colour font even aft
   bool yellow = false;
   for (const Rgba p : rgba.pixels()) yellow |= p.r > 200 && p.g > 150 && p.b < 80;
   CHECK(yellow);
+}
+
+TEST_CASE("COLR v1 (read by glyphscan): every paint kind against its value worked out by hand") {
+  Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf");
+  font.set_pixel_size(100);  // 10 font units a pixel: (10k + 5, 10m + 5) are pixel centres
+  const char* const kinds = "abcdefghijklmnop";  // solid linear radial sweep pad repeat reflect translate scale
+                                                 // rotate skew transform multiply srcin layers colrglyph
+  auto paint = [&](char c) {
+    const auto g = paint_color_glyph(font, font.glyph_index(static_cast<char32_t>(c)), {0, 0}, PaintOptions{});
+    REQUIRE(g);
+    return *g;
+  };
+  auto near = [](Rgba got, Rgba want) {
+    CAPTURE(int(got.r));
+    CAPTURE(int(got.g));
+    CAPTURE(int(got.b));
+    CAPTURE(int(got.a));
+    return std::abs(got.r - want.r) <= 1 && std::abs(got.g - want.g) <= 1 && std::abs(got.b - want.b) <= 1 && std::abs(got.a - want.a) <= 1;
+  };
+  const Rgba red{255, 0, 0, 255}, blue{0, 0, 255, 255}, clear{0, 0, 0, 0};
+  CHECK(near(at_units(paint('a'), 505, 505), red));
+  CHECK(near(at_units(paint('b'), 255, 505), {190, 0, 65, 255}));   // linear: t = 0.255
+  CHECK(near(at_units(paint('c'), 755, 505), {125, 0, 130, 255}));  // radial: t = |(255, 5)| / 500
+  CHECK(near(at_units(paint('d'), 505, 755), {129, 0, 126, 255}));  // sweep from +x: t = 88.88 / 180
+  CHECK(near(at_units(paint('e'), 305, 505), blue));                // pad past the end: t = 1.22
+  CHECK(near(at_units(paint('f'), 305, 505), {199, 0, 56, 255}));   // repeat: 0.22
+  CHECK(near(at_units(paint('g'), 305, 505), {56, 0, 199, 255}));   // reflect: 0.78
+  CHECK(near(at_units(paint('h'), 405, 205), red));                 // translated by (300, 100)
+  CHECK(near(at_units(paint('h'), 105, 105), clear));
+  CHECK(near(at_units(paint('i'), 255, 55), red));                  // scaled 1.5 x 0.5
+  CHECK(near(at_units(paint('i'), 255, 155), clear));
+  CHECK(near(at_units(paint('j'), 505, 905), red));                 // the bar turned upright about the centre
+  CHECK(near(at_units(paint('j'), 905, 505), clear));
+  CHECK(near(at_units(paint('k'), 305, 155), red));                 // skewed: x' = x + y
+  CHECK(near(at_units(paint('k'), 105, 155), clear));
+  CHECK(near(at_units(paint('l'), 605, 105), red));                 // the affine's translation by 500
+  CHECK(near(at_units(paint('l'), 105, 105), clear));
+  CHECK(near(at_units(paint('m'), 255, 505), {128, 128, 0, 255}));  // grey multiply yellow
+  CHECK(near(at_units(paint('m'), 755, 505), {255, 255, 0, 255}));
+  CHECK(near(at_units(paint('n'), 255, 505), blue));                // source in: blue where the red backdrop is
+  CHECK(near(at_units(paint('n'), 755, 505), clear));
+  CHECK(near(at_units(paint('o'), 255, 505), red));                 // layers: red, then a small blue square
+  CHECK(near(at_units(paint('o'), 105, 105), blue));
+  CHECK(near(at_units(paint('p'), 505, 505), red));                 // PaintColrGlyph of the solid one
+  CHECK(std::string(kinds).size() == 16);
+  // An edge of a PaintGlyph clip is the exact coverage: half a pixel at a half-pixel phase.
+  const auto half = paint_color_glyph(font, font.glyph_index(U'a'), {0.5, 0}, PaintOptions{});
+  REQUIRE(half);
+  CHECK(std::abs(half->pixels.at(-half->left, 50).a - 128) <= 1);
+}
+
+TEST_CASE("COLR v1 from hostile bytes: cut tables and cycles draw nothing or a part, never crash or run away") {
+  const std::vector<std::uint8_t> whole = read_file(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf", "font");
+  // The COLR table's place in the file, from the table directory.
+  std::size_t colr = 0, colr_size = 0;
+  for (std::size_t i = 0; i < (std::size_t{whole[4]} << 8 | whole[5]); ++i) {
+    const std::uint8_t* rec = &whole[12 + 16 * i];
+    auto be32 = [&](int at) { return std::size_t{rec[at]} << 24 | std::size_t{rec[at + 1]} << 16 | std::size_t{rec[at + 2]} << 8 | rec[at + 3]; };
+    if (std::equal(rec, rec + 4, "COLR")) colr = be32(8), colr_size = be32(12);
+  }
+  REQUIRE(colr_size > 34);
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 120; ++trial) {
+    std::vector<std::uint8_t> bytes = whole;
+    for (int k = 0; k < 4; ++k) bytes[colr + 34 + rng() % (colr_size - 34)] = static_cast<std::uint8_t>(rng());
+    if (trial % 3 == 0) bytes.resize(colr + 34 + rng() % (colr_size - 34));  // cut inside the table
+    try {
+      Font font = Font::from_memory(std::make_shared<const std::vector<std::uint8_t>>(bytes), "mutated");
+      font.set_pixel_size(trial % 2 ? 12 : 48);
+      for (char32_t c = U'a'; c <= U'p'; ++c) (void)paint_color_glyph(font, font.glyph_index(c), {0.25, 0.5}, PaintOptions{});
+    } catch (const Error&) {
+    }
+  }
 }

@@ -9,6 +9,7 @@
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/raster.hpp"
+#include "colr.hpp"
 
 namespace glyphscan {
 
@@ -124,13 +125,14 @@ bool has_color_glyph(const Font& font, unsigned glyph) {
   if (!font.has_color()) return false;
   FT_LayerIterator it{};
   FT_UInt layer_glyph = 0, color = 0;
-  if (FT_Get_Color_Glyph_Layer(font.face(), glyph, &layer_glyph, &color, &it)) return true;
+  if (FT_Get_Color_Glyph_Layer(font.face(), glyph, &layer_glyph, &color, &it) || has_colr_v1(font, glyph)) return true;
   return FT_HAS_FIXED_SIZES(font.face()) && !font.has_outlines();
 }
 
 std::optional<ColorGlyph> paint_color_glyph(Font& font, unsigned glyph, Vec2 phase, const PaintOptions& options) {
   if (!font.has_color()) return std::nullopt;
   font.check_glyph_index(glyph);
+  if (auto graph = paint_colr_v1(font, glyph, phase, options)) return graph;
   if (auto layered = paint_layers(font, glyph, phase, options)) return layered;
   return paint_bitmap(font, glyph, phase);
 }

@@ -1,18 +1,65 @@
 #!/usr/bin/python3
-"""Writes tests/data/colr-v0.ttf, the COLR v0 test font of tests/test_paint.cpp, with Debian's fontTools
-(python3-fonttools; run with /usr/bin/python3). The output is committed; run again only to change it.
+"""Writes tests/data/colr-v0.ttf and tests/data/colr-v1.ttf, the colour test fonts of tests/test_paint.cpp,
+with Debian's fontTools (python3-fonttools; run with /usr/bin/python3). The output is committed; run again
+only to change it.
 
 Glyph "A" (U+0041) has three layers on a 1000-unit em: a red square (0..600), a blue square over its
 upper right (300..900), and a small square in the foreground colour (0xFFFF) at 700..800. Palette 0 is
 red and blue, palette 1 green and yellow. Glyph "B" has no colour layers.
+
+colr-v1.ttf has one glyph per paint kind, mapped from "a" on in the order of V1_GLYPHS, each on a 1000-unit
+em with the palette red (0), blue (1), grey (2) and yellow (3): solid; linear, radial and sweep gradients
+from red to blue; linear gradients that pad, repeat and reflect; translate, scale, rotate, skew and
+transform of a small square (the rotation of a bar about the em's centre); composites in the modes multiply and source-in; layers; and a PaintColrGlyph.
 """
 import os
 
 from fontTools.colorLib.builder import buildCOLR, buildCPAL
 from fontTools.fontBuilder import FontBuilder
 from fontTools.pens.ttGlyphPen import TTGlyphPen
+from fontTools.ttLib.tables import otTables as ot
 
-OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "colr-v0.ttf")
+HERE = os.path.dirname(os.path.abspath(__file__))
+OUT = os.path.join(HERE, "colr-v0.ttf")
+
+F = ot.PaintFormat
+RED, BLUE, GREY, YELLOW = ({"PaletteIndex": i, "Alpha": 1.0} for i in range(4))
+
+
+def solid(color):
+    return {"Format": F.PaintSolid, **color}
+
+
+def on(glyph, paint):
+    return {"Format": F.PaintGlyph, "Glyph": glyph, "Paint": paint}
+
+
+def line(extend="pad"):
+    return {"Extend": extend, "ColorStop": [{"StopOffset": 0.0, **RED}, {"StopOffset": 1.0, **BLUE}]}
+
+
+def linear(x1, extend="pad"):
+    return on("em", {"Format": F.PaintLinearGradient, "ColorLine": line(extend), "x0": 0, "y0": 0, "x1": x1, "y1": 0, "x2": 0, "y2": 1000})
+
+
+V1_GLYPHS = {
+    "solid": on("em", solid(RED)),
+    "linear": linear(1000),
+    "radial": on("em", {"Format": F.PaintRadialGradient, "ColorLine": line(), "x0": 500, "y0": 500, "r0": 0, "x1": 500, "y1": 500, "r1": 500}),
+    "sweep": on("em", {"Format": F.PaintSweepGradient, "ColorLine": line(), "centerX": 500, "centerY": 500, "startAngle": 0, "endAngle": 180}),
+    "pad": linear(250, "pad"),
+    "repeat": linear(250, "repeat"),
+    "reflect": linear(250, "reflect"),
+    "translate": {"Format": F.PaintTranslate, "dx": 300, "dy": 100, "Paint": on("small", solid(RED))},
+    "scale": {"Format": F.PaintScale, "scaleX": 1.5, "scaleY": 0.5, "Paint": on("small", solid(RED))},
+    "rotate": {"Format": F.PaintRotateAroundCenter, "angle": 90, "centerX": 500, "centerY": 500, "Paint": on("bar", solid(RED))},
+    "skew": {"Format": F.PaintSkew, "xSkewAngle": -45, "ySkewAngle": 0, "Paint": on("small", solid(RED))},
+    "transform": {"Format": F.PaintTransform, "Transform": {"xx": 1, "xy": 0, "yx": 0, "yy": 1, "dx": 500, "dy": 0}, "Paint": on("small", solid(RED))},
+    "multiply": {"Format": F.PaintComposite, "CompositeMode": "multiply", "SourcePaint": on("left", solid(GREY)), "BackdropPaint": on("em", solid(YELLOW))},
+    "srcin": {"Format": F.PaintComposite, "CompositeMode": "src_in", "SourcePaint": on("em", solid(BLUE)), "BackdropPaint": on("left", solid(RED))},
+    "layers": {"Format": F.PaintColrLayers, "Layers": [on("left", solid(RED)), on("small", solid(BLUE))]},
+    "colrglyph": {"Format": F.PaintColrGlyph, "Glyph": "solid"},
+}
 
 
 def square(x0, y0, x1, y1):
@@ -40,9 +87,31 @@ def main():
     fb.setupOS2()
     fb.setupPost()
     font = fb.font
-    font["COLR"] = buildCOLR({"A": [("red", 0), ("blue", 1), ("fg", 0xFFFF)]})
+    font["COLR"] = buildCOLR({"A": [("red", 0), ("blue", 1), ("fg", 0xFFFF)]}, glyphMap=font.getReverseGlyphMap())
     font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0)], [(0.0, 1.0, 0.0, 1.0), (1.0, 1.0, 0.0, 1.0)]])
     font.save(OUT)
+    make_v1()
+
+
+def make_v1():
+    glyphs = {".notdef": square(50, 0, 450, 700), "em": square(0, 0, 1000, 1000), "small": square(0, 0, 200, 200),
+              "left": square(0, 0, 500, 1000), "bar": square(0, 400, 1000, 600)}
+    for name in V1_GLYPHS:
+        glyphs[name] = square(0, 0, 10, 10)  # the base glyph's own outline, unused by the paints
+    order = list(glyphs)
+    fb = FontBuilder(1000, isTTF=True)
+    fb.setupGlyphOrder(order)
+    fb.setupCharacterMap({ord("a") + i: name for i, name in enumerate(V1_GLYPHS)})
+    fb.setupGlyf(glyphs)
+    fb.setupHorizontalMetrics({n: (1000, min((p[0] for p in g.coordinates), default=0)) for n, g in glyphs.items()})
+    fb.setupHorizontalHeader(ascent=1000, descent=0)
+    fb.setupNameTable({"familyName": "ColrV1Test", "styleName": "Regular"})
+    fb.setupOS2()
+    fb.setupPost()
+    font = fb.font
+    font["COLR"] = buildCOLR(V1_GLYPHS, version=1, glyphMap=font.getReverseGlyphMap())  # records sorted by glyph id
+    font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0), (0.5, 0.5, 0.5, 1.0), (1.0, 1.0, 0.0, 1.0)]])
+    font.save(os.path.join(HERE, "colr-v1.ttf"))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 #pragma once
 // Paint: colour glyphs. CBDT/CBLC and sbix bitmaps (FreeType's premultiplied BGRA) scaled to the size by
 // area averaging; COLR v0 layers, each layer's outline through our own filler in its CPAL colour (0xFFFF:
-// the foreground), composited source-over. The result is premultiplied RGBA.
+// the foreground), composited source-over; COLR v1 paint graphs (src/text/colr.cpp: gradients, transforms,
+// composite modes). The result is premultiplied RGBA.
 #include <optional>
 #include <vector>
 
@@ -34,7 +35,7 @@ struct ColorLayer {
 // palette the font does not have.
 std::vector<ColorLayer> color_layers(Font& font, unsigned glyph, int palette);
 
-// Whether the font's glyph has a colour form: a bitmap in a colour strike, or COLR v0 layers.
+// Whether the font's glyph has a colour form: a bitmap in a colour strike, COLR v0 layers or a COLR v1 paint.
 bool has_color_glyph(const Font& font, unsigned glyph);
 
 // The colour form at the font's current size, the pen at sub-pixel `phase` (in [0, 1) each way, y down);
