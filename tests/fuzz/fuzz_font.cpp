@@ -1,4 +1,5 @@
-// Fuzz target (a): font bytes -> open, the first glyphs through both engines at two sizes, inspect, lint.
+// Fuzz target (a): font bytes -> open, the first glyphs through both engines at two sizes, their colour forms
+// (COLR v0 and v1, colour bitmaps), inspect, lint.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -8,6 +9,7 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/inspect.hpp"
 #include "glyphscan/lint.hpp"
+#include "glyphscan/text/paint.hpp"
 
 using namespace glyphscan;
 
@@ -35,6 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           const Placement place = compare_placement(ft, 0, 1);
           render_glyph_both(font, ft, place, options, render);
           (void)diff_stats(render.ours, render.freetype);
+          if (font.has_color()) (void)paint_color_glyph(font, static_cast<unsigned>(g), {0.25, 0.5}, PaintOptions{});
         } catch (const Error&) {
         }
       }
