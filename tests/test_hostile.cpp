@@ -28,6 +28,17 @@ namespace {
 
 Bytes dejavu() { return read_file(test::font_path(test::kDejaVu), "font"); }
 
+// The glyph through our pipeline onto a canvas that fits it; its outline is left loaded.
+FT_Outline& render_ours(Font& f, unsigned glyph, GrayImage& img, Placement& p) {
+  FT_Outline& ft = f.load_outline(glyph);
+  p = fit_canvas(ft, 1);
+  Outline o;
+  convert_outline(ft, p, o);
+  img.reset(p.width, p.height);
+  Renderer().render(o, kDefaultTolerancePx, img);
+  return ft;
+}
+
 // Opens the bytes as a font and renders a few glyphs; returns whether it opened. Errors are expected.
 bool try_font(const Bytes& bytes) {
   try {
@@ -35,12 +46,9 @@ bool try_font(const Bytes& bytes) {
     f.set_pixel_size(16);
     for (unsigned g = 0; g < std::min(20u, static_cast<unsigned>(f.num_glyphs())); ++g) {
       try {
-        FT_Outline& ft = f.load_outline(g);
-        const Placement p = fit_canvas(ft, 1);
-        Outline o;
-        convert_outline(ft, p, o);
-        GrayImage img(p.width, p.height);
-        Renderer().render(o, kDefaultTolerancePx, img);
+        GrayImage img;
+        Placement p;
+        FT_Outline& ft = render_ours(f, g, img, p);
         freetype_render(f.library(), ft, p.origin, std::nullopt, img);
       } catch (const Error&) {
       }
@@ -138,12 +146,9 @@ TEST_CASE("a variable font with its gvar, HVAR or fvar cut short: errors or outl
         Font twin = f.clone();
         for (unsigned g = 0; g < 30; ++g) {
           try {
-            FT_Outline& ft = f.load_outline(g);
-            const Placement p = fit_canvas(ft, 1);
-            Outline o;
-            convert_outline(ft, p, o);
-            GrayImage img(p.width, p.height);
-            Renderer().render(o, kDefaultTolerancePx, img);
+            GrayImage img;
+            Placement p;
+            render_ours(f, g, img, p);
             CHECK(twin.load_outline(g).n_points == f.load_outline(g).n_points);
           } catch (const Error&) {
           }

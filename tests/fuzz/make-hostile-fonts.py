@@ -40,12 +40,7 @@ def truetype(glyphs, cmap=None, upem=1000):
     fb.setupGlyphOrder(order)
     fb.setupCharacterMap(cmap if cmap is not None else {ord(n): n for n in order if len(n) == 1})
     fb.setupGlyf(glyphs)
-    fb.setupHorizontalMetrics({n: (upem // 2, 0) for n in order})
-    fb.setupHorizontalHeader(ascent=upem * 4 // 5, descent=-upem // 5)
-    fb.setupNameTable({"familyName": "Hostile", "styleName": "Regular"})
-    fb.setupOS2()
-    fb.setupPost(keepGlyphNames=len(order) < 32768)  # format 2 cannot name more
-    return fb.font
+    return finish(fb, order, upem)
 
 
 def cff(charstrings, subrs=None, upem=1000):
@@ -61,6 +56,11 @@ def cff(charstrings, subrs=None, upem=1000):
         private.Subrs = SubrsIndex(private=private)
         for program in subrs:
             private.Subrs.append(T2CharString(program=program, private=private, globalSubrs=cff_table.GlobalSubrs))
+    return finish(fb, order, upem)
+
+
+def finish(fb, order, upem):
+    """The tables every test font has: metrics, names, OS/2 and post."""
     fb.setupHorizontalMetrics({n: (upem // 2, 0) for n in order})
     fb.setupHorizontalHeader(ascent=upem * 4 // 5, descent=-upem // 5)
     fb.setupNameTable({"familyName": "Hostile", "styleName": "Regular"})
