@@ -104,7 +104,10 @@ GlyphInfo inspect_glyph(Font& font, unsigned glyph, double px, Hinting hinting, 
   info.ascender = fm.ascender;
   info.descender = fm.descender;
   info.components = font.components(glyph);
-  if (font.has_color()) info.color_layers = color_layers(font, glyph, 0);
+  if (font.has_color()) {
+    info.color_layers = color_layers(font, glyph, 0);
+    info.color = has_color_glyph(font, glyph);
+  }
 
   FT_Outline& raw = font.load_unscaled(glyph);
   std::tie(info.advance, info.lsb) = font.unscaled_advance_lsb();
@@ -175,6 +178,7 @@ std::string inspect_text(const GlyphInfo& g) {
     for (unsigned c : g.components) s += " " + std::to_string(c);
     s += "\n";
   }
+  if (g.color && g.color_layers.empty()) s += "colour form: a COLR v1 paint graph or a colour bitmap (glyph --color draws it)\n";
   for (std::size_t i = 0; i < g.color_layers.size(); ++i) {
     const ColorLayer& l = g.color_layers[i];
     s += "colour layer " + std::to_string(i) + ": glyph " + std::to_string(l.glyph) + ", ";
@@ -234,6 +238,7 @@ std::string inspect_json(const GlyphInfo& g) {
   j.key("components").begin_array();
   for (unsigned c : g.components) j.value(c);
   j.end_array();
+  j.field("color", g.color);
   j.key("color_layers").begin_array();
   for (const ColorLayer& l : g.color_layers) {
     j.begin_object().field("glyph", l.glyph).field("palette_index", l.palette_index);

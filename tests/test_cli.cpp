@@ -582,6 +582,9 @@ TEST_CASE("colour glyphs at the CLI: render and glyph --color in RGBA, inspect l
   CHECK(text.status == 0);
   CHECK(read_file(tmp.path("r.png"), "png")[25] == 6);  // colour type 6: RGBA, since a palette cannot hold the emoji
   CHECK(run("inspect A --font " + colr).out.find("colour layer 2: glyph 5, the foreground (0xFFFF)") != std::string::npos);
+  const std::string v1 = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf";
+  CHECK(run("inspect b --font " + v1).out.find("colour form: a COLR v1 paint graph") != std::string::npos);
+  CHECK(run("glyph --color b --font " + v1 + " -o " + tmp.path("v1.png")).status == 0);
   CHECK(run("compare --font " + colr + " --sizes 16 --json " + tmp.path("c.json")).status == 0);
   const std::vector<std::uint8_t> json = read_file(tmp.path("c.json"), "json");
   CHECK(std::string(json.begin(), json.end()).find("\"color_glyphs\": 1") != std::string::npos);

@@ -46,6 +46,7 @@ struct GlyphInfo {
   std::vector<ContourInfo> contours;
   std::vector<unsigned> components;  // glyph indices a composite glyph is made of
   std::vector<ColorLayer> color_layers;  // COLR v0 layers with their colours in palette 0
+  bool color = false;                    // a colour form of any kind (COLR v0 or v1, a colour bitmap)
   double tolerance_px = 0;
 };
 
