@@ -163,11 +163,11 @@ std::string inspect_text(const GlyphInfo& g) {
   s += "font: " + g.font + " (" + g.format + ")\n";
   s += "glyph " + std::to_string(g.glyph) + (g.name.empty() ? "" : " '" + g.name + "'") + ", " + unicode_label(g.unicode);
   if (g.unicode) s += " '" + encode_utf8(*g.unicode) + "'";
-  s += ", " + fmt("%g", g.px) + " px, " + (g.hinted ? "hinted" : "unhinted") + "\n";
-  s += "metrics (font units, " + std::to_string(g.units_per_em) + " per em): advance " + fmt("%g", g.advance) + ", lsb " +
-       fmt("%g", g.lsb) + ", ascender " + fmt("%g", g.ascender) + ", descender " + fmt("%g", g.descender);
+  s += ", " + exact_number(g.px) + " px, " + (g.hinted ? "hinted" : "unhinted") + "\n";
+  s += "metrics (font units, " + std::to_string(g.units_per_em) + " per em): advance " + exact_number(g.advance) + ", lsb " +
+       exact_number(g.lsb) + ", ascender " + exact_number(g.ascender) + ", descender " + exact_number(g.descender);
   if (!g.bbox.empty())
-    s += ", bbox (" + fmt("%g", g.bbox.x0) + ", " + fmt("%g", g.bbox.y0) + ")-(" + fmt("%g", g.bbox.x1) + ", " + fmt("%g", g.bbox.y1) + ")";
+    s += ", bbox (" + exact_number(g.bbox.x0) + ", " + exact_number(g.bbox.y0) + ")-(" + exact_number(g.bbox.x1) + ", " + exact_number(g.bbox.y1) + ")";
   s += "\nmetrics (px, y down from the pen): advance " + fmt("%.3f", g.advance_px);
   if (!g.bbox_px.empty())
     s += ", bbox (" + fmt("%.3f", g.bbox_px.x0) + ", " + fmt("%.3f", g.bbox_px.y0) + ")-(" + fmt("%.3f", g.bbox_px.x1) + ", " +
@@ -194,17 +194,17 @@ std::string inspect_text(const GlyphInfo& g) {
          (ci.signed_area < 0 ? "clockwise" : "counter-clockwise") + ", area " + fmt("%.1f", ci.signed_area) + " units^2, " +
          std::to_string(ci.segments.size()) + " segments (" + std::to_string(lines) + " line, " + std::to_string(quads) + " quad, " +
          std::to_string(cubics) + " cubic), " + std::to_string(ci.polyline_vertices) + " polyline vertices at " +
-         fmt("%g", g.tolerance_px) + " px\n";
+         exact_number(g.tolerance_px) + " px\n";
     for (const RawPoint& p : ci.points) {
       char line[160];
       std::snprintf(line, sizeof line, "  point %4d %-5s (%6ld, %6ld)  px (%8.3f, %8.3f)\n", p.index, p.tag.c_str(), p.x, p.y,
                     p.px.x, p.px.y);
       s += line;
     }
-    for (Vec2 q : ci.implied) s += "  implied on-curve (" + fmt("%g", q.x) + ", " + fmt("%g", q.y) + ")\n";
+    for (Vec2 q : ci.implied) s += "  implied on-curve (" + exact_number(q.x) + ", " + exact_number(q.y) + ")\n";
     for (const Segment& seg : ci.segments) {
       s += std::string("  ") + kind_name(seg.kind);
-      for (int k = 0; k <= seg.degree(); ++k) s += " (" + fmt("%g", seg.p[k].x) + ", " + fmt("%g", seg.p[k].y) + ")";
+      for (int k = 0; k <= seg.degree(); ++k) s += " (" + exact_number(seg.p[k].x) + ", " + exact_number(seg.p[k].y) + ")";
       s += "\n";
     }
   }
@@ -398,7 +398,7 @@ Scene draw_glyph(const Font& font, const GlyphInfo& g, const std::set<std::strin
       for (const RawPoint& p : ci.points) scene.label(from_units({double(p.x), double(p.y)}) + Vec2{5, -5}, std::to_string(p.index), 11, kText);
   }
   if (has("legend")) {
-    std::string title = "glyph " + std::to_string(g.glyph) + (g.name.empty() ? "" : " " + g.name) + ", " + fmt("%g", g.px) + " px";
+    std::string title = "glyph " + std::to_string(g.glyph) + (g.name.empty() ? "" : " " + g.name) + ", " + exact_number(g.px) + " px";
     scene.label({10, 20}, title, 14, kText);
     const std::pair<const char*, std::pair<const char*, Rgba>> entries[] = {
         {"points", {"on-curve point (filled), off-curve (hollow), implied on-curve (green)", kOn}},

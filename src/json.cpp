@@ -1,5 +1,7 @@
 #include "glyphscan/json.hpp"
 
+#include <charconv>
+
 #include <cmath>
 #include <cstdio>
 
@@ -73,12 +75,17 @@ JsonWriter& JsonWriter::key(std::string_view name) {
   return *this;
 }
 
+std::string exact_number(double v) {
+  if (v == 0) v = 0;  // -0 becomes 0
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return std::string(buf, end);
+}
+
 JsonWriter& JsonWriter::value(double v) {
   if (!std::isfinite(v)) return null();
   before_value();
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  out_ += buf;
+  out_ += exact_number(v);
   return *this;
 }
 

@@ -7,6 +7,7 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/intersect.hpp"
+#include "glyphscan/json.hpp"
 #include "glyphscan/parallel.hpp"
 #include "glyphscan/spline.hpp"
 
@@ -26,11 +27,7 @@ Bezier bezier_of(const Segment& s) {
   return b;
 }
 
-std::string coords(Vec2 p) {
-  char b[64];
-  std::snprintf(b, sizeof b, "(%g, %g)", p.x, p.y);
-  return b;
-}
+std::string coords(Vec2 p) { return "(" + exact_number(p.x) + ", " + exact_number(p.y) + ")"; }
 
 // Winding number of p around a contour (flattened finely in font units).
 int winding(const std::vector<Segment>& contour, Vec2 p) {

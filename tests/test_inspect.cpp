@@ -1,9 +1,14 @@
 // inspect (listing, JSON, drawing) and lint (each check fired by a small outline made for it).
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <random>
+#include <string>
+
 #include <algorithm>
 
 #include "glyphscan/inspect.hpp"
+#include "glyphscan/json.hpp"
 #include "glyphscan/lint.hpp"
 #include "test_support.hpp"
 
@@ -149,4 +154,21 @@ TEST_CASE("lint over both bundled fonts") {
     MESSAGE(file << ": " << issues << " issues in every 5th glyph");
     CHECK(issues > 0);  // both fonts have a few nearly smooth joins
   }
+}
+
+TEST_CASE("numbers in JSON and listings are exact: the shortest text that reads back the same, and never -0") {
+  CHECK(exact_number(431590.5) == "431590.5");
+  CHECK(exact_number(7.265625) == "7.265625");
+  CHECK(exact_number(-1120.125) == "-1120.125");
+  CHECK(exact_number(-0.0) == "0");
+  CHECK(exact_number(0.1) == "0.1");
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 2000; ++i) {
+    const double v = std::ldexp(static_cast<double>(rng() >> 11) - 4e15, static_cast<int>(rng() % 80) - 60);
+    CHECK(std::stod(exact_number(v)) == v);
+  }
+  JsonWriter j;
+  j.begin_array().value(847.5).value(-0.0).end_array();
+  CHECK(j.str().find("847.5") != std::string::npos);
+  CHECK(j.str().find("-0") == std::string::npos);
 }

@@ -9,6 +9,10 @@
 
 namespace glyphscan {
 
+// The shortest text that reads back as exactly `v` (std::to_chars), with -0 written as 0: for JSON and for
+// the listings, so that 431590.5 stays 431590.5 and 7.265625 is not cut to 7.26562.
+std::string exact_number(double v);
+
 class JsonWriter {
  public:
   JsonWriter& begin_object();
