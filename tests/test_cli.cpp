@@ -17,6 +17,7 @@
 
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/png.hpp"
+#include "glyphscan/text/fonts.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;
@@ -601,4 +602,18 @@ TEST_CASE("render -o x.svg with colour glyphs: COLR layers as paths in their col
   CHECK(svg.find("fill=\"#0000ff\"") != std::string::npos);
   CHECK(svg.find("<image x=") != std::string::npos);
   CHECK(svg.find("href=\"data:image/png;base64,iVBORw0KGgo") != std::string::npos);  // the PNG signature in base64
+}
+
+TEST_CASE("--font-family on every font-reading command, and its file counts as an input") {
+  test::TempDir tmp;
+  for (const char* cmd : {"glyph A", "inspect A", "lint --index 36", "compare --sizes 12 --glyphs 36", "bench --sizes 8 --reps 1"}) {
+    CAPTURE(cmd);
+    const std::string out = std::string(cmd).rfind("glyph", 0) == 0 ? " -o " + tmp.path("g.png") : "";
+    CHECK(run(std::string(cmd) + " --font-family monospace" + out).status == 0);
+  }
+  CHECK(run("glyph A --font-family monospace --font x.ttf -o " + tmp.path("g.png")).out.find("not both") != std::string::npos);
+  // The family's own file is an input: writing over it is refused before anything is written.
+  const Run r = run("glyph A --font-family sans-serif -o " + find_font_family("sans-serif").first);
+  CHECK(r.status == 2);
+  CHECK(r.out.find("refusing to write") != std::string::npos);
 }

@@ -99,7 +99,9 @@ std::optional<Args> parse_command(std::span<const std::string> argv, const Comma
   if (!args.help) {
     // No output may be an input, and each must be writable where it is asked for, whatever the command:
     // checked before any work.
-    std::vector<std::string> inputs = args.values("--font");
+    std::vector<std::string> inputs;
+    for (const std::string& spec : args.values("--font")) inputs.push_back(parse_font_spec(spec).first);
+    for (const std::string& family : args.values("--font-family")) inputs.push_back(find_font_family(family).first);
     for (const std::string& t : args.values("--text-file")) inputs.push_back(t);
     for (const char* output : {"--output", "--json"})
       for (const std::string& path : args.values(output)) {
@@ -249,6 +251,11 @@ Font open_font_spec(const Args& args, const std::string& spec, FontNeeds needs) 
 
 Font open_font_option(const Args& args) {
   Font font = [&] {
+    if (const auto family = args.value("--font-family")) {
+      if (args.value("--font")) throw Error("give --font or --font-family, not both");
+      const auto [path, index] = find_font_family(*family);
+      return Font::open(path, index);
+    }
     if (const auto spec = args.value("--font")) return open_font_spec(args, *spec);
     if (integer_option(args, "--face-index", 0, 0, 65535) != 0) throw Error("--face-index: the bundled font has only face 0");
     return Font::open_default();

@@ -74,7 +74,7 @@ Flattening flattening_option(const Args& args);
 
 // One font as the user names it: PATH or PATH:INDEX (--face-index, when given, for a PATH alone).
 Font open_font_spec(const Args& args, const std::string& spec, FontNeeds needs = FontNeeds::Outlines);
-// The --font / --face-index pair every font-reading command takes, the bundled font when no --font, at
+// The --font (or --font-family) and --face-index every font-reading command takes, the bundled font when no --font, at
 // the instance --named-instance and --variations name.
 Font open_font_option(const Args& args);
 // --named-instance N, then --variations AXES over it, on a variable font.
@@ -108,6 +108,7 @@ std::FILE* status_stream(const std::string& output);
 // Options shared by the font-reading commands, for their option tables.
 #define GLYPHSCAN_FONT_OPTIONS                                                                 \
   OptionSpec{"--font", "PATH[:INDEX]", "font file, and its face in a collection (default: the bundled DejaVu Sans)"},                \
+      OptionSpec{"--font-family", "NAME", "a font through fontconfig instead: \"DejaVu Sans:bold\", sans-serif, monospace"}, \
       OptionSpec{"--face-index", "N", "face in a collection (default 0)"},                     \
       OptionSpec{"--variations", "AXES", "a variable font's instance by axes: \"wght=700,wdth=80\""},          \
       OptionSpec{"--named-instance", "N", "a variable font's named instance (1-based)"},       \
