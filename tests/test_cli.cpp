@@ -617,3 +617,15 @@ TEST_CASE("--font-family on every font-reading command, and its file counts as a
   CHECK(r.status == 2);
   CHECK(r.out.find("refusing to write") != std::string::npos);
 }
+
+TEST_CASE("render: text that starts with '-' in --text or after --, and --dpi only with --pt") {
+  test::TempDir tmp;
+  CHECK(run("render --text -5 -o " + tmp.path("a.png")).status == 0);
+  CHECK(run("render -o " + tmp.path("b.png") + " -- -5").status == 0);
+  const Run hint = run("render -5 -o " + tmp.path("c.png"));
+  CHECK(hint.status == 2);
+  CHECK(hint.out.find("goes after -- or in --text") != std::string::npos);
+  CHECK(run("render x --dpi 300 -o " + tmp.path("d.png")).out.find("--dpi goes with --pt") != std::string::npos);
+  CHECK(run("render x --pt 12 --dpi 300 -o " + tmp.path("e.png")).status == 0);
+  CHECK(tmp.entries() == 3);
+}

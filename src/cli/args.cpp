@@ -79,7 +79,11 @@ Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
         found = &o;
         break;
       }
-    if (!found) throw Error("unknown option '" + arg + "' (see glyphscan " + spec.name + " --help)");
+    if (!found) {
+      const bool takes_text = std::any_of(spec.options.begin(), spec.options.end(), [](const OptionSpec& o) { return std::string(o.name) == "--text"; });
+      throw Error("unknown option '" + arg + "' (see glyphscan " + spec.name + " --help" +
+                  (takes_text ? "; text that starts with '-' goes after -- or in --text)" : ")"));
+    }
     if (!found->value_name) {
       if (inline_value) throw Error("option " + canonical + " takes no value");
       args.given_.emplace_back(canonical, "");

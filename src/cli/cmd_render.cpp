@@ -16,6 +16,7 @@ namespace glyphscan::cli {
 namespace {
 
 constexpr OptionSpec kOptions[] = {
+    {"--text", "TEXT", "the text (for text that starts with '-'; or put it after --)"},
     {"--text-file", "FILE", "read the text from FILE (TEXT '-' reads standard input)"},
     {"--font", "PATH[:INDEX]", "font file and its face in a collection; repeat for a fallback chain (default: the bundled DejaVu Sans)"},
     {"--font-family", "NAME", "a family through fontconfig, added to the chain: \"DejaVu Sans\", \"DejaVu Sans:bold\", sans-serif, serif, monospace"},
@@ -83,6 +84,7 @@ int run_render(std::span<const std::string> argv) {
   const bool svg = output_format(*output, {OutputFormat::Png, OutputFormat::Svg}) == OutputFormat::Svg;
   if (svg && args.flag("--gray")) throw Error("--gray goes with a PNG output, not SVG");
   TextOptions o;
+  if (args.value("--dpi") && !args.value("--pt")) throw Error("--dpi goes with --pt (a size in points); --size is in pixels");
   if (args.value("--pt")) {
     const double pt = parse_number("--pt", *args.value("--pt"), 0.1, 10000);
     const double dpi = number_option(args, "--dpi", 96, 1, 10000);
@@ -138,7 +140,10 @@ int run_render(std::span<const std::string> argv) {
 
   // The text.
   std::string bytes;
-  if (const auto file = args.value("--text-file")) {
+  if (const auto text = args.value("--text")) {
+    if (!args.positional.empty() || args.value("--text-file")) throw Error("give the text once: TEXT, --text or --text-file");
+    bytes = *text;
+  } else if (const auto file = args.value("--text-file")) {
     if (!args.positional.empty()) throw Error("give the text or --text-file, not both");
     const auto data = read_file(*file, "text", kMaxTextBytes);
     bytes.assign(data.begin(), data.end());
