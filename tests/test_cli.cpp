@@ -629,3 +629,14 @@ TEST_CASE("render: text that starts with '-' in --text or after --, and --dpi on
   CHECK(run("render x --pt 12 --dpi 300 -o " + tmp.path("e.png")).status == 0);
   CHECK(tmp.entries() == 3);
 }
+
+TEST_CASE("bench: an engine that is not timed has no time (null in the JSON, - in the table)") {
+  test::TempDir tmp;
+  const Run r = run("bench --engine ours --sizes 8 --reps 1 --glyph-set plain --json " + tmp.path("b.json"));
+  CHECK(r.status == 0);
+  const std::vector<std::uint8_t> bytes = read_file(tmp.path("b.json"), "json");
+  const std::string json(bytes.begin(), bytes.end());
+  CHECK(json.find("\"freetype_ns_per_glyph\": null") != std::string::npos);
+  CHECK(json.find("\"ratio\": null") != std::string::npos);
+  CHECK(json.find("\"ours_ns_per_glyph\": null") == std::string::npos);
+}

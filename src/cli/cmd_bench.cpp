@@ -160,11 +160,19 @@ int run_bench(std::span<const std::string> argv) {
     for (LoadedGlyph& g : glyphs) FT_Outline_Done(font.library(), &g.outline);
     // The ratio is the median of each repetition's own ratio: the two halves of a repetition run
     // milliseconds apart, so a machine that speeds up or slows down between repetitions moves both.
-    const double ours = median(ours_ns), ft = median(ft_ns), ratio = run_ours && run_ft ? median(ratios) : NAN;
+    // An engine not timed has no time: NaN, printed as "-" and written as null (the loop's empty half is noise).
+    const double ours = run_ours ? median(ours_ns) : NAN, ft = run_ft ? median(ft_ns) : NAN, ratio = run_ours && run_ft ? median(ratios) : NAN;
     const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / glyph_count : NAN;
     const double edges_per_glyph = static_cast<double>(edges) / glyph_count;
-    std::printf("%6g %8zu %8zu %14.0f %14.0f %8.2f %14.3f %12.1f %12.0f\n", sizes[si], glyphs.size(),
-                glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0, ours, ft, ratio, allocs, edges_per_glyph, classify_ns);
+    auto cell = [](double v, int decimals) {
+      char b[32];
+      if (std::isnan(v)) return std::string("-");
+      std::snprintf(b, sizeof b, "%.*f", decimals, v);
+      return std::string(b);
+    };
+    std::printf("%6s %8zu %8zu %14s %14s %8s %14s %12.1f %12.0f\n", exact_number(sizes[si]).c_str(), glyphs.size(),
+                glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0, cell(ours, 0).c_str(), cell(ft, 0).c_str(),
+                cell(ratio, 2).c_str(), cell(allocs, 3).c_str(), edges_per_glyph, classify_ns);
     std::fflush(stdout);
     json.begin_object().field("font", font.name()).field("px", sizes[si]).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
     json.field("ours_ns_per_glyph", ours).field("freetype_ns_per_glyph", ft).field("ratio", ratio);
