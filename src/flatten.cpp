@@ -12,6 +12,7 @@
 #endif
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/json.hpp"
 
 namespace glyphscan {
 namespace {
@@ -321,8 +322,8 @@ void emit_chords(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 c3, Vec2 end, int n, Polygons& 
 
 void check_tolerance(double tol) {
   if (!(tol >= kMinTolerancePx && tol <= kMaxTolerancePx))
-    throw Error("flattening tolerance " + std::to_string(tol) + " px is out of range (valid: " +
-                std::to_string(kMinTolerancePx) + " to " + std::to_string(kMaxTolerancePx) + ")");
+    throw Error("flattening tolerance " + exact_number(tol) + " px is out of range (valid: " + exact_number(kMinTolerancePx) + " to " +
+                exact_number(kMaxTolerancePx) + ")");
 }
 
 }  // namespace

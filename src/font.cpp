@@ -14,6 +14,7 @@
 #include FT_TRUETYPE_IDS_H
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/json.hpp"
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/image.hpp"
 
@@ -323,8 +324,8 @@ std::string Font::glyph_name(unsigned glyph) const {
 
 void Font::set_pixel_size(double px) {
   if (!std::isfinite(px) || px < kMinPixelSize || px > kMaxPixelSize)
-    throw Error("pixel size " + std::to_string(px) + " is out of range (valid: " + std::to_string(kMinPixelSize) +
-                " to " + std::to_string(static_cast<int>(kMaxPixelSize)) + ")");
+    throw Error("pixel size " + exact_number(px) + " is out of range (valid: " + exact_number(kMinPixelSize) + " to " +
+                exact_number(kMaxPixelSize) + ")");
   FT_Face face = impl_->face;
   if (!impl_->outlines) {
     // The strike nearest above px, else the largest: bitmaps are scaled down better than up.

@@ -138,11 +138,8 @@ double parse_number(const std::string& option, const std::string& text, double m
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
     throw Error(option + ": '" + text + "' is not a number");
-  if (v < min || v > max) {
-    std::ostringstream m;
-    m << option << ": " << text << " is out of range (valid: " << min << " to " << max << ")";
-    throw Error(m.str());
-  }
+  if (v < min || v > max)
+    throw Error(option + ": " + text + " is out of range (valid: " + exact_number(min) + " to " + exact_number(max) + ")");
   return v;
 }
 
