@@ -153,6 +153,17 @@ CompareReport compare_font(const Font& font, const CompareOptions& options,
       report.glyphs[s * glyphs.size() + i].px = options.sizes[s];
     }
 
+  // Progress is told in work, not items: items come size by size, small sizes first, and a glyph at 128 px
+  // costs about 25 times one at 8 px (16 + px + px^2 / 32 units), so a count of items said "0 s left" at
+  // 70% of a run.
+  std::vector<std::size_t> work_before(report.glyphs.size() + 1, 0);
+  for (std::size_t i = 0; i < report.glyphs.size(); ++i) {
+    const double px = report.glyphs[i].px;
+    work_before[i + 1] = work_before[i] + static_cast<std::size_t>(std::lround(16 + px + px * px / 32));
+  }
+  const std::function<void(std::size_t, std::size_t)> work_progress = [&](std::size_t done, std::size_t total) {
+    if (progress) progress(work_before[std::min(done, total)], work_before[total]);
+  };
   // Work items are (size, glyph) pairs in size-major order, so a worker mostly keeps its font's size.
   parallel_for_glyphs(
       font, report.glyphs.size(), options.jobs,
@@ -165,7 +176,7 @@ CompareReport compare_font(const Font& font, const CompareOptions& options,
           result.error = e.what();
         }
       },
-      progress);
+      progress ? work_progress : nullptr);
 
   for (std::size_t s = 0; s < options.sizes.size(); ++s) {
     SizeSummary sum;

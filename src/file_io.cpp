@@ -70,14 +70,22 @@ void release_temporary(int slot) {
   if (slot >= 0) g_temporaries[slot].busy.store(false);
 }
 
+std::atomic<const char*> g_signal_message{nullptr};
+
 extern "C" void remove_temporaries_and_die(int signal_number) {
   for (TemporarySlot& slot : g_temporaries)
     if (slot.busy.load()) ::unlink(slot.path);
+  if (const char* message = g_signal_message.load()) {
+    const ssize_t written = ::write(STDERR_FILENO, message, std::strlen(message));
+    (void)written;
+  }
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
 }
 
 }  // namespace
+
+void on_signal_write_to_stderr(const char* bytes) { g_signal_message.store(bytes); }
 
 void remove_temporaries_on_signals() {
   struct sigaction action {};

@@ -640,3 +640,17 @@ TEST_CASE("bench: an engine that is not timed has no time (null in the JSON, - i
   CHECK(json.find("\"ratio\": null") != std::string::npos);
   CHECK(json.find("\"ours_ns_per_glyph\": null") == std::string::npos);
 }
+
+TEST_CASE("the progress bar on a terminal: SIGINT clears its line instead of leaving half a bar") {
+  if (std::system("command -v script >/dev/null 2>&1") != 0) return;  // util-linux's script gives a terminal
+  test::TempDir tmp;
+  // script's child execs glyphscan, so the signal goes to script's children alone.
+  const std::string cmd = "script -qc 'exec " + std::string(GLYPHSCAN_EXE) + " compare --truth --sizes 64,128,256 >/dev/null' /dev/null > " +
+                          tmp.path("tty.txt") + " 2>&1 & s=$!; sleep 2.5; pkill -INT -P $s; wait $s";
+  REQUIRE(std::system(("bash -c \"" + cmd + "\"").c_str()) >= 0);
+  const std::vector<std::uint8_t> bytes = read_file(tmp.path("tty.txt"), "terminal output");
+  const std::string out(bytes.begin(), bytes.end());
+  REQUIRE(out.find("compare [") != std::string::npos);  // the bar was drawn
+  CHECK(out.size() >= 4);
+  CHECK(out.substr(out.size() - 4) == "\r\033[K");  // and its line cleared last
+}

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <filesystem>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -252,4 +253,24 @@ TEST_CASE("threads: compare, lint and text of a variable font at a non-default i
     for (std::thread& th : threads) th.join();
     CHECK(same == 40);
   }
+}
+
+TEST_CASE("compare's progress counts work, not glyphs: a glyph weighs 16 + px + px^2 / 32, and it ends at the total") {
+  Font font = Font::open_default();
+  CompareOptions o;
+  o.sizes = {8, 128};
+  o.glyphs = {36, 37, 38};
+  o.jobs = 2;
+  std::size_t last_done = 0, last_total = 0, calls = 0;
+  std::mutex m;
+  compare_font(font, o, [&](std::size_t done, std::size_t total) {
+    std::lock_guard<std::mutex> lock(m);
+    CHECK(done <= total);
+    last_done = done;
+    last_total = total;
+    ++calls;
+  });
+  CHECK(calls > 0);
+  CHECK(last_total == 3 * (16 + 8 + 2) + 3 * (16 + 128 + 512));
+  CHECK(last_done == last_total);
 }

@@ -60,5 +60,8 @@ void refuse_overwriting_inputs(const std::string& output, const std::vector<std:
 // the signal end the process as it would have (exit status 130 and 143 for a shell), so that the targets
 // stay as they were.
 void remove_temporaries_on_signals();
+// Bytes the signal handler writes to stderr before it ends the process (a progress bar clears its line);
+// nullptr for none. The string must outlive its use.
+void on_signal_write_to_stderr(const char* bytes);
 
 }  // namespace glyphscan

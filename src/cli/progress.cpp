@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "glyphscan/file_io.hpp"
+
 namespace glyphscan::cli {
 
 namespace {
@@ -15,7 +17,9 @@ Progress::Progress(std::string label)
     : label_(std::move(label)), enabled_(::isatty(2) == 1), start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 Progress::~Progress() {
-  if (drawn_) std::fprintf(stderr, "\r\033[K");
+  if (!drawn_) return;
+  on_signal_write_to_stderr(nullptr);
+  std::fprintf(stderr, "\r\033[K");
 }
 
 void Progress::update(std::size_t done, std::size_t total) {
@@ -30,8 +34,9 @@ void Progress::update(std::size_t done, std::size_t total) {
   bar.resize(kBarWidth, '.');
   char eta[32] = "";
   if (done > 0 && done < total) std::snprintf(eta, sizeof eta, ", %.0f s left", elapsed / fraction - elapsed);
-  std::fprintf(stderr, "\r%s [%s] %3.0f%% %zu/%zu%s\033[K", label_.c_str(), bar.c_str(), 100 * fraction, done, total, eta);
+  std::fprintf(stderr, "\r%s [%s] %3.0f%%%s\033[K", label_.c_str(), bar.c_str(), 100 * fraction, eta);
   std::fflush(stderr);
+  if (!drawn_) on_signal_write_to_stderr("\r\033[K");  // Ctrl-C leaves a clean line, not half a bar
   drawn_ = true;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // A progress bar with an estimate of the time left, on stderr, only when stderr is a terminal (quiet in
-// pipes, logs and CI). Redraws at most a few times a second.
+// pipes, logs and CI). Redraws at most a few times a second. `done` and `total` are units of work (compare
+// weighs glyphs by their size), so only the fraction is shown; SIGINT and SIGTERM clear the line.
 #include <chrono>
 #include <cstddef>
 #include <string>
