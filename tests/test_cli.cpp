@@ -654,3 +654,14 @@ TEST_CASE("the progress bar on a terminal: SIGINT clears its line instead of lea
   CHECK(out.size() >= 4);
   CHECK(out.substr(out.size() - 4) == "\r\033[K");  // and its line cleared last
 }
+
+TEST_CASE("--flatten and --tolerance with --engine freetype are refused: FreeType flattens by its own rule") {
+  test::TempDir tmp;
+  for (const std::string& cmd : {"glyph A --engine freetype --tolerance 0.5 -o " + tmp.path("a.png"),
+                                 "render x --engine freetype --flatten chords -o " + tmp.path("b.png")}) {
+    const Run r = run(cmd);
+    CHECK(r.status == 2);
+    CHECK(r.out.find("FreeType flattens by its own rule") != std::string::npos);
+  }
+  CHECK(tmp.entries() == 0);
+}

@@ -85,6 +85,9 @@ int run_glyph(std::span<const std::string> argv) {
   const std::string engine = args.value("--engine").value_or("ours");
   if (engine != "ours" && engine != "freetype" && engine != "truth") throw Error("--engine: '" + engine + "' is not one of ours, freetype, truth");
   if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
+  for (const char* ours_only : {"--flatten", "--tolerance"})
+    if (engine == "freetype" && args.value(ours_only))
+      throw Error(std::string(ours_only) + " sets our flattening: FreeType flattens by its own rule (--engine freetype)");
   const std::optional<FillRule> fill = parse_fill(args.value("--fill").value_or("auto"));
   const Flattening flattening = flattening_option(args);
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));

@@ -128,6 +128,9 @@ int run_render(std::span<const std::string> argv) {
   if (svg && engine == "freetype") throw Error("--engine freetype rasterizes: it goes with a PNG output, not SVG");
   o.freetype_overlap = freetype_overlap_option(args);
   if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
+  for (const char* ours_only : {"--flatten", "--tolerance"})
+    if (engine == "freetype" && args.value(ours_only))
+      throw Error(std::string(ours_only) + " sets our flattening: FreeType flattens by its own rule (--engine freetype)");
   o.flattening = flattening_option(args);
   o.jobs = jobs_option(args);
   o.fg = parse_color(args.value("--fg").value_or("#000000"));
