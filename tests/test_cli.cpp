@@ -665,3 +665,11 @@ TEST_CASE("--flatten and --tolerance with --engine freetype are refused: FreeTyp
   }
   CHECK(tmp.entries() == 0);
 }
+
+TEST_CASE("glyph --canvas warns when the glyph lies partly or wholly outside the canvas, and not when it fits") {
+  test::TempDir tmp;
+  const std::string out = " -o " + tmp.path("g.png");
+  CHECK(run("glyph A --canvas 40x30 --origin 3.5,25.25" + out).out.find("lies partly outside the 40x30 canvas") != std::string::npos);
+  CHECK(run("glyph A --canvas 40x30" + out).out.find("lies wholly outside the 40x30 canvas") != std::string::npos);
+  CHECK(run("glyph A --size 24 --canvas 40x30 --origin 3.5,25.25" + out).out.find("warning") == std::string::npos);  // the README's example
+}

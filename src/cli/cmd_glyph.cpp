@@ -3,10 +3,14 @@
 #include <optional>
 
 #include "args.hpp"
+
+#include <ft2build.h>
+#include FT_OUTLINE_H
 #include "commands.hpp"
 #include "glyphscan/compare.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/json.hpp"
 #include "glyphscan/png.hpp"
 #include "glyphscan/raster.hpp"
 #include "glyphscan/text/paint.hpp"
@@ -107,6 +111,16 @@ int run_glyph(std::span<const std::string> argv) {
     place.width = w;
     place.height = h;
     place.origin = GlyphOrigin::from_pixels(parse_point("--origin", args.value("--origin").value_or("0,0")));
+    // No silent blank or cut picture: the outline's box on the canvas (pixels, y down) against the canvas.
+    FT_BBox box;
+    FT_Outline_Get_CBox(&ft, &box);
+    const Vec2 pen = place.origin.pixels();
+    const double x0 = pen.x + box.xMin / 64.0, x1 = pen.x + box.xMax / 64.0, y0 = pen.y - box.yMax / 64.0, y1 = pen.y - box.yMin / 64.0;
+    const bool outside = x1 <= 0 || y1 <= 0 || x0 >= w || y0 >= h, cut = x0 < 0 || y0 < 0 || x1 > w || y1 > h;
+    if (ft.n_points > 0 && (outside || cut))
+      std::fprintf(stderr, "glyphscan glyph: warning: the glyph's box (%s, %s)-(%s, %s) lies %s the %dx%d canvas\n",
+                   exact_number(x0).c_str(), exact_number(y0).c_str(), exact_number(x1).c_str(), exact_number(y1).c_str(),
+                   outside ? "wholly outside" : "partly outside", w, h);
   } else if (args.value("--origin")) {
     throw Error("--origin goes with --canvas WxH");
   }
