@@ -66,6 +66,10 @@ Shaper::Shaper(std::vector<Font>& fonts, const TextOptions& o) : fonts_(fonts), 
     font.set_pixel_size(o.size_px);
     hb_.push_back(std::make_unique<HbFont>(font, o.hinting));
   }
+  // HarfBuzz makes its language objects on first use and publishes them with atomics of its own; made here,
+  // before any worker thread starts, they are plainly shared (ThreadSanitizer saw the lazy first use race).
+  hb_language_get_default();
+  if (!o.language.empty()) hb_language_from_string(o.language.c_str(), -1);
   if (o.direction == "btt")
     throw Error("--direction btt: no script is written bottom to top; vertical text is ttb (columns from the right)");
   if (!o.direction.empty() && o.direction != "ltr" && o.direction != "rtl" && o.direction != "ttb")
