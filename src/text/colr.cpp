@@ -100,16 +100,7 @@ class Graph {
   using Surface = std::vector<Pixel>;
 
   Graph(Font& font, Table& table, std::uint64_t layer_list, const PaintOptions& o, int width, int height)
-      : font_(font), t_(table), layer_list_(layer_list), o_(o), width_(width), height_(height) {
-    FT_Palette_Data data{};
-    FT_Face face = font.face();
-    if (FT_Palette_Data_Get(face, &data) == 0 && data.num_palettes > 0) {
-      if (o.palette < 0 || o.palette >= data.num_palettes)
-        throw Error("--palette " + std::to_string(o.palette) + ": font '" + font.name() + "' has palettes 0.." + std::to_string(data.num_palettes - 1));
-      if (FT_Palette_Select(face, static_cast<FT_UShort>(o.palette), &palette_) != 0) palette_ = nullptr;
-      entries_ = data.num_palette_entries;
-    }
-  }
+      : font_(font), t_(table), layer_list_(layer_list), o_(o), width_(width), height_(height), palette_(font, o.palette) {}
 
   // The paint at `at` under the map from font units to canvas pixels (y up, from the bottom left).
   Surface paint(std::uint64_t at, const Affine& m, int depth) {
@@ -219,11 +210,7 @@ class Graph {
   static constexpr int kSrcOver = 3;
 
   Pixel color(unsigned index, double alpha) const {
-    Rgba c = o_.foreground;
-    if (index != 0xFFFF && palette_ && index < entries_) {
-      const FT_Color p = palette_[index];
-      c = {p.red, p.green, p.blue, p.alpha};
-    }
+    const Rgba c = palette_.at(index).value_or(o_.foreground);
     const double a = c.a / 255.0 * std::clamp(alpha, 0.0, 1.0);
     return {c.r / 255.0 * a, c.g / 255.0 * a, c.b / 255.0 * a, a};
   }
@@ -412,13 +399,27 @@ class Graph {
   std::uint64_t layer_list_;
   const PaintOptions& o_;
   int width_, height_;
-  FT_Color* palette_ = nullptr;
-  FT_UShort entries_ = 0;
+  Palette palette_;
   long nodes_ = 0, work_ = 0;
   Renderer renderer_;
 };
 
 }  // namespace
+
+Palette::Palette(Font& font, int index) {
+  FT_Palette_Data data{};
+  if (FT_Palette_Data_Get(font.face(), &data) != 0 || data.num_palettes == 0) return;
+  if (index < 0 || index >= data.num_palettes)
+    throw Error("--palette " + std::to_string(index) + ": font '" + font.name() + "' has palettes 0.." + std::to_string(data.num_palettes - 1));
+  if (FT_Palette_Select(font.face(), static_cast<FT_UShort>(index), &colors_) != 0) colors_ = nullptr;
+  entries_ = data.num_palette_entries;
+}
+
+std::optional<Rgba> Palette::at(unsigned entry) const {
+  if (entry == 0xFFFF || !colors_ || entry >= entries_) return std::nullopt;
+  const FT_Color p = colors_[entry];
+  return Rgba{p.red, p.green, p.blue, p.alpha};
+}
 
 bool has_colr_v1(const Font& font, unsigned glyph) {
   Table t(font.face());

@@ -7,6 +7,9 @@
 // pixel centre through the inverse transform, with their extend modes; transforms compose; composites
 // combine by the Porter-Duff operators and the W3C blend modes. Variable paints take their default values.
 // Depth and work are bounded for hostile fonts (cycles through PaintColrGlyph, deep nesting).
+#include <ft2build.h>
+#include FT_COLOR_H
+
 #include <optional>
 
 #include "glyphscan/font.hpp"
@@ -19,6 +22,18 @@ inline constexpr int kMaxPaintDepth = 64;
 inline constexpr long kMaxPaintNodes = 4096;
 inline constexpr long kMaxPaintPixels = long{1} << 27;      // canvas pixels over all the nodes of one glyph
 inline constexpr long kMaxPaintLivePixels = long{1} << 22;  // canvas pixels times depth: the surfaces held at once (256 MB at most)
+
+// The font's CPAL palette `index` (COLR v0 and v1 both colour from it): the entry's colour, or nullopt for
+// an index past the palette (and for 0xFFFF, the foreground). Throws Error for a palette the font lacks.
+class Palette {
+ public:
+  Palette(Font& font, int index);
+  std::optional<Rgba> at(unsigned entry) const;
+
+ private:
+  FT_Color* colors_ = nullptr;
+  unsigned entries_ = 0;
+};
 
 // Whether the font's COLR table gives the glyph a v1 paint graph.
 bool has_colr_v1(const Font& font, unsigned glyph);

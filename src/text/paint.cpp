@@ -105,19 +105,8 @@ std::vector<ColorLayer> color_layers(Font& font, unsigned glyph, int palette_ind
   FT_UInt layer_glyph = 0, color = 0;
   while (FT_Get_Color_Glyph_Layer(face, glyph, &layer_glyph, &color, &it)) layers.push_back({layer_glyph, color, std::nullopt});
   if (layers.empty()) return layers;
-  FT_Palette_Data data{};
-  FT_Color* palette = nullptr;
-  if (FT_Palette_Data_Get(face, &data) == 0 && data.num_palettes > 0) {
-    if (palette_index < 0 || palette_index >= data.num_palettes)
-      throw Error("--palette " + std::to_string(palette_index) + ": font '" + font.name() + "' has palettes 0.." +
-                  std::to_string(data.num_palettes - 1));
-    if (FT_Palette_Select(face, static_cast<FT_UShort>(palette_index), &palette) != 0) palette = nullptr;
-  }
-  for (ColorLayer& l : layers)
-    if (l.palette_index != 0xFFFF && palette && l.palette_index < data.num_palette_entries) {
-      const FT_Color p = palette[l.palette_index];
-      l.color = Rgba{p.red, p.green, p.blue, p.alpha};
-    }
+  const Palette palette(font, palette_index);
+  for (ColorLayer& l : layers) l.color = palette.at(l.palette_index);
   return layers;
 }
 
