@@ -36,27 +36,29 @@
 //   1. classify_overlap (overlap.hpp) proves, once per outline, that w is 0 or one sign's 1 everywhere
 //      (no two edges meet, and the contours nest with alternating directions): then this is the fast path
 //      above, untouched. Static fonts are nearly all there (DejaVu Sans: 82-102 of 6190 glyphs are not).
-//   2. Otherwise every edge is accumulated as on the fast path, and each cell is tagged with the contour
-//      its pieces belong to (or the chain, a maximal run of edges going one way in y, when a contour
+//   2. Otherwise every edge is accumulated and resolved as on the fast path, and each cell is tagged with the
+//      contour its pieces belong to (or the chain, a maximal run of edges going one way in y, when a contour
 //      crosses itself; horizontal edges tag too: they bound regions without adding height). A cell whose
-//      pieces all carry one tag is exact: the other contours are constant across it, and one simple
-//      contour (or one y-monotone chain) splits it into at most two winding values c and c + 1. Only rows
-//      where two tags share a cell are filled again.
-//   3. Such a row is cut into groups, runs of pieces whose column spans overlap, so that no cell holds
-//      pieces of two groups. A chain's pieces in a row are connected, so each chain lies in one group, and a
-//      chain ending inside the row meets its neighbour there, in the same group: the winding left of each
-//      group is therefore one number for the whole row height, carried from group to group by their net
-//      heights. A group of one tag is accumulated, each piece scaled by (inside(w + s) - inside(w)) s, where
-//      w is the winding left of it and s the direction of its first piece (the two values inside it are w
-//      and w + s). A group of several tags is swept: slabs between its pieces' ends, cut again where two
-//      pieces cross (the earliest crossing is always between neighbours in x), pieces ordered by x in each
-//      slab, the winding counted from w across them, and only the pieces where the rule's inside begins or
-//      ends deposited, +height where it begins and -height where it ends: exact trapezoids.
+//      pieces all carry one tag is exact: the other contours are constant across it, and one simple contour
+//      (or one y-monotone chain) splits it into two winding values c and c + s, for which the rule applied
+//      to the integral is the integral of the rule (accumulation integrates w exactly in every cell). A cell
+//      that a second tag reaches is listed, once, as shared.
+//   3. Each shared cell's pixel is then written again with its exact area (exact_cell_area), from the pieces
+//      of its row: the winding on the cell's left side w_left(y) changes only where a piece crosses that
+//      side, so the pieces wholly left of the cell enter only as steps of w_left summed by height (where
+//      two of them join, the steps cancel); the pieces reaching into the cell are cut at its sides, and the
+//      cell is swept in slabs between their ends and crossings, the parts ordered by x in each slab and
+//      the winding counted from w_left across them: exact trapezoids. The cells right of a shared cell are
+//      untouched, since the running sum is the exact integral of w whatever the rule makes of it.
+//      A row's shared cells are done left to right, moving each piece into the steps once it is left of
+//      the cell, so a row costs about its pieces plus the pieces touching each shared cell.
 // Tested against Clipper's boolean union (tests/test_raster.cpp: random sets of crossing, coincident,
 // nested, sliver and self-intersecting polygons, both rules, partly off the canvas; tests/test_overlap.cpp:
-// exact values, and every overlapping glyph of Inter at three weights and five sizes), within one level.
+// exact values, every overlapping glyph of Inter at three weights and five sizes, and the differential test
+// of shared cells only against every cell of the box computed by exact_cell_area), within one level.
 // Known limits. Floats accumulate the deltas: the error stays far below half a level of 255 for any
-// glyph-sized row. The classification tests the polygon being filled, so an outline whose curves pass
+// glyph-sized row. A fill whose shared cells would take more than kExactBudget work (hostile outlines:
+// thousands of edges through one row) keeps the accumulated level in the rest of them. The classification tests the polygon being filled, so an outline whose curves pass
 // within the flattening's deviation of each other without meeting may be classified by polygons that do.
 #include "glyphscan/raster.hpp"
 
@@ -246,22 +248,27 @@ inline void Rasterizer::mark_touched(std::uint64_t* mask, unsigned first, unsign
   }
 }
 
-// Tags a cell (given by its place in cells_) as holding a piece of the current chain or contour, and flags
-// its row when a piece of another one of this fill is there already. Only the exact path's first pass.
+// Tags a cell (given by its place in cells_) as holding a piece of the current chain or contour; when a
+// piece of another one of this fill is there already, the cell is shared: it is listed once, for
+// exact_cell_area, and keeps kSharedTag until then. Only the exact path's first pass.
 inline void Rasterizer::tag_cell(const float* cell) {
   const std::size_t i = static_cast<std::size_t>(cell - cells_.data());
   std::uint32_t& t = tags_[i];
   if (t == tag_) return;
-  if (t >= tag_base_) shared_rows_[i / static_cast<std::size_t>(stride_)] = 1;
-  t = tag_;
+  if (t < tag_base_) {
+    t = tag_;
+  } else if (t != kSharedTag) {
+    t = kSharedTag;
+    shared_cells_.push_back(static_cast<std::uint32_t>(i));
+  }
 }
 
-// Keeps a piece of the exact path's first pass (ya <= yb within `row`, x at each end) for the rows that
-// will be filled again; past kMaxSweepPieces they are gathered again from the edges instead.
+// Keeps a piece of the exact path's first pass (ya <= yb within `row`, x at each end) for the shared
+// cells; past kMaxSweepPieces they are gathered again from the edges instead.
 inline void Rasterizer::record_piece(int row, double xa, double ya, double xb, double yb, double dir) {
-  if (ya == yb && dir != 0) return;  // a zero-height piece on a row boundary
+  if (ya == yb) return;  // no height: it changes no winding
   if (pieces_.size() < kMaxSweepPieces)
-    pieces_.push_back(RowPiece{xa, ya, xb, yb, static_cast<int>(dir), tag_, chain_, row, 0, 0});
+    pieces_.push_back(RowPiece{xa, ya, xb, yb, static_cast<int>(dir), row});
   else
     pieces_overflow_ = true;
 }
@@ -570,16 +577,12 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Over
     Vec2 prev{poly.back().x - dx, poly.back().y - dy};
     if constexpr (Mode & kTagged) {
       ++tag_;
-      ++chain_;
       sense = 0;
     }
     // Tagging: a new chain where the edge turns in y; a horizontal edge tags the cells along it.
     [[maybe_unused]] auto tag_edge = [&](Vec2 a, Vec2 b) {
       if (const int v = (b.y > a.y) - (b.y < a.y); v != 0 && v != sense) {
-        if (sense != 0) {
-          ++chain_;
-          if (overlap == Overlap::Present) ++tag_;
-        }
+        if (sense != 0 && overlap == Overlap::Present) ++tag_;
         sense = v;
       }
       if (a.y == b.y && a.y > 0 && a.y < rows_ && a.y != std::floor(a.y)) {
@@ -587,7 +590,6 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Over
                      hi = std::clamp(std::max(a.x, b.x), 0.0, static_cast<double>(width_));
         float* row = cells_.data() + static_cast<std::size_t>(a.y) * stride_;
         for (int c = static_cast<int>(lo); c <= static_cast<int>(hi); ++c) tag_cell(row + c);
-        record_piece(static_cast<int>(a.y), lo, a.y, hi, a.y, 0);
       }
     };
     if constexpr (Clip) {
@@ -636,92 +638,45 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Over
 
 // ---- Overlaps: the exact path -----------------------------------------------------------------------
 
-namespace {
-
-// The columns a row piece touches, widened by kColumnSlackPx at both ends, so that two pieces meeting at a
-// point on a column boundary (rounded either way) always share a column.
-constexpr double kColumnSlackPx = 1e-7;
-inline int first_column(double x) { return static_cast<int>(std::floor(x - kColumnSlackPx)); }
-inline int last_column(double x) { return static_cast<int>(std::floor(x + kColumnSlackPx)); }
-// A group's change of winding (a sum of piece heights) is whole to within rounding.
-constexpr double kWholeWinding = 1e-6;
-
-}  // namespace
-
 template <class Visit>
 void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Visit&& visit) {
   const double dx = x0, dy = y0;
-  std::uint32_t chain = 0;
   for (std::size_t i = 0; i < polygons.count(); ++i) {
     const std::span<const Vec2> poly = polygons.polygon(i);
-    const std::size_t n = poly.size();
-    if (n < 2) continue;
-    auto vertical_sense = [&](std::size_t j) {  // of edge j, from vertex j - 1 (cyclically) to vertex j
-      const double from = poly[j ? j - 1 : n - 1].y, to = poly[j].y;
-      return (to > from) - (to < from);
-    };
-    // Walk from an edge that starts a chain, so that no chain wraps around the polygon's first vertex
-    // (it would count as two chains meeting there).
-    int sense = 0;
-    for (std::size_t j = n; j-- > 0 && sense == 0;) sense = vertical_sense(j);
-    std::size_t start = 0;
-    for (std::size_t j = 0; j < n; ++j)
-      if (const int v = vertical_sense(j); v != 0) {
-        if (v != sense) {
-          start = j;
-          break;
-        }
-        sense = v;
-      }
-    ++chain;
-    sense = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t j = (start + k) % n;
-      if (const int v = vertical_sense(j); v != 0 && v != sense) {
-        if (sense != 0) ++chain;
-        sense = v;
-      }
-      const Vec2 a{poly[j ? j - 1 : n - 1].x - dx, poly[j ? j - 1 : n - 1].y - dy}, b{poly[j].x - dx, poly[j].y - dy};
-      if (a.y == b.y) {
-        // A horizontal edge adds no height, but it bounds regions inside the cells it runs through (unless
-        // it lies on a row boundary), so it takes part in the test for shared cells, with no direction.
-        const double lo = std::max(std::min(a.x, b.x), 0.0), hi = std::min(std::max(a.x, b.x), static_cast<double>(width_));
-        if (a.y > 0 && a.y < rows_ && a.y != std::floor(a.y) && lo <= hi && shared_rows_[static_cast<int>(a.y)])
-          visit(static_cast<int>(a.y), RowPiece{lo, a.y, hi, a.y, 0, chain, chain, static_cast<int>(a.y), first_column(lo), last_column(hi)});
-        continue;
-      }
-      if (!touches_shared_row(a.y, b.y)) continue;
-      clip_edge<true>(a.x, a.y, b.x, b.y, width_, rows_, [&](double xa, double ya, double xb, double yb, double dir) {
+    if (poly.size() < 2) continue;
+    Vec2 prev{poly.back().x - dx, poly.back().y - dy};
+    for (Vec2 p : poly) {
+      p = {p.x - dx, p.y - dy};
+      const Vec2 a = prev;
+      prev = p;
+      if (a.y == p.y || !touches_shared_row(a.y, p.y)) continue;
+      clip_edge<true>(a.x, a.y, p.x, p.y, width_, rows_, [&](double xa, double ya, double xb, double yb, double dir) {
         // Cut at row boundaries; x by interpolation, clamped to the part's span.
         const double lo = std::min(xa, xb), hi = std::max(xa, xb), per_y = (xb - xa) / (yb - ya);
         auto x_at = [&](double y) { return std::clamp(xa + (y - ya) * per_y, lo, hi); };
         const int last = std::min(static_cast<int>(yb), rows_ - 1);
         for (int row = static_cast<int>(ya); row <= last; ++row) {
           const double top = std::max(ya, static_cast<double>(row)), bottom = std::min(yb, row + 1.0);
-          if (bottom > top && shared_rows_[row]) {
-          const double x_top = x_at(top), x_bottom = x_at(bottom);
-          visit(row, RowPiece{x_top, top, x_bottom, bottom, static_cast<int>(dir), chain, chain, row, first_column(std::min(x_top, x_bottom)),
-                              last_column(std::max(x_top, x_bottom))});
-        }
+          if (bottom > top && shared_rows_[row]) visit(row, RowPiece{x_at(top), top, x_at(bottom), bottom, static_cast<int>(dir), row});
         }
       });
     }
   }
 }
 
+// Whether an edge from height ya to yb (band rows) reaches a row with a shared cell.
+bool Rasterizer::touches_shared_row(double ya, double yb) const {
+  const double top = std::min(ya, yb), bottom = std::max(ya, yb);
+  if (bottom <= 0 || top >= rows_) return false;
+  const int first = top <= 0 ? 0 : static_cast<int>(top), last = bottom >= rows_ ? rows_ - 1 : static_cast<int>(bottom);
+  return shared_before_[static_cast<std::size_t>(last) + 1] > shared_before_[static_cast<std::size_t>(first)];
+}
+
 namespace {
 
 inline bool inside(int winding, FillRule rule) { return rule == FillRule::NonZero ? winding != 0 : (winding & 1) != 0; }
 
-// The least work sweep_chains does on a group of n pieces (at most n chains and 2n intervals, each sorted),
-// in the units of kSweepBudget; the steps at crossings are charged as they happen (8 per chain).
-inline double sweep_cost(std::size_t n) {
-  const double k = static_cast<double>(n);
-  return 2 * k * k * (std::log2(k + 2) + 4);
-}
-
-// Insertion sort for the few pieces of a row or slab (and the nearly sorted order of one slab after the
-// one above it); std::sort past kSmallSort.
+// Insertion sort for the few parts of a cell; std::sort past kSmallSort.
 constexpr std::ptrdiff_t kSmallSort = 24;
 template <class It, class Less>
 void sort_small(It first, It last, Less less) {
@@ -730,26 +685,155 @@ void sort_small(It first, It last, Less less) {
     for (It j = i; j != first && less(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
 }
 
-// The x of a row piece at height y (within its span), clamped so that rounding cannot carry it off.
-inline double piece_x(const auto& p, double y) {
+// The x of a straight piece at height y (within its span), clamped so that rounding cannot carry it off.
+template <class Piece>
+inline double x_on(const Piece& p, double y) {
   return std::clamp(p.xa + (y - p.ya) / (p.yb - p.ya) * (p.xb - p.xa), std::min(p.xa, p.xb), std::max(p.xa, p.xb));
 }
 
 }  // namespace
 
-// The exact path for a band: every edge accumulated as on the fast path, tagging the cells; then the rows
-// where two tags share a cell are cleared and filled again from their row pieces (fill_row_exact), in
-// groups of rows of at most kMaxSweepPieces pieces (one group for any glyph). Every other row is exact as
-// it is (the essay's proof).
+// The exact area inside the rule in the square of `column` of a row. `touching` are the row pieces that
+// reach into the square (the others are left or right of it), `left_of_cell` the steps of the winding on its
+// left side, w_left, from the pieces left of it. Each touching piece is cut where it crosses the square's
+// sides x = column and x = column + 1: a part left of the square is a step of w_left over its heights, a part
+// right of it changes nothing inside, and the parts inside are kept. The square is then cut into slabs at
+// every part's ends and steps and at every crossing of two parts, so that in each slab the parts inside are
+// straight and keep one x order: walking them from w_left, the area right of each part where the rule's
+// inside begins is added, where it ends taken away (a trapezoid: height times the distance from its mean x to
+// the right side), and a slab whose w_left is inside starts with its whole width.
+double Rasterizer::exact_cell_area(std::span<const RowPiece> touching, std::span<const Step> left_of_cell, int column, FillRule rule) {
+  const double left = column, right = column + 1.0;
+  cell_parts_.clear();
+  cell_steps_.assign(left_of_cell.begin(), left_of_cell.end());
+  slab_ys_.clear();
+  for (const Step& s : left_of_cell) slab_ys_.push_back(s.y);
+  auto keep = [&](const RowPiece& p, double top, double bottom) {
+    if (bottom <= top) return;
+    const double xt = x_on(p, top), xb = x_on(p, bottom), mid = (xt + xb) * 0.5;
+    if (mid >= right) return;
+    slab_ys_.push_back(top);
+    slab_ys_.push_back(bottom);
+    if (mid <= left) {
+      cell_steps_.push_back({top, p.dir});
+      cell_steps_.push_back({bottom, -p.dir});
+    } else {
+      const double xa = std::clamp(xt, left, right);
+      cell_parts_.push_back(Part{top, bottom, xa, (std::clamp(xb, left, right) - xa) / (bottom - top), p.dir});
+    }
+  };
+  for (const RowPiece& p : touching) {
+    const double lo = std::min(p.xa, p.xb), hi = std::max(p.xa, p.xb);
+    if (lo >= left && hi <= right) {
+      keep(p, p.ya, p.yb);
+      continue;
+    }
+    // It crosses a side (so xa != xb): the heights where it does, in y order.
+    auto y_at = [&](double x) { return std::clamp(p.ya + (x - p.xa) / (p.xb - p.xa) * (p.yb - p.ya), p.ya, p.yb); };
+    double cuts[4] = {p.ya, 0, 0, 0};
+    int n = 1;
+    if (lo < left && left < hi) cuts[n++] = y_at(left);
+    if (lo < right && right < hi) cuts[n++] = y_at(right);
+    cuts[n++] = p.yb;
+    if (n == 4 && cuts[1] > cuts[2]) std::swap(cuts[1], cuts[2]);  // the sides' heights; ya and yb are the ends
+    for (int k = 0; k + 1 < n; ++k) keep(p, cuts[k], cuts[k + 1]);
+  }
+  // Crossings of two parts inside the square: with the parts by top, only pairs that share heights.
+  sort_small(cell_parts_.begin(), cell_parts_.end(), [](const Part& a, const Part& b) { return a.ya < b.ya; });
+  for (std::size_t i = 0; i < cell_parts_.size(); ++i)
+    for (std::size_t j = i + 1; j < cell_parts_.size() && cell_parts_[j].ya < cell_parts_[i].yb; ++j) {
+      const Part &a = cell_parts_[i], &b = cell_parts_[j];
+      const double top = b.ya, bottom = std::min(a.yb, b.yb);
+      const double d0 = a.x_at(top) - b.xa, d1 = a.x_at(bottom) - b.x_at(bottom);
+      if ((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0)) slab_ys_.push_back(top + (bottom - top) * (d0 / (d0 - d1)));
+    }
+  sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
+  sort_small(cell_steps_.begin(), cell_steps_.end(), [](const Step& a, const Step& b) { return a.y < b.y; });
+  // The slabs top to bottom, with the parts spanning each (cell_active_) kept as the heights pass.
+  double area = 0;
+  int w_left = 0;
+  std::size_t step = 0, next_part = 0;
+  cell_active_.clear();
+  for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
+    const double y0 = slab_ys_[k], y1 = slab_ys_[k + 1];
+    for (; step < cell_steps_.size() && cell_steps_[step].y <= y0; ++step) w_left += cell_steps_[step].delta;
+    if (y1 <= y0) continue;
+    std::erase_if(cell_active_, [&](std::uint32_t i) { return cell_parts_[i].yb <= y0; });
+    for (; next_part < cell_parts_.size() && cell_parts_[next_part].ya <= y0; ++next_part)
+      cell_active_.push_back(static_cast<std::uint32_t>(next_part));
+    const double h = y1 - y0;
+    cell_order_.clear();
+    for (std::uint32_t i : cell_active_) {
+      const Part& p = cell_parts_[i];
+      cell_order_.push_back({(p.x_at(y0) + p.x_at(y1)) * 0.5, p.dir});  // no two cross inside the slab: the mean orders them
+    }
+    sort_small(cell_order_.begin(), cell_order_.end(), [](const Crossing& a, const Crossing& b) { return a.mean_x < b.mean_x; });
+    int w = w_left;
+    if (inside(w, rule)) area += h;
+    for (const Crossing& c : cell_order_) {
+      const bool was = inside(w, rule);
+      w += c.dir;
+      if (inside(w, rule) != was) area += (was ? -h : h) * (right - c.mean_x);
+    }
+  }
+  return std::clamp(area, 0.0, 1.0);
+}
+
+// The shared cells `cells` of one row (places in cells_, in column order), written with their exact areas
+// from the row's pieces. Left to right: the pieces by their right end, each moved into left_steps_ once the
+// cells reached are right of it. Its steps there are summed by height, so that where two pieces left of the
+// cell join (at a vertex inside the row) they cancel and the list stays short: it holds the ends joining
+// pieces not yet left of the cell.
+void Rasterizer::write_shared_row(int row, std::span<const RowPiece> pieces, std::span<const std::uint32_t> cells, FillRule rule,
+                                  GrayImage& canvas, int x0, int y0) {
+  const std::size_t n = pieces.size();
+  row_order_.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) row_order_[i] = i;
+  auto hi = [&](std::uint32_t i) { return std::max(pieces[i].xa, pieces[i].xb); };
+  sort_small(row_order_.begin(), row_order_.end(), [&](std::uint32_t a, std::uint32_t b) { return hi(a) < hi(b); });
+  left_steps_.clear();
+  auto add_step = [&](double y, int delta) {
+    auto at = std::lower_bound(left_steps_.begin(), left_steps_.end(), y, [](const Step& s, double v) { return s.y < v; });
+    if (at != left_steps_.end() && at->y == y) {
+      if ((at->delta += delta) == 0) left_steps_.erase(at);
+    } else {
+      left_steps_.insert(at, Step{y, delta});
+    }
+  };
+  std::size_t k = 0;  // pieces left of the current cell: row_order_[0, k)
+  for (std::uint32_t i : cells) {
+    const int column = static_cast<int>(i % stride_);
+    for (; k < n && hi(row_order_[k]) <= column; ++k) {
+      const RowPiece& p = pieces[row_order_[k]];
+      exact_budget_ -= static_cast<double>(left_steps_.size()) + 1;
+      add_step(p.ya, p.dir);
+      add_step(p.yb, -p.dir);
+    }
+    cell_pieces_.clear();
+    for (std::size_t j = k; j < n; ++j)
+      if (const RowPiece& p = pieces[row_order_[j]]; std::min(p.xa, p.xb) < column + 1.0) cell_pieces_.push_back(p);
+    // exact_cell_area's work: at most 3 parts per touching piece, each slab visiting them all.
+    const double t = static_cast<double>(cell_pieces_.size()), l = static_cast<double>(left_steps_.size());
+    const double cost = static_cast<double>(n - k) + (l + 3 * t) * (3 * t + 1) + 9 * t * t;
+    if (cost > exact_budget_) return;  // past the budget (hostile outlines only): overlaps counted twice
+    exact_budget_ -= cost;
+    const double area = exact_cell_area(cell_pieces_, left_steps_, column, rule);
+    canvas.row(y0 + row)[x0 + column] = level_of(static_cast<float>(area), FillRule::NonZero);
+  }
+}
+
+// The exact path for a band: every edge accumulated and resolved as on the fast path, tagging the cells;
+// then each cell where two tags met is written again with its exact area (exact_cell_area). Every other
+// cell is exact as it is (the essay's proof).
 template <unsigned Mode>
-void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0, int y0, bool clip, Overlap overlap) {
+void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayImage& canvas, int x0, int y0, bool clip, Overlap overlap) {
   if (tags_.size() < cells_.size()) tags_.resize(cells_.size(), 0);
-  if (tag_base_ > std::numeric_limits<std::uint32_t>::max() - polygons.points.size() - polygons.count() - 2) {
+  if (tag_base_ > kSharedTag - polygons.points.size() - polygons.count() - 2) {
     std::fill(tags_.begin(), tags_.end(), 0);  // the tags would wrap around: forget them all
     tag_base_ = 1;
   }
   tag_ = tag_base_;
-  shared_rows_.assign(static_cast<std::size_t>(rows_) + 1, 0);  // and the spare row, which zero-height pieces tag
+  shared_cells_.clear();
   pieces_.clear();
   pieces_overflow_ = false;
   if (clip)
@@ -757,36 +841,56 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0
   else
     deposit_polygons<Mode | kTagged, false>(polygons, x0, y0, overlap);
   tag_base_ = tag_ + 1;
-  shared_rows_[rows_] = 0;
+  resolve(rule, canvas, x0, y0);
+  if (every_cell_exact_) {  // the reference: every cell of the band, not only the shared ones
+    for (std::uint32_t i : shared_cells_) tags_[i] = 0;
+    shared_cells_.clear();
+    for (int row = 0; row < rows_; ++row)
+      for (int column = 0; column < width_; ++column) shared_cells_.push_back(static_cast<std::size_t>(row) * stride_ + column);
+  }
+  if (shared_cells_.empty()) return;
 
-  shared_before_.assign(static_cast<std::size_t>(rows_) + 1, 0);
-  for (int row = 0; row < rows_; ++row) shared_before_[row + 1] = shared_before_[row] + shared_rows_[row];
-  if (shared_before_[rows_] == 0) return;
-  for (int row = 0; row < rows_; ++row)
-    if (shared_rows_[row]) std::fill_n(cells_.data() + static_cast<std::size_t>(row) * stride_, stride_, 0.0f);
-
+  // The shared cells in row order, cells of the spare row and columns dropped (no pixel shows them).
+  std::sort(shared_cells_.begin(), shared_cells_.end());
+  shared_rows_.assign(static_cast<std::size_t>(rows_), 0);
+  std::size_t kept = 0;
+  for (std::uint32_t i : shared_cells_) {
+    tags_[i] = 0;
+    const int row = static_cast<int>(i / stride_), column = static_cast<int>(i % stride_);
+    if (row >= rows_ || column >= width_) continue;
+    shared_rows_[row] = 1;
+    shared_cells_[kept++] = i;
+  }
+  shared_cells_.resize(kept);
+  std::size_t next = 0;  // the first shared cell not yet written
+  // Writes the shared cells of the rows before `end`, whose pieces row_pieces_ holds from row_starts_[row] - base.
+  auto write_rows = [&](int end, std::uint32_t base) {
+    while (next < shared_cells_.size()) {
+      const int row = static_cast<int>(shared_cells_[next] / stride_);
+      if (row >= end) break;
+      std::size_t last = next + 1;
+      while (last < shared_cells_.size() && static_cast<int>(shared_cells_[last] / stride_) == row) ++last;
+      write_shared_row(row, std::span<const RowPiece>(row_pieces_).subspan(row_starts_[row] - base, row_starts_[row + 1] - row_starts_[row]),
+                       std::span<const std::uint32_t>(shared_cells_).subspan(next, last - next), rule, canvas, x0, y0);
+      next = last;
+    }
+  };
+  row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
   if (!pieces_overflow_) {  // the pieces the first pass kept, of the shared rows, in row order
-    row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
     for (const RowPiece& p : pieces_)
-      if (shared_rows_[p.row]) ++row_starts_[static_cast<std::size_t>(p.row) + 1];
+      if (p.row < rows_ && shared_rows_[p.row]) ++row_starts_[static_cast<std::size_t>(p.row) + 1];
     for (int row = 0; row < rows_; ++row) row_starts_[row + 1] += row_starts_[row];
     cursor_.assign(row_starts_.begin(), row_starts_.end() - 1);
     row_pieces_.resize(row_starts_[rows_]);
     for (const RowPiece& p : pieces_)
-      if (shared_rows_[p.row]) {
-        RowPiece& q = row_pieces_[cursor_[p.row]++];
-        q = p;
-        q.c0 = first_column(std::min(p.xa, p.xb));
-        q.c1 = last_column(std::max(p.xa, p.xb));
-      }
-    for (int row = 0; row < rows_; ++row)
-      if (shared_rows_[row])
-        fill_row_exact<Mode>(row, std::span<RowPiece>(row_pieces_).subspan(row_starts_[row], row_starts_[row + 1] - row_starts_[row]), rule);
+      if (p.row < rows_ && shared_rows_[p.row]) row_pieces_[cursor_[p.row]++] = p;
+    write_rows(rows_, 0);
     return;
   }
-  // Too many pieces to keep: the shared rows' pieces are gathered again from the edges (tagged by chain),
-  // a group of rows at a time.
-  row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+  // Too many pieces to keep: the shared rows' pieces are gathered again from the edges, a group of rows at
+  // a time.
+  shared_before_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+  for (int row = 0; row < rows_; ++row) shared_before_[row + 1] = shared_before_[row] + shared_rows_[row];
   for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece&) { ++row_starts_[static_cast<std::size_t>(row) + 1]; });
   for (int row = 0; row < rows_; ++row) row_starts_[row + 1] += row_starts_[row];
   for (int first = 0; first < rows_;) {
@@ -798,289 +902,8 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, int x0
     for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece& p) {
       if (row >= first && row < end) row_pieces_[cursor_[row - first]++ - base] = p;
     });
-    for (int row = first; row < end; ++row)
-      if (shared_rows_[row])
-        fill_row_exact<Mode>(row, std::span<RowPiece>(row_pieces_).subspan(row_starts_[row] - base, row_starts_[row + 1] - row_starts_[row]), rule);
+    write_rows(end, base);
     first = end;
-  }
-}
-
-// Whether an edge from height ya to yb (band rows) reaches a row that fill_band_exact fills again.
-bool Rasterizer::touches_shared_row(double ya, double yb) const {
-  const double top = std::min(ya, yb), bottom = std::max(ya, yb);
-  if (bottom <= 0 || top >= rows_) return false;
-  const int first = top <= 0 ? 0 : static_cast<int>(top), last = bottom >= rows_ ? rows_ - 1 : static_cast<int>(bottom);
-  return shared_before_[static_cast<std::size_t>(last) + 1] > shared_before_[static_cast<std::size_t>(first)];
-}
-
-// The direction of the leftmost piece of a group at a height where no piece of it ends (the middle of the
-// tallest gap between piece ends that some piece spans); 0 for a group of horizontal pieces only.
-int Rasterizer::first_step(std::span<const RowPiece> pieces, std::span<const std::uint32_t> group) {
-  // The height: the middle of the widest gap between piece ends inside the tallest piece, which spans it.
-  slab_ys_.clear();
-  const RowPiece* tallest = nullptr;
-  for (std::uint32_t i : group)
-    if (const RowPiece& p = pieces[i]; p.dir) {
-      slab_ys_.push_back(p.ya);
-      slab_ys_.push_back(p.yb);
-      if (!tallest || p.yb - p.ya > tallest->yb - tallest->ya) tallest = &p;
-    }
-  if (!tallest) return 0;
-  sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
-  auto k = std::lower_bound(slab_ys_.begin(), slab_ys_.end(), tallest->ya);
-  double best_gap = -1, y = 0;
-  for (; k + 1 != slab_ys_.end() && *(k + 1) <= tallest->yb; ++k)
-    if (*(k + 1) - *k > best_gap) {
-      best_gap = *(k + 1) - *k;
-      y = (*k + *(k + 1)) / 2;
-    }
-  int step = 0;
-  double leftmost = std::numeric_limits<double>::infinity();
-  for (std::uint32_t i : group)
-    if (const RowPiece& p = pieces[i]; p.dir && p.ya < y && p.yb > y && piece_x(p, y) < leftmost) {
-      leftmost = piece_x(p, y);
-      step = p.dir;
-    }
-  return step;
-}
-
-// A row's pieces fall into groups: runs of pieces whose column spans overlap, so that no cell holds pieces
-// of two groups. A chain's pieces in a row are connected, so each chain lies in one group, and every chain
-// that ends inside the row meets the next or previous one there (a turning vertex), in the same group: the
-// winding number left of each group is therefore the same at every height of the row. A group of one
-// chain is accumulated, scaled by whether crossing it enters or leaves the rule's inside (its cells are
-// exact, see the essay); a group of several chains is swept.
-template <unsigned Mode>
-void Rasterizer::fill_row_exact(int row, std::span<RowPiece> pieces, FillRule rule) {
-  // The pieces by first column, as indices (the pieces stay in the order they were cut, which keeps each
-  // chain's pieces together for sweep_chains); insertion sort is stable.
-  std::vector<std::uint32_t>& order = row_order_;
-  order.resize(pieces.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  sort_small(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return pieces[a].c0 < pieces[b].c0; });
-  int winding = 0;  // left of the group
-  for (std::size_t begin = 0; begin < order.size();) {
-    std::size_t end = begin + 1;
-    const RowPiece& first = pieces[order[begin]];
-    int last_column = first.c1;
-    bool one_tag = true;
-    double net = first.dir * (first.yb - first.ya);
-    // A group whose winding change is not whole has a chain that ends inside the row without its
-    // neighbour: only rounding at a column boundary can cause that, and taking in the next group mends it.
-    auto whole = [&] { return std::fabs(net - std::round(net)) < kWholeWinding; };
-    for (; end < order.size() && (pieces[order[end]].c0 <= last_column || !whole()); ++end) {
-      const RowPiece& p = pieces[order[end]];
-      last_column = std::max(last_column, p.c1);
-      one_tag &= p.tag == first.tag;
-      net += p.dir * (p.yb - p.ya);
-    }
-    const std::span<const std::uint32_t> group = std::span<const std::uint32_t>(order).subspan(begin, end - begin);
-    const int crossing = static_cast<int>(std::lround(net));  // the group's change of winding, at any height
-    if (one_tag) {
-      // One chain, or one simple contour: the winding inside the group takes two values, the one left of
-      // it and that plus `step`, the direction of the first piece met going right. The coverage is then
-      // the accumulation of the pieces times (inside(winding + step) - inside(winding)) / step.
-      const int step = crossing != 0 ? crossing : first_step(pieces, group);
-      const int scale = (static_cast<int>(inside(winding + step, rule)) - static_cast<int>(inside(winding, rule))) * step;
-      if (scale != 0)
-        for (std::uint32_t i : group)
-          if (const RowPiece& p = pieces[i]; p.dir) deposit_row<Mode>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir * scale);
-    } else if (reference_sweep_) {
-      reference_pieces_.clear();
-      for (std::uint32_t i : group) reference_pieces_.push_back(pieces[i]);
-      sweep_group<Mode>(row, reference_pieces_, winding, rule);
-    } else if (sweep_cost(group.size()) <= sweep_budget_) {
-      sweep_chains<Mode>(row, pieces, group, winding, rule);
-    } else {  // past the budget (hostile outlines only): the classical result, overlaps counted twice
-      for (std::uint32_t i : group)
-        if (const RowPiece& p = pieces[i]; p.dir) deposit_row<Mode>(row, p.xa, p.xb, (p.yb - p.ya) * p.dir);
-    }
-    winding += crossing;
-    begin = end;
-  }
-}
-
-// The sweep by chains: a chain's connected pieces in a row form one y-monotone polyline, so the x order of
-// the group's chains changes only where a chain begins or ends or two of them cross, far fewer places than
-// its pieces end. Between two such heights each chain where the rule's inside begins or ends is deposited whole
-// (its pieces clipped to the interval), +height or -height; the rest as sweep_slab does. sweep_group,
-// which cuts at every piece end, is its reference (the differential test in tests/test_overlap.cpp).
-template <unsigned Mode>
-void Rasterizer::sweep_chains(int row, std::span<const RowPiece> all, std::span<const std::uint32_t> group, int winding, FillRule rule) {
-  // The chains: the group's pieces in the order they were cut, in which a chain's pieces in the row come
-  // one after the other, going down or up; each run of connected pieces (a horizontal edge inside a chain
-  // makes x jump, and ends a run) is put in y order.
-  std::vector<std::uint32_t>& index = chain_pieces_;
-  index.clear();
-  for (std::uint32_t i : group)
-    if (all[i].dir) index.push_back(i);
-  sort_small(index.begin(), index.end(), std::less<std::uint32_t>());
-  chains_.clear();
-  slab_ys_.clear();
-  for (std::size_t i = 0; i < index.size();) {
-    std::size_t j = i + 1;
-    const RowPiece& first = all[index[i]];
-    bool down = true;
-    if (j < index.size() && all[index[j]].chain == first.chain) down = all[index[j]].ya == first.yb && all[index[j]].xa == first.xb;
-    auto connected = [&](const RowPiece& prev, const RowPiece& next) {
-      return next.chain == prev.chain && (down ? next.ya == prev.yb && next.xa == prev.xb : next.yb == prev.ya && next.xb == prev.xa);
-    };
-    while (j < index.size() && connected(all[index[j - 1]], all[index[j]])) ++j;
-    if (!down) std::reverse(index.begin() + static_cast<std::ptrdiff_t>(i), index.begin() + static_cast<std::ptrdiff_t>(j));
-    const double top = all[index[i]].ya, bottom = all[index[j - 1]].yb;
-    chains_.push_back(Chain{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), top, bottom, first.dir, 0, 0, 0});
-    slab_ys_.push_back(top);
-    slab_ys_.push_back(bottom);
-    i = j;
-  }
-  auto live = [&](std::uint32_t q) -> const RowPiece& { return all[index[q]]; };
-  sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
-  slab_ys_.erase(std::unique(slab_ys_.begin(), slab_ys_.end()), slab_ys_.end());
-  // x of chain c at height y (within its span), moving its cursor forward: heights only grow.
-  auto x_at = [&](Chain& c, double y) {
-    while (c.cursor + 1 < c.end && live(c.cursor).yb < y) ++c.cursor;
-    return piece_x(live(c.cursor), y);
-  };
-  // The height where chain c's next vertex after y lies (its span's end at the last).
-  auto next_vertex = [&](const Chain& c, double y) {
-    std::uint32_t q = c.cursor;
-    while (q + 1 < c.end && live(q).yb <= y) ++q;
-    return live(q).yb;
-  };
-  std::vector<std::uint32_t>& order = chain_order_;
-  for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
-    double y0 = slab_ys_[k];
-    const double y1 = slab_ys_[k + 1];
-    order.clear();
-    for (std::uint32_t c = 0; c < chains_.size(); ++c)
-      if (chains_[c].top <= y0 && chains_[c].bottom >= y1) {
-        chains_[c].cursor = std::max(chains_[c].cursor, chains_[c].begin);
-        order.push_back(c);
-      }
-    if (order.empty()) continue;
-    const std::size_t n = order.size();
-    const std::size_t max_steps = 4 * n * n + 16;  // crossings and tie swaps are finite; this bounds rounding
-    for (std::size_t step = 0; y0 < y1; ++step) {
-      for (std::uint32_t c : order) {
-        Chain& ch = chains_[c];
-        Chain probe = ch;
-        ch.x_top = x_at(ch, y0);
-        ch.x_bottom = x_at(probe, y1);
-      }
-      sort_small(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        const Chain &ca = chains_[a], &cb = chains_[b];
-        return ca.x_top < cb.x_top || (ca.x_top == cb.x_top && ca.x_bottom < cb.x_bottom);
-      });
-      // The earliest crossing of neighbours: at each vertex height of either, the gap's sign.
-      // Each step is charged; past the budget the interval keeps its order (hostile outlines only).
-      sweep_budget_ -= static_cast<double>(n) * 8;
-      double cut = y1;
-      if (step < max_steps && sweep_budget_ > 0)
-        for (std::ptrdiff_t i = 0; i + 1 < static_cast<std::ptrdiff_t>(n); ++i) {
-          Chain left = chains_[order[i]], right = chains_[order[i + 1]];
-          double y_prev = y0, gap_prev = right.x_top - left.x_top;
-          while (y_prev < cut) {
-            sweep_budget_ -= 1;
-            // The next vertex height of either chain, or the cut.
-            const double y_next = std::min({cut, std::max(next_vertex(left, y_prev), y_prev), std::max(next_vertex(right, y_prev), y_prev)});
-            if (y_next <= y_prev) break;
-            const double gap = x_at(right, y_next) - x_at(left, y_next);
-            if (gap < 0) {
-              const double y = y_prev + (y_next - y_prev) * (gap_prev / (gap_prev - gap));
-              if (y > y0) {
-                cut = std::min(cut, y);
-              } else {  // they cross at the top itself (rounding): the bottom order is the slab's order
-                std::swap(order[i], order[i + 1]);
-                i = std::max<std::ptrdiff_t>(i - 2, -1);
-              }
-              break;
-            }
-            y_prev = y_next;
-            gap_prev = gap;
-          }
-        }
-      // Emit [y0, cut]: the chains where the inside begins or ends, their pieces clipped.
-      int w = winding;
-      for (std::uint32_t c : order) {
-        const Chain& ch = chains_[c];
-        const bool was = inside(w, rule);
-        w += ch.dir;
-        if (inside(w, rule) == was) continue;
-        const double sign = was ? -1 : 1;
-        for (std::uint32_t q = ch.begin; q < ch.end; ++q) {
-          const RowPiece& p = live(q);
-          const double top = std::max(p.ya, y0), bottom = std::min(p.yb, cut);
-          if (bottom > top) deposit_row<Mode>(row, piece_x(p, top), piece_x(p, bottom), (bottom - top) * sign);
-        }
-      }
-      y0 = cut;
-    }
-  }
-}
-
-// Sweep: slabs between consecutive piece ends, each swept by sweep_slab (horizontal pieces take no part:
-// the pieces they join end at their height).
-template <unsigned Mode>
-void Rasterizer::sweep_group(int row, std::span<RowPiece> pieces, int winding, FillRule rule) {
-  slab_ys_.clear();
-  for (const RowPiece& p : pieces) {
-    if (!p.dir) continue;
-    slab_ys_.push_back(p.ya);
-    slab_ys_.push_back(p.yb);
-  }
-  sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
-  slab_ys_.erase(std::unique(slab_ys_.begin(), slab_ys_.end()), slab_ys_.end());
-  sort_small(pieces.begin(), pieces.end(), [](const RowPiece& a, const RowPiece& b) { return a.ya < b.ya; });
-  active_.clear();
-  std::size_t next = 0;
-  for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
-    const double top = slab_ys_[k], bottom = slab_ys_[k + 1];
-    std::erase_if(active_, [&](const Active& a) { return a.end <= top; });
-    for (; next < pieces.size() && pieces[next].ya <= top; ++next)
-      if (const RowPiece& p = pieces[next]; p.dir)
-        active_.push_back(Active{0, 0, p.xa, p.ya, (p.xb - p.xa) / (p.yb - p.ya), std::min(p.xa, p.xb), std::max(p.xa, p.xb), p.yb, p.dir});
-    if (!active_.empty()) sweep_slab<Mode>(row, top, bottom, winding, rule);
-  }
-}
-
-// The active pieces span the slab [y0, y1] of the row. Cut further where two of them cross (the earliest
-// crossing is always between neighbours in x), each part has its pieces in one x order: walking them left
-// to right with the winding number, the pieces where the rule's inside begins or ends bound the filled
-// region exactly, and only they are deposited, with height +dy where it begins and -dy where it ends.
-template <unsigned Mode>
-void Rasterizer::sweep_slab(int row, double y0, double y1, int entering, FillRule rule) {
-  const std::size_t n = active_.size();
-  const std::size_t max_steps = 4 * n * n + 16;  // crossings and tie swaps are finite; this bounds rounding
-  for (std::size_t step = 0; y0 < y1; ++step) {
-    for (Active& a : active_) {
-      a.top = a.x_at(y0);
-      a.bottom = a.x_at(y1);
-    }
-    sort_small(active_.begin(), active_.end(), [](const Active& a, const Active& b) {
-      return a.top < b.top || (a.top == b.top && a.bottom < b.bottom);
-    });
-    double cut = y1;
-    if (step < max_steps)
-      for (std::ptrdiff_t i = 0; i + 1 < static_cast<std::ptrdiff_t>(n); ++i) {
-        Active &left = active_[i], &right = active_[i + 1];
-        if (left.bottom <= right.bottom) continue;
-        const double gap_top = right.top - left.top, gap_bottom = left.bottom - right.bottom;
-        const double y = y0 + (y1 - y0) * (gap_top / (gap_top + gap_bottom));
-        if (y > y0) {
-          cut = std::min(cut, y);
-        } else {  // they cross at the top itself (rounding): the bottom order is the slab's order
-          std::swap(left, right);
-          i = std::max<std::ptrdiff_t>(i - 2, -1);
-        }
-      }
-    int winding = entering;
-    for (const Active& a : active_) {
-      const bool was = inside(winding, rule);
-      winding += a.dir;
-      if (inside(winding, rule) != was)
-        deposit_row<Mode>(row, a.top, cut == y1 ? a.bottom : a.x_at(cut), was ? y0 - cut : cut - y0);
-    }
-    y0 = cut;
   }
 }
 
@@ -1109,7 +932,7 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
 
   if (overlap == Overlap::Unknown) overlap = classify_overlap(polygons);
   const bool exact = overlap != Overlap::None;
-  sweep_budget_ = kSweepBudget;
+  exact_budget_ = kExactBudget;
   // The common case, a glyph inside its canvas and one band: no edge needs clipping.
   const bool unclipped = box.x0 >= 0 && box.y0 >= 0 && box.x1 <= canvas.width() && box.y1 <= canvas.height() && band_rows == ry1 - ry0;
   if (unclipped && !exact) {
@@ -1124,11 +947,14 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
 
   for (int band_y = ry0; band_y < ry1; band_y += band_rows) {
     rows_ = std::min(band_rows, ry1 - band_y);
-    if (exact && sparse_)
-      fill_band_exact<kSparse>(polygons, rule, rx0, band_y, !unclipped, overlap);
-    else if (exact)
-      fill_band_exact<0>(polygons, rule, rx0, band_y, !unclipped, overlap);
-    else if (sparse_)
+    if (exact) {  // deposits, resolves and writes the shared cells again
+      if (sparse_)
+        fill_band_exact<kSparse>(polygons, rule, canvas, rx0, band_y, !unclipped, overlap);
+      else
+        fill_band_exact<0>(polygons, rule, canvas, rx0, band_y, !unclipped, overlap);
+      continue;
+    }
+    if (sparse_)
       deposit_polygons<kSparse, true>(polygons, rx0, band_y);
     else
       deposit_polygons<0, true>(polygons, rx0, band_y);

@@ -96,9 +96,9 @@ TEST_CASE("coincident edges: an identical copy of a contour adds nothing, a shar
   CHECK(three.at(1, 1) == 255);
 }
 
-TEST_CASE("differential: the sweep by chains matches the sweep by pieces (its reference) on Inter and random sets") {
+TEST_CASE("differential: exact work in the shared cells only matches exact work in every cell (its reference) on Inter and random sets") {
   Rasterizer chains, pieces;
-  pieces.use_reference_sweep(true);
+  pieces.use_every_cell_exact(true);
   int worst = 0, compared = 0;
   auto compare = [&](const Polygons& p, FillRule rule, int w, int h, Overlap overlap) {
     GrayImage a(w, h), b(w, h);

@@ -19,13 +19,13 @@ inline constexpr std::size_t kBandCells = std::size_t{1} << 20;
 // The accumulator is resolved in chunks of this many cells: a chunk no edge touched holds only zeros, so
 // its pixels all take the running sum's level and are written without reading a cell.
 inline constexpr int kChunkCells = 8;
-// Row pieces the exact sweep gathers at once (40 bytes each); a band with more is swept in groups of
-// rows, each group re-walking the edges, so that memory stays bounded for any outline.
+// Row pieces the exact path keeps at once (32 bytes each); a band with more has the pieces of its shared
+// rows gathered again from the edges, a group of rows at a time, so that memory stays bounded for any outline.
 inline constexpr std::size_t kMaxSweepPieces = std::size_t{1} << 19;
-// Work the exact sweeps of one fill may take (an upper bound per group, about one unit per piece visited):
-// glyphs use a few thousand; a hostile outline whose groups would pass it gets the rest of them
-// accumulated, with overlaps counted twice, so that its time stays bounded.
-inline constexpr double kSweepBudget = 1 << 28;
+// Work the exact cells of one fill may take (one unit per row piece examined per shared cell): glyphs use a
+// few hundred to a few thousand; a hostile outline past it gets its remaining shared cells accumulated, with
+// overlaps counted twice, so that its time stays bounded.
+inline constexpr double kExactBudget = 1 << 26;
 
 // Resolves `n` accumulator cells into levels of 255 under `rule`: `sum` enters as the running total left
 // of the cells and leaves as the total right of them; the cells are left zero. resolve_cells uses SSE2
@@ -54,8 +54,9 @@ class Rasterizer {
   // contours meet. Throws Error for a non-finite coordinate or one beyond kMaxCoordinatePx. Allocates
   // only when a box is larger than any before it (and for the classification).
   PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas, Overlap overlap = Overlap::Unknown);
-  // Tests only: sweep overlapping groups piece by piece, the reference of the sweep by chains.
-  void use_reference_sweep(bool on) { reference_sweep_ = on; }
+  // Tests only: compute every cell of the exact path by exact_cell_area, not only the cells where two
+  // contours (or chains) meet: the reference of the proof that the others are exact by accumulation.
+  void use_every_cell_exact(bool on) { every_cell_exact_ = on; }
 
  private:
   // The deposit's mode, a template parameter so that the plain dense path tests for neither: kSparse marks
@@ -80,29 +81,23 @@ class Rasterizer {
   void record_piece(int row, double xa, double ya, double xb, double yb, double dir);
   bool touches_shared_row(double ya, double yb) const;
 
-  // The exact path (src/raster.cpp, "Overlaps"): the band's edges cut into row pieces, each tagged with
-  // its chain (a maximal run of one polygon's edges going the same way in y).
+  // The exact path (src/raster.cpp, "Overlaps"): the band's edges cut into row pieces.
   struct RowPiece {
     double xa, ya, xb, yb;  // ya < yb within one row of the band; x at ya and at yb
-    int dir;                // +1 for an edge going down, 0 for a horizontal one (it bounds regions but adds no height)
-    std::uint32_t tag;      // its chain, or its contour (Overlap::BetweenContours)
-    std::uint32_t chain;    // its chain: a maximal run of one polygon's edges going one way in y
+    int dir;                // +1 for an edge going down, -1 up
     int row;
-    int c0, c1;             // the columns it touches, first and last (set for the rows filled again)
   };
-  int first_step(std::span<const RowPiece> pieces, std::span<const std::uint32_t> group);
   template <class Visit>
   void for_each_row_piece(const Polygons& polygons, int x0, int y0, Visit&& visit);
   template <unsigned Mode>
-  void fill_band_exact(const Polygons& polygons, FillRule rule, int x0, int y0, bool clip, Overlap overlap);
-  template <unsigned Mode>
-  void fill_row_exact(int row, std::span<RowPiece> pieces, FillRule rule);
-  template <unsigned Mode>
-  void sweep_chains(int row, std::span<const RowPiece> pieces, std::span<const std::uint32_t> group, int winding, FillRule rule);
-  template <unsigned Mode>
-  void sweep_group(int row, std::span<RowPiece> pieces, int winding, FillRule rule);
-  template <unsigned Mode>
-  void sweep_slab(int row, double y0, double y1, int entering, FillRule rule);
+  void fill_band_exact(const Polygons& polygons, FillRule rule, GrayImage& canvas, int x0, int y0, bool clip, Overlap overlap);
+  struct Step {  // the winding on a cell's left side changes by delta at height y
+    double y;
+    int delta;
+  };
+  void write_shared_row(int row, std::span<const RowPiece> pieces, std::span<const std::uint32_t> cells, FillRule rule, GrayImage& canvas,
+                        int x0, int y0);
+  double exact_cell_area(std::span<const RowPiece> touching, std::span<const Step> left_of_cell, int column, FillRule rule);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
   template <FillRule Rule>
   void resolve(GrayImage& canvas, int x0, int y0);
@@ -115,40 +110,40 @@ class Rasterizer {
   int rows_ = 0;                          // rows of the current band
   bool sparse_ = false;                   // whether touched_ is kept and resolve skips untouched chunks
   // Scratch of the exact path, kept between calls.
+  static constexpr std::uint32_t kSharedTag = 0xffffffff;  // a cell listed in shared_cells_
   std::vector<RowPiece> pieces_;          // the first pass's pieces, in the order of the edges
   bool pieces_overflow_ = false;          // more than kMaxSweepPieces: gathered again from the edges
-  std::vector<RowPiece> row_pieces_;      // the shared rows' pieces, row by row
-  std::vector<std::uint32_t> row_starts_; // where each row's pieces begin (for the band), then a cursor
-  std::vector<std::uint32_t> cursor_;
   std::vector<std::uint32_t> tags_;       // like cells_: the chain or contour whose piece was last there
   std::uint32_t tag_base_ = 1;            // tags below it are stale (earlier fills or bands)
   std::uint32_t tag_ = 0;                 // the current one
-  std::uint32_t chain_ = 0;               // the current chain
-  std::vector<std::uint8_t> shared_rows_; // rows_: a cell of the row holds pieces of two tags
+  std::vector<std::uint32_t> shared_cells_;   // cells (places in cells_) where two tags met
+  std::vector<std::uint8_t> shared_rows_;     // rows_: whether the row has a shared cell
   std::vector<std::uint32_t> shared_before_;  // rows_ + 1: shared rows above each row, to skip edges
-  std::vector<double> slab_ys_;           // a row's piece ends, sorted
-  struct Active {  // a piece spanning the current slab
-    double top, bottom;         // its x at the slab's top and bottom
-    double x0, y0, slope, lo, hi;  // x = x0 + (y - y0) slope, within [lo, hi]
-    double end;                 // where it ends (y)
+  std::vector<RowPiece> row_pieces_;      // the shared rows' pieces, row by row
+  std::vector<std::uint32_t> row_starts_; // where each row's pieces begin
+  std::vector<std::uint32_t> cursor_;
+  // write_shared_row's: the row's pieces by right end, the steps of the pieces left of the cell, the pieces
+  // touching it; exact_cell_area's: the parts inside the square, all steps on its left side, the slabs'
+  // heights and the parts crossing one slab, in x order.
+  std::vector<std::uint32_t> row_order_;
+  std::vector<Step> left_steps_;
+  std::vector<RowPiece> cell_pieces_;
+  struct Crossing {  // a part across one slab
+    double mean_x;
     int dir;
-    double x_at(double y) const { return std::clamp(x0 + (y - y0) * slope, lo, hi); }
   };
-  std::vector<Active> active_;            // the pieces spanning the current slab, in x order
-  struct Chain {  // a chain's pieces in a row, for sweep_chains
-    std::uint32_t begin, end;   // its pieces, in y order (in chain_pieces_)
-    double top, bottom;         // the heights it spans
+  struct Part {  // a straight part inside a cell, from ya to yb (ya < yb), x = xa + (y - ya) slope
+    double ya, yb, xa, slope;
     int dir;
-    std::uint32_t cursor;       // the piece at the height last asked for
-    double x_top, x_bottom;     // x at the current interval's top and bottom
+    double x_at(double y) const { return xa + (y - ya) * slope; }
   };
-  std::vector<Chain> chains_;
-  std::vector<std::uint32_t> row_order_;     // a row's pieces by first column
-  std::vector<std::uint32_t> chain_pieces_;  // a group's pieces, chain by chain, each in y order
-  std::vector<RowPiece> reference_pieces_;   // a group's pieces for sweep_group
-  std::vector<std::uint32_t> chain_order_;
-  double sweep_budget_ = kSweepBudget;    // left for this fill
-  bool reference_sweep_ = false;          // sweep every group piece by piece (sweep_group), for the tests
+  std::vector<Part> cell_parts_;
+  std::vector<Step> cell_steps_;
+  std::vector<double> slab_ys_;
+  std::vector<std::uint32_t> cell_active_;
+  std::vector<Crossing> cell_order_;
+  double exact_budget_ = kExactBudget;    // left for this fill
+  bool every_cell_exact_ = false;         // tests: exact_cell_area for every cell of the exact path
 };
 
 // Outline -> polygons -> coverage, with its scratch kept between calls: the whole of our pipeline after
