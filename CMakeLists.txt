@@ -68,6 +68,7 @@ add_library(glyphscan
   src/text/breaking.cpp
   src/text/color.cpp
   src/text/composite.cpp
+  src/text/font_info.cpp
   src/text/fonts.cpp
   src/text/layout.cpp
   src/text/colr.cpp
@@ -95,6 +96,7 @@ add_executable(glyphscan_cli
   src/cli/cmd_compare.cpp
   src/cli/cmd_curve.cpp
   src/cli/cmd_inspect.cpp
+  src/cli/cmd_info.cpp
   src/cli/cmd_lint.cpp
   src/cli/cmd_render.cpp
   src/cli/progress.cpp

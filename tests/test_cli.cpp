@@ -253,6 +253,36 @@ TEST_CASE("glyphscan lint: one glyph, a whole font, JSON, exit status") {
   CHECK(run("lint --checks nonsense").status == 2);
 }
 
+TEST_CASE("glyphscan info: text, JSON, --chars, a colour font, a collection's faces, and errors") {
+  test::TempDir tmp;
+  const Run text = run("info");
+  CHECK(text.status == 0);
+  for (const char* line : {"family      DejaVu Sans", "format      TrueType, 6253 glyphs", "Basic Latin", "latn", "kern",
+                           "embedding   installable"})
+    CHECK_MESSAGE(text.out.find(line) != std::string::npos, line);
+  const Run chars = run("info --chars");
+  CHECK(chars.out.find("U+0041    glyph    36  A") != std::string::npos);
+  CHECK(run("info --json " + tmp.path("i.json")).status == 0);
+  const std::vector<std::uint8_t> bytes = read_file(tmp.path("i.json"), "report");
+  const std::string json(bytes.begin(), bytes.end());
+  CHECK(json.find("\"units_per_em\": 2048") != std::string::npos);
+  CHECK(json.find("\"colr_version\": null") != std::string::npos);
+  const Run colour = run("info --font " + std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf --json -");
+  CHECK(colour.status == 0);
+  CHECK(colour.out.find("\"colr_version\": 1") != std::string::npos);
+  const Run flagged = run("info --font " + std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/overlap-flag.ttf");
+  CHECK(flagged.out.find("overlaps    1 glyph flagged") != std::string::npos);
+  const std::string wqy = "/usr/share/fonts/truetype/wqy/wqy-microhei.ttc";
+  if (std::filesystem::exists(wqy)) {
+    CHECK(run("info --font " + wqy + ":1").out.find("(face 1 of 2)") != std::string::npos);
+    const Run out_of_range = run("info --font " + wqy + ":5");
+    CHECK(out_of_range.status == 2);
+    CHECK(out_of_range.out.find("valid: 0..1") != std::string::npos);
+  }
+  CHECK(run("info extra").status == 2);
+  CHECK(run("info --font /nonexistent.ttf").status == 2);
+}
+
 TEST_CASE("glyphscan render: the README examples, stdin, invalid UTF-8, empty text and errors") {
   test::TempDir tmp;
   CHECK(run("render 'Hello, world!' -o " + tmp.path("hello.png")).status == 0);

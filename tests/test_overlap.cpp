@@ -8,7 +8,9 @@
 #include <random>
 #include <string>
 
+#include "glyphscan/compare.hpp"
 #include "glyphscan/font.hpp"
+#include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/overlap.hpp"
 #include "glyphscan/raster.hpp"
 #include "reference.hpp"
@@ -220,4 +222,34 @@ TEST_CASE("past kMaxSweepPieces the shared rows' pieces are gathered again from 
     CHECK(img.at(2, y) == level(0.5));
   }
   CHECK(filled(p, FillRule::NonZero, 3, h, Overlap::None).at(0, 7) == 255);
+}
+
+TEST_CASE("FreeType's auto mode oversamples the glyph flagged OVERLAP_SIMPLE only, and glyphscan is exact on both") {
+  // tests/data/overlap-flag.ttf: "A" and "B" are the same two squares 0..600 and 300..900 (of 1000); only A
+  // carries the flag. At 11 px the corner pixels where both squares' edges pass are counted twice by plain
+  // accumulation (31 levels too dark), less so by the 4x4 path.
+  Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/overlap-flag.ttf");
+  font.set_pixel_size(11);
+  auto render = [&](char32_t c, FreeTypeOverlap mode, GrayImage& theirs, GrayImage& ours) {
+    FT_Outline& ft = font.load_outline(font.glyph_index(c));
+    const Placement place = fit_canvas(ft, 1);
+    Outline o;
+    convert_outline(ft, place, o);
+    theirs.resize(place.width, place.height);
+    ours.resize(place.width, place.height);
+    Renderer().render(o, kDefaultTolerancePx, ours);
+    freetype_render(font.library(), ft, place.origin, std::nullopt, theirs, mode);
+  };
+  GrayImage a_auto, a_off, b_auto, b_force, ours_a, ours_b;
+  render(U'A', FreeTypeOverlap::Auto, a_auto, ours_a);
+  render(U'A', FreeTypeOverlap::Off, a_off, ours_a);
+  render(U'B', FreeTypeOverlap::Auto, b_auto, ours_b);
+  render(U'B', FreeTypeOverlap::Force, b_force, ours_b);
+  auto same = [](const GrayImage& x, const GrayImage& y) { return diff_stats(x, y).max_diff == 0; };
+  CHECK(!same(a_auto, a_off));  // flagged: auto is the 4x4 path
+  CHECK(same(a_auto, b_force));  // the same outline forced
+  CHECK(same(b_auto, a_off));    // unflagged: auto is the plain path
+  CHECK(same(ours_a, ours_b));   // ours does not look at the flag
+  CHECK(diff_stats(ours_a, a_auto).max_diff < diff_stats(ours_a, a_off).max_diff);
+  CHECK(diff_stats(ours_a, a_off).max_diff >= 25);
 }

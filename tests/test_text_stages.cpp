@@ -2,11 +2,13 @@
 // (levels and the visual order of runs) and fonts (names, families, fallback). Layout and compositing are tested in test_text.cpp.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/text/bidi.hpp"
 #include "glyphscan/text/breaking.hpp"
+#include "glyphscan/text/font_info.hpp"
 #include "glyphscan/text/fonts.hpp"
 
 using namespace glyphscan;
@@ -89,4 +91,63 @@ TEST_CASE("fonts: PATH:INDEX, generic families and styles, and the characters no
   CHECK(Font::open(fallback.fonts[0].first, fallback.fonts[0].second).glyph_index(0x6F22) != 0);
   CHECK(fallback.uncovered == std::vector<char32_t>{0x10FFFD});  // a private-use plane no font covers
   CHECK(describe_characters({0x6F22, 0x200D}) == "U+6F22 '\xE6\xBC\xA2', U+200D");
+}
+
+TEST_CASE("font_info: names, metrics, coverage, layout, axes, colour, hinting, overlap flags, licence") {
+  Font dejavu = Font::open_default();
+  const FontInfo d = font_info(dejavu);
+  CHECK(d.family == "DejaVu Sans");
+  CHECK(d.style == "Book");
+  CHECK(d.format == "TrueType");
+  CHECK(d.units_per_em == 2048);
+  CHECK(d.num_glyphs == dejavu.num_glyphs());
+  CHECK(d.mapped_characters == static_cast<int>(mapped_characters(dejavu).size()));
+  REQUIRE(!d.blocks.empty());
+  CHECK(d.blocks[0].name == "Basic Latin");
+  CHECK(d.blocks[0].mapped == 95);  // U+0020..U+007E
+  CHECK(d.blocks[0].size == 128);
+  int in_blocks = 0;
+  for (const FontInfo::Block& b : d.blocks) in_blocks += b.mapped;
+  CHECK(in_blocks == d.mapped_characters);
+  auto has_script = [&](const char* tag) {
+    return std::any_of(d.scripts.begin(), d.scripts.end(), [&](const FontInfo::Script& s) { return s.tag == tag; });
+  };
+  CHECK(has_script("latn"));
+  CHECK(has_script("arab"));
+  CHECK(std::count(d.features.begin(), d.features.end(), "kern") == 1);
+  CHECK(d.axes.empty());
+  CHECK(d.color_tables.empty());
+  CHECK(d.hinting.find("fpgm") != std::string::npos);
+  CHECK(d.overlap_flagged_glyphs == 0);
+  CHECK(d.fs_type == 0);
+  CHECK(d.embedding == std::vector<std::string>{"installable"});
+  const std::vector<MappedCharacter> chars = mapped_characters(dejavu);
+  CHECK(std::is_sorted(chars.begin(), chars.end(), [](const MappedCharacter& a, const MappedCharacter& b) { return a.code < b.code; }));
+  for (const MappedCharacter& c : chars) CHECK_MESSAGE(dejavu.glyph_index(c.code) == c.glyph, static_cast<unsigned>(c.code));
+
+  const std::string data = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/";
+  Font v1 = Font::open(data + "colr-v1.ttf", 0, FontNeeds::OutlinesOrColor);
+  const FontInfo c = font_info(v1);
+  CHECK(c.colr_version == 1);
+  CHECK(c.palettes == 1);
+  CHECK(c.palette_entries == 4);
+  REQUIRE(c.color_tables.size() == 2);
+  CHECK(c.color_tables[0].tag == "COLR");
+  CHECK(c.color_tables[1].tag == "CPAL");
+  CHECK(c.hinting.rfind("none", 0) == 0);
+
+  Font flagged = Font::open(data + "overlap-flag.ttf");
+  CHECK(font_info(flagged).overlap_flagged_glyphs == 1);  // "A" has OVERLAP_SIMPLE, "B" the same outline without
+
+  const std::string inter = "/usr/share/fonts/truetype/inter-vf/Inter.var.ttf";
+  if (std::filesystem::exists(inter)) {
+    Font font = Font::open(inter);
+    const FontInfo i = font_info(font);
+    REQUIRE(i.axes.size() == 2);
+    CHECK(i.axes[0].tag == "wght");
+    CHECK(i.axes[0].minimum == 100);
+    CHECK(i.axes[0].maximum == 900);
+    CHECK(i.named_instances.size() == 18);
+    CHECK(i.x_height > 0);
+  }
 }

@@ -10,6 +10,7 @@
 //   composite  every glyph rasterized once per sub-pixel phase through our pipeline, united, coloured
 //   svg        or every glyph as a vector path of our own outline segments
 //   color      colours as users write them, and linear-light blending
+//   font_info  what a font file holds: names, metrics, coverage, OpenType layout, axes, colour, licence
 //
 // Coordinates: pixels, y down. The canvas is the logical box of the text (the pen advances and the
 // line spacing, not the ink) plus the margins, unless a canvas size is given.
@@ -17,6 +18,7 @@
 #include "glyphscan/text/breaking.hpp"
 #include "glyphscan/text/color.hpp"
 #include "glyphscan/text/composite.hpp"
+#include "glyphscan/text/font_info.hpp"
 #include "glyphscan/text/fonts.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"

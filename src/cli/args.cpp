@@ -250,14 +250,14 @@ Font open_font_spec(const Args& args, const std::string& spec, FontNeeds needs) 
   return Font::open(path, face, needs);
 }
 
-Font open_font_option(const Args& args) {
+Font open_font_option(const Args& args, FontNeeds needs) {
   Font font = [&] {
     if (const auto family = args.value("--font-family")) {
       if (args.value("--font")) throw Error("give --font or --font-family, not both");
       const auto [path, index] = find_font_family(*family);
-      return Font::open(path, index);
+      return Font::open(path, index, needs);
     }
-    if (const auto spec = args.value("--font")) return open_font_spec(args, *spec);
+    if (const auto spec = args.value("--font")) return open_font_spec(args, *spec, needs);
     if (integer_option(args, "--face-index", 0, 0, 65535) != 0) throw Error("--face-index: the bundled font has only face 0");
     return Font::open_default();
   }();

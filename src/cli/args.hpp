@@ -76,7 +76,7 @@ Flattening flattening_option(const Args& args);
 Font open_font_spec(const Args& args, const std::string& spec, FontNeeds needs = FontNeeds::Outlines);
 // The --font (or --font-family) and --face-index every font-reading command takes, the bundled font when no --font, at
 // the instance --named-instance and --variations name.
-Font open_font_option(const Args& args);
+Font open_font_option(const Args& args, FontNeeds needs = FontNeeds::Outlines);
 // --named-instance N, then --variations AXES over it, on a variable font.
 void apply_instance_options(const Args& args, Font& font);
 // --instances all|AXES;AXES...: the instances of a variable font to run one after another, each reported

@@ -1,0 +1,259 @@
+#include "glyphscan/text/font_info.hpp"
+
+#include <hb-ft.h>
+#include <hb-ot.h>
+#include <unicode/uchar.h>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <set>
+
+#include FT_COLOR_H
+#include FT_SFNT_NAMES_H
+#include FT_TRUETYPE_IDS_H
+#include FT_TRUETYPE_TABLES_H
+
+#include "glyphscan/error.hpp"
+#include "glyphscan/utf8.hpp"
+
+namespace glyphscan {
+namespace {
+
+std::string tag_text(std::uint32_t tag) {
+  std::string s;
+  for (int shift = 24; shift >= 0; shift -= 8) s += static_cast<char>((tag >> shift) & 0xff);
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::uint32_t table_tag(const char (&t)[5]) { return FT_MAKE_TAG(t[0], t[1], t[2], t[3]); }
+
+// An SFNT table's length, 0 when the font has none.
+std::size_t table_bytes(FT_Face face, std::uint32_t tag) {
+  FT_ULong length = 0;
+  return FT_Load_Sfnt_Table(face, tag, 0, nullptr, &length) == 0 ? length : 0;
+}
+
+// A name table string (UTF-16BE for Windows and Unicode platforms, Mac Roman read as Latin-1), or "".
+std::string sfnt_name(FT_Face face, unsigned id) {
+  int best = -1;
+  std::string best_text;
+  for (FT_UInt i = 0, n = FT_Get_Sfnt_Name_Count(face); i < n; ++i) {
+    FT_SfntName name;
+    if (FT_Get_Sfnt_Name(face, i, &name) != 0 || name.name_id != id) continue;
+    std::u32string text;
+    const bool utf16 = name.platform_id == TT_PLATFORM_MICROSOFT || name.platform_id == TT_PLATFORM_APPLE_UNICODE;
+    if (utf16) {
+      for (FT_UInt k = 0; k + 1 < name.string_len; k += 2) {
+        char32_t u = static_cast<char32_t>(name.string[k] << 8 | name.string[k + 1]);
+        if (u >= 0xD800 && u < 0xDC00 && k + 3 < name.string_len) {  // a surrogate pair
+          const char32_t low = static_cast<char32_t>(name.string[k + 2] << 8 | name.string[k + 3]);
+          if (low >= 0xDC00 && low < 0xE000) {
+            u = 0x10000 + ((u - 0xD800) << 10) + (low - 0xDC00);
+            k += 2;
+          }
+        }
+        text += (u >= 0xD800 && u < 0xE000) ? U'\uFFFD' : u;
+      }
+    } else if (name.platform_id == TT_PLATFORM_MACINTOSH) {
+      for (FT_UInt k = 0; k < name.string_len; ++k) text += static_cast<char32_t>(name.string[k]);
+    } else {
+      continue;
+    }
+    // Windows US English first, then any Windows or Unicode name, then a Mac one.
+    const int rank = name.platform_id == TT_PLATFORM_MICROSOFT && name.language_id == 0x409 ? 3 : utf16 ? 2 : 1;
+    if (rank > best) {
+      best = rank;
+      best_text.clear();
+      for (char32_t u : text) best_text += encode_utf8(u);
+    }
+  }
+  return best_text;
+}
+
+std::string charmap_name(const FT_CharMapRec& cm) {
+  if (cm.platform_id == TT_PLATFORM_MICROSOFT) {
+    switch (cm.encoding_id) {
+      case TT_MS_ID_SYMBOL_CS: return "Windows symbol";
+      case TT_MS_ID_UNICODE_CS: return "Unicode BMP (Windows)";
+      case TT_MS_ID_UCS_4: return "Unicode full (Windows)";
+      default: return "Windows encoding " + std::to_string(cm.encoding_id);
+    }
+  }
+  if (cm.platform_id == TT_PLATFORM_APPLE_UNICODE)
+    return cm.encoding_id == TT_APPLE_ID_VARIANT_SELECTOR ? "Unicode variation sequences"
+           : cm.encoding_id >= TT_APPLE_ID_UNICODE_32 ? "Unicode full (Unicode platform)"
+                                                      : "Unicode BMP (Unicode platform)";
+  if (cm.platform_id == TT_PLATFORM_MACINTOSH) return cm.encoding_id == TT_MAC_ID_ROMAN ? "Mac Roman" : "Mac encoding " + std::to_string(cm.encoding_id);
+  switch (cm.encoding) {
+    case FT_ENCODING_UNICODE: return "Unicode";
+    case FT_ENCODING_ADOBE_STANDARD: return "Adobe standard";
+    case FT_ENCODING_ADOBE_EXPERT: return "Adobe expert";
+    case FT_ENCODING_ADOBE_CUSTOM: return "Adobe custom";
+    case FT_ENCODING_ADOBE_LATIN_1: return "Adobe Latin-1";
+    default: return "platform " + std::to_string(cm.platform_id) + " encoding " + std::to_string(cm.encoding_id);
+  }
+}
+
+// OS/2 fsType in words (OpenType spec: bits 0-3 are the usage permissions, 8 and 9 restrictions).
+std::vector<std::string> embedding_words(int fs_type) {
+  std::vector<std::string> out;
+  const int usage = fs_type & 0xf;
+  if (usage == 0) out.push_back("installable");
+  if (usage & 2) out.push_back("restricted licence (no embedding)");
+  if (usage & 4) out.push_back("preview and print");
+  if (usage & 8) out.push_back("editable");
+  if (fs_type & 0x100) out.push_back("no subsetting");
+  if (fs_type & 0x200) out.push_back("bitmap embedding only");
+  return out;
+}
+
+std::string hinting_of(FT_Face face, const std::string& format) {
+  if (format == "TrueType") {
+    const std::size_t fpgm = table_bytes(face, table_tag("fpgm")), prep = table_bytes(face, table_tag("prep")),
+                      cvt = table_bytes(face, table_tag("cvt "));
+    if (fpgm + prep + cvt == 0) return "none (no TrueType bytecode tables)";
+    return "TrueType bytecode: fpgm " + std::to_string(fpgm) + " bytes, prep " + std::to_string(prep) + " bytes, cvt " +
+           std::to_string(cvt) + " bytes";
+  }
+  if (format == "CFF") return "CFF hints in the charstrings (FreeType's CFF hinter)";
+  if (format == "Type 1" || format == "CID Type 1") return "Type 1 hints in the charstrings";
+  return "none";
+}
+
+}  // namespace
+
+std::vector<MappedCharacter> mapped_characters(const Font& font) {
+  FT_Face face = font.face();
+  std::vector<MappedCharacter> out;
+  if (!face->charmap || face->charmap->encoding != FT_ENCODING_UNICODE) return out;
+  FT_UInt glyph = 0;
+  for (FT_ULong c = FT_Get_First_Char(face, &glyph); glyph != 0; c = FT_Get_Next_Char(face, c, &glyph))
+    out.push_back({static_cast<char32_t>(c), glyph});
+  return out;
+}
+
+FontInfo font_info(Font& font) {
+  FT_Face face = font.face();
+  FontInfo info;
+  info.format = font.format();
+  info.family = sfnt_name(face, TT_NAME_ID_TYPOGRAPHIC_FAMILY);
+  if (info.family.empty()) info.family = sfnt_name(face, TT_NAME_ID_FONT_FAMILY);
+  if (info.family.empty() && face->family_name) info.family = face->family_name;
+  info.style = sfnt_name(face, TT_NAME_ID_TYPOGRAPHIC_SUBFAMILY);
+  if (info.style.empty()) info.style = sfnt_name(face, TT_NAME_ID_FONT_SUBFAMILY);
+  if (info.style.empty() && face->style_name) info.style = face->style_name;
+  info.full_name = sfnt_name(face, TT_NAME_ID_FULL_NAME);
+  info.version = sfnt_name(face, TT_NAME_ID_VERSION_STRING);
+  if (const char* ps = FT_Get_Postscript_Name(face)) info.postscript_name = ps;
+  info.face_index = font.face_index();
+  info.face_count = font.face_count();
+  info.num_glyphs = font.num_glyphs();
+
+  const FaceMetrics m = font.metrics();
+  info.units_per_em = m.units_per_em;
+  info.ascender = m.ascender;
+  info.descender = m.descender;
+  info.line_gap = m.line_gap;
+  info.underline_position = face->underline_position;
+  info.underline_thickness = face->underline_thickness;
+  info.bbox_x0 = static_cast<int>(face->bbox.xMin);
+  info.bbox_y0 = static_cast<int>(face->bbox.yMin);
+  info.bbox_x1 = static_cast<int>(face->bbox.xMax);
+  info.bbox_y1 = static_cast<int>(face->bbox.yMax);
+  if (const auto* os2 = static_cast<const TT_OS2*>(FT_Get_Sfnt_Table(face, FT_SFNT_OS2)); os2 && os2->version != 0xFFFF) {
+    if (os2->version >= 2) {
+      info.x_height = os2->sxHeight;
+      info.cap_height = os2->sCapHeight;
+    }
+    info.fs_type = os2->fsType;
+    info.embedding = embedding_words(os2->fsType);
+  }
+
+  for (int i = 0; i < face->num_charmaps; ++i) {
+    const FT_CharMapRec& cm = *face->charmaps[i];
+    info.charmaps.push_back({cm.platform_id, cm.encoding_id, FT_Get_CMap_Format(face->charmaps[i]), charmap_name(cm)});
+  }
+  const std::vector<MappedCharacter> chars = mapped_characters(font);
+  info.mapped_characters = static_cast<int>(chars.size());
+  if (!chars.empty()) {  // blocks: the mapped characters per ICU block, and each block's size
+    std::map<int, int> mapped;
+    for (const MappedCharacter& c : chars) ++mapped[ublock_getCode(static_cast<UChar32>(c.code))];
+    std::map<int, std::pair<UChar32, int>> span;  // first code point and size of each block the font uses
+    for (UChar32 c = 0; c <= 0x10FFFF; ++c)
+      if (const int b = ublock_getCode(c); mapped.count(b)) {
+        auto [it, fresh] = span.try_emplace(b, c, 0);
+        ++it->second.second;
+      }
+    std::vector<std::pair<UChar32, int>> order;
+    for (const auto& [block, s] : span) order.emplace_back(s.first, block);
+    std::sort(order.begin(), order.end());
+    for (const auto& [first, block] : order) {
+      const char* name = u_getPropertyValueName(UCHAR_BLOCK, block, U_LONG_PROPERTY_NAME);
+      std::string text = name ? name : "block " + std::to_string(block);
+      std::replace(text.begin(), text.end(), '_', ' ');
+      info.blocks.push_back({block == UBLOCK_NO_BLOCK ? "No block (unassigned)" : text, mapped[block], span[block].second});
+    }
+  }
+
+  // OpenType layout, through HarfBuzz's view of the same face.
+  std::unique_ptr<hb_face_t, decltype(&hb_face_destroy)> hb(hb_ft_face_create_referenced(face), hb_face_destroy);
+  std::map<std::string, std::set<std::string>> scripts;
+  std::set<std::string> features;
+  for (hb_tag_t table : {HB_OT_TAG_GSUB, HB_OT_TAG_GPOS}) {
+    hb_tag_t tags[64];
+    for (unsigned start = 0;;) {
+      unsigned count = 64;
+      const unsigned total = hb_ot_layout_table_get_script_tags(hb.get(), table, start, &count, tags);
+      for (unsigned i = 0; i < count; ++i) {
+        auto& languages = scripts[tag_text(tags[i])];
+        hb_tag_t langs[64];
+        for (unsigned lstart = 0;;) {
+          unsigned lcount = 64;
+          const unsigned ltotal = hb_ot_layout_script_get_language_tags(hb.get(), table, start + i, lstart, &lcount, langs);
+          for (unsigned k = 0; k < lcount; ++k) languages.insert(tag_text(langs[k]));
+          lstart += lcount;
+          if (lcount == 0 || lstart >= ltotal) break;
+        }
+      }
+      start += count;
+      if (count == 0 || start >= total) break;
+    }
+    for (unsigned start = 0;;) {
+      unsigned count = 64;
+      const unsigned total = hb_ot_layout_table_get_feature_tags(hb.get(), table, start, &count, tags);
+      for (unsigned i = 0; i < count; ++i) features.insert(tag_text(tags[i]));
+      start += count;
+      if (count == 0 || start >= total) break;
+    }
+  }
+  for (auto& [tag, languages] : scripts) info.scripts.push_back({tag, {languages.begin(), languages.end()}});
+  info.features.assign(features.begin(), features.end());
+
+  info.axes = font.axes();
+  info.named_instances = font.named_instances();
+  for (std::uint32_t tag : {table_tag("COLR"), table_tag("CPAL"), table_tag("CBDT"), table_tag("CBLC"), table_tag("sbix"), table_tag("SVG ")})
+    if (const std::size_t bytes = table_bytes(face, tag)) info.color_tables.push_back({tag_text(tag), bytes});
+  if (table_bytes(face, table_tag("COLR")) >= 2) {
+    FT_Byte version[2];
+    FT_ULong length = 2;
+    if (FT_Load_Sfnt_Table(face, table_tag("COLR"), 0, version, &length) == 0) info.colr_version = version[0] << 8 | version[1];
+  }
+  if (FT_Palette_Data data; FT_Palette_Data_Get(face, &data) == 0) {
+    info.palettes = data.num_palettes;
+    info.palette_entries = data.num_palette_entries;
+  }
+  info.hinting = hinting_of(face, info.format);
+  if (font.has_outlines())
+    for (int g = 0; g < info.num_glyphs; ++g) {
+      try {
+        if (font.load_unscaled(static_cast<unsigned>(g)).flags & FT_OUTLINE_OVERLAP) ++info.overlap_flagged_glyphs;
+      } catch (const Error&) {
+        ++info.unloadable_glyphs;  // an empty or broken glyph: counted, the report goes on
+      }
+    }
+  return info;
+}
+
+}  // namespace glyphscan
