@@ -103,6 +103,9 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
     r.issues.push_back({check, severity, glyph, contour, point, at, std::move(message)});
   };
   const double em = std::max(1, units_per_em);
+  // Variable fonts overlap contours, and let contours cross themselves, by design (their instances are
+  // interpolated from one outline): there, crossings are information.
+  const char* crossing_severity = o.variable_font ? "info" : "error";
   std::vector<BoxedCurves> boxed;
   if (on("self-intersection") || on("overlap"))
     for (const ContourInfo& c : contours) boxed.push_back(boxed_curves(c));
@@ -110,8 +113,9 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
   for (std::size_t ci = 0; ci < contours.size(); ++ci) {
     const ContourInfo& c = contours[ci];
     const int cn = static_cast<int>(ci);
+    // A single point is legitimate in TrueType (an anchor, or a hinting reference): information. Two enclose nothing.
     if (on("short-contour") && c.points.size() < 3)
-      report("short-contour", "error", cn, c.points.empty() ? -1 : c.points[0].index,
+      report("short-contour", c.points.size() == 1 ? "info" : "warning", cn, c.points.empty() ? -1 : c.points[0].index,
              c.points.empty() ? Vec2{} : Vec2{double(c.points[0].x), double(c.points[0].y)},
              "contour has " + std::to_string(c.points.size()) + " point" + (c.points.size() == 1 ? "" : "s"));
     if (on("duplicate-point") && c.points.size() > 1)
@@ -186,14 +190,14 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
         }
       }
 
-    if (on("self-intersection") && c.points.size() >= 3) {  // shorter ones are short-contour errors
+    if (on("self-intersection") && c.points.size() >= 3) {  // shorter ones are short-contour issues
       const BoxedCurves& b = boxed[ci];
       const std::size_t n = b.curves.size();
       bool found = false;
       for (std::size_t i = 0; i < n && !found; ++i) {
         if (b.curves[i].degree() == 3)
           for (const Intersection& x : self_intersections(b.curves[i])) {
-            report("self-intersection", "error", cn, point_at(c, x.point), x.point, "segment crosses itself at " + coords(x.point));
+            report("self-intersection", crossing_severity, cn, point_at(c, x.point), x.point, "segment crosses itself at " + coords(x.point));
             found = true;
           }
         for (std::size_t k = i + 1; k < n && !found; ++k) {
@@ -207,7 +211,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
             const bool at_shared = (distance(x.point, si.end()) < near && distance(x.point, sk.start()) < near) ||
                                    (distance(x.point, si.start()) < near && distance(x.point, sk.end()) < near);
             if (neighbours && at_shared) continue;
-            report("self-intersection", "error", cn, point_at(c, x.point), x.point, "contour crosses itself at " + coords(x.point));
+            report("self-intersection", crossing_severity, cn, point_at(c, x.point), x.point, "contour crosses itself at " + coords(x.point));
             found = true;
             break;
           }
@@ -216,7 +220,9 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
     }
   }
 
-  if (on("overlap"))
+  // Pairs of contours that cross: overlaps, and for the direction check, contours that cannot nest.
+  std::set<std::pair<std::size_t, std::size_t>> crossing;
+  if (on("overlap") || on("direction"))
     for (std::size_t a = 0; a < contours.size(); ++a)
       for (std::size_t b = a + 1; b < contours.size(); ++b) {
         const BoxedCurves &ca = boxed[a], &cb = boxed[b];
@@ -228,22 +234,25 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
             if (!ca.boxes[i].meets(cb.boxes[k])) continue;
             const auto hits = intersect(ca.curves[i], cb.curves[k], 1e-7);
             if (hits.empty()) continue;
-            report("overlap", "warning", static_cast<int>(a), point_at(contours[a], hits[0].point), hits[0].point,
-                   "contours " + std::to_string(a) + " and " + std::to_string(b) + " cross at " + coords(hits[0].point));
+            crossing.emplace(a, b);
+            if (on("overlap"))
+              report("overlap", o.variable_font ? "info" : "warning", static_cast<int>(a), point_at(contours[a], hits[0].point), hits[0].point,
+                     "contours " + std::to_string(a) + " and " + std::to_string(b) + " cross at " + coords(hits[0].point));
             found = true;
           }
         }
       }
 
   if (on("direction")) {
-    // Depth: how many other contours enclose this one (tested at a point of it); even depth is outer.
+    // Depth: how many other contours enclose this one (tested at a point of it); even depth is outer. A
+    // contour that crosses this one does not enclose it, whatever the test point says (overlaps).
     int outer_cw = 0, outer_ccw = 0;
     for (std::size_t a = 0; a < contours.size(); ++a) {
       if (contours[a].segments.empty() || contours[a].signed_area == 0) continue;
       const Vec2 probe = eval(bezier_of(contours[a].segments.front()), 0.5);
       int depth = 0;
       for (std::size_t b = 0; b < contours.size(); ++b)
-        if (b != a && winding(contours[b].segments, probe) != 0) ++depth;
+        if (b != a && !crossing.count({std::min(a, b), std::max(a, b)}) && winding(contours[b].segments, probe) != 0) ++depth;
       const bool clockwise = contours[a].signed_area < 0;
       const bool outer = depth % 2 == 0;
       if (outer) (clockwise ? outer_cw : outer_ccw)++;
@@ -266,7 +275,9 @@ LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options) {
   // TrueType outlines run clockwise outside; PostScript-derived ones (CFF, Type 1) counter-clockwise.
   // FreeType marks the second kind with FT_OUTLINE_REVERSE_FILL.
   const bool outer_clockwise = !(raw.flags & FT_OUTLINE_REVERSE_FILL);
-  return lint_contours(contours_of(raw), outer_clockwise, font.metrics().units_per_em, options, glyph);
+  LintOptions o = options;
+  o.variable_font |= FT_HAS_MULTIPLE_MASTERS(font.face());
+  return lint_contours(contours_of(raw), outer_clockwise, font.metrics().units_per_em, o, glyph);
 }
 
 std::vector<LintResult> lint_font(const Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs,

@@ -248,8 +248,11 @@ TEST_CASE("glyphscan lint: one glyph, a whole font, JSON, exit status") {
   CHECK(font.status == 0);  // warnings only
   CHECK(font.out.find("missing-extremum") != std::string::npos);
   CHECK(std::filesystem::exists(tmp.path("lint.json")));
-  // DejaVu Sans has single-point contours (short-contour, an error): exit 1.
-  CHECK(run("lint --checks short-contour").status == 1);
+  // DejaVu Sans has single-point contours: information, so exit 0; a self-intersecting glyph exits 1.
+  const Run points = run("lint --checks short-contour");
+  CHECK(points.status == 0);
+  CHECK(points.out.find("0 errors, 0 warnings, 95 info") != std::string::npos);
+  CHECK(run("lint --kink-min 50").status == 2);  // beyond its range (0 to 45)
   CHECK(run("lint --checks nonsense").status == 2);
 }
 

@@ -142,16 +142,47 @@ TEST_CASE("each bad outline triggers exactly its check") {
   CHECK(!lint_contours(contours_of(kink.ft), true, 1000, {}, 0).has_error());
 }
 
+TEST_CASE("lint's severities: single points are information, crossings are information in variable fonts, small kinks are smooth") {
+  auto severity_of = [](Hand& h, const LintOptions& o = {}) {
+    const LintResult r = lint_contours(contours_of(h.ft), true, 1000, o, 0);
+    REQUIRE(r.issues.size() == 1);
+    return r.issues[0].severity;
+  };
+  Hand point({{{0, 0, kOn}, {0, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}, {{300, 300, kOn}}});  // a square and an anchor
+  CHECK(severity_of(point) == "info");
+  CHECK(!lint_contours(contours_of(point.ft), true, 1000, {}, 0).has_error());
+  Hand two({{{0, 0, kOn}, {10, 10, kOn}}});
+  CHECK(severity_of(two) == "warning");
+  LintOptions variable;
+  variable.variable_font = true;
+  Hand bowtie({{{0, 0, kOn}, {100, 100, kOn}, {100, 0, kOn}, {0, 100, kOn}}});
+  CHECK(severity_of(bowtie) == "error");
+  CHECK(severity_of(bowtie, variable) == "info");
+  // Two clockwise squares, the second's test point inside the first: crossing contours do not nest, so
+  // neither is taken for a hole running the wrong way; only the overlap is reported.
+  Hand crossing({{{0, 0, kOn}, {0, 60, kOn}, {60, 60, kOn}, {60, 0, kOn}}, {{30, 20, kOn}, {30, 80, kOn}, {90, 80, kOn}, {90, 20, kOn}}});
+  CHECK(checks_fired(crossing) == Names{"overlap"});
+  CHECK(severity_of(crossing) == "warning");
+  CHECK(severity_of(crossing, variable) == "info");
+  // A join turning by 0.97 degrees (17 units in 1000) is smooth by default (kink_min_deg 2), a kink with a
+  // smaller threshold.
+  Hand slight({{{0, 0, kOn}, {0, 1000, kOn}, {1000, 1000, kOn}, {2000, 1017, kOn}, {2000, 0, kOn}}});
+  CHECK(checks_fired(slight).empty());
+  LintOptions fine;
+  fine.kink_min_deg = 0.5;
+  CHECK(checks_fired(slight, fine) == Names{"kink"});
+}
+
 TEST_CASE("lint over both bundled fonts") {
   for (const char* file : {test::kDejaVu, test::kCantarell}) {
     Font font = Font::open(test::font_path(file));
     std::vector<unsigned> glyphs;
-    for (int g = 0; g < font.num_glyphs(); g += 5) glyphs.push_back(static_cast<unsigned>(g));
+    for (int g = 0; g < font.num_glyphs(); g += file == test::kDejaVu ? 5 : 1) glyphs.push_back(static_cast<unsigned>(g));
     const auto results = lint_font(font, glyphs, {}, 2);
     CHECK(results.size() == glyphs.size());
     int issues = 0;
     for (const LintResult& r : results) issues += static_cast<int>(r.issues.size());
-    MESSAGE(file << ": " << issues << " issues in every 5th glyph");
+    MESSAGE(file << ": " << issues << " issues");
     CHECK(issues > 0);  // both fonts have a few nearly smooth joins
   }
 }

@@ -5,16 +5,18 @@
 //
 // checks (severity):
 //   direction (warning)          outer contours against the format's convention (TrueType clockwise, CFF and
-//                                Type 1 counter-clockwise, y up), holes the other way; mixed outer directions
+//                                Type 1 counter-clockwise, y up), holes the other way (a contour crossing
+//                                another is not its hole); mixed outer directions
 //   kink (warning)               a join whose tangents differ by more than kink_min_deg but less than
-//                                kink_max_deg: meant smooth, not quite
-//   self-intersection (error)    a contour crossing itself
-//   overlap (warning)            two contours crossing each other
+//                                kink_max_deg: meant smooth, not quite, and enough to see
+//   self-intersection (error)    a contour crossing itself; information in a variable font (by design there)
+//   overlap (warning)            two contours crossing each other; information in a variable font
 //   missing-extremum (warning)   a curve whose x or y extreme lies strictly inside it, with no point there
 //   zero-length (warning)        a segment that starts and ends at one place
 //   duplicate-point (warning)    two consecutive points at the same coordinates
 //   tiny-contour (warning)       a contour enclosing almost nothing
-//   short-contour (error)        a contour with fewer than 3 points
+//   short-contour (warning)      a contour of 2 points; of 1 point, information (TrueType anchors)
+// Severities: error (the exit status is 1), warning, info.
 #include <functional>
 #include <set>
 #include <string>
@@ -31,7 +33,9 @@ inline const std::set<std::string> kLintChecks = {"direction",   "kink",        
 
 struct LintOptions {
   std::set<std::string> checks = kLintChecks;
-  double kink_min_deg = 0.5;   // joins within this angle count as smooth (G1): integer coordinates wobble
+  double kink_min_deg = 2;     // joins within this angle count as smooth (G1): integer coordinates wobble,
+                               // and a designer sees a kink from about 2 degrees
+  bool variable_font = false;  // crossings are information (lint_glyph sets it for variable fonts)
   double kink_max_deg = 10;    // beyond this a corner is meant
   double extremum_slack = 0.5;  // font units an extreme must pass the segment's ends by to count
   double tiny_area_per_em2 = 1e-6;  // of the em square's area
@@ -39,7 +43,7 @@ struct LintOptions {
 
 struct LintIssue {
   std::string check;
-  std::string severity;  // "error" or "warning"
+  std::string severity;  // "error", "warning" or "info"
   unsigned glyph = 0;
   int contour = -1;
   int point = -1;  // FreeType point index, when the issue is at a point

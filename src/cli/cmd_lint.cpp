@@ -19,7 +19,8 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     GLYPHSCAN_INSTANCES_OPTION,
     {"--checks", "LIST", "comma-separated checks (default: all; see below)"},
-    {"--kink-angle", "DEG", "joins whose tangents differ by less than this (and more than 0.5) are kinks (default 10)"},
+    {"--kink-angle", "DEG", "joins whose tangents differ by less than this (and more than --kink-min) are kinks (default 10)"},
+    {"--kink-min", "DEG", "joins within this angle are smooth, not kinks (default 2: smaller ones are hard to see)"},
     {"--jobs", "N", "threads for a whole font (default: all cores)"},
     {"--json", "FILE", "write every issue as JSON"},
     {"--max-issues", "N", "issues listed on stdout (default 50; all go to --json)"},
@@ -29,7 +30,9 @@ constexpr CommandSpec kSpec = {
     "lint",
     "Checks outlines and reports each issue with its check, severity and place. Checks: direction, kink,\n"
     "self-intersection, overlap, missing-extremum, zero-length, duplicate-point, tiny-contour, short-contour.\n"
-    "Exit status 1 when a check of error severity fires (self-intersection, short-contour).",
+    "Severities: error (self-intersection), warning, info (single-point contours, which TrueType anchors are;\n"
+    "in a variable font, overlaps and self-intersections, which it has by design). Exit status 1 when an\n"
+    "error is found.",
     "glyphscan lint [CHAR | --index N] [--font F] [--checks LIST] [--json FILE]",
     kOptions,
 };
@@ -53,6 +56,7 @@ int run_lint(std::span<const std::string> argv) {
       options.checks.insert(check);
     }
   }
+  options.kink_min_deg = number_option(args, "--kink-min", options.kink_min_deg, 0, 45);
   options.kink_max_deg = number_option(args, "--kink-angle", options.kink_max_deg, options.kink_min_deg, 90);
   const int jobs = jobs_option(args);
   const long max_listed = integer_option(args, "--max-issues", 50, 0, 1000000000);
@@ -81,20 +85,20 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
   }
 
   std::map<std::string, int> per_check;
-  int errors = 0, warnings = 0, c0 = 0, g1 = 0, c1 = 0;
+  int errors = 0, warnings = 0, notes = 0, c0 = 0, g1 = 0, c1 = 0;
   std::vector<std::pair<int, unsigned>> per_glyph;
   for (std::size_t i = 0; i < results.size(); ++i) {
     for (const LintIssue& issue : results[i].issues) {
       ++per_check[issue.check];
-      (issue.severity == "error" ? errors : warnings)++;
+      (issue.severity == "error" ? errors : issue.severity == "warning" ? warnings : notes)++;
     }
     if (!results[i].issues.empty()) per_glyph.emplace_back(static_cast<int>(results[i].issues.size()), glyphs[i]);
     c0 += results[i].joins_c0;
     g1 += results[i].joins_g1;
     c1 += results[i].joins_c1;
   }
-  std::printf("glyphscan lint: %s, %zu glyph%s, %d error%s, %d warning%s\n", font.name().c_str(), glyphs.size(),
-              glyphs.size() == 1 ? "" : "s", errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s");
+  std::printf("glyphscan lint: %s, %zu glyph%s, %d error%s, %d warning%s, %d info\n", font.name().c_str(), glyphs.size(),
+              glyphs.size() == 1 ? "" : "s", errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s", notes);
   std::printf("joins at on-curve points: %d C0 (corners), %d G1, %d C1\n", c0, g1, c1);
   for (const std::string& check : kLintChecks)
     if (options.checks.count(check)) std::printf("  %-18s %d\n", check.c_str(), per_check[check]);
@@ -116,7 +120,7 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
 
   if (args.value("--json")) {
     j.begin_object().field("instance", font.instance_label()).field("font", font.name()).field("glyphs_checked", static_cast<std::int64_t>(glyphs.size()));
-    j.field("errors", errors).field("warnings", warnings);
+    j.field("errors", errors).field("warnings", warnings).field("info", notes);
     j.key("joins").begin_object().field("C0", c0).field("G1", g1).field("C1", c1).end_object();
     j.key("summary").begin_object();
     for (const std::string& check : kLintChecks)
