@@ -41,7 +41,11 @@ if(GLYPHSCAN_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# ---- the library ------------------------------------------------------------
+# ---- the libraries -----------------------------------------------------------
+# glyphscan (glyphscan::glyphscan): fonts, the curve toolkit, flattening, the filler, compare, inspect, lint,
+# and colour glyphs (CBDT/sbix bitmaps, COLR), with FreeType, libpng and zlib only. glyphscan_text
+# (glyphscan::text): text layout and rendering, with HarfBuzz, FriBiDi, ICU and fontconfig. Static by
+# default; -DBUILD_SHARED_LIBS=ON builds both shared.
 add_library(glyphscan
   src/geometry.cpp
   src/bezier.cpp
@@ -50,6 +54,7 @@ add_library(glyphscan
   src/flatten.cpp
   src/raster.cpp
   src/overlap.cpp
+  src/glyph.cpp
   src/image.cpp
   src/png.cpp
   src/freetype_raster.cpp
@@ -64,23 +69,29 @@ add_library(glyphscan
   src/inspect.cpp
   src/lint.cpp
   src/parallel.cpp
-  src/text/bidi.cpp
-  src/text/breaking.cpp
   src/text/color.cpp
-  src/text/composite.cpp
-  src/text/font_info.cpp
-  src/text/fonts.cpp
-  src/text/layout.cpp
   src/text/colr.cpp
-  src/text/paint.cpp
-  src/text/shaping.cpp
-  src/text/svg.cpp)
+  src/text/paint.cpp)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
-target_link_libraries(glyphscan PUBLIC Freetype::Freetype Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB PkgConfig::TEXT_DEPS)
+target_link_libraries(glyphscan PUBLIC Freetype::Freetype Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB)
+set_target_properties(glyphscan PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+add_library(glyphscan_text
+  src/text/bidi.cpp
+  src/text/breaking.cpp
+  src/text/composite.cpp
+  src/text/font_info.cpp
+  src/text/fonts.cpp
+  src/text/layout.cpp
+  src/text/shaping.cpp
+  src/text/svg.cpp)
+add_library(glyphscan::text ALIAS glyphscan_text)
+target_link_libraries(glyphscan_text PUBLIC glyphscan PRIVATE PkgConfig::TEXT_DEPS)
+set_target_properties(glyphscan_text PROPERTIES EXPORT_NAME text VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
 set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
 set_source_files_properties(src/default_font.cpp PROPERTIES
@@ -104,17 +115,22 @@ add_executable(glyphscan_cli
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)
 find_package(Threads REQUIRED)
-target_link_libraries(glyphscan_cli PRIVATE glyphscan)
+target_link_libraries(glyphscan_cli PRIVATE glyphscan_text)
 target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}")
 
 # ---- install and package config ----------------------------------------------
+# find_package(glyphscan) gives glyphscan::glyphscan; find_package(glyphscan COMPONENTS text) also
+# glyphscan::text. pkg-config: glyphscan and glyphscan-text.
 install(TARGETS glyphscan EXPORT glyphscanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glyphscan_text EXPORT glyphscanTextTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS glyphscan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/glyphscan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT glyphscanTargets NAMESPACE glyphscan::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
+install(EXPORT glyphscanTargets NAMESPACE glyphscan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
+install(EXPORT glyphscanTextTargets NAMESPACE glyphscan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
 include(CMakePackageConfigHelpers)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in [=[
 @PACKAGE_INIT@
@@ -123,9 +139,17 @@ find_dependency(Freetype)
 find_dependency(PNG)
 find_dependency(ZLIB)
 find_dependency(Threads)
-find_dependency(PkgConfig)
-pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi icu-uc fontconfig)
 include("${CMAKE_CURRENT_LIST_DIR}/glyphscanTargets.cmake")
+set(glyphscan_glyphscan_FOUND TRUE)
+if("text" IN_LIST glyphscan_FIND_COMPONENTS)
+  find_dependency(PkgConfig)
+  pkg_check_modules(TEXT_DEPS IMPORTED_TARGET harfbuzz fribidi icu-uc fontconfig)
+  if(TEXT_DEPS_FOUND)
+    include("${CMAKE_CURRENT_LIST_DIR}/glyphscanTextTargets.cmake")
+    set(glyphscan_text_FOUND TRUE)
+  endif()
+endif()
+check_required_components(glyphscan)
 ]=])
 configure_package_config_file(${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake
@@ -135,6 +159,36 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
+# pkg-config files, relative to where they are installed (so that cmake --install --prefix P works); the
+# private requirements matter for the static libraries only.
+file(RELATIVE_PATH pc_to_prefix /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+foreach(pc glyphscan glyphscan-text)
+  if(pc STREQUAL "glyphscan")
+    set(pc_description "exact-area glyph rasterizer over FreeType outlines")
+    set(pc_requires "freetype2")
+    set(pc_requires_private "libpng zlib")
+    set(pc_lib "glyphscan")
+  else()
+    set(pc_description "glyphscan's text layout and rendering (HarfBuzz, FriBiDi, ICU, fontconfig)")
+    set(pc_requires "glyphscan")
+    set(pc_requires_private "harfbuzz fribidi icu-uc fontconfig")
+    set(pc_lib "glyphscan_text")
+  endif()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc "prefix=\${pcfiledir}/${pc_to_prefix}
+libdir=\${prefix}/${CMAKE_INSTALL_LIBDIR}
+includedir=\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}
+
+Name: ${pc}
+Description: ${pc_description}
+Version: ${PROJECT_VERSION}
+Requires: ${pc_requires}
+Requires.private: ${pc_requires_private}
+Libs: -L\${libdir} -l${pc_lib}
+Libs.private: -lpthread
+Cflags: -I\${includedir}
+")
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
 
 # ---- tests ---------------------------------------------------------------------
 if(GLYPHSCAN_TESTS)

@@ -706,3 +706,13 @@ TEST_CASE("glyph --canvas warns when the glyph lies partly or wholly outside the
   CHECK(run("glyph A --canvas 40x30" + out).out.find("lies wholly outside the 40x30 canvas") != std::string::npos);
   CHECK(run("glyph A --size 24 --canvas 40x30 --origin 3.5,25.25" + out).out.find("warning") == std::string::npos);  // the README's example
 }
+
+TEST_CASE("the README's library examples are tests/consumer's sources, verbatim") {
+  auto text_of = [](const std::string& path) {
+    const std::vector<std::uint8_t> bytes = read_file(std::string(GLYPHSCAN_SOURCE_DIR) + "/" + path, "source");
+    return std::string(bytes.begin(), bytes.end());
+  };
+  const std::string readme = text_of("README.md");
+  for (const char* source : {"tests/consumer/glyph.cpp", "tests/consumer/text.cpp", "tests/consumer/CMakeLists.txt"})
+    CHECK_MESSAGE(readme.find(text_of(source)) != std::string::npos, source << " is not in README.md as it is");
+}

@@ -14,6 +14,7 @@
 #include "glyphscan/raster.hpp"
 #include "glyphscan/text/color.hpp"
 #include "glyphscan/text/paint.hpp"
+#include "glyphscan/utf8.hpp"
 
 namespace glyphscan {
 
@@ -219,6 +220,12 @@ RgbaImage TextImage::to_rgba() const {
     px[i] = {mix(c.r, b.r), mix(c.g, b.g), mix(c.b, b.b), static_cast<std::uint8_t>(std::lround(a * 255))};
   }
   return rgba;
+}
+
+TextImage render_text(std::string_view utf8, std::vector<Font>& fonts, const TextOptions& options) {
+  if (fonts.empty()) fonts.push_back(Font::open_default());
+  const TextLayout layout = layout_text(fonts, decode_utf8(utf8).text, options);
+  return render_text(fonts, layout, options);
 }
 
 }  // namespace glyphscan

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "glyphscan/font.hpp"
@@ -39,5 +40,10 @@ void darken_outline(FT_Outline& outline, double size_px);
 FT_Outline& text_outline(Font& font, unsigned glyph, const TextOptions& options, bool rotated);
 
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
+
+// Text to an image in one call: `utf8` (invalid bytes read as U+FFFD) laid out with `fonts` (each character
+// from the first font that has it) and rendered; TextImage::to_rgba() gives the picture. `fonts` gets the
+// bundled font when it is empty. For fonts found by family or for the system's fallback, see fonts.hpp.
+TextImage render_text(std::string_view utf8, std::vector<Font>& fonts, const TextOptions& options = {});
 
 }  // namespace glyphscan
