@@ -223,6 +223,18 @@ class Painter {
 
 }  // namespace
 
+double label_width(const std::string& text, double size_px) {
+  thread_local std::optional<Font> font;
+  if (!font) font = Font::open_default();
+  font->set_pixel_size(size_px);
+  double width = 0;
+  for (char32_t c : decode_utf8(text).text) {
+    font->load_outline(font->glyph_index(c));
+    width += font->loaded_metrics().advance_px;
+  }
+  return width;
+}
+
 RgbaImage Scene::render() const {
   RgbaImage image(width_, height_, background_);
   Painter painter(image);

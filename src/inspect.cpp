@@ -284,16 +284,33 @@ Scene draw_glyph(const Font& font, const GlyphInfo& g, const std::set<std::strin
   Rect box = g.bbox_px;
   box.include(Vec2{0, -g.ascender * scale});
   box.include(Vec2{g.advance_px, -g.descender * scale});
-  const int w = static_cast<int>(std::ceil(box.width() * zoom + 2 * kMargin));
+  auto has = [&](const char* l) { return layers.count(l) > 0; };
+  const Rgba kFill{205, 210, 230, 255}, kOutline{30, 50, 140, 255}, kHandle{150, 150, 150, 255}, kOn{20, 20, 20, 255},
+      kOff{200, 60, 20, 255}, kImplied{20, 150, 60, 255}, kGridColor{225, 225, 225, 255}, kMetric{200, 40, 40, 255},
+      kPolyline{180, 40, 180, 255}, kHull{255, 200, 60, 90}, kStart{20, 150, 60, 255}, kText{40, 40, 40, 255};
+  // The legend: a title and a line per layer drawn, set in the bundled font; the picture is at least as
+  // wide as its longest line, so that nothing is cut on a narrow glyph.
+  const std::string title = "glyph " + std::to_string(g.glyph) + (g.name.empty() ? "" : " " + g.name) + ", " + exact_number(g.px) + " px";
+  const std::pair<const char*, std::pair<const char*, Rgba>> entries[] = {
+      {"points", {"on-curve point (filled), off-curve (hollow), implied on-curve (green)", kOn}},
+      {"handles", {"handles from on-curve to off-curve points", kHandle}},
+      {"start", {"contour start and direction", kStart}},
+      {"metrics", {"baseline, origin, advance (red); bbox (blue)", kMetric}},
+      {"polyline", {"flattened polyline and its vertices", kPolyline}},
+      {"grid", {"pixel grid at the glyph size", {160, 160, 160, 255}}},
+  };
+  double legend_width = 0;
+  if (has("legend")) {
+    legend_width = label_width(title, 14);
+    for (const auto& [layer, entry] : entries)
+      if (has(layer)) legend_width = std::max(legend_width, label_width(entry.first, 12));
+  }
+  const int w = static_cast<int>(std::ceil(std::max(box.width() * zoom + 2 * kMargin, legend_width + 20)));
   const int h = static_cast<int>(std::ceil(box.height() * zoom + 2 * kMargin + 18 * 7));
   Scene scene(w, h, {255, 255, 255, 255});
   const double top = 18 * 7;  // room for the legend
   auto map = [&](Vec2 p) { return Vec2{kMargin + (p.x - box.x0) * zoom, top + kMargin + (p.y - box.y0) * zoom}; };
   auto from_units = [&](Vec2 u) { return map({u.x * scale, -u.y * scale}); };
-  auto has = [&](const char* l) { return layers.count(l) > 0; };
-  const Rgba kFill{205, 210, 230, 255}, kOutline{30, 50, 140, 255}, kHandle{150, 150, 150, 255}, kOn{20, 20, 20, 255},
-      kOff{200, 60, 20, 255}, kImplied{20, 150, 60, 255}, kGridColor{225, 225, 225, 255}, kMetric{200, 40, 40, 255},
-      kPolyline{180, 40, 180, 255}, kHull{255, 200, 60, 90}, kStart{20, 150, 60, 255}, kText{40, 40, 40, 255};
 
   if (has("grid")) {
     for (double x = std::floor(box.x0); x <= box.x1; ++x) scene.stroke({map({x, box.y0}), map({x, box.y1})}, 1, kGridColor);
@@ -398,16 +415,7 @@ Scene draw_glyph(const Font& font, const GlyphInfo& g, const std::set<std::strin
       for (const RawPoint& p : ci.points) scene.label(from_units({double(p.x), double(p.y)}) + Vec2{5, -5}, std::to_string(p.index), 11, kText);
   }
   if (has("legend")) {
-    std::string title = "glyph " + std::to_string(g.glyph) + (g.name.empty() ? "" : " " + g.name) + ", " + exact_number(g.px) + " px";
     scene.label({10, 20}, title, 14, kText);
-    const std::pair<const char*, std::pair<const char*, Rgba>> entries[] = {
-        {"points", {"on-curve point (filled), off-curve (hollow), implied on-curve (green)", kOn}},
-        {"handles", {"handles from on-curve to off-curve points", kHandle}},
-        {"start", {"contour start and direction", kStart}},
-        {"metrics", {"baseline, origin, advance (red); bbox (blue)", kMetric}},
-        {"polyline", {"flattened polyline and its vertices", kPolyline}},
-        {"grid", {"pixel grid at the glyph size", {160, 160, 160, 255}}},
-    };
     double y = 40;
     for (const auto& [layer, entry] : entries)
       if (has(layer)) {

@@ -707,6 +707,17 @@ TEST_CASE("glyph --canvas warns when the glyph lies partly or wholly outside the
   CHECK(run("glyph A --size 24 --canvas 40x30 --origin 3.5,25.25" + out).out.find("warning") == std::string::npos);  // the README's example
 }
 
+TEST_CASE("render --canvas warns when the ink lies partly or wholly outside, and not when it fits") {
+  test::TempDir tmp;
+  const Run blank = run("render --canvas 50x20 'Hello world' -o " + tmp.path("a.png"));
+  CHECK(blank.status == 0);
+  CHECK(blank.out.find("warning: the ink's box") != std::string::npos);
+  CHECK(blank.out.find("wholly outside the 50x20 canvas") != std::string::npos);
+  CHECK(run("render --canvas 120x60 'Hello world' -o " + tmp.path("b.png")).out.find("partly outside the 120x60 canvas") != std::string::npos);
+  CHECK(run("render --canvas 500x60 'Hello world' -o " + tmp.path("c.png")).out.find("warning") == std::string::npos);
+  CHECK(run("render 'Hello world' -o " + tmp.path("d.png")).out.find("warning") == std::string::npos);
+}
+
 TEST_CASE("the README's library examples are tests/consumer's sources, verbatim") {
   auto text_of = [](const std::string& path) {
     const std::vector<std::uint8_t> bytes = read_file(std::string(GLYPHSCAN_SOURCE_DIR) + "/" + path, "source");

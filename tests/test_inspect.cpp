@@ -106,6 +106,17 @@ TEST_CASE("the drawing has every layer and renders") {
   CHECK(png.width() == s.width());
 }
 
+TEST_CASE("the drawing is as wide as its legend: nothing is cut on a narrow glyph") {
+  Font font = Font::open(test::font_path(test::kCantarell));
+  for (char32_t c : {U'i', U'a', U'l'}) {
+    const GlyphInfo g = inspect_glyph(font, font.glyph_index(c), 64, Hinting::None, kDefaultTolerancePx);
+    const Scene s = draw_glyph(font, g, kInspectLayers, 6);
+    CHECK(s.width() >= label_width("on-curve point (filled), off-curve (hollow), implied on-curve (green)", 12) + 20);
+  }
+  CHECK(label_width("ii", 12) == doctest::Approx(2 * label_width("i", 12)));
+  CHECK(label_width("W", 24) > label_width("i", 24));
+}
+
 TEST_CASE("clean outlines trigger no check") {
   Hand square({{{0, 0, kOn}, {0, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});
   CHECK(checks_fired(square).empty());

@@ -24,6 +24,9 @@ std::vector<Vec2> circle_polygon(Vec2 centre, double radius);
 // Dashes of a polyline: runs of `on` length separated by gaps of `off`.
 std::vector<std::vector<Vec2>> dash_polyline(const std::vector<Vec2>& points, double on, double off);
 
+// The advance width of a label as Scene sets it (the bundled font at `size_px`), for laying labels out.
+double label_width(const std::string& text, double size_px);
+
 class Scene {
  public:
   Scene(int width, int height, Rgba background);

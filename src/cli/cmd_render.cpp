@@ -3,7 +3,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <sstream>
+#include <tuple>
 
 #include "args.hpp"
 #include "commands.hpp"
@@ -71,6 +73,33 @@ std::string read_stdin() {
     if (s.size() > kMaxTextBytes) throw Error("standard input is over the limit of " + std::to_string(kMaxTextBytes) + " bytes of text");
   }
   return s;
+}
+
+// No silent blank or cut picture with --canvas: the box of the ink (every glyph's outline as the text draws
+// it, at its pen) against the canvas, one warning when it lies partly or wholly outside.
+void warn_ink_outside(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& o) {
+  std::map<std::tuple<int, unsigned, bool>, Rect> boxes;  // each distinct glyph's box, relative to its pen
+  Rect ink;
+  for (const PlacedGlyph& p : layout.glyphs) {
+    auto [at, fresh] = boxes.try_emplace({p.font, p.glyph, p.rotated});
+    if (fresh) try {
+        const FT_Outline& ft = text_outline(fonts[static_cast<std::size_t>(p.font)], p.glyph, o, p.rotated);
+        if (ft.n_points > 0) at->second = outline_box_px(ft);
+      } catch (const Error&) {
+        // a colour bitmap or a broken glyph: no outline box (render reports the broken ones)
+      }
+    if (const Rect& b = at->second; !b.empty()) {
+      ink.include(Vec2{p.x + b.x0, p.y + b.y0});
+      ink.include(Vec2{p.x + b.x1, p.y + b.y1});
+    }
+  }
+  if (ink.empty()) return;
+  const double w = layout.width, h = layout.height;
+  const bool outside = ink.x1 <= 0 || ink.y1 <= 0 || ink.x0 >= w || ink.y0 >= h;
+  if (outside || ink.x0 < 0 || ink.y0 < 0 || ink.x1 > w || ink.y1 > h)
+    std::fprintf(stderr, "glyphscan render: warning: the ink's box (%s, %s)-(%s, %s) lies %s the %dx%d canvas\n",
+                 exact_number(ink.x0).c_str(), exact_number(ink.y0).c_str(), exact_number(ink.x1).c_str(), exact_number(ink.y1).c_str(),
+                 outside ? "wholly outside" : "partly outside", layout.width, layout.height);
 }
 
 }  // namespace
@@ -212,6 +241,7 @@ int run_render(std::span<const std::string> argv) {
                    failed == 1 ? "" : "s", first.c_str());
   };
   std::size_t rasterized = 0;
+  if (o.canvas) warn_ink_outside(fonts, layout, o);
   double rasterize_ms = 0, ms = 0;  // ms: layout and drawing, the writing not included
   auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
   if (svg) {
