@@ -124,7 +124,10 @@ void check_output_path(const std::string& path, bool directory) {
   } else if (is_directory(path)) {
     throw Error("output '" + path + "' is a directory");
   }
-  const std::string dir = parent_dir(path);
+  // A folder of outputs may be named with a trailing slash ("diffs/"): its parent is that of "diffs".
+  std::string named = path;
+  while (directory && named.size() > 1 && named.back() == '/') named.pop_back();
+  const std::string dir = parent_dir(named);
   if (!is_directory(dir)) throw Error("cannot write '" + path + "': directory '" + dir + "' does not exist");
 }
 

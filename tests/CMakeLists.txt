@@ -36,3 +36,14 @@ add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 endif()
+
+# The README stays true: every shell example in it runs, and every picture in it is what docs/readme-images.sh
+# makes now (byte for byte; the overlap figures need Debian's python3-pil, from the set-up).
+if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)
+add_test(NAME readme_examples
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_examples.sh $<TARGET_FILE:glyphscan_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/readme-examples)
+add_test(NAME readme_images
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_images.sh $<TARGET_FILE:glyphscan_cli> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/readme-images)
+endif()

@@ -707,6 +707,13 @@ TEST_CASE("glyph --canvas warns when the glyph lies partly or wholly outside the
   CHECK(run("glyph A --size 24 --canvas 40x30 --origin 3.5,25.25" + out).out.find("warning") == std::string::npos);  // the README's example
 }
 
+TEST_CASE("a --diff-dir named with a trailing slash is made like one without") {
+  test::TempDir tmp;
+  CHECK(run("compare --sizes 8 --glyphs g --worst 1 --diff-dir " + tmp.path("diffs") + "/").status == 0);
+  CHECK(std::filesystem::exists(tmp.path("diffs") + "/contact-sheet.png"));
+  CHECK(run("compare --sizes 8 --glyphs g --diff-dir " + tmp.path("no/such") + "/").status == 2);
+}
+
 TEST_CASE("render --canvas warns when the ink lies partly or wholly outside, and not when it fits") {
   test::TempDir tmp;
   const Run blank = run("render --canvas 50x20 'Hello world' -o " + tmp.path("a.png"));
