@@ -351,9 +351,7 @@ const char* name_of(FlattenMode mode) {
 
 std::string describe(const Flattening& how) {
   if (how.mode == FlattenMode::FreeType) return name_of(how.mode);
-  char tol[32];
-  std::snprintf(tol, sizeof tol, "%g", how.tolerance_px);
-  return std::string(name_of(how.mode)) + " to " + tol + " px";
+  return std::string(name_of(how.mode)) + " to " + exact_number(how.tolerance_px) + " px";
 }
 
 int pieces_of(const Segment& s, const Flattening& how) {

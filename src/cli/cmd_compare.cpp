@@ -167,7 +167,7 @@ void write_pictures(const std::string& dir, Font& font, const CompareOptions& o,
     render_glyph_both(font, ft, place, o, r);
     RgbaImage picture = diff_triptych(r.ours, r.freetype, scale);
     char name[96];
-    std::snprintf(name, sizeof name, "worst-%02d-glyph-%u-%gpx.png", ++rank, g->glyph, g->px);
+    std::snprintf(name, sizeof name, "worst-%02d-glyph-%u-%spx.png", ++rank, g->glyph, exact_number(g->px).c_str());
     write_png((std::filesystem::path(dir) / name).string(), picture);
     tiles.push_back(std::move(picture));
   }
@@ -234,7 +234,7 @@ bool compare_instance(Font& font, const CompareOptions& o, const Args& args, Jso
                 s.stats.max_diff, s.stats.mean_diff, s.stats.inked ? 100.0 * s.stats.within2 / s.stats.inked : 100.0,
                 glyph_label(font, s.worst_glyph).c_str());
   if (o.truth) {
-    std::printf("\nagainst the exact coverage (chords to %g px):\n", kTruthTolerancePx);
+    std::printf("\nagainst the exact coverage (chords to %s px):\n", exact_number(kTruthTolerancePx).c_str());
     std::printf("%8s %10s %10s %10s %10s  %s\n", "px", "ours max", "ours mean", "FT max", "FT mean", "closer");
     for (const SizeSummary& s : report.sizes)
       std::printf("%8g %10d %10.3f %10d %10.3f  %s\n", s.px, s.ours_truth.max_diff, s.ours_truth.mean_diff,
@@ -292,11 +292,11 @@ bool compare_instance(Font& font, const CompareOptions& o, const Args& args, Jso
     constexpr std::size_t kListed = 20;
     std::printf("\nFAIL: %zu glyph render%s over the thresholds", offenders.size(), offenders.size() == 1 ? "" : "s");
     if (args.value("--max-diff")) std::printf(" --max-diff %ld", max_diff);
-    if (args.value("--mean-diff")) std::printf(" --mean-diff %g", mean_diff);
+    if (args.value("--mean-diff")) std::printf(" --mean-diff %s", exact_number(mean_diff).c_str());
     std::printf(":\n");
     for (std::size_t i = 0; i < std::min(kListed, offenders.size()); ++i)
-      std::printf("  glyph %s at %g px: max %d, mean %.3f\n", glyph_label(font, offenders[i]->glyph).c_str(),
-                  offenders[i]->px, offenders[i]->stats.max_diff, offenders[i]->stats.mean_diff);
+      std::printf("  glyph %s at %s px: max %d, mean %.3f\n", glyph_label(font, offenders[i]->glyph).c_str(),
+                  exact_number(offenders[i]->px).c_str(), offenders[i]->stats.max_diff, offenders[i]->stats.mean_diff);
     if (offenders.size() > kListed) std::printf("  ... and %zu more\n", offenders.size() - kListed);
     return true;
   }

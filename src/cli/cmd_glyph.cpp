@@ -73,7 +73,7 @@ int run_color_glyph(const Args& args, const std::string& output, double size, Hi
     image = std::move(big);
   }
   write_png(output, image);
-  std::fprintf(status_stream(output), "%s: glyph %u at %g px in colour, %dx%d\n", output.c_str(), glyph, size, image.width(), image.height());
+  std::fprintf(status_stream(output), "%s: glyph %u at %s px in colour, %dx%d\n", output.c_str(), glyph, exact_number(size).c_str(), image.width(), image.height());
   return 0;
 }
 
@@ -141,7 +141,7 @@ int run_glyph(std::span<const std::string> argv) {
   if (scale > 1) image = scale_nearest(image, scale);
   if (args.flag("--invert")) image = inverted(image);
   write_png(*output, image);
-  std::fprintf(status_stream(*output), "%s: glyph %u at %g px, %dx%d, engine %s\n", output->c_str(), glyph, size, image.width(), image.height(),
+  std::fprintf(status_stream(*output), "%s: glyph %u at %s px, %dx%d, engine %s\n", output->c_str(), glyph, exact_number(size).c_str(), image.width(), image.height(),
               engine.c_str());
   return 0;
 }

@@ -113,8 +113,8 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
   for (const LintResult& r : results)
     for (const LintIssue& i : r.issues) {
       if (listed++ >= max_listed) continue;
-      std::printf("%-7s %-18s glyph %u contour %d point %d at (%g, %g): %s\n", i.severity.c_str(), i.check.c_str(), i.glyph,
-                  i.contour, i.point, i.at.x, i.at.y, i.message.c_str());
+      std::printf("%-7s %-18s glyph %u contour %d point %d at (%s, %s): %s\n", i.severity.c_str(), i.check.c_str(), i.glyph,
+                  i.contour, i.point, exact_number(i.at.x).c_str(), exact_number(i.at.y).c_str(), i.message.c_str());
     }
   if (listed > max_listed) std::printf("... %ld more (see --json)\n", listed - max_listed);
 
