@@ -10,6 +10,7 @@
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/json.hpp"
 #include "glyphscan/parallel.hpp"
 #include "glyphscan/raster.hpp"
 
@@ -273,6 +274,67 @@ RgbaImage contact_sheet(const std::vector<RgbaImage>& tiles, int columns) {
       for (int x = 0; x < tiles[i].width() / f; ++x) sheet.at(x0 + x, y0 + y) = tiles[i].at(x * f, y * f);
   }
   return sheet;
+}
+
+void compare_report_json(JsonWriter& j, const Font& font, const CompareOptions& o, const CompareReport& r) {
+  j.begin_object();
+  j.field("font", font.name());
+  j.field("flatten", name_of(o.flattening.mode));
+  j.field("tolerance_px", o.flattening.tolerance_px);
+  j.field("hinting", o.hinting == Hinting::None ? "none" : o.hinting == Hinting::Light ? "light" : "normal");
+  j.field("phases", o.phases);
+  j.field("fill", !o.fill ? "auto" : *o.fill == FillRule::NonZero ? "nonzero" : "evenodd");
+  j.field("instance", font.instance_label()).field("freetype_overlap", name_of(o.freetype_overlap));
+  j.field("color_glyphs", r.color_glyphs);
+  j.key("sizes").begin_array();
+  for (const SizeSummary& s : r.sizes) {
+    j.begin_object();
+    j.field("px", s.px).field("glyphs", s.glyphs).field("pixels", s.stats.pixels);
+    j.field("max_diff", s.stats.max_diff).field("mean_diff", s.stats.mean_diff);
+    j.field("within2_share", s.stats.inked ? static_cast<double>(s.stats.within2) / s.stats.inked : 1.0);
+    j.field("worst_glyph", s.worst_glyph);
+    if (o.truth) {
+      j.key("truth").begin_object();
+      j.field("ours_max_diff", s.ours_truth.max_diff).field("ours_mean_diff", s.ours_truth.mean_diff);
+      j.field("freetype_max_diff", s.freetype_truth.max_diff).field("freetype_mean_diff", s.freetype_truth.mean_diff);
+      j.field("closer", s.ours_truth.mean_diff <= s.freetype_truth.mean_diff ? "ours" : "freetype");
+      j.end_object();
+    }
+    // The glyphs whose contours overlap, apart: where accumulation (FreeType's) counts overlaps twice.
+    const GlyphGroup& v = s.overlapping;
+    j.key("overlapping").begin_object();
+    j.field("glyphs", v.glyphs).field("max_diff", v.stats.max_diff).field("mean_diff", v.stats.mean_diff);
+    j.field("over8", v.stats.over8);
+    if (o.truth) {
+      j.field("ours_truth_max_diff", v.ours_truth.max_diff).field("ours_truth_mean_diff", v.ours_truth.mean_diff);
+      j.field("ours_truth_glyphs_over8", v.ours_truth_over8).field("freetype_truth_max_diff", v.freetype_truth.max_diff);
+      j.field("freetype_truth_mean_diff", v.freetype_truth.mean_diff).field("freetype_truth_glyphs_over8", v.freetype_truth_over8);
+    }
+    j.end_object();
+    j.end_object();
+  }
+  j.end_array();
+  j.key("glyphs").begin_array();
+  for (const GlyphComparison& g : r.glyphs) {
+    j.begin_object();
+    j.field("index", g.glyph).field("px", g.px);
+    if (!g.error.empty()) {
+      j.field("error", g.error).end_object();
+      continue;
+    }
+    j.field("max_diff", g.stats.max_diff).field("mean_diff", g.stats.mean_diff).field("rms", g.stats.rms);
+    j.field("psnr", g.stats.psnr).field("over2", g.stats.over2).field("over8", g.stats.over8);
+    j.field("over32", g.stats.over32).field("ink_ours", g.stats.ink_a / o.phases);
+    j.field("ink_freetype", g.stats.ink_b / o.phases).field("worst_phase", g.worst_phase).field("overlapping", g.overlapping);
+    if (o.truth) {
+      j.field("ours_truth_max_diff", g.ours_truth.max_diff).field("ours_truth_mean_diff", g.ours_truth.mean_diff);
+      j.field("freetype_truth_max_diff", g.freetype_truth.max_diff);
+      j.field("freetype_truth_mean_diff", g.freetype_truth.mean_diff);
+    }
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
 }
 
 }  // namespace glyphscan

@@ -296,4 +296,38 @@ std::vector<LintResult> lint_font(const Font& font, const std::vector<unsigned>&
   return results;
 }
 
+LintSummary summarize(const std::vector<LintResult>& results) {
+  LintSummary s;
+  for (const LintResult& r : results) {
+    for (const LintIssue& issue : r.issues) {
+      ++s.per_check[issue.check];
+      (issue.severity == "error" ? s.errors : issue.severity == "warning" ? s.warnings : s.info)++;
+    }
+    s.joins_c0 += r.joins_c0;
+    s.joins_g1 += r.joins_g1;
+    s.joins_c1 += r.joins_c1;
+  }
+  return s;
+}
+
+void lint_report_json(JsonWriter& j, const Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options,
+                      const std::vector<LintResult>& results) {
+  LintSummary s = summarize(results);
+  j.begin_object().field("instance", font.instance_label()).field("font", font.name()).field("glyphs_checked", static_cast<std::int64_t>(glyphs.size()));
+  j.field("errors", s.errors).field("warnings", s.warnings).field("info", s.info);
+  j.key("joins").begin_object().field("C0", s.joins_c0).field("G1", s.joins_g1).field("C1", s.joins_c1).end_object();
+  j.key("summary").begin_object();
+  for (const std::string& check : kLintChecks)
+    if (options.checks.count(check)) j.field(check, s.per_check[check]);
+  j.end_object();
+  j.key("issues").begin_array();
+  for (const LintResult& r : results)
+    for (const LintIssue& i : r.issues) {
+      j.begin_object().field("glyph", i.glyph).field("name", font.glyph_name(i.glyph)).field("check", i.check);
+      j.field("severity", i.severity).field("contour", i.contour).field("point", i.point);
+      j.field("x", i.at.x).field("y", i.at.y).field("message", i.message).end_object();
+    }
+  j.end_array().end_object();
+}
+
 }  // namespace glyphscan

@@ -109,6 +109,10 @@ CompareReport compare_font(const Font& font, const CompareOptions& options,
 
 // Pictures: ours | FreeType | signed difference (red where ours has more ink, blue where FreeType has),
 // enlarged `scale` times, with a pixel grid from scale 6 up.
+class JsonWriter;
+// The report of one instance as the JSON object `compare --json` writes for it (the schema is in the README).
+void compare_report_json(JsonWriter& j, const Font& font, const CompareOptions& options, const CompareReport& report);
+
 RgbaImage diff_triptych(const GrayImage& ours, const GrayImage& freetype, int scale);
 // The size of that picture for a glyph canvas of width x height, known before anything is rendered.
 std::pair<std::int64_t, std::int64_t> diff_triptych_size(int width, int height, int scale);

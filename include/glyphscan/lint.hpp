@@ -18,6 +18,7 @@
 //   short-contour (warning)      a contour of 2 points; of 1 point, information (TrueType anchors)
 // Severities: error (the exit status is 1), warning, info.
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -64,5 +65,18 @@ LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options);
 // Every glyph, in parallel; one result per glyph index.
 std::vector<LintResult> lint_font(const Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs,
                                   const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+// The counts of a run: issues by severity and by check, and joins by continuity class.
+struct LintSummary {
+  int errors = 0, warnings = 0, info = 0;
+  int joins_c0 = 0, joins_g1 = 0, joins_c1 = 0;
+  std::map<std::string, int> per_check;
+};
+LintSummary summarize(const std::vector<LintResult>& results);
+
+class JsonWriter;
+// The JSON object `lint --json` writes for one instance: counts, joins, a summary per check, every issue.
+void lint_report_json(JsonWriter& j, const Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options,
+                      const std::vector<LintResult>& results);
 
 }  // namespace glyphscan

@@ -84,24 +84,16 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
     results = lint_font(font, glyphs, options, jobs, [&](std::size_t d, std::size_t t) { progress.update(d, t); });
   }
 
-  std::map<std::string, int> per_check;
-  int errors = 0, warnings = 0, notes = 0, c0 = 0, g1 = 0, c1 = 0;
+  LintSummary summary = summarize(results);
+  const int errors = summary.errors, warnings = summary.warnings, notes = summary.info;
   std::vector<std::pair<int, unsigned>> per_glyph;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    for (const LintIssue& issue : results[i].issues) {
-      ++per_check[issue.check];
-      (issue.severity == "error" ? errors : issue.severity == "warning" ? warnings : notes)++;
-    }
+  for (std::size_t i = 0; i < results.size(); ++i)
     if (!results[i].issues.empty()) per_glyph.emplace_back(static_cast<int>(results[i].issues.size()), glyphs[i]);
-    c0 += results[i].joins_c0;
-    g1 += results[i].joins_g1;
-    c1 += results[i].joins_c1;
-  }
   std::printf("glyphscan lint: %s, %zu glyph%s, %d error%s, %d warning%s, %d info\n", font.name().c_str(), glyphs.size(),
               glyphs.size() == 1 ? "" : "s", errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s", notes);
-  std::printf("joins at on-curve points: %d C0 (corners), %d G1, %d C1\n", c0, g1, c1);
+  std::printf("joins at on-curve points: %d C0 (corners), %d G1, %d C1\n", summary.joins_c0, summary.joins_g1, summary.joins_c1);
   for (const std::string& check : kLintChecks)
-    if (options.checks.count(check)) std::printf("  %-18s %d\n", check.c_str(), per_check[check]);
+    if (options.checks.count(check)) std::printf("  %-18s %d\n", check.c_str(), summary.per_check[check]);
   std::sort(per_glyph.rbegin(), per_glyph.rend());
   if (per_glyph.size() > 1) {
     std::printf("most issues:");
@@ -118,23 +110,7 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
     }
   if (listed > max_listed) std::printf("... %ld more (see --json)\n", listed - max_listed);
 
-  if (args.value("--json")) {
-    j.begin_object().field("instance", font.instance_label()).field("font", font.name()).field("glyphs_checked", static_cast<std::int64_t>(glyphs.size()));
-    j.field("errors", errors).field("warnings", warnings).field("info", notes);
-    j.key("joins").begin_object().field("C0", c0).field("G1", g1).field("C1", c1).end_object();
-    j.key("summary").begin_object();
-    for (const std::string& check : kLintChecks)
-      if (options.checks.count(check)) j.field(check, per_check[check]);
-    j.end_object();
-    j.key("issues").begin_array();
-    for (const LintResult& r : results)
-      for (const LintIssue& i : r.issues) {
-        j.begin_object().field("glyph", i.glyph).field("name", font.glyph_name(i.glyph)).field("check", i.check);
-        j.field("severity", i.severity).field("contour", i.contour).field("point", i.point);
-        j.field("x", i.at.x).field("y", i.at.y).field("message", i.message).end_object();
-      }
-    j.end_array().end_object();
-  }
+  if (args.value("--json")) lint_report_json(j, font, glyphs, options, results);
   return errors > 0;
 }
 
