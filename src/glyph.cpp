@@ -1,18 +1,41 @@
 #include "glyphscan/glyph.hpp"
 
+#include "glyphscan/compare.hpp"
 #include "glyphscan/raster.hpp"
 
 namespace glyphscan {
 
+bool GlyphImage::cut() const {
+  return !ink_box.empty() && (ink_box.x0 < 0 || ink_box.y0 < 0 || ink_box.x1 > image.width() || ink_box.y1 > image.height());
+}
+
 GlyphImage render_glyph(Font& font, unsigned glyph, double size_px, const GlyphOptions& options) {
   font.set_pixel_size(size_px);
-  const FT_Outline& ft = font.load_outline(glyph, options.hinting);
-  const Placement place = fit_canvas(ft, options.margin_px);
+  FT_Outline& ft = font.load_outline(glyph, options.hinting);
+  Placement place = fit_canvas(ft, options.margin_px);
+  if (options.canvas) {
+    check_canvas_size(options.canvas->first, options.canvas->second);
+    place.width = options.canvas->first;
+    place.height = options.canvas->second;
+    place.origin = GlyphOrigin::from_pixels(options.origin);
+  }
+  GlyphImage out{GrayImage(place.width, place.height), place.origin.pixels(), {}};
+  if (ft.n_points > 0) {
+    const Rect box = outline_box_px(ft);
+    out.ink_box = Rect{out.origin.x + box.x0, out.origin.y + box.y0, out.origin.x + box.x1, out.origin.y + box.y1};
+  }
+  if (options.engine == GlyphEngine::FreeType) {
+    freetype_render(font.library(), ft, place.origin, options.fill, out.image, options.freetype_overlap);
+    return out;
+  }
   Outline outline;
   convert_outline(ft, place, outline);
   if (options.fill) outline.fill_rule = *options.fill;
-  GlyphImage out{GrayImage(place.width, place.height), place.origin.pixels()};
-  Renderer().render(outline, options.flattening, out.image);
+  Renderer renderer;
+  if (options.engine == GlyphEngine::Truth)
+    render_truth(renderer, outline, out.image);
+  else
+    renderer.render(outline, options.flattening, out.image);
   return out;
 }
 

@@ -1,29 +1,48 @@
 #pragma once
-// One call from a font to pixels or to our outline, for library users: the pipeline glyph, compare and
-// inspect assemble from Font, fit_canvas, convert_outline and Renderer, without FreeType's types.
+// One call from a font to pixels or to our outline, for library users (and the glyph command, and the Python
+// module): the pipeline that compare and inspect assemble from Font, fit_canvas, convert_outline and
+// Renderer, without FreeType's types.
 #include <optional>
 
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
+#include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/image.hpp"
 #include "glyphscan/outline.hpp"
 
 namespace glyphscan {
 
+// Blank pixels around the glyph's box when no canvas is given.
+inline constexpr int kGlyphMarginPx = 2;
+
+enum class GlyphEngine {
+  Ours,      // our flattening and exact filler
+  FreeType,  // FreeType's rasterizer on the same outline (FT_Outline_Render, or its 4x4 path; see freetype_overlap)
+  Truth,     // the exact coverage: chords of kTruthTolerancePx filled exactly
+};
+
 struct GlyphOptions {
-  Flattening flattening;          // exact to 0.1 px by default
+  GlyphEngine engine = GlyphEngine::Ours;
+  Flattening flattening;          // ours: exact to 0.1 px by default
   std::optional<FillRule> fill;   // the outline's own rule unless given
   Hinting hinting = Hinting::None;
-  int margin_px = 1;              // blank pixels around the glyph's box
+  FreeTypeOverlap freetype_overlap = FreeTypeOverlap::Auto;
+  int margin_px = kGlyphMarginPx;
+  // A canvas of this size with the pen at `origin` (pixels, y down, quantised to 1/64 px), instead of the
+  // glyph's box and the margin.
+  std::optional<std::pair<int, int>> canvas;
+  Vec2 origin;
 };
 
 struct GlyphImage {
-  GrayImage image;  // the exact coverage, 0 = no ink; the glyph's pixel box and the margin
+  GrayImage image;  // the coverage, 0 = no ink
   Vec2 origin;      // where the pen sits on the image: pixels, y down (the baseline is at origin.y)
+  Rect ink_box;     // the outline's control box on the image (pixels, y down); empty for an empty glyph
+  bool cut() const;  // whether the ink box leaves the image
 };
 
-// The glyph at `size_px` (pixels per em) through our flattening and filler. Sets the font's pixel size.
-// Throws Error for a glyph index the font does not have or cannot load.
+// The glyph at `size_px` (pixels per em). Sets the font's pixel size. Throws Error for a glyph index the
+// font does not have or cannot load, or a canvas past the limits.
 GlyphImage render_glyph(Font& font, unsigned glyph, double size_px, const GlyphOptions& options = {});
 // The same for the glyph the font maps `character` to (its .notdef when it maps none).
 GlyphImage render_character(Font& font, char32_t character, double size_px, const GlyphOptions& options = {});

@@ -10,6 +10,7 @@
 #include "glyphscan/compare.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/glyph.hpp"
 #include "glyphscan/json.hpp"
 #include "glyphscan/png.hpp"
 #include "glyphscan/raster.hpp"
@@ -18,7 +19,6 @@
 namespace glyphscan::cli {
 namespace {
 
-constexpr int kGlyphMarginPx = 2;
 constexpr double kDefaultGlyphSizePx = 64;
 
 constexpr OptionSpec kOptions[] = {
@@ -102,42 +102,28 @@ int run_glyph(std::span<const std::string> argv) {
   if (args.value("--palette")) throw Error("--palette goes with --color");
   Font font = open_font_option(args);
   const unsigned glyph = glyph_option(args, font);
-  font.set_pixel_size(size);
-  FT_Outline& ft = font.load_outline(glyph, hinting);
-
-  Placement place = fit_canvas(ft, kGlyphMarginPx);
+  GlyphOptions options;
+  options.engine = engine == "freetype" ? GlyphEngine::FreeType : engine == "truth" ? GlyphEngine::Truth : GlyphEngine::Ours;
+  options.flattening = flattening;
+  options.fill = fill;
+  options.hinting = hinting;
+  options.freetype_overlap = freetype_overlap_option(args);
   if (const auto canvas = args.value("--canvas")) {
-    const auto [w, h] = parse_dimensions("--canvas", *canvas);
-    place.width = w;
-    place.height = h;
-    place.origin = GlyphOrigin::from_pixels(parse_point("--origin", args.value("--origin").value_or("0,0")));
-    // No silent blank or cut picture: the outline's box on the canvas (pixels, y down) against the canvas.
-    FT_BBox box;
-    FT_Outline_Get_CBox(&ft, &box);
-    const Vec2 pen = place.origin.pixels();
-    const double x0 = pen.x + box.xMin / 64.0, x1 = pen.x + box.xMax / 64.0, y0 = pen.y - box.yMax / 64.0, y1 = pen.y - box.yMin / 64.0;
-    const bool outside = x1 <= 0 || y1 <= 0 || x0 >= w || y0 >= h, cut = x0 < 0 || y0 < 0 || x1 > w || y1 > h;
-    if (ft.n_points > 0 && (outside || cut))
-      std::fprintf(stderr, "glyphscan glyph: warning: the glyph's box (%s, %s)-(%s, %s) lies %s the %dx%d canvas\n",
-                   exact_number(x0).c_str(), exact_number(y0).c_str(), exact_number(x1).c_str(), exact_number(y1).c_str(),
-                   outside ? "wholly outside" : "partly outside", w, h);
+    options.canvas = parse_dimensions("--canvas", *canvas);
+    options.origin = parse_point("--origin", args.value("--origin").value_or("0,0"));
   } else if (args.value("--origin")) {
     throw Error("--origin goes with --canvas WxH");
   }
-
-  GrayImage image(place.width, place.height);
-  if (engine == "freetype") {
-    freetype_render(font.library(), ft, place.origin, fill, image, freetype_overlap_option(args));
-  } else {
-    Outline outline;
-    convert_outline(ft, place, outline);
-    if (fill) outline.fill_rule = *fill;
-    Renderer renderer;
-    if (engine == "truth")
-      render_truth(renderer, outline, image);
-    else
-      renderer.render(outline, flattening, image);
+  GlyphImage rendered = render_glyph(font, glyph, size, options);
+  // No silent blank or cut picture: the outline's box on the canvas against the canvas.
+  if (const Rect& box = rendered.ink_box; options.canvas && rendered.cut()) {
+    const int w = rendered.image.width(), h = rendered.image.height();
+    const bool outside = box.x1 <= 0 || box.y1 <= 0 || box.x0 >= w || box.y0 >= h;
+    std::fprintf(stderr, "glyphscan glyph: warning: the glyph's box (%s, %s)-(%s, %s) lies %s the %dx%d canvas\n",
+                 exact_number(box.x0).c_str(), exact_number(box.y0).c_str(), exact_number(box.x1).c_str(), exact_number(box.y1).c_str(),
+                 outside ? "wholly outside" : "partly outside", w, h);
   }
+  GrayImage image = std::move(rendered.image);
   if (scale > 1) image = scale_nearest(image, scale);
   if (args.flag("--invert")) image = inverted(image);
   write_png(*output, image);
