@@ -118,6 +118,38 @@ find_package(Threads REQUIRED)
 target_link_libraries(glyphscan_cli PRIVATE glyphscan_text)
 target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}")
 
+# ---- the Python module ------------------------------------------------------------
+# import glyphscan: built when Python 3's development files, NumPy and pybind11 are found (Debian's
+# python3-dev, python3-numpy, pybind11-dev), for Debian's interpreter unless -DPython3_EXECUTABLE names
+# another: this machine's first python3 on PATH may lack NumPy. Not in sanitizer or fuzzer builds (the
+# interpreter is not instrumented). The package is assembled in build/python/glyphscan (PYTHONPATH=build/python).
+option(GLYPHSCAN_PYTHON "Build the Python module when its dependencies are found" ON)
+if(GLYPHSCAN_PYTHON AND NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN AND NOT GLYPHSCAN_FUZZ)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+    pybind11_add_module(glyphscan_python src/python/module.cpp)
+    set(GLYPHSCAN_PYTHON_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/python/glyphscan)
+    set_target_properties(glyphscan_python PROPERTIES OUTPUT_NAME _glyphscan LIBRARY_OUTPUT_DIRECTORY ${GLYPHSCAN_PYTHON_PACKAGE})
+    target_link_libraries(glyphscan_python PRIVATE glyphscan_text)
+    set(GLYPHSCAN_PYTHON_FILES __init__.py __init__.pyi curves.pyi py.typed)
+    foreach(file ${GLYPHSCAN_PYTHON_FILES})
+      configure_file(src/python/glyphscan/${file} ${GLYPHSCAN_PYTHON_PACKAGE}/${file} COPYONLY)
+    endforeach()
+    set(GLYPHSCAN_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages" CACHE STRING
+        "where cmake --install puts the Python package, under the prefix (Debian's site directory for /usr/local)")
+    install(TARGETS glyphscan_python LIBRARY DESTINATION ${GLYPHSCAN_PYTHON_INSTALL_DIR}/glyphscan)
+    list(TRANSFORM GLYPHSCAN_PYTHON_FILES PREPEND src/python/glyphscan/ OUTPUT_VARIABLE python_sources)
+    install(FILES ${python_sources} DESTINATION ${GLYPHSCAN_PYTHON_INSTALL_DIR}/glyphscan)
+    message(STATUS "glyphscan: the Python module, for ${Python3_EXECUTABLE}")
+  else()
+    message(STATUS "glyphscan: no Python module (needs python3-dev, python3-numpy and pybind11-dev)")
+  endif()
+endif()
+
 # ---- install and package config ----------------------------------------------
 # find_package(glyphscan) gives glyphscan::glyphscan; find_package(glyphscan COMPONENTS text) also
 # glyphscan::text. pkg-config: glyphscan and glyphscan-text.

@@ -1,0 +1,163 @@
+"""glyphscan: exact-area glyph rendering, checked against FreeType, for Python.
+
+    import glyphscan
+    font = glyphscan.Font("/usr/share/fonts/truetype/inter-vf/Inter.var.ttf", variations={"wght": 700})
+    img = font.render("g", size=48)            # numpy uint8 (H, W): 0 = no ink, 255 = covered
+    img.origin, img.box                         # the pen on the image, the ink's box (pixels, y down)
+    outline = font.outline("g")                 # what `glyphscan inspect --format json` gives
+    report = glyphscan.compare(font, sizes=[8, 16, 32], truth=True)   # what `compare --json` writes
+    issues = glyphscan.lint(font)               # the issues `lint --json` lists
+    page = glyphscan.render_text("Hello, world", fonts=[font], size=32, width=600)  # uint8 (H, W, 4)
+
+Errors are glyphscan.Error (a ValueError) with glyphscan's messages; a missing file is FileNotFoundError.
+The work runs without the GIL, so threads over glyphs use every core.
+"""
+import json as _json
+import os as _os
+
+import numpy as _np
+
+from . import _glyphscan
+from ._glyphscan import Error, curves
+
+__all__ = ["Font", "GlyphImage", "Error", "compare", "lint", "render_text", "curves"]
+
+
+class GlyphImage(_np.ndarray):
+    """A glyph's coverage: a numpy uint8 array (H, W) over glyphscan's own buffer (no copy), with
+    `origin` (x, y), the pen's position on the image, and `box` (x0, y0, x1, y1), the outline's control box
+    on it (None for an empty glyph); pixels, y down."""
+
+    def __array_finalize__(self, obj):
+        self.origin = getattr(obj, "origin", None)
+        self.box = getattr(obj, "box", None)
+
+
+def _glyph_image(result):
+    array, origin, box = result
+    image = array.view(GlyphImage)
+    image.origin = origin
+    image.box = box
+    return image
+
+
+def _axes_text(variations):
+    if variations is None or isinstance(variations, str):
+        return variations
+    return ",".join(f"{tag}={value}" for tag, value in variations.items())
+
+
+class Font:
+    """A font face: Font(path or bytes, face_index=0, variations=None, named_instance=None, hinting="none").
+
+    variations: {"wght": 700} or "wght=700,wdth=80"; named_instance: 1-based, applied before variations.
+    hinting ("none", "light", "normal") is the default of render, render_many and outline."""
+
+    def __init__(self, source, face_index=0, variations=None, named_instance=None, hinting="none"):
+        if isinstance(source, (bytes, bytearray, memoryview)):
+            self._font = _glyphscan.Font.from_bytes(bytes(source), face_index)
+        else:
+            path = _os.fspath(source)
+            if not _os.path.exists(path):
+                raise FileNotFoundError(2, "No such font file", path)
+            self._font = _glyphscan.Font(path, face_index)
+        self.hinting = hinting
+        if variations is not None or named_instance is not None:
+            self._font.set_instance(_axes_text(variations), named_instance)
+
+    @classmethod
+    def default(cls):
+        """The bundled DejaVu Sans."""
+        font = cls.__new__(cls)
+        font._font = _glyphscan.Font.default()
+        font.hinting = "none"
+        return font
+
+    def __repr__(self):
+        return f"glyphscan.Font({self.name!r}, {self.family!r} {self.style!r}, {self.num_glyphs} glyphs, {self.instance})"
+
+    name = property(lambda self: self._font.name, doc="the file it was opened from")
+    family = property(lambda self: self._font.family)
+    style = property(lambda self: self._font.style)
+    format = property(lambda self: self._font.format, doc="TrueType, CFF, Type 1, ...")
+    num_glyphs = property(lambda self: self._font.num_glyphs)
+    face_index = property(lambda self: self._font.face_index)
+    face_count = property(lambda self: self._font.face_count)
+    units_per_em = property(lambda self: self._font.units_per_em)
+    axes = property(lambda self: self._font.axes, doc="[{'tag', 'min', 'default', 'max'}] of a variable font")
+    named_instances = property(lambda self: self._font.named_instances)
+    instance = property(lambda self: self._font.instance, doc="'wght=700', 'instance 3 (Bold)' or 'default'")
+
+    def set_instance(self, variations=None, named_instance=None):
+        """Moves a variable font to another instance (axes as in the constructor)."""
+        self._font.set_instance(_axes_text(variations), named_instance)
+
+    def glyph_index(self, char):
+        """The glyph the font maps a character (a one-character str, or a code point) to; 0 when none."""
+        return self._font.glyph_index(ord(char) if isinstance(char, str) else char)
+
+    def glyph_name(self, glyph):
+        return self._font.glyph_name(glyph)
+
+    def _gid(self, glyph):
+        if isinstance(glyph, str):
+            if len(glyph) != 1:
+                raise Error(f"glyph: {glyph!r} is not one character (give a glyph index as an int)")
+            return self.glyph_index(glyph)
+        return glyph
+
+    def render(self, glyph, size, *, origin=None, canvas=None, engine="ours", flatten="exact", tolerance=0.1, fill=None,
+               hinting=None, freetype_overlap="auto"):
+        """The glyph (a character or a glyph index) at `size` px as a GlyphImage, as `glyphscan glyph` renders it.
+
+        engine: "ours" (exact area), "freetype" (FT_Outline_Render on the same outline; freetype_overlap
+        "auto" oversamples flagged glyphs 4x4 as FT_Render_Glyph does, "off" never, "force" always) or "truth".
+        canvas=(width, height) with origin=(x, y), the pen in pixels (y down), instead of the glyph's box
+        and a 2 px margin. flatten: "exact", "chords" or "freetype"; fill: None (the outline's rule),
+        "nonzero" or "evenodd"."""
+        return _glyph_image(self._font._render(self._gid(glyph), size, engine, flatten, tolerance, fill, hinting or self.hinting,
+                                               freetype_overlap, canvas, origin))
+
+    def render_many(self, glyphs, size, *, engine="ours", flatten="exact", tolerance=0.1, fill=None, hinting=None,
+                    freetype_overlap="auto"):
+        """render() for many glyphs in one call (the Python overhead paid once): a list of GlyphImage."""
+        gids = [self._gid(g) for g in glyphs]
+        return [_glyph_image(r) for r in self._font._render_many(gids, size, engine, flatten, tolerance, fill, hinting or self.hinting,
+                                                               freetype_overlap)]
+
+    def outline(self, glyph, size=64, *, hinting=None, tolerance=0.1):
+        """The glyph's outline data as `glyphscan inspect --format json` gives it: contours with their points
+        (font units, y up; on-curve, conic or cubic), implied points, segments, metrics and pixel data at `size`."""
+        return _json.loads(self._font._outline_json(self._gid(glyph), size, hinting or self.hinting, tolerance))
+
+
+def _glyph_list(font, glyphs):
+    if glyphs is None:
+        return None
+    if isinstance(glyphs, str):
+        return list(dict.fromkeys(font.glyph_index(c) for c in glyphs))
+    return [font._gid(g) for g in glyphs]
+
+
+def compare(font, sizes=None, *, truth=False, phases=1, glyphs=None, flatten="exact", tolerance=0.1, fill=None, hinting=None,
+            freetype_overlap="auto", jobs=0):
+    """Our rasterization against FreeType's over the font (or `glyphs`: indices, characters or a str) at
+    `sizes` (default 8, 12, 16, 24, 32, 48, 64, 128), as the dict `glyphscan compare --json` writes for one
+    instance. truth=True also measures both engines against the exact coverage. jobs=0: every core."""
+    return _json.loads(font._font._compare_json(list(sizes or []), phases, truth, _glyph_list(font, glyphs), flatten, tolerance, fill,
+                                                hinting or font.hinting, freetype_overlap, jobs or (_os.cpu_count() or 1)))
+
+
+def lint(font, glyphs=None, *, checks=None, kink_angle=10.0, kink_min=2.0, jobs=0, report=False):
+    """Outline checks over the font (or `glyphs`): the list of issues `glyphscan lint --json` writes, each a
+    dict {glyph, name, check, severity, contour, point, x, y, message}; report=True gives the whole report."""
+    result = _json.loads(font._font._lint_json(_glyph_list(font, glyphs), checks, kink_angle, kink_min, jobs or (_os.cpu_count() or 1)))
+    return result if report else result["issues"]
+
+
+def render_text(text, fonts=None, *, size=32, width=None, align="start", line_height=1.0, fg="#000000", bg="#ffffff", features="",
+                jobs=1):
+    """Text shaped (HarfBuzz), laid out and rendered through glyphscan's filler, as `glyphscan render`
+    does: a numpy uint8 array (H, W, 4), RGBA with straight alpha. fonts: a list of Font, each character from
+    the first that has it (default: the bundled font); width wraps lines (pixels)."""
+    return _glyphscan._render_text(text, [f._font for f in (fonts or [])], size, width, align, line_height, fg, bg, features, jobs)

@@ -1,0 +1,421 @@
+// glyphscan._glyphscan: the Python binding (pybind11). The Python package around it (src/python/glyphscan/)
+// gives the public names, the numpy subclass for glyph images and the docstrings' examples; everything that
+// works on fonts is here, and releases the GIL while it works.
+//
+// Threads. A Font's FreeType face is not safe to share between threads, and the GIL is released during
+// work, so each call takes a face of its own from the Font's pool of clones (made on first need, kept for
+// the next call): two Python threads rendering with one Font run in parallel on two faces.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glyphscan/bezier.hpp"
+#include "glyphscan/compare.hpp"
+#include "glyphscan/error.hpp"
+#include "glyphscan/glyph.hpp"
+#include "glyphscan/inspect.hpp"
+#include "glyphscan/intersect.hpp"
+#include "glyphscan/json.hpp"
+#include "glyphscan/lint.hpp"
+#include "glyphscan/spline.hpp"
+#include "glyphscan/text.hpp"
+
+namespace py = pybind11;
+using namespace glyphscan;
+
+namespace {
+
+// Arrays that own glyphscan's pixel buffers: the image is moved to the heap and freed with the array.
+py::array_t<std::uint8_t> gray_array(GrayImage&& image) {
+  auto* owned = new GrayImage(std::move(image));
+  py::capsule free_it(owned, [](void* p) { delete static_cast<GrayImage*>(p); });
+  const py::ssize_t w = owned->width(), h = owned->height();
+  return py::array_t<std::uint8_t>({h, w}, {w, py::ssize_t{1}}, owned->pixels().data(), free_it);
+}
+
+py::array_t<std::uint8_t> rgba_array(RgbaImage&& image) {
+  auto* owned = new RgbaImage(std::move(image));
+  py::capsule free_it(owned, [](void* p) { delete static_cast<RgbaImage*>(p); });
+  const py::ssize_t w = owned->width(), h = owned->height();
+  return py::array_t<std::uint8_t>({h, w, py::ssize_t{4}}, {4 * w, py::ssize_t{4}, py::ssize_t{1}},
+                                   reinterpret_cast<std::uint8_t*>(owned->pixels().data()), free_it);
+}
+
+Hinting hinting_of(const std::string& name) {
+  if (name == "none") return Hinting::None;
+  if (name == "light") return Hinting::Light;
+  if (name == "normal") return Hinting::Normal;
+  throw Error("hinting: '" + name + "' is not one of none, light, normal");
+}
+
+std::optional<FillRule> fill_of(const std::optional<std::string>& name) {
+  if (!name || *name == "auto") return std::nullopt;
+  if (*name == "nonzero") return FillRule::NonZero;
+  if (*name == "evenodd") return FillRule::EvenOdd;
+  throw Error("fill: '" + *name + "' is not one of auto, nonzero, evenodd");
+}
+
+Flattening flattening_of(const std::string& mode, double tolerance) {
+  Flattening f;
+  if (mode == "exact") f.mode = FlattenMode::Exact;
+  else if (mode == "chords") f.mode = FlattenMode::Chords;
+  else if (mode == "freetype") f.mode = FlattenMode::FreeType;
+  else throw Error("flatten: '" + mode + "' is not one of exact, chords, freetype");
+  if (!(tolerance >= kMinTolerancePx && tolerance <= kMaxTolerancePx))
+    throw Error("tolerance: " + exact_number(tolerance) + " px is outside " + exact_number(kMinTolerancePx) + " to " +
+                exact_number(kMaxTolerancePx));
+  f.tolerance_px = tolerance;
+  return f;
+}
+
+FreeTypeOverlap overlap_of(const std::string& name) {
+  if (name == "auto") return FreeTypeOverlap::Auto;
+  if (name == "off") return FreeTypeOverlap::Off;
+  if (name == "force") return FreeTypeOverlap::Force;
+  throw Error("freetype_overlap: '" + name + "' is not one of auto, off, force");
+}
+
+Align align_of(const std::string& name) {
+  if (name == "start") return Align::Start;
+  if (name == "end") return Align::End;
+  if (name == "left") return Align::Left;
+  if (name == "center") return Align::Center;
+  if (name == "right") return Align::Right;
+  throw Error("align: '" + name + "' is not one of start, end, left, center, right");
+}
+
+void check_size(double size) {
+  if (!(size >= kMinPixelSize && size <= kMaxPixelSize))
+    throw Error("size: " + exact_number(size) + " px is outside " + exact_number(kMinPixelSize) + " to " + exact_number(kMaxPixelSize));
+}
+
+// A font for Python: the face as opened (names, metrics, the source of clones) and a pool of clones for
+// the calls that work, one per thread at a time.
+class PyFont {
+ public:
+  explicit PyFont(Font font) : base_(std::move(font)) {}
+
+  Font& base() { return base_; }
+  std::mutex& mutex() { return mutex_; }
+
+  // A clone for one call, returned to the pool when the lease ends.
+  class Lease {
+   public:
+    Lease(PyFont& owner) : owner_(owner) {
+      std::lock_guard<std::mutex> lock(owner_.mutex_);
+      if (!owner_.pool_.empty()) {
+        font_ = std::move(owner_.pool_.back());
+        owner_.pool_.pop_back();
+      } else {
+        font_ = std::make_unique<Font>(owner_.base_.clone());
+      }
+    }
+    ~Lease() {
+      std::lock_guard<std::mutex> lock(owner_.mutex_);
+      owner_.pool_.push_back(std::move(font_));
+    }
+    Font& operator*() { return *font_; }
+
+   private:
+    PyFont& owner_;
+    std::unique_ptr<Font> font_;
+  };
+
+  // Changing the instance invalidates the clones.
+  void set_instance(const std::optional<std::string>& variations, std::optional<int> named_instance) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (named_instance) base_.set_named_instance(*named_instance);
+    if (variations) base_.set_variations(*variations);
+    pool_.clear();
+  }
+
+ private:
+  Font base_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Font>> pool_;
+};
+
+struct RenderArgs {
+  GlyphOptions options;
+};
+
+RenderArgs render_args(const std::string& engine, const std::string& flatten, double tolerance, const std::optional<std::string>& fill,
+                       const std::string& hinting, const std::string& freetype_overlap, std::optional<std::pair<int, int>> canvas,
+                       std::optional<std::pair<double, double>> origin) {
+  RenderArgs r;
+  GlyphOptions& o = r.options;
+  if (engine == "ours") o.engine = GlyphEngine::Ours;
+  else if (engine == "freetype") o.engine = GlyphEngine::FreeType;
+  else if (engine == "truth") o.engine = GlyphEngine::Truth;
+  else throw Error("engine: '" + engine + "' is not one of ours, freetype, truth");
+  o.flattening = flattening_of(flatten, tolerance);
+  o.fill = fill_of(fill);
+  o.hinting = hinting_of(hinting);
+  o.freetype_overlap = overlap_of(freetype_overlap);
+  if (origin && !canvas) throw Error("origin goes with canvas=(width, height)");
+  if (canvas) {
+    o.canvas = canvas;
+    if (origin) o.origin = {origin->first, origin->second};
+  }
+  return r;
+}
+
+py::tuple glyph_tuple(GlyphImage&& g) {
+  const Rect b = g.ink_box;
+  py::object box = b.empty() ? py::object(py::none()) : py::object(py::make_tuple(b.x0, b.y0, b.x1, b.y1));
+  const Vec2 origin = g.origin;
+  return py::make_tuple(gray_array(std::move(g.image)), py::make_tuple(origin.x, origin.y), box);
+}
+
+std::vector<Font> text_fonts(std::vector<PyFont*>& fonts) {
+  std::vector<Font> out;
+  for (PyFont* f : fonts) {
+    std::lock_guard<std::mutex> lock(f->mutex());
+    out.push_back(f->base().clone());
+  }
+  return out;
+}
+
+std::vector<Vec2> points_of(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+  if (a.ndim() != 2 || a.shape(1) != 2) throw Error("points: an array of shape (n, 2) is needed");
+  std::vector<Vec2> out(static_cast<std::size_t>(a.shape(0)));
+  const auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) out[static_cast<std::size_t>(i)] = {r(i, 0), r(i, 1)};
+  return out;
+}
+
+py::array_t<double> array_of(const std::vector<Vec2>& points) {
+  py::array_t<double> a({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+  auto w = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    w(static_cast<py::ssize_t>(i), 0) = points[i].x;
+    w(static_cast<py::ssize_t>(i), 1) = points[i].y;
+  }
+  return a;
+}
+
+Bezier bezier_of(const py::array_t<double, py::array::c_style | py::array::forcecast>& a) {
+  Bezier b{points_of(a)};
+  if (b.points.size() < 2 || b.degree() > kMaxBezierDegree)
+    throw Error("bezier: 2 to " + std::to_string(kMaxBezierDegree + 1) + " control points are needed");
+  return b;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_glyphscan, m) {
+  m.doc() = "glyphscan's C++ core; import glyphscan instead.";
+  py::register_exception<Error>(m, "Error", PyExc_ValueError);
+
+  py::class_<PyFont>(m, "Font")
+      .def(py::init([](const std::string& path, int face_index) {
+             return std::make_unique<PyFont>(Font::open(path, face_index, FontNeeds::OutlinesOrColor));
+           }),
+           py::arg("path"), py::arg("face_index") = 0, py::call_guard<py::gil_scoped_release>())
+      .def_static("from_bytes",
+                  [](py::bytes data, int face_index) {
+                    const std::string bytes = data;
+                    auto owned = std::make_shared<const std::vector<std::uint8_t>>(bytes.begin(), bytes.end());
+                    return std::make_unique<PyFont>(Font::from_memory(owned, "<bytes>", face_index, FontNeeds::OutlinesOrColor));
+                  },
+                  py::arg("data"), py::arg("face_index") = 0)
+      .def_static("default", [] { return std::make_unique<PyFont>(Font::open_default()); })
+      .def("set_instance", &PyFont::set_instance, py::arg("variations") = py::none(), py::arg("named_instance") = py::none())
+      .def_property_readonly("name", [](PyFont& f) { return f.base().name(); })
+      .def_property_readonly("family", [](PyFont& f) { return std::string(f.base().face()->family_name ? f.base().face()->family_name : ""); })
+      .def_property_readonly("style", [](PyFont& f) { return std::string(f.base().face()->style_name ? f.base().face()->style_name : ""); })
+      .def_property_readonly("format", [](PyFont& f) { return f.base().format(); })
+      .def_property_readonly("num_glyphs", [](PyFont& f) { return f.base().num_glyphs(); })
+      .def_property_readonly("face_index", [](PyFont& f) { return f.base().face_index(); })
+      .def_property_readonly("face_count", [](PyFont& f) { return f.base().face_count(); })
+      .def_property_readonly("units_per_em", [](PyFont& f) { return f.base().metrics().units_per_em; })
+      .def_property_readonly("instance", [](PyFont& f) { return f.base().instance_label(); })
+      .def_property_readonly("axes",
+                             [](PyFont& f) {
+                               py::list out;
+                               for (const Font::Axis& a : f.base().axes()) {
+                                 py::dict d;
+                                 d["tag"] = a.tag;
+                                 d["min"] = a.minimum;
+                                 d["default"] = a.default_value;
+                                 d["max"] = a.maximum;
+                                 out.append(d);
+                               }
+                               return out;
+                             })
+      .def_property_readonly("named_instances", [](PyFont& f) { return f.base().named_instances(); })
+      .def("glyph_index", [](PyFont& f, std::uint32_t c) { return f.base().glyph_index(static_cast<char32_t>(c)); }, py::arg("codepoint"))
+      .def("glyph_name",
+           [](PyFont& f, long glyph) {
+             f.base().check_glyph_index(glyph);
+             return f.base().glyph_name(static_cast<unsigned>(glyph));
+           },
+           py::arg("glyph"))
+      .def("_render",
+           [](PyFont& f, unsigned glyph, double size, const std::string& engine, const std::string& flatten, double tolerance,
+              std::optional<std::string> fill, const std::string& hinting, const std::string& freetype_overlap,
+              std::optional<std::pair<int, int>> canvas, std::optional<std::pair<double, double>> origin) {
+             const RenderArgs a = render_args(engine, flatten, tolerance, fill, hinting, freetype_overlap, canvas, origin);
+             check_size(size);
+             GlyphImage g;
+             {
+               py::gil_scoped_release release;
+               PyFont::Lease font(f);
+               g = render_glyph(*font, glyph, size, a.options);
+             }
+             return glyph_tuple(std::move(g));
+           })
+      .def("_render_many",
+           [](PyFont& f, const std::vector<unsigned>& glyphs, double size, const std::string& engine, const std::string& flatten,
+              double tolerance, std::optional<std::string> fill, const std::string& hinting, const std::string& freetype_overlap) {
+             const RenderArgs a = render_args(engine, flatten, tolerance, fill, hinting, freetype_overlap, std::nullopt, std::nullopt);
+             check_size(size);
+             std::vector<GlyphImage> images(glyphs.size());
+             {
+               py::gil_scoped_release release;
+               PyFont::Lease font(f);
+               for (std::size_t i = 0; i < glyphs.size(); ++i) images[i] = render_glyph(*font, glyphs[i], size, a.options);
+             }
+             py::list out;
+             for (GlyphImage& g : images) out.append(glyph_tuple(std::move(g)));
+             return out;
+           })
+      .def("_outline_json",
+           [](PyFont& f, unsigned glyph, double size, const std::string& hinting, double tolerance) {
+             check_size(size);
+             const Hinting h = hinting_of(hinting);
+             py::gil_scoped_release release;
+             PyFont::Lease font(f);
+             return inspect_json(inspect_glyph(*font, glyph, size, h, tolerance));
+           })
+      .def("_lint_json",
+           [](PyFont& f, std::optional<std::vector<unsigned>> glyphs, std::optional<std::vector<std::string>> checks, double kink_angle,
+              double kink_min, int jobs) {
+             LintOptions o;
+             if (checks) {
+               o.checks.clear();
+               for (const std::string& c : *checks) {
+                 if (!kLintChecks.count(c)) throw Error("checks: '" + c + "' is not a check");
+                 o.checks.insert(c);
+               }
+             }
+             o.kink_max_deg = kink_angle;
+             o.kink_min_deg = kink_min;
+             py::gil_scoped_release release;
+             std::lock_guard<std::mutex> lock(f.mutex());
+             std::vector<unsigned> all;
+             if (glyphs) {
+               for (unsigned g : *glyphs) f.base().check_glyph_index(g);
+               all = *glyphs;
+             } else {
+               for (int g = 0; g < f.base().num_glyphs(); ++g) all.push_back(static_cast<unsigned>(g));
+             }
+             const std::vector<LintResult> results = lint_font(f.base(), all, o, jobs);
+             JsonWriter j;
+             lint_report_json(j, f.base(), all, o, results);
+             return j.str();
+           })
+      .def("_compare_json", [](PyFont& f, std::vector<double> sizes, int phases, bool truth, std::optional<std::vector<unsigned>> glyphs,
+                               const std::string& flatten, double tolerance, std::optional<std::string> fill, const std::string& hinting,
+                               const std::string& freetype_overlap, int jobs) {
+        CompareOptions o;
+        if (!sizes.empty()) o.sizes = sizes;
+        for (double s : o.sizes) check_size(s);
+        if (phases < 1 || phases > 64) throw Error("phases: " + std::to_string(phases) + " is outside 1 to 64");
+        o.phases = phases;
+        o.truth = truth;
+        o.flattening = flattening_of(flatten, tolerance);
+        o.fill = fill_of(fill);
+        o.hinting = hinting_of(hinting);
+        o.freetype_overlap = overlap_of(freetype_overlap);
+        o.jobs = jobs;
+        py::gil_scoped_release release;
+        std::lock_guard<std::mutex> lock(f.mutex());
+        if (glyphs) {
+          for (unsigned g : *glyphs) f.base().check_glyph_index(g);
+          o.glyphs = *glyphs;
+        }
+        const CompareReport report = compare_font(f.base(), o);
+        JsonWriter j;
+        compare_report_json(j, f.base(), o, report);
+        return j.str();
+      });
+
+  m.def("_render_text",
+        [](const std::string& utf8, std::vector<PyFont*> fonts, double size, std::optional<double> width, const std::string& align,
+           double line_height, const std::string& fg, const std::string& bg, const std::string& features, int jobs) {
+          TextOptions o;
+          check_size(size);
+          o.size_px = size;
+          o.width = width;
+          o.features = features;
+          o.line_height = line_height;
+          o.jobs = jobs;
+          o.align = align_of(align);
+          o.fg = parse_color(fg);
+          o.bg = parse_color(bg);
+          RgbaImage image;
+          {
+            py::gil_scoped_release release;
+            std::vector<Font> chain = text_fonts(fonts);
+            image = render_text(utf8, chain, o).to_rgba();
+          }
+          return rgba_array(std::move(image));
+        });
+
+  py::module_ curves = m.def_submodule("curves", "The lecture's curve toolkit on numpy arrays of points (shape (n, 2)).");
+  curves.def("bezier", [](const py::array_t<double, py::array::c_style | py::array::forcecast>& control, const std::vector<double>& ts) {
+    const Bezier b = bezier_of(control);
+    std::vector<Vec2> out;
+    for (double t : ts) out.push_back(eval(b, t));
+    return array_of(out);
+  });
+  curves.def("de_casteljau", [](const py::array_t<double, py::array::c_style | py::array::forcecast>& control, double t) {
+    py::list levels;
+    for (const std::vector<Vec2>& level : de_casteljau_pyramid(bezier_of(control), t)) levels.append(array_of(level));
+    return levels;
+  });
+  curves.def("split", [](const py::array_t<double, py::array::c_style | py::array::forcecast>& control, double t) {
+    const auto [a, b] = split(bezier_of(control), t);
+    return py::make_tuple(array_of(a.points), array_of(b.points));
+  });
+  curves.def("hermite", [](std::pair<double, double> p0, std::pair<double, double> p1, std::pair<double, double> t0,
+                           std::pair<double, double> t1, const std::vector<double>& ts) {
+    const Hermite h{{p0.first, p0.second}, {p1.first, p1.second}, {t0.first, t0.second}, {t1.first, t1.second}};
+    std::vector<Vec2> out;
+    for (double t : ts) out.push_back(eval(h, t));
+    return array_of(out);
+  });
+  curves.def("catmull_rom", [](const py::array_t<double, py::array::c_style | py::array::forcecast>& points, double tension, bool closed,
+                               int samples) {
+    if (samples < 2 || samples > 100000) throw Error("samples: " + std::to_string(samples) + " is outside 2 to 100000");
+    std::vector<Vec2> out;
+    for (const Hermite& h : catmull_rom(points_of(points), tension, closed))
+      for (int i = out.empty() ? 0 : 1; i < samples; ++i) out.push_back(eval(h, static_cast<double>(i) / (samples - 1)));
+    return array_of(out);
+  });
+  curves.def("chaikin", [](const py::array_t<double, py::array::c_style | py::array::forcecast>& points, int iterations, bool closed) {
+    if (iterations < 0 || iterations > 10) throw Error("iterations: " + std::to_string(iterations) + " is outside 0 to 10");
+    return array_of(chaikin(points_of(points), iterations, closed));
+  });
+  curves.def("intersect", [](const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
+                             const py::array_t<double, py::array::c_style | py::array::forcecast>& b) {
+    const std::vector<Intersection> hits = intersect(bezier_of(a), bezier_of(b));
+    py::array_t<double> out({static_cast<py::ssize_t>(hits.size()), py::ssize_t{4}});
+    auto w = out.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+      const auto k = static_cast<py::ssize_t>(i);
+      w(k, 0) = hits[i].t;
+      w(k, 1) = hits[i].u;
+      w(k, 2) = hits[i].point.x;
+      w(k, 3) = hits[i].point.y;
+    }
+    return out;
+  });
+}

@@ -1,0 +1,211 @@
+"""The Python module against the command-line tool: every array, outline and report equals what the CLI
+writes for the same arguments. Run by ctest (test `python`) with Debian's interpreter, the module from the
+build tree (PYTHONPATH) and GLYPHSCAN_EXE, GLYPHSCAN_SOURCE_DIR set."""
+import concurrent.futures
+import json
+import os
+import re
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import glyphscan
+
+EXE = os.environ["GLYPHSCAN_EXE"]
+SOURCE = Path(os.environ["GLYPHSCAN_SOURCE_DIR"])
+CANTARELL = str(SOURCE / "fonts" / "Cantarell-Regular.otf")
+INTER = "/usr/share/fonts/truetype/inter-vf/Inter.var.ttf"
+
+
+def cli(*args, cwd=None):
+    result = subprocess.run([EXE, *args], capture_output=True, text=True, cwd=cwd)
+    assert result.returncode in (0, 1), result.stderr
+    return result
+
+
+def png(path):
+    return np.asarray(Image.open(path))
+
+
+@pytest.mark.parametrize(
+    "font_args, glyph, size, cli_args, kwargs",
+    [
+        ([], "g", 24, [], {}),
+        ([], "g", 8, ["--engine", "freetype"], {"engine": "freetype"}),
+        ([], "A", 16, ["--engine", "truth"], {"engine": "truth"}),
+        (["--font", CANTARELL], "a", 12, ["--flatten", "chords", "--tolerance", "0.05"], {"flatten": "chords", "tolerance": 0.05}),
+        ([], "A", 24, ["--canvas", "40x30", "--origin", "3.5,25.25"], {"canvas": (40, 30), "origin": (3.5, 25.25)}),
+        ([], "o", 13, ["--fill", "evenodd", "--hinting", "light"], {"fill": "evenodd", "hinting": "light"}),
+    ],
+)
+def test_render_equals_the_png_glyph_writes(tmp_path, font_args, glyph, size, cli_args, kwargs):
+    out = tmp_path / "g.png"
+    cli("glyph", glyph, "--size", str(size), *font_args, *cli_args, "-o", str(out))
+    font = glyphscan.Font(font_args[1]) if font_args else glyphscan.Font.default()
+    image = font.render(glyph, size, **kwargs)
+    assert image.dtype == np.uint8 and image.ndim == 2
+    assert np.array_equal(np.asarray(image), png(out))
+
+
+def test_a_variable_instance_and_a_glyph_index(tmp_path):
+    font = glyphscan.Font(INTER, variations={"wght": 700})
+    assert font.instance == "wght=700"
+    assert font.axes[0] == {"tag": "wght", "min": 100.0, "default": 400.0, "max": 900.0}
+    assert len(font.named_instances) == 18
+    out = tmp_path / "a.png"
+    cli("glyph", "--index", "36", "--font", INTER, "--variations", "wght=700", "--size", "32", "-o", str(out))
+    assert np.array_equal(font.render(36, 32), png(out))
+    assert np.array_equal(glyphscan.Font(INTER, named_instance=13).render("A", 20), glyphscan.Font(INTER, variations="wght=700").render("A", 20))
+
+
+def test_the_array_owns_glyphscans_buffer_and_knows_its_origin_and_box():
+    image = glyphscan.Font.default().render("g", 24)
+    assert isinstance(image, glyphscan.GlyphImage) and isinstance(image, np.ndarray)
+    assert not image.flags.owndata  # glyphscan's buffer, not a copy
+    x, y = image.origin
+    x0, y0, x1, y1 = image.box
+    assert x0 >= 0 and y0 >= 0 and x1 <= image.shape[1] and y1 <= image.shape[0]
+    assert y0 < y < y1  # a g has a descender
+    assert glyphscan.Font.default().render(" ", 24).box is None  # the space: no outline
+
+
+def test_render_many_equals_render():
+    font = glyphscan.Font(CANTARELL)
+    glyphs = list(range(0, font.num_glyphs, 7))
+    many = font.render_many(glyphs, 16)
+    assert len(many) == len(glyphs)
+    for g, image in zip(glyphs, many):
+        single = font.render(g, 16)
+        assert np.array_equal(image, single) and image.origin == single.origin
+
+
+def test_outline_equals_inspect_json():
+    for font_args, glyph in (([], "g"), (["--font", CANTARELL], "a")):
+        listed = json.loads(cli("inspect", glyph, "--size", "40", "--format", "json", *font_args).stdout)
+        font = glyphscan.Font(font_args[1]) if font_args else glyphscan.Font.default()
+        assert font.outline(glyph, 40) == listed
+
+
+def test_compare_equals_compare_json(tmp_path):
+    out = tmp_path / "r.json"
+    cli("compare", "--sizes", "8,16", "--glyphs", "Hello", "--truth", "--phases", "2", "--json", str(out))
+    report = glyphscan.compare(glyphscan.Font.default(), sizes=[8, 16], glyphs="Hello", truth=True, phases=2)
+    assert report == json.loads(out.read_text())
+    assert report["sizes"][0]["truth"]["ours_max_diff"] <= 1
+
+
+def test_lint_equals_lint_json(tmp_path):
+    out = tmp_path / "l.json"
+    cli("lint", "--font", CANTARELL, "--json", str(out))
+    font = glyphscan.Font(CANTARELL)
+    written = json.loads(out.read_text())
+    assert glyphscan.lint(font) == written["issues"]
+    assert glyphscan.lint(font, report=True) == written
+    assert {i["check"] for i in glyphscan.lint(font, checks=["kink"])} <= {"kink"}
+
+
+def test_render_text_equals_the_png_render_writes(tmp_path):
+    out = tmp_path / "t.png"
+    cli("render", "--size", "24", "--width", "300", "Hello, world! Sphinx of black quartz", "-o", str(out))
+    page = glyphscan.render_text("Hello, world! Sphinx of black quartz", size=24, width=300)
+    assert page.shape[2] == 4 and page.dtype == np.uint8
+    assert np.array_equal(page, np.asarray(Image.open(out).convert("RGBA")))
+    two = glyphscan.render_text("Hello", fonts=[glyphscan.Font(CANTARELL)], size=24)
+    assert two.shape[0] > 0 and (two[..., :3] < 128).any()
+
+
+def test_errors_are_exceptions_with_glyphscans_messages():
+    font = glyphscan.Font.default()
+    with pytest.raises(FileNotFoundError):
+        glyphscan.Font("/no/such/font.ttf")
+    with pytest.raises(glyphscan.Error, match="is not a font"):
+        glyphscan.Font(b"not a font at all")
+    with pytest.raises(ValueError, match="out of range"):
+        font.render(100000, 12)
+    with pytest.raises(glyphscan.Error, match="size"):
+        font.render("g", 0)
+    with pytest.raises(glyphscan.Error, match="engine"):
+        font.render("g", 12, engine="cairo")
+    with pytest.raises(glyphscan.Error, match="origin goes with canvas"):
+        font.render("g", 12, origin=(1, 1))
+    with pytest.raises(glyphscan.Error, match="canvas"):
+        font.render("g", 12, canvas=(1 << 20, 1 << 20))
+    with pytest.raises(glyphscan.Error):
+        glyphscan.Font(INTER, variations={"nope": 1})
+    with pytest.raises(glyphscan.Error, match="not a check"):
+        glyphscan.lint(font, "g", checks=["spelling"])
+
+
+def test_hostile_fonts_raise_or_render_and_never_crash():
+    corpus = sorted((SOURCE / "tests" / "fuzz" / "corpus" / "font").iterdir())
+    assert len(corpus) >= 10
+    for path in corpus:
+        data = path.read_bytes()
+        try:
+            font = glyphscan.Font(data)
+        except glyphscan.Error:
+            continue
+        for g in range(min(font.num_glyphs, 64)):
+            for call in (lambda: font.render(g, 16), lambda: font.outline(g, 16)):
+                try:
+                    call()
+                except glyphscan.Error:
+                    pass
+        try:
+            glyphscan.lint(font, list(range(min(font.num_glyphs, 64))))
+        except glyphscan.Error:
+            pass
+
+
+def test_curves_are_the_lectures():
+    arch = np.array([[0, 0], [30, 100], [70, 100], [100, 0]], dtype=float)
+    ends = glyphscan.curves.bezier(arch, [0, 1])
+    assert np.allclose(ends, arch[[0, 3]])
+    left, right = glyphscan.curves.split(arch, 0.3)
+    assert np.allclose(left[-1], right[0]) and np.allclose(left[-1], glyphscan.curves.bezier(arch, [0.3])[0])
+    pyramid = glyphscan.curves.de_casteljau(arch, 0.5)
+    assert [len(level) for level in pyramid] == [4, 3, 2, 1]
+    assert np.allclose(glyphscan.curves.hermite((0, 0), (1, 0), (0, 0), (0, 0), [0, 1]), [[0, 0], [1, 0]])
+    points = np.array([[0, 0], [20, 60], [50, 40], [80, 90], [100, 0]], dtype=float)
+    spline = glyphscan.curves.catmull_rom(points, 0.0, False, 9)
+    for p in points:  # passes through its points
+        assert np.min(np.hypot(*(spline - p).T)) < 1e-9
+    assert len(glyphscan.curves.chaikin(points, 2, False)) > len(points)
+    hits = glyphscan.curves.intersect(arch, np.array([[0, 40], [100, 40]], dtype=float))
+    assert hits.shape == (2, 4) and np.allclose(hits[:, 3], 40)
+
+
+def test_threads_over_glyphs_run_in_parallel():
+    font = glyphscan.Font(CANTARELL)
+    glyphs = list(range(font.num_glyphs))
+    chunks = [glyphs[i::2] for i in range(2)]
+    font.render_many(glyphs[:50], 64)  # warm: the clones exist
+
+    def run(workers):
+        start = time.perf_counter()
+        with concurrent.futures.ThreadPoolExecutor(workers) as pool:
+            list(pool.map(lambda c: font.render_many(c, 64), chunks))
+        return time.perf_counter() - start
+
+    one = min(run(1) for _ in range(3))
+    two = min(run(2) for _ in range(3))
+    print(f"two threads: {one / two:.2f}x one")
+    if (os.cpu_count() or 1) >= 2:
+        assert one / two > 1.0
+
+
+def test_the_readme_python_examples_run(tmp_path):
+    readme = (SOURCE / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", readme, re.S)
+    assert blocks, "the README has a Python section"
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        for block in blocks:
+            exec(compile(block, "README.md", "exec"), {})
+    finally:
+        os.chdir(cwd)
