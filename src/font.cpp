@@ -68,6 +68,7 @@ struct Font::Impl {
   FontNeeds needs = FontNeeds::Outlines;
   bool outlines = true;
   double pixel_size = 0;
+  bool size_current = false;  // FreeType's size is pixel_size for the current instance
   double bitmap_scale = 1;
   // The instance, kept here so that clone() sets it on its own face without reading the shared one
   // (FreeType allocates a face's blend data lazily, so even FT_Get_MM_Var on it races another thread).
@@ -229,6 +230,7 @@ std::vector<std::string> Font::named_instances() const {
 }
 
 void Font::set_variations(const std::string& variations) {
+  impl_->size_current = false;  // the next set_pixel_size sets the size again, for the new instance
   const MmVar v(impl_->library, impl_->face);
   if (!v.mm) throw Error("--variations: font '" + impl_->name + "' is not a variable font");
   std::string axes_list;
@@ -269,6 +271,7 @@ void Font::set_variations(const std::string& variations) {
 }
 
 void Font::set_named_instance(int instance) {
+  impl_->size_current = false;
   const std::vector<std::string> names = named_instances();
   if (names.empty()) throw Error("--named-instance: font '" + impl_->name + "' is not a variable font or has no named instances");
   if (instance < 1 || instance > static_cast<int>(names.size())) {
@@ -340,10 +343,12 @@ void Font::set_pixel_size(double px) {
     impl_->pixel_size = px;
     return;
   }
+  if (px == impl_->pixel_size && impl_->size_current) return;  // whole-font loops set one size per glyph
   const auto size64 = static_cast<FT_F26Dot6>(std::lround(px * 64));
   if (FT_Error e = FT_Set_Char_Size(face, 0, size64, 72, 72))
     throw Error("font '" + impl_->name + "' refuses pixel size " + std::to_string(px) + ": " + ft_error_text(e));
   impl_->pixel_size = px;
+  impl_->size_current = true;
   impl_->bitmap_scale = 1;
 }
 

@@ -21,16 +21,20 @@ struct PolygonEdges {
   std::uint32_t begin = 0, count = 0;  // its edges in the edge table
 };
 
-// Sign of the turn a -> b -> c (the cross product), as -1, 0 or +1.
-int orientation(Vec2 a, Vec2 b, Vec2 c) {
-  const double v = cross(b - a, c - a);
-  return (v > 0) - (v < 0);
-}
-
-// Whether segments ab and cd cross or come within `touch` of each other.
+// Whether segments ab and cd cross or come within `touch` of each other. Most pairs that reach this test
+// are neighbours along a curve, apart by far more than `touch`: when both ends of one segment lie on one
+// side of the other's line, farther than `touch` from it, no point of the first is within `touch` of the
+// second, and the four distances are not needed.
 bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double touch) {
-  const int o1 = orientation(c, d, a), o2 = orientation(c, d, b), o3 = orientation(a, b, c), o4 = orientation(a, b, d);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  const Vec2 cd = d - c, ab = b - a;
+  const double v1 = cross(cd, a - c), v2 = cross(cd, b - c), v3 = cross(ab, c - a), v4 = cross(ab, d - a);
+  if (((v1 > 0 && v2 < 0) || (v1 < 0 && v2 > 0)) && ((v3 > 0 && v4 < 0) || (v3 < 0 && v4 > 0))) return true;
+  // |v| / |cd| is the distance to line cd: compared squared, without a square root.
+  auto apart = [touch](double p, double q, Vec2 line) {
+    const double near = std::min(std::fabs(p), std::fabs(q));
+    return ((p > 0 && q > 0) || (p < 0 && q < 0)) && near * near > touch * touch * dot(line, line);
+  };
+  if (apart(v1, v2, cd) || apart(v3, v4, ab)) return false;
   return std::min({distance_to_segment(a, c, d), distance_to_segment(b, c, d), distance_to_segment(c, a, b),
                    distance_to_segment(d, a, b)}) <= touch;
 }

@@ -48,9 +48,10 @@ add_test(NAME readme_images
           ${CMAKE_CURRENT_BINARY_DIR}/readme-images)
 endif()
 
-# The Python module against the CLI (tests/python, with pytest), when it is built.
+# The Python module against the CLI (tests/python, with pytest), when it is built; alone, since one test
+# measures that two threads beat one.
 if(TARGET glyphscan_python)
 add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-set_tests_properties(python PROPERTIES ENVIRONMENT
+set_tests_properties(python PROPERTIES RUN_SERIAL TRUE ENVIRONMENT
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GLYPHSCAN_EXE=$<TARGET_FILE:glyphscan_cli>;GLYPHSCAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
