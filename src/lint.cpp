@@ -1,7 +1,11 @@
 #include "glyphscan/lint.hpp"
 
 #include <cmath>
+#include <map>
 #include <cstdio>
+#include <numbers>
+
+#include FT_TRUETYPE_TABLES_H
 
 #include "glyphscan/bezier.hpp"
 #include "glyphscan/error.hpp"
@@ -93,6 +97,40 @@ int point_at(const ContourInfo& c, Vec2 at) {
   return best;
 }
 
+// fontbakery's thresholds (fontbakery/checks/outline_settings.py).
+constexpr double kAlignmentMissUnits = 2;
+constexpr double kShortSegmentShare = 0.006;
+constexpr double kShortSegmentUnits = 3;
+constexpr double kColinearRad = 0.1;
+constexpr double kJaggyRad = 0.25;
+constexpr double kSemiVerticalDeg = 2;
+constexpr double kDegrees = 180 / std::numbers::pi;
+constexpr int kFalsePositiveCutoff = 100;
+const std::set<std::string> kFontbakeryChecks = {"alignment-miss", "short-segment", "colinear", "jaggy", "semi-vertical"};
+
+// A segment's length: a line's exactly, a curve's as the mean of its chord and its control polygon (within a
+// few percent for font curves, which is all a share of the outline's length needs).
+double segment_length(const Segment& s) {
+  const double chord = length(s.end() - s.start());
+  if (s.kind == SegmentKind::Line) return chord;
+  double polygon = 0;
+  for (int k = 0; k < s.degree(); ++k) polygon += length(s.p[k + 1] - s.p[k]);
+  return (chord + polygon) / 2;
+}
+
+// The directions leaving a join: back along the segment that ends there, ahead along the one that starts
+// there (the first control point that differs from the join).
+Vec2 leaving_end(const Segment& s) {
+  for (int k = s.degree() - 1; k >= 0; --k)
+    if (s.p[k] != s.end()) return s.p[k] - s.end();
+  return {};
+}
+Vec2 leaving_start(const Segment& s) {
+  for (int k = 1; k <= s.degree(); ++k)
+    if (s.p[k] != s.start()) return s.p[k] - s.start();
+  return {};
+}
+
 }  // namespace
 
 LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_clockwise, int units_per_em,
@@ -106,6 +144,10 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
   // Variable fonts overlap contours, and let contours cross themselves, by design (their instances are
   // interpolated from one outline): there, crossings are information.
   const char* crossing_severity = o.variable_font ? "info" : "error";
+  const char* fontbakery_severity = o.variable_font ? "info" : "warning";  // fontbakery skips them on variable fonts
+  double outline_length = 0;
+  for (const ContourInfo& c : contours)
+    for (const Segment& s : c.segments) outline_length += segment_length(s);
   std::vector<BoxedCurves> boxed;
   if (on("self-intersection") || on("overlap"))
     for (const ContourInfo& c : contours) boxed.push_back(boxed_curves(c));
@@ -163,12 +205,58 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       const Vec2 ha = a.end() - a.p[a.degree() - 1], hb = b.p[1] - b.start();
       const double off = std::min(length(ha) > 0 ? std::fabs(cross(ha / length(ha), hb)) : 1e300,
                                   length(hb) > 0 ? std::fabs(cross(hb / length(hb), ha)) : 1e300);
-      if (on("kink") && j.level == Continuity::C0 && j.angle_deg < o.kink_max_deg && off > kRoundingUnits) {
+      const bool lines = a.kind == SegmentKind::Line && b.kind == SegmentKind::Line;  // colinear's, not kink's
+      if (on("kink") && !lines && j.level == Continuity::C0 && j.angle_deg < o.kink_max_deg && off > kRoundingUnits) {
         char m[96];
         std::snprintf(m, sizeof m, "the tangents differ by %.2f degrees: nearly smooth", j.angle_deg);
         report("kink", "warning", cn, point_at(c, a.end()), a.end(), m);
       }
     }
+
+    // fontbakery's checks on this contour's segments and joins.
+    for (std::size_t i = 0; i < n; ++i) {
+      const Segment& a = c.segments[i];
+      if (a.start() == a.end()) continue;
+      const Vec2 at = a.start();
+      // A short line after a curve ends it on purpose (fontbakery's rule): only curves and lines after lines.
+      const bool after_line = c.segments[(i + n - 1) % n].kind == SegmentKind::Line;
+      const double len = segment_length(a);
+      if (on("short-segment") && (len < kShortSegmentUnits || len < kShortSegmentShare * outline_length) &&
+          (after_line || a.kind != SegmentKind::Line))
+        report("short-segment", fontbakery_severity, cn, point_at(c, at), at,
+               "segment of " + exact_number(std::round(len * 10) / 10) + " units, under 3 or 0.6% of the outline's " +
+                   exact_number(std::round(outline_length)));
+      if (on("semi-vertical") && a.kind == SegmentKind::Line) {
+        const Vec2 d = a.end() - a.start();
+        const double off_axis = std::atan2(std::min(std::fabs(d.x), std::fabs(d.y)), std::max(std::fabs(d.x), std::fabs(d.y))) * kDegrees;
+        if (off_axis > 0 && off_axis < kSemiVerticalDeg)
+          report("semi-vertical", fontbakery_severity, cn, point_at(c, at), at,
+                 std::string("line ") + (std::fabs(d.x) < std::fabs(d.y) ? "almost vertical" : "almost horizontal") + ", " +
+                     exact_number(std::round(off_axis * 100) / 100) + " degrees off");
+      }
+      if (n < 2) continue;
+      const Segment& b = c.segments[(i + 1) % n];
+      if (b.start() == b.end()) continue;
+      const Vec2 back = leaving_end(a), ahead = leaving_start(b);  // both pointing away from the join
+      if (length(back) == 0 || length(ahead) == 0) continue;
+      const double angle = std::acos(std::clamp(dot(back, ahead) / (length(back) * length(ahead)), -1.0, 1.0));  // at the join
+      if (on("colinear") && a.kind == SegmentKind::Line && b.kind == SegmentKind::Line && std::numbers::pi - angle < kColinearRad)
+        report("colinear", fontbakery_severity, cn, point_at(c, a.end()), a.end(),
+               "lines meet at " + exact_number(std::round((std::numbers::pi - angle) * kDegrees * 100) / 100) + " degrees: a needless point");
+      if (on("jaggy") && angle < kJaggyRad)
+        report("jaggy", fontbakery_severity, cn, point_at(c, a.end()), a.end(),
+               "segments meet at " + exact_number(std::round(angle * kDegrees * 100) / 100) + " degrees: the outline turns back");
+    }
+    if (on("alignment-miss"))
+      for (const RawPoint& p : c.points) {
+        if (p.tag != "on") continue;
+        for (double zone : o.alignment_zones)
+          if (const double miss = std::fabs(p.y - zone); miss > 0 && miss <= kAlignmentMissUnits) {
+            report("alignment-miss", fontbakery_severity, cn, p.index, {double(p.x), double(p.y)},
+                   "y " + std::to_string(p.y) + " is " + exact_number(miss) + " from " + exact_number(zone) + " (a vertical metric)");
+            break;
+          }
+      }
 
     if (on("missing-extremum"))
       for (const Segment& s : c.segments) {
@@ -277,6 +365,15 @@ LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options) {
   const bool outer_clockwise = !(raw.flags & FT_OUTLINE_REVERSE_FILL);
   LintOptions o = options;
   o.variable_font |= FT_HAS_MULTIPLE_MASTERS(font.face());
+  // The font's vertical metrics, for alignment-miss: x-height and cap height (OS/2 version 2 on),
+  // ascender and descender.
+  if (const auto* os2 = static_cast<const TT_OS2*>(FT_Get_Sfnt_Table(font.face(), FT_SFNT_OS2)); os2 && os2->version != 0xFFFF) {
+    if (os2->version >= 2)
+      for (double h : {double(os2->sxHeight), double(os2->sCapHeight)})
+        if (h > 0) o.alignment_zones.push_back(h);
+    o.alignment_zones.push_back(os2->sTypoAscender);
+    o.alignment_zones.push_back(os2->sTypoDescender);
+  }
   return lint_contours(contours_of(raw), outer_clockwise, font.metrics().units_per_em, o, glyph);
 }
 
@@ -293,6 +390,14 @@ std::vector<LintResult> lint_font(const Font& font, const std::vector<unsigned>&
         }
       },
       progress);
+  // fontbakery passes a font where one of its outline checks fires more than kFalsePositiveCutoff times:
+  // so many are the font's style, not its mistakes. They stay listed, as information.
+  std::map<std::string, int> fired;
+  for (const LintResult& r : results)
+    for (const LintIssue& i : r.issues) ++fired[i.check];
+  for (LintResult& r : results)
+    for (LintIssue& i : r.issues)
+      if (kFontbakeryChecks.count(i.check) && fired[i.check] > kFalsePositiveCutoff) i.severity = "info";
   return results;
 }
 

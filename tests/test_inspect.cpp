@@ -20,7 +20,14 @@ using test::kConic;
 using test::kOn;
 using Hand = test::HandOutline;
 
-std::vector<std::string> checks_fired(Hand& h, LintOptions o = {}) {
+// The checks lint had before fontbakery's joined; the tests of each check's own outline use them alone.
+LintOptions classic() {
+  LintOptions o;
+  o.checks = {"direction", "kink", "self-intersection", "overlap", "missing-extremum", "zero-length", "duplicate-point", "tiny-contour", "short-contour"};
+  return o;
+}
+
+std::vector<std::string> checks_fired(Hand& h, LintOptions o = classic()) {
   const LintResult r = lint_contours(contours_of(h.ft), true, 1000, o, 0);
   std::vector<std::string> names;
   for (const LintIssue& i : r.issues) names.push_back(i.check);
@@ -130,7 +137,7 @@ TEST_CASE("clean outlines trigger no check") {
 TEST_CASE("each bad outline triggers exactly its check") {
   Hand ccw({{{0, 0, kOn}, {100, 0, kOn}, {100, 100, kOn}, {0, 100, kOn}}});
   CHECK(checks_fired(ccw) == Names{"direction"});
-  Hand kink({{{0, 0, kOn}, {0, 100, kOn}, {100, 100, kOn}, {200, 109, kOn}, {200, 0, kOn}}});
+  Hand kink({{{0, 0, kOn}, {0, 100, kOn}, {100, 100, kOn}, {150, 104, kConic}, {200, 109, kOn}, {200, 0, kOn}}});  // a line into a curve
   CHECK(checks_fired(kink) == Names{"kink"});
   Hand bowtie({{{0, 0, kOn}, {100, 100, kOn}, {100, 0, kOn}, {0, 100, kOn}}});
   CHECK(checks_fired(bowtie) == Names{"self-intersection"});
@@ -154,7 +161,7 @@ TEST_CASE("each bad outline triggers exactly its check") {
 }
 
 TEST_CASE("lint's severities: single points are information, crossings are information in variable fonts, small kinks are smooth") {
-  auto severity_of = [](Hand& h, const LintOptions& o = {}) {
+  auto severity_of = [](Hand& h, const LintOptions& o = classic()) {
     const LintResult r = lint_contours(contours_of(h.ft), true, 1000, o, 0);
     REQUIRE(r.issues.size() == 1);
     return r.issues[0].severity;
@@ -164,7 +171,7 @@ TEST_CASE("lint's severities: single points are information, crossings are infor
   CHECK(!lint_contours(contours_of(point.ft), true, 1000, {}, 0).has_error());
   Hand two({{{0, 0, kOn}, {10, 10, kOn}}});
   CHECK(severity_of(two) == "warning");
-  LintOptions variable;
+  LintOptions variable = classic();
   variable.variable_font = true;
   Hand bowtie({{{0, 0, kOn}, {100, 100, kOn}, {100, 0, kOn}, {0, 100, kOn}}});
   CHECK(severity_of(bowtie) == "error");
@@ -175,13 +182,39 @@ TEST_CASE("lint's severities: single points are information, crossings are infor
   CHECK(checks_fired(crossing) == Names{"overlap"});
   CHECK(severity_of(crossing) == "warning");
   CHECK(severity_of(crossing, variable) == "info");
-  // A join turning by 0.97 degrees (17 units in 1000) is smooth by default (kink_min_deg 2), a kink with a
-  // smaller threshold.
-  Hand slight({{{0, 0, kOn}, {0, 1000, kOn}, {1000, 1000, kOn}, {2000, 1017, kOn}, {2000, 0, kOn}}});
+  // A line into a curve turning by 0.92 degrees (8 units in 500) is smooth by default (kink_min_deg 2), a
+  // kink with a smaller threshold.
+  Hand slight({{{0, 0, kOn}, {0, 1000, kOn}, {1000, 1000, kOn}, {1500, 1008, kConic}, {2000, 1017, kOn}, {2000, 0, kOn}}});
   CHECK(checks_fired(slight).empty());
-  LintOptions fine;
+  LintOptions fine = classic();
   fine.kink_min_deg = 0.5;
   CHECK(checks_fired(slight, fine) == Names{"kink"});
+}
+
+TEST_CASE("fontbakery's outline checks: each fires on its own outline with fontbakery's thresholds, none on a clean square") {
+  auto fires = [](Hand& h, const char* check) {
+    LintOptions o;
+    o.checks = {check};
+    return !lint_contours(contours_of(h.ft), true, 1000, o, 0).issues.empty();
+  };
+  Hand square({{{0, 0, kOn}, {0, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});
+  for (const char* check : {"alignment-miss", "short-segment", "colinear", "jaggy", "semi-vertical"}) CHECK_MESSAGE(!fires(square, check), check);
+  Hand lifted({{{0, 2, kOn}, {0, 100, kOn}, {100, 100, kOn}, {100, 2, kOn}}});  // 2 units off the baseline
+  CHECK(fires(lifted, "alignment-miss"));
+  Hand lifted3({{{0, 3, kOn}, {0, 100, kOn}, {100, 100, kOn}, {100, 3, kOn}}});  // 3 units: meant
+  CHECK(!fires(lifted3, "alignment-miss"));
+  Hand stub({{{0, 0, kOn}, {0, 100, kOn}, {100, 100, kOn}, {102, 98, kOn}, {102, 0, kOn}}});  // a 2.8-unit line after a line
+  CHECK(fires(stub, "short-segment"));
+  Hand bend({{{0, 0, kOn}, {0, 50, kOn}, {2, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});  // 2.3 degrees at (0, 50)
+  CHECK(fires(bend, "colinear"));
+  Hand spike({{{0, 0, kOn}, {100, 0, kOn}, {0, 10, kOn}}});  // 5.7 degrees at (100, 0)
+  CHECK(fires(spike, "jaggy"));
+  Hand lean({{{0, 0, kOn}, {1, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});  // 0.57 degrees off vertical
+  CHECK(fires(lean, "semi-vertical"));
+  LintOptions variable;
+  variable.checks = {"semi-vertical"};
+  variable.variable_font = true;
+  CHECK(lint_contours(contours_of(lean.ft), true, 1000, variable, 0).issues.at(0).severity == "info");
 }
 
 TEST_CASE("lint over both bundled fonts") {
@@ -194,6 +227,16 @@ TEST_CASE("lint over both bundled fonts") {
     int issues = 0;
     for (const LintResult& r : results) issues += static_cast<int>(r.issues.size());
     MESSAGE(file << ": " << issues << " issues");
+    if (file == test::kDejaVu) {  // over 100 short segments (its many small quadratics): information, as fontbakery passes them
+      int short_segments = 0;
+      for (const LintResult& r : results)
+        for (const LintIssue& i : r.issues)
+          if (i.check == "short-segment") {
+            ++short_segments;
+            CHECK(i.severity == "info");
+          }
+      CHECK(short_segments > 100);
+    }
     CHECK(issues > 0);  // both fonts have a few nearly smooth joins
   }
 }

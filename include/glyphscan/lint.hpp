@@ -16,6 +16,19 @@
 //   duplicate-point (warning)    two consecutive points at the same coordinates
 //   tiny-contour (warning)       a contour enclosing almost nothing
 //   short-contour (warning)      a contour of 2 points; of 1 point, information (TrueType anchors)
+// and fontbakery's outline checks, with its thresholds (fontbakery skips the last three on variable fonts;
+// there they are information):
+//   alignment-miss (warning)     an on-curve point within 2 units of a vertical metric (baseline, x-height, cap
+//                                height, ascender, descender) but not on it (outline_alignment_miss)
+//   short-segment (warning)      a curve, or a line after a line, shorter than 3 units or 0.6% of the glyph's
+//                                outline length (outline_short_segments)
+//   colinear (warning)           two lines meeting at less than 0.1 rad (5.7 degrees): a needless point
+//                                (outline_colinear_vectors)
+//   jaggy (warning)              two segments meeting at an angle under 0.25 rad (14 degrees): the outline turns
+//                                back on itself (outline_jaggy_segments)
+//   semi-vertical (warning)      a line within 2 degrees of vertical or horizontal but not on it (outline_semi_vertical)
+// As fontbakery passes a font where one of these fires more than 100 times (the font's style, not its
+// mistakes), lint_font lists them as information then.
 // Severities: error (the exit status is 1), warning, info.
 #include <functional>
 #include <map>
@@ -28,15 +41,17 @@
 
 namespace glyphscan {
 
-inline const std::set<std::string> kLintChecks = {"direction",   "kink",         "self-intersection", "overlap",
+inline const std::set<std::string> kLintChecks = {"direction",      "kink",           "self-intersection", "overlap",
                                                   "missing-extremum", "zero-length", "duplicate-point", "tiny-contour",
-                                                  "short-contour"};
+                                                  "short-contour",  "alignment-miss", "short-segment",  "colinear",
+                                                  "jaggy",          "semi-vertical"};
 
 struct LintOptions {
   std::set<std::string> checks = kLintChecks;
   double kink_min_deg = 2;     // joins within this angle count as smooth (G1): integer coordinates wobble,
                                // and a designer sees a kink from about 2 degrees
   bool variable_font = false;  // crossings are information (lint_glyph sets it for variable fonts)
+  std::vector<double> alignment_zones = {0};  // heights of alignment-miss, font units (lint_glyph adds the font's)
   double kink_max_deg = 10;    // beyond this a corner is meant
   double extremum_slack = 0.5;  // font units an extreme must pass the segment's ends by to count
   double tiny_area_per_em2 = 1e-6;  // of the em square's area

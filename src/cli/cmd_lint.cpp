@@ -29,7 +29,9 @@ constexpr OptionSpec kOptions[] = {
 constexpr CommandSpec kSpec = {
     "lint",
     "Checks outlines and reports each issue with its check, severity and place. Checks: direction, kink,\n"
-    "self-intersection, overlap, missing-extremum, zero-length, duplicate-point, tiny-contour, short-contour.\n"
+    "self-intersection, overlap, missing-extremum, zero-length, duplicate-point, tiny-contour, short-contour,\n"
+    "and fontbakery's outline checks with its thresholds: alignment-miss, short-segment, colinear, jaggy,\n"
+    "semi-vertical (information in a variable font, or past 100 in a font, as fontbakery passes those).\n"
     "Severities: error (self-intersection), warning, info (single-point contours, which TrueType anchors are;\n"
     "in a variable font, overlaps and self-intersections, which it has by design). Exit status 1 when an\n"
     "error is found.",
