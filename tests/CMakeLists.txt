@@ -49,7 +49,7 @@ add_test(NAME readme_images
 endif()
 
 # The Python module against the CLI (tests/python, with pytest), when it is built; alone, since one test
-# measures that two threads beat one.
+# measures how much two threads beat one (printed, not asserted).
 if(TARGET glyphscan_python)
 add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(python PROPERTIES RUN_SERIAL TRUE ENVIRONMENT

@@ -179,11 +179,30 @@ def test_curves_are_the_lectures():
     assert hits.shape == (2, 4) and np.allclose(hits[:, 3], 40)
 
 
-def test_threads_over_glyphs_run_in_parallel():
+def test_the_gil_is_released_while_glyphscan_works():
+    # While one thread is inside render_many, another runs Python: it could not if the GIL were held. (The
+    # speed-up of two threads over one, 1.75x on 2 cores, is in the README; docs/python-speed.py and the
+    # print below measure it. A timed assertion would fail on a busy machine.)
     font = glyphscan.Font(CANTARELL)
-    glyphs = list(range(font.num_glyphs))
+    glyphs = list(range(font.num_glyphs)) * 3
+    window = {}
+    ticks = []
+
+    def work():
+        window["start"] = time.perf_counter()
+        font.render_many(glyphs, 96)
+        window["end"] = time.perf_counter()
+
+    worker = concurrent.futures.ThreadPoolExecutor(1)
+    future = worker.submit(work)
+    while not future.done():
+        ticks.append(time.perf_counter())
+    future.result()
+    worker.shutdown()
+    inside = [t for t in ticks if window["start"] < t < window["end"]]
+    assert len(inside) > 100, f"{len(inside)} Python steps ran while glyphscan worked"
+
     chunks = [glyphs[i::2] for i in range(2)]
-    font.render_many(glyphs[:50], 64)  # warm: the clones exist
 
     def run(workers):
         start = time.perf_counter()
@@ -191,11 +210,7 @@ def test_threads_over_glyphs_run_in_parallel():
             list(pool.map(lambda c: font.render_many(c, 64), chunks))
         return time.perf_counter() - start
 
-    one = min(run(1) for _ in range(3))
-    two = min(run(2) for _ in range(3))
-    print(f"two threads: {one / two:.2f}x one")
-    if (os.cpu_count() or 1) >= 2:
-        assert one / two > 1.0
+    print(f"two threads: {min(run(1) for _ in range(3)) / min(run(2) for _ in range(3)):.2f}x one")
 
 
 def test_the_readme_python_examples_run(tmp_path):
