@@ -718,8 +718,7 @@ double Rasterizer::exact_cell_area(std::span<const RowPiece> touching, std::span
       cell_steps_.push_back({top, p.dir});
       cell_steps_.push_back({bottom, -p.dir});
     } else {
-      const double xa = std::clamp(xt, left, right);
-      cell_parts_.push_back(Part{top, bottom, xa, (std::clamp(xb, left, right) - xa) / (bottom - top), p.dir});
+      cell_parts_.push_back(Part{top, bottom, std::clamp(xt, left, right), std::clamp(xb, left, right), p.dir});
     }
   };
   for (const RowPiece& p : touching) {

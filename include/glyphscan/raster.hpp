@@ -132,10 +132,12 @@ class Rasterizer {
     double mean_x;
     int dir;
   };
-  struct Part {  // a straight part inside a cell, from ya to yb (ya < yb), x = xa + (y - ya) slope
-    double ya, yb, xa, slope;
+  struct Part {  // a straight part inside a cell, from (xa, ya) to (xb, yb), ya < yb
+    double ya, yb, xa, xb;
     int dir;
-    double x_at(double y) const { return xa + (y - ya) * slope; }
+    // By the share of the height, clamped, never by a slope: a part a denormal high has an infinite slope,
+    // and 0 * inf at its top is NaN (fuzz_outline found it).
+    double x_at(double y) const { return xa + std::clamp((y - ya) / (yb - ya), 0.0, 1.0) * (xb - xa); }
   };
   std::vector<Part> cell_parts_;
   std::vector<Step> cell_steps_;
