@@ -5,10 +5,6 @@
 
 namespace glyphscan {
 
-bool GlyphImage::cut() const {
-  return !ink_box.empty() && (ink_box.x0 < 0 || ink_box.y0 < 0 || ink_box.x1 > image.width() || ink_box.y1 > image.height());
-}
-
 GlyphImage render_glyph(Font& font, unsigned glyph, double size_px, const GlyphOptions& options) {
   font.set_pixel_size(size_px);
   FT_Outline& ft = font.load_outline(glyph, options.hinting);

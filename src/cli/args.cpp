@@ -340,4 +340,13 @@ OutputFormat output_format(const std::string& path, std::initializer_list<Output
 
 std::FILE* status_stream(const std::string& output) { return output == "-" ? stderr : stdout; }
 
+void warn_outside_canvas(const char* command, const char* what, const Rect& box, int width, int height) {
+  if (box.empty()) return;
+  const bool outside = box.x1 <= 0 || box.y1 <= 0 || box.x0 >= width || box.y0 >= height;
+  if (outside || box.x0 < 0 || box.y0 < 0 || box.x1 > width || box.y1 > height)
+    std::fprintf(stderr, "glyphscan %s: warning: %s (%s, %s)-(%s, %s) lies %s the %dx%d canvas\n", command, what,
+                 exact_number(box.x0).c_str(), exact_number(box.y0).c_str(), exact_number(box.x1).c_str(), exact_number(box.y1).c_str(),
+                 outside ? "wholly outside" : "partly outside", width, height);
+}
+
 }  // namespace glyphscan::cli

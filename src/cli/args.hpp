@@ -102,6 +102,9 @@ unsigned glyph_option(const Args& args, const Font& font);
 // Throws Error naming the path and the formats the command writes when the extension names none of them.
 enum class OutputFormat { Png, Svg, Json, Text };
 OutputFormat output_format(const std::string& path, std::initializer_list<OutputFormat> writes);
+// No silent blank or cut picture: one warning on stderr when `box` (pixels, y down; `what` names it: "the
+// glyph's box") lies partly or wholly outside a width x height canvas; nothing for an empty box.
+void warn_outside_canvas(const char* command, const char* what, const Rect& box, int width, int height);
 // Where a command's one-line report goes: standard error when the output itself goes to standard output.
 std::FILE* status_stream(const std::string& output);
 

@@ -115,14 +115,7 @@ int run_glyph(std::span<const std::string> argv) {
     throw Error("--origin goes with --canvas WxH");
   }
   GlyphImage rendered = render_glyph(font, glyph, size, options);
-  // No silent blank or cut picture: the outline's box on the canvas against the canvas.
-  if (const Rect& box = rendered.ink_box; options.canvas && rendered.cut()) {
-    const int w = rendered.image.width(), h = rendered.image.height();
-    const bool outside = box.x1 <= 0 || box.y1 <= 0 || box.x0 >= w || box.y0 >= h;
-    std::fprintf(stderr, "glyphscan glyph: warning: the glyph's box (%s, %s)-(%s, %s) lies %s the %dx%d canvas\n",
-                 exact_number(box.x0).c_str(), exact_number(box.y0).c_str(), exact_number(box.x1).c_str(), exact_number(box.y1).c_str(),
-                 outside ? "wholly outside" : "partly outside", w, h);
-  }
+  if (options.canvas) warn_outside_canvas("glyph", "the glyph's box", rendered.ink_box, rendered.image.width(), rendered.image.height());
   GrayImage image = std::move(rendered.image);
   if (scale > 1) image = scale_nearest(image, scale);
   if (args.flag("--invert")) image = inverted(image);

@@ -75,8 +75,8 @@ std::string read_stdin() {
   return s;
 }
 
-// No silent blank or cut picture with --canvas: the box of the ink (every glyph's outline as the text draws
-// it, at its pen) against the canvas, one warning when it lies partly or wholly outside.
+// The box of the ink with --canvas (every glyph's outline as the text draws it, at its pen), against the
+// canvas.
 void warn_ink_outside(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& o) {
   std::map<std::tuple<int, unsigned, bool>, Rect> boxes;  // each distinct glyph's box, relative to its pen
   Rect ink;
@@ -93,13 +93,7 @@ void warn_ink_outside(std::vector<Font>& fonts, const TextLayout& layout, const 
       ink.include(Vec2{p.x + b.x1, p.y + b.y1});
     }
   }
-  if (ink.empty()) return;
-  const double w = layout.width, h = layout.height;
-  const bool outside = ink.x1 <= 0 || ink.y1 <= 0 || ink.x0 >= w || ink.y0 >= h;
-  if (outside || ink.x0 < 0 || ink.y0 < 0 || ink.x1 > w || ink.y1 > h)
-    std::fprintf(stderr, "glyphscan render: warning: the ink's box (%s, %s)-(%s, %s) lies %s the %dx%d canvas\n",
-                 exact_number(ink.x0).c_str(), exact_number(ink.y0).c_str(), exact_number(ink.x1).c_str(), exact_number(ink.y1).c_str(),
-                 outside ? "wholly outside" : "partly outside", layout.width, layout.height);
+  warn_outside_canvas("render", "the ink's box", ink, layout.width, layout.height);
 }
 
 }  // namespace

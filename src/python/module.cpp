@@ -141,15 +141,10 @@ class PyFont {
   std::vector<std::unique_ptr<Font>> pool_;
 };
 
-struct RenderArgs {
-  GlyphOptions options;
-};
-
-RenderArgs render_args(const std::string& engine, const std::string& flatten, double tolerance, const std::optional<std::string>& fill,
+GlyphOptions render_options(const std::string& engine, const std::string& flatten, double tolerance, const std::optional<std::string>& fill,
                        const std::string& hinting, const std::string& freetype_overlap, std::optional<std::pair<int, int>> canvas,
                        std::optional<std::pair<double, double>> origin) {
-  RenderArgs r;
-  GlyphOptions& o = r.options;
+  GlyphOptions o;
   if (engine == "ours") o.engine = GlyphEngine::Ours;
   else if (engine == "freetype") o.engine = GlyphEngine::FreeType;
   else if (engine == "truth") o.engine = GlyphEngine::Truth;
@@ -163,7 +158,7 @@ RenderArgs render_args(const std::string& engine, const std::string& flatten, do
     o.canvas = canvas;
     if (origin) o.origin = {origin->first, origin->second};
   }
-  return r;
+  return o;
 }
 
 py::tuple glyph_tuple(GlyphImage&& g) {
@@ -261,26 +256,26 @@ PYBIND11_MODULE(_glyphscan, m) {
            [](PyFont& f, unsigned glyph, double size, const std::string& engine, const std::string& flatten, double tolerance,
               std::optional<std::string> fill, const std::string& hinting, const std::string& freetype_overlap,
               std::optional<std::pair<int, int>> canvas, std::optional<std::pair<double, double>> origin) {
-             const RenderArgs a = render_args(engine, flatten, tolerance, fill, hinting, freetype_overlap, canvas, origin);
+             const GlyphOptions options = render_options(engine, flatten, tolerance, fill, hinting, freetype_overlap, canvas, origin);
              check_size(size);
              GlyphImage g;
              {
                py::gil_scoped_release release;
                PyFont::Lease font(f);
-               g = render_glyph(*font, glyph, size, a.options);
+               g = render_glyph(*font, glyph, size, options);
              }
              return glyph_tuple(std::move(g));
            })
       .def("_render_many",
            [](PyFont& f, const std::vector<unsigned>& glyphs, double size, const std::string& engine, const std::string& flatten,
               double tolerance, std::optional<std::string> fill, const std::string& hinting, const std::string& freetype_overlap) {
-             const RenderArgs a = render_args(engine, flatten, tolerance, fill, hinting, freetype_overlap, std::nullopt, std::nullopt);
+             const GlyphOptions options = render_options(engine, flatten, tolerance, fill, hinting, freetype_overlap, std::nullopt, std::nullopt);
              check_size(size);
              std::vector<GlyphImage> images(glyphs.size());
              {
                py::gil_scoped_release release;
                PyFont::Lease font(f);
-               for (std::size_t i = 0; i < glyphs.size(); ++i) images[i] = render_glyph(*font, glyphs[i], size, a.options);
+               for (std::size_t i = 0; i < glyphs.size(); ++i) images[i] = render_glyph(*font, glyphs[i], size, options);
              }
              py::list out;
              for (GlyphImage& g : images) out.append(glyph_tuple(std::move(g)));
