@@ -62,6 +62,7 @@ add_library(glyphscan
   src/file_io.cpp
   src/utf8.cpp
   src/compare.cpp
+  src/report_html.cpp
   src/json.cpp
   src/spline.cpp
   src/intersect.cpp
@@ -97,6 +98,11 @@ set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
 set_source_files_properties(src/default_font.cpp PROPERTIES
   COMPILE_DEFINITIONS "GLYPHSCAN_DEFAULT_FONT_PATH=\"${GLYPHSCAN_DEFAULT_FONT}\""
   OBJECT_DEPENDS ${GLYPHSCAN_DEFAULT_FONT})
+# The report pages' sources, embedded the same way.
+set(GLYPHSCAN_REPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/report)
+set_source_files_properties(src/report_html.cpp PROPERTIES
+  COMPILE_DEFINITIONS "GLYPHSCAN_REPORT_DIR=\"${GLYPHSCAN_REPORT_DIR}\""
+  OBJECT_DEPENDS "${GLYPHSCAN_REPORT_DIR}/report.css;${GLYPHSCAN_REPORT_DIR}/report.js;${GLYPHSCAN_REPORT_DIR}/compare.html;${GLYPHSCAN_REPORT_DIR}/lint.html")
 
 # ---- the command-line tool ---------------------------------------------------
 add_executable(glyphscan_cli

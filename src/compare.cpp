@@ -111,11 +111,10 @@ void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const
 
 namespace {
 
-void compare_one(Font& font, unsigned glyph, const CompareOptions& options, GlyphComparison& result) {
+void compare_one(Font& font, std::size_t item, const CompareOptions& options, GlyphComparison& result) {
   thread_local GlyphRender r;
-  result.glyph = glyph;
   int worst = -1;
-  FT_Outline& ft = font.load_outline(glyph, options.hinting);
+  FT_Outline& ft = font.load_outline(result.glyph, options.hinting);
   for (int phase = 0; phase < options.phases; ++phase) {
     const Placement place = compare_placement(ft, phase, options.phases);
     render_glyph_both(font, ft, place, options, r);
@@ -130,6 +129,11 @@ void compare_one(Font& font, unsigned glyph, const CompareOptions& options, Glyp
       result.ours_truth.merge(diff_stats(r.ours, r.truth));
       result.freetype_truth.merge(diff_stats(r.freetype, r.truth));
     }
+  }
+  if (options.on_glyph) {
+    const Placement place = compare_placement(ft, result.worst_phase, options.phases);
+    if (result.worst_phase != options.phases - 1) render_glyph_both(font, ft, place, options, r);
+    options.on_glyph(item, ft, place, r);
   }
 }
 
@@ -172,7 +176,7 @@ CompareReport compare_font(const Font& font, const CompareOptions& options,
         GlyphComparison& result = report.glyphs[i];
         try {
           if (local.pixel_size() != result.px) local.set_pixel_size(result.px);
-          compare_one(local, result.glyph, options, result);
+          compare_one(local, i, options, result);
         } catch (const Error& e) {
           result.error = e.what();
         }

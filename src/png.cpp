@@ -206,21 +206,33 @@ void write_png(const std::string& path, const RgbaImage& image, int jobs) {
                  static_cast<std::size_t>(image.width()) * 4, jobs);
 }
 
-std::vector<std::uint8_t> encode_png(const RgbaImage& image) {
-  const Rows rows{reinterpret_cast<const std::uint8_t*>(image.pixels().data()), static_cast<std::size_t>(image.width()) * 4,
-                  static_cast<std::size_t>(image.width()) * 4, image.height(), 4, true};
-  const std::vector<Band> compressed = compress_rows(rows, 1);
+namespace {
+
+std::vector<std::uint8_t> encode_png_memory(int width, int height, int color_type, const std::uint8_t* pixels) {
+  const int channels = color_type == PNG_COLOR_TYPE_RGBA ? 4 : 1;
+  const std::size_t stride = static_cast<std::size_t>(width) * channels;
+  const std::vector<Band> compressed = compress_rows(Rows{pixels, stride, stride, height, channels, true}, 1);
   char* buffer = nullptr;
   std::size_t size = 0;
   std::FILE* f = ::open_memstream(&buffer, &size);
   if (!f) throw Error(std::string("cannot encode a PNG in memory: ") + std::strerror(errno));
   char why[kMessageSize] = "write error";
-  const bool ok = write_png_stream(f, image.width(), image.height(), PNG_COLOR_TYPE_RGBA, compressed, why, nullptr);
+  const bool ok = write_png_stream(f, width, height, color_type, compressed, why, nullptr);
   std::fclose(f);
   std::vector<std::uint8_t> out(buffer, buffer + size);
   std::free(buffer);
   if (!ok) throw Error(std::string("cannot encode a PNG in memory: ") + why);
   return out;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_png(const RgbaImage& image) {
+  return encode_png_memory(image.width(), image.height(), PNG_COLOR_TYPE_RGBA, reinterpret_cast<const std::uint8_t*>(image.pixels().data()));
+}
+
+std::vector<std::uint8_t> encode_png(const GrayImage& image) {
+  return encode_png_memory(image.width(), image.height(), PNG_COLOR_TYPE_GRAY, image.pixels().data());
 }
 
 void write_png(const std::string& path, const GrayImage& indices, const std::array<Rgba, 256>& palette, int jobs) {

@@ -43,6 +43,8 @@ inline constexpr double kTruthTolerancePx = 0.0002;
 // It marks the outline Overlap::Present, so that the truth never rests on the classification.
 void render_truth(Renderer& renderer, Outline& outline, GrayImage& canvas);
 
+struct GlyphRender;
+
 struct CompareOptions {
   std::vector<double> sizes = {8, 12, 16, 24, 32, 48, 64, 128};
   int phases = 1;  // sub-pixel phases k/phases of the origin, in x and y together
@@ -53,6 +55,9 @@ struct CompareOptions {
   FreeTypeOverlap freetype_overlap = FreeTypeOverlap::Auto;
   bool truth = false;
   int jobs = 1;
+  // When set, called from the worker threads once per (size, glyph) item of CompareReport::glyphs with the
+  // render of its worst phase, that phase's placement and the outline it came from (for report pages).
+  std::function<void(std::size_t item, const FT_Outline&, const Placement&, const GlyphRender&)> on_glyph;
 };
 
 struct GlyphComparison {

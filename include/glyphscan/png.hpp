@@ -13,8 +13,9 @@ namespace glyphscan {
 
 // `jobs` threads compress the image data (in bands of 512 KiB; the file is the same for any number of jobs).
 void write_png(const std::string& path, const GrayImage& image, int jobs = 1);
-// The PNG file's bytes in memory (for an image embedded in an SVG).
+// The PNG file's bytes in memory (for an image embedded in an SVG or a report page).
 std::vector<std::uint8_t> encode_png(const RgbaImage& image);
+std::vector<std::uint8_t> encode_png(const GrayImage& image);
 void write_png(const std::string& path, const RgbaImage& image, int jobs = 1);
 // An 8-bit palette PNG: each pixel of `indices` names one of the 256 colours (with alpha, via tRNS).
 void write_png(const std::string& path, const GrayImage& indices, const std::array<Rgba, 256>& palette, int jobs = 1);

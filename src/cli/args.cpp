@@ -1,6 +1,7 @@
 #include "args.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cstring>
 #include <cerrno>
 #include <cstdio>
@@ -313,6 +314,28 @@ FreeTypeOverlap freetype_overlap_option(const Args& args) {
   for (FreeTypeOverlap m : {FreeTypeOverlap::Auto, FreeTypeOverlap::Off, FreeTypeOverlap::Force})
     if (mode == name_of(m)) return m;
   throw Error("--freetype-overlap: '" + mode + "' is not one of auto, off, force");
+}
+
+std::string command_line(const char* command, std::span<const std::string> argv) {
+  std::string out = std::string("glyphscan ") + command;
+  for (const std::string& a : argv) {
+    const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_=+,.:/@%") == std::string::npos;
+    out += ' ';
+    if (plain) {
+      out += a;
+      continue;
+    }
+    out += '\'';
+    for (char c : a) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    out += '\'';
+  }
+  return out;
+}
+
+std::string instance_path(const std::string& path, std::size_t index, bool several) {
+  if (!several) return path;
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "-instance-" + std::to_string(index + 1) + p.extension().string())).string();
 }
 
 OutputFormat output_format(const std::string& path, std::initializer_list<OutputFormat> writes) {

@@ -105,6 +105,12 @@ OutputFormat output_format(const std::string& path, std::initializer_list<Output
 // No silent blank or cut picture: one warning on stderr when `box` (pixels, y down; `what` names it: "the
 // glyph's box") lies partly or wholly outside a width x height canvas; nothing for an empty box.
 void warn_outside_canvas(const char* command, const char* what, const Rect& box, int width, int height);
+// The command as a shell would take it back ("glyphscan compare --sizes 8,16 --html 'my report.html'"), for
+// the report pages' headers.
+std::string command_line(const char* command, std::span<const std::string> argv);
+// The file of instance `index` when a command runs over several (--instances): "report.html" ->
+// "report-instance-2.html"; `path` itself for a single run.
+std::string instance_path(const std::string& path, std::size_t index, bool several);
 // Where a command's one-line report goes: standard error when the output itself goes to standard output.
 std::FILE* status_stream(const std::string& output);
 

@@ -10,6 +10,7 @@
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/json.hpp"
 #include "glyphscan/png.hpp"
+#include "glyphscan/report_html.hpp"
 #include "glyphscan/utf8.hpp"
 #include "progress.hpp"
 
@@ -29,6 +30,7 @@ constexpr OptionSpec kOptions[] = {
     {"--jobs", "N", "threads (default: all cores)"},
     {"--worst", "N", "list (and draw) the N worst glyphs (default 10, at most 1000; the contact sheet shows the first 100)"},
     {"--json", "FILE", "write the whole report as JSON"},
+    {"--html", "FILE", "write a report page to open in a browser: every glyph in a grid, and its pictures at every size"},
     {"--diff-dir", "DIR", "write ours | FreeType | difference pictures of the worst glyphs, and a contact sheet"},
     {"--max-diff", "N", "exit 1 when a glyph's max difference exceeds N levels"},
     {"--mean-diff", "X", "exit 1 when a glyph's mean difference over inked pixels exceeds X levels"},
@@ -38,7 +40,7 @@ constexpr CommandSpec kSpec = {
     "compare",
     "Renders every selected glyph at every size through our pipeline and through FreeType's smooth\n"
     "rasterizer on the same outline and pixel grid, and reports the differences (levels of 255).",
-    "glyphscan compare [--font F] [--sizes 8,16,...] [--phases N] [--json FILE] [--diff-dir DIR] [--max-diff N]",
+    "glyphscan compare [--font F] [--sizes 8,16,...] [--phases N] [--json FILE] [--html FILE] [--diff-dir DIR] [--max-diff N]",
     kOptions,
 };
 
@@ -115,8 +117,8 @@ void write_pictures(const std::string& dir, Font& font, const CompareOptions& o,
 
 }  // namespace
 
-bool compare_instance(Font& font, const CompareOptions& o, const Args& args, JsonWriter& json,
-                      const std::optional<std::string>& diff_dir, bool thresholds, long max_diff, double mean_diff, int worst_n);
+bool compare_instance(Font& font, const CompareOptions& o, const Args& args, JsonWriter& json, const std::optional<std::string>& diff_dir,
+                      const std::optional<std::string>& html, const ReportRun& run, int worst_n);
 
 constexpr int kMaxWorst = 1000;  // pictures that one command writes, all or none
 
@@ -135,10 +137,12 @@ int run_compare(std::span<const std::string> argv) {
   o.truth = args.flag("--truth");
   o.jobs = jobs_option(args);
   const int worst_n = static_cast<int>(integer_option(args, "--worst", 10, 0, kMaxWorst));
-  // Thresholds; a glyph fails when it exceeds either (255 and above: never).
-  const bool thresholds = args.value("--max-diff") || args.value("--mean-diff");
+  // Thresholds; a glyph fails when it exceeds either.
   const long max_diff = integer_option(args, "--max-diff", 255, 0, 255);
   const double mean_diff = number_option(args, "--mean-diff", 255, 0, 255);
+  ReportRun run{command_line("compare", argv), {}, {}};
+  if (args.value("--max-diff")) run.max_diff = max_diff;
+  if (args.value("--mean-diff")) run.mean_diff = mean_diff;
 
   Font font = open_font_option(args);
   o.glyphs = parse_glyphs(args.value("--glyphs").value_or("all"), font);
@@ -147,7 +151,9 @@ int run_compare(std::span<const std::string> argv) {
   const bool failed = run_instances(args, font, [&](std::size_t k, JsonWriter& json) {
     std::optional<std::string> diff_dir = args.value("--diff-dir");
     if (diff_dir && several) diff_dir = (std::filesystem::path(*diff_dir) / ("instance-" + std::to_string(k + 1))).string();
-    return compare_instance(font, o, args, json, diff_dir, thresholds, max_diff, mean_diff, worst_n);
+    std::optional<std::string> html = args.value("--html");
+    if (html) html = instance_path(*html, k, several);
+    return compare_instance(font, o, args, json, diff_dir, html, run, worst_n);
   });
   outputs.commit();
   return failed ? 1 : 0;
@@ -155,9 +161,16 @@ int run_compare(std::span<const std::string> argv) {
 
 // One instance: the comparison, its tables and pictures, its JSON object added to `json`; whether a glyph
 // failed the thresholds.
-bool compare_instance(Font& font, const CompareOptions& o, const Args& args, JsonWriter& json,
-                      const std::optional<std::string>& diff_dir, bool thresholds, long max_diff, double mean_diff, int worst_n) {
+bool compare_instance(Font& font, const CompareOptions& options, const Args& args, JsonWriter& json, const std::optional<std::string>& diff_dir,
+                      const std::optional<std::string>& html, const ReportRun& run, int worst_n) {
   CompareReport report;
+  CompareOptions o = options;
+  const std::size_t glyph_count = o.glyphs.empty() ? static_cast<std::size_t>(font.num_glyphs()) : o.glyphs.size();
+  std::optional<CompareHtmlData> pictures;  // for --html: every glyph's pictures, kept as they are made
+  if (html) {
+    pictures.emplace(o, glyph_count);
+    o.on_glyph = pictures->keeper();
+  }
   {
     Progress progress("compare");
     report = compare_font(font, o, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
@@ -221,16 +234,17 @@ bool compare_instance(Font& font, const CompareOptions& o, const Args& args, Jso
 
   if (args.value("--json")) compare_report_json(json, font, o, report);
   if (diff_dir) write_pictures(*diff_dir, font, o, ranked);
+  if (html) write_text_file(*html, compare_html(font, o, report, *pictures, run));
 
   std::vector<const GlyphComparison*> offenders;
   for (const GlyphComparison& g : report.glyphs)
-    if (thresholds && g.error.empty() && (g.stats.max_diff > max_diff || g.stats.mean_diff > mean_diff))
+    if (g.error.empty() && ((run.max_diff && g.stats.max_diff > *run.max_diff) || (run.mean_diff && g.stats.mean_diff > *run.mean_diff)))
       offenders.push_back(&g);
   if (!offenders.empty()) {
     constexpr std::size_t kListed = 20;
     std::printf("\nFAIL: %zu glyph render%s over the thresholds", offenders.size(), offenders.size() == 1 ? "" : "s");
-    if (args.value("--max-diff")) std::printf(" --max-diff %ld", max_diff);
-    if (args.value("--mean-diff")) std::printf(" --mean-diff %s", exact_number(mean_diff).c_str());
+    if (run.max_diff) std::printf(" --max-diff %ld", *run.max_diff);
+    if (run.mean_diff) std::printf(" --mean-diff %s", exact_number(*run.mean_diff).c_str());
     std::printf(":\n");
     for (std::size_t i = 0; i < std::min(kListed, offenders.size()); ++i)
       std::printf("  glyph %s at %s px: max %d, mean %.3f\n", glyph_label(font, offenders[i]->glyph).c_str(),

@@ -9,6 +9,7 @@
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/json.hpp"
 #include "glyphscan/lint.hpp"
+#include "glyphscan/report_html.hpp"
 #include "progress.hpp"
 
 namespace glyphscan::cli {
@@ -23,6 +24,7 @@ constexpr OptionSpec kOptions[] = {
     {"--kink-min", "DEG", "joins within this angle are smooth, not kinks (default 2: smaller ones are hard to see)"},
     {"--jobs", "N", "threads for a whole font (default: all cores)"},
     {"--json", "FILE", "write every issue as JSON"},
+    {"--html", "FILE", "write a report page to open in a browser: each glyph drawn with its issues marked"},
     {"--max-issues", "N", "issues listed on stdout (default 50; all go to --json)"},
 };
 
@@ -35,14 +37,14 @@ constexpr CommandSpec kSpec = {
     "Severities: error (self-intersection), warning, info (single-point contours, which TrueType anchors are;\n"
     "in a variable font, overlaps and self-intersections, which it has by design). Exit status 1 when an\n"
     "error is found.",
-    "glyphscan lint [CHAR | --index N] [--font F] [--checks LIST] [--json FILE]",
+    "glyphscan lint [CHAR | --index N] [--font F] [--checks LIST] [--json FILE] [--html FILE]",
     kOptions,
 };
 
 }  // namespace
 
 bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs, long max_listed,
-                   const Args& args, JsonWriter& j);
+                   const Args& args, JsonWriter& j, const std::optional<std::string>& html, const ReportRun& run);
 
 int run_lint(std::span<const std::string> argv) {
   const std::optional<Args> parsed = parse_command(argv, kSpec);
@@ -70,16 +72,22 @@ int run_lint(std::span<const std::string> argv) {
   else
     for (int g = 0; g < font.num_glyphs(); ++g) glyphs.push_back(static_cast<unsigned>(g));
 
-  const bool failed = run_instances(args, font, [&](std::size_t, JsonWriter& json) {
-    return lint_instance(font, glyphs, options, jobs, max_listed, args, json);
+  const ReportRun run{command_line("lint", argv), {}, {}};
+  const bool several = args.value("--instances").has_value();
+  OutputBatch outputs;  // the JSON and the pages: all of them or none
+  const bool failed = run_instances(args, font, [&](std::size_t k, JsonWriter& json) {
+    std::optional<std::string> html = args.value("--html");
+    if (html) html = instance_path(*html, k, several);
+    return lint_instance(font, glyphs, options, jobs, max_listed, args, json, html, run);
   });
+  outputs.commit();
   return failed ? 1 : 0;
 }
 
 // One instance: its checks, summary and listing on stdout, its JSON object added to `j`; whether a check of
 // error severity fired.
 bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs, long max_listed,
-                   const Args& args, JsonWriter& j) {
+                   const Args& args, JsonWriter& j, const std::optional<std::string>& html, const ReportRun& run) {
   std::vector<LintResult> results;
   {
     Progress progress("lint");
@@ -113,6 +121,7 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
   if (listed > max_listed) std::printf("... %ld more (see --json)\n", listed - max_listed);
 
   if (args.value("--json")) lint_report_json(j, font, glyphs, options, results);
+  if (html) write_text_file(*html, lint_html(font, glyphs, options, results, run));
   return errors > 0;
 }
 
