@@ -5,6 +5,11 @@
 # fails CI. Needs the set-up's fonts (.ci/install-deps) and, for the overlap figures, Debian's python3-pil.
 # One picture is not made here: render-emoji-colrv1.png, from Google's COLR v1 Noto Color Emoji (npm's
 # @fontsource/noto-color-emoji), which the set-up does not install.
+# One picture is not made here: report-grid.png, a screenshot that the browser test takes (tests/browser;
+# chromium's text is not the same byte for byte from machine to machine): copy it from
+# build/tests/browser-report after ctest -R browser_report.
+# One picture is not made here: report-detail.png, from the same test.
+# One picture is not made here: report-lint.png, from the same test.
 set -euo pipefail
 exe=$(realpath "$1")
 out=$(realpath -m "${2:-tests/readme-images}")

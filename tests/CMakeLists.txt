@@ -19,6 +19,7 @@ add_executable(glyphscan_tests
   test_hostile.cpp
   test_overlap.cpp
   test_paint.cpp
+  test_report.cpp
   test_support.cpp)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(BROTLI_ENC REQUIRED IMPORTED_TARGET libbrotlienc)  # to build a WOFF2 file in test_formats
@@ -46,6 +47,21 @@ add_test(NAME readme_examples
 add_test(NAME readme_images
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_images.sh $<TARGET_FILE:glyphscan_cli> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/readme-images)
+endif()
+
+# The report pages in a real browser (tests/browser): Debian's chromium driven by playwright-core, both
+# from the set-up (.ci/install-deps). Alone, since it prints the page's load time.
+if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)
+find_program(GLYPHSCAN_NODE node)
+find_program(GLYPHSCAN_CHROMIUM chromium)
+if(GLYPHSCAN_NODE AND GLYPHSCAN_CHROMIUM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules/playwright-core)
+add_test(NAME browser_report
+  COMMAND ${GLYPHSCAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/report.test.mjs $<TARGET_FILE:glyphscan_cli>
+          ${CMAKE_CURRENT_BINARY_DIR}/browser-report ${GLYPHSCAN_CHROMIUM})
+set_tests_properties(browser_report PROPERTIES RUN_SERIAL TRUE)
+else()
+message(STATUS "browser_report test left out: it needs node, chromium and tests/browser/node_modules (bash .ci/install-deps)")
+endif()
 endif()
 
 # The Python module against the CLI (tests/python, with pytest), when it is built; alone, since one test

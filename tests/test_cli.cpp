@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <chrono>
 #include <csignal>
 #include <random>
@@ -165,6 +167,42 @@ TEST_CASE("glyphscan compare: table, JSON, pictures and thresholds") {
   CHECK(run("compare --sizes 16 --glyphs 99999").status == 2);
   CHECK(run("compare --sizes 0").status == 2);
   CHECK(run("compare --flatten wobbly").status == 2);
+}
+
+TEST_CASE("compare --html and lint --html: a page per instance, written whole or not at all") {
+  test::TempDir tmp;
+  const auto read = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  CHECK(run("compare --sizes 8,16 --glyphs Ag --html " + tmp.path("c.html")).status == 0);
+  const std::string page = read(tmp.path("c.html"));
+  CHECK(page.find("\"command\":\"glyphscan compare --sizes 8,16 --glyphs Ag --html ") != std::string::npos);
+  CHECK(page.find("id=\"chunk-0\"") != std::string::npos);
+  CHECK(page.find("id=\"chunk-1\"") == std::string::npos);  // two glyphs: one chunk
+  CHECK(run("lint --html " + tmp.path("l.html") + " --index 36").status == 0);
+  CHECK(read(tmp.path("l.html")).find("<title>DejaVu Sans (built in) &#8212; glyphscan lint</title>") != std::string::npos);
+
+  // Several instances: one page each, named after the file asked for.
+  const std::string vf = " --font /usr/share/fonts/truetype/inter-vf/Inter.var.ttf --instances 'wght=100;wght=900' --glyphs A --sizes 16";
+  CHECK(run("compare" + vf + " --html " + tmp.path("v.html")).status == 0);
+  CHECK(std::filesystem::exists(tmp.path("v-instance-1.html")));
+  CHECK(std::filesystem::exists(tmp.path("v-instance-2.html")));
+  CHECK(!std::filesystem::exists(tmp.path("v.html")));
+
+  // A page that cannot be written: exit 2, the message names it, and the JSON beside it is not written either.
+  const Run bad = run("compare --sizes 8 --glyphs A --json " + tmp.path("j.json") + " --html " + tmp.path("no/such/dir/r.html"));
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("no/such/dir/r.html") != std::string::npos);
+  CHECK(!std::filesystem::exists(tmp.path("j.json")));
+  // Nor over its input, before any work.
+  std::filesystem::copy_file(test::font_path(test::kDejaVu), tmp.path("f.ttf"));
+  for (const char* command : {"compare --sizes 8 --glyphs A", "lint"}) {
+    const Run input = run(std::string(command) + " --font " + tmp.path("f.ttf") + " --html " + tmp.path("f.ttf"));
+    CHECK(input.status == 2);
+    CHECK(input.out.find("it is the input") != std::string::npos);
+  }
+  CHECK(std::filesystem::file_size(tmp.path("f.ttf")) == std::filesystem::file_size(test::font_path(test::kDejaVu)));
 }
 
 TEST_CASE("glyphscan curve draws every figure of the lecture") {

@@ -108,7 +108,7 @@ std::optional<Args> parse_command(std::span<const std::string> argv, const Comma
     for (const std::string& spec : args.values("--font")) inputs.push_back(parse_font_spec(spec).first);
     for (const std::string& family : args.values("--font-family")) inputs.push_back(find_font_family(family).first);
     for (const std::string& t : args.values("--text-file")) inputs.push_back(t);
-    for (const char* output : {"--output", "--json"})
+    for (const char* output : {"--output", "--json", "--html"})
       for (const std::string& path : args.values(output)) {
         check_output_path(path);
         refuse_overwriting_inputs(path, inputs);
