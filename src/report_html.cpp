@@ -226,6 +226,8 @@ CompareHtmlData::CompareHtmlData(const CompareOptions& o, std::size_t glyphs)
 
 void CompareHtmlData::keep(std::size_t index, const FT_Outline& ft, const Placement& place, const GlyphRender& render) {
   Item& item = items_.at(index);
+  const std::size_t pixels = static_cast<std::size_t>(place.width) * static_cast<std::size_t>(place.height);
+  if ((kept_bytes_ += pixels * (truth_ ? 3 : 2) + 16 * static_cast<std::size_t>(ft.n_points)) > kMaxPictureBytes) return;
   item.kept = true;
   item.width = place.width;
   item.height = place.height;
@@ -296,6 +298,9 @@ std::vector<std::uint8_t> CompareHtmlData::chunk(std::size_t c) const {
 
 std::string compare_html(Font& font, const CompareOptions& o, const CompareReport& report, const CompareHtmlData& data,
                          const ReportRun& run) {
+  if (data.over_budget())
+    throw Error("report page: the pictures of every glyph at every size would take more than 2 GiB; select fewer "
+                "glyphs (--glyphs) or sizes (--sizes)");
   const std::size_t sizes = o.sizes.size();
   std::vector<unsigned> glyphs;  // report.glyphs is size-major: its first size lists them all
   for (std::size_t i = 0; i < report.glyphs.size() / sizes; ++i) glyphs.push_back(report.glyphs[i].glyph);

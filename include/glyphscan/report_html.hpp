@@ -8,6 +8,7 @@
 // of 16 glyphs (ours as coverage, the others as differences from ours, which are mostly zero), decoded in
 // the page only when a glyph is opened, so a whole-font report loads as fast as its grid of thumbnails.
 // The page's sources are src/report/*.{html,css,js}, embedded in the library at build time.
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -23,7 +24,8 @@ class CompareHtmlData {
  public:
   // For a compare_font run with `options` over `glyphs` glyphs (CompareReport::glyphs holds sizes x glyphs).
   CompareHtmlData(const CompareOptions& options, std::size_t glyphs);
-  // Keeps one item's images and outline; safe from several threads for distinct items.
+  // Keeps one item's images and outline; safe from several threads for distinct items. Past
+  // kMaxPictureBytes in all, it keeps nothing more, and compare_html refuses the page.
   void keep(std::size_t item, const FT_Outline& ft, const Placement& place, const GlyphRender& render);
   decltype(CompareOptions::on_glyph) keeper();
   static constexpr std::size_t kChunkGlyphs = 16;
@@ -32,6 +34,8 @@ class CompareHtmlData {
   // origin, whether an outline follows), then the planes of every item (ours; FreeType - ours; truth -
   // ours), then the outlines. src/report/report.js reads it.
   std::vector<std::uint8_t> chunk(std::size_t c) const;
+  bool over_budget() const { return kept_bytes_ > kMaxPictureBytes; }
+  static constexpr std::size_t kMaxPictureBytes = std::size_t{2} << 30;  // the bundled font: 240 MB
 
  private:
   struct Item {
@@ -46,6 +50,7 @@ class CompareHtmlData {
   bool truth_;
   // Unhinted outlines are one outline scaled: only the largest size's is kept. Hinted ones each differ.
   std::size_t outline_size_;  // the size index whose outline is kept, or sizes_ for all of them
+  std::atomic<std::size_t> kept_bytes_{0};
 };
 
 // How the run was made, for the page's header and its failure marks.
@@ -55,8 +60,8 @@ struct ReportRun {
   std::optional<double> mean_diff;  // --mean-diff
 };
 
-// The compare page of one instance (font at its current instance). Throws Error when the page would pass
-// kMaxReportBytes.
+// The compare page of one instance (font at its current instance). Throws Error when the pictures passed
+// CompareHtmlData::kMaxPictureBytes or the page would pass kMaxReportBytes.
 std::string compare_html(Font& font, const CompareOptions& options, const CompareReport& report,
                          const CompareHtmlData& data, const ReportRun& run);
 
