@@ -117,12 +117,54 @@ add_executable(glyphscan_cli
   src/cli/cmd_lint.cpp
   src/cli/cmd_render.cpp
   src/cli/progress.cpp
+  src/cli/peers.cpp
   src/cli/alloc_count.cpp)
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)
 find_package(Threads REQUIRED)
 target_link_libraries(glyphscan_cli PRIVATE glyphscan_text)
 target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}")
+
+# The peers of `bench --peers` (src/cli/peers.cpp), each built in when found; the set-up installs them all.
+# ab_glyph_rasterizer is Rust: a static library of src/cli/ab_glyph built by cargo, offline, from Debian's
+# crate registry (librust-ab-glyph-rasterizer-dev), Debian's own cargo first.
+option(GLYPHSCAN_PEERS "Build the other rasterizers into bench --peers when they are found" ON)
+set(peer_agg 0)
+set(peer_cairo 0)
+set(peer_stb 0)
+set(peer_ab_glyph 0)
+if(GLYPHSCAN_PEERS)
+  pkg_check_modules(PEER_AGG QUIET IMPORTED_TARGET libagg)
+  pkg_check_modules(PEER_CAIRO QUIET IMPORTED_TARGET cairo)
+  pkg_check_modules(PEER_STB QUIET IMPORTED_TARGET stb)
+  foreach(peer AGG CAIRO STB)
+    if(PEER_${peer}_FOUND)
+      string(TOLOWER ${peer} name)
+      set(peer_${name} 1)
+      target_link_libraries(glyphscan_cli PRIVATE PkgConfig::PEER_${peer})
+    endif()
+  endforeach()
+  find_program(GLYPHSCAN_CARGO cargo PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(GLYPHSCAN_CARGO cargo)
+  set(ab_glyph_registry /usr/share/cargo/registry)
+  if(GLYPHSCAN_CARGO AND EXISTS ${ab_glyph_registry}/ab_glyph_rasterizer-0.1.7)
+    set(peer_ab_glyph 1)
+    set(ab_glyph_dir ${CMAKE_CURRENT_BINARY_DIR}/ab_glyph)
+    file(WRITE ${ab_glyph_dir}/cargo-home/config.toml
+      "[source.crates-io]\nreplace-with = \"debian\"\n[source.debian]\ndirectory = \"${ab_glyph_registry}\"\n")
+    set(ab_glyph_lib ${ab_glyph_dir}/release/libglyphscan_ab_glyph.a)
+    add_custom_command(OUTPUT ${ab_glyph_lib}
+      COMMAND ${CMAKE_COMMAND} -E env CARGO_HOME=${ab_glyph_dir}/cargo-home ${GLYPHSCAN_CARGO} build --offline --locked
+              --release --quiet --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/ab_glyph/Cargo.toml --target-dir ${ab_glyph_dir}
+      DEPENDS src/cli/ab_glyph/lib.rs src/cli/ab_glyph/Cargo.toml src/cli/ab_glyph/Cargo.lock
+      COMMENT "cargo: ab_glyph_rasterizer for bench --peers")
+    add_custom_target(glyphscan_ab_glyph DEPENDS ${ab_glyph_lib})
+    add_dependencies(glyphscan_cli glyphscan_ab_glyph)
+    target_link_libraries(glyphscan_cli PRIVATE ${ab_glyph_lib} ${CMAKE_DL_LIBS} m)
+  endif()
+endif()
+target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_PEER_AGG=${peer_agg} GLYPHSCAN_PEER_CAIRO=${peer_cairo}
+  GLYPHSCAN_PEER_STB=${peer_stb} GLYPHSCAN_PEER_AB_GLYPH=${peer_ab_glyph})
 
 # ---- the Python module ------------------------------------------------------------
 # import glyphscan: built when Python 3's development files, NumPy and pybind11 are found (Debian's

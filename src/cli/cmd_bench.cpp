@@ -4,18 +4,21 @@
 #include <cmath>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 #include <vector>
 
 #include "args.hpp"
 #include "alloc_count.hpp"
 #include "commands.hpp"
+#include "glyphscan/compare.hpp"
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/json.hpp"
 #include "glyphscan/overlap.hpp"
 #include "glyphscan/raster.hpp"
+#include "peers.hpp"
 
 namespace glyphscan::cli {
 namespace {
@@ -30,6 +33,8 @@ constexpr OptionSpec kOptions[] = {
     {"--accumulate", nullptr, "fill by accumulation alone, overlaps counted twice as FreeType does: the exact sweep's baseline"},
     {"--json", "FILE", "also write the figures as JSON"},
     {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
+    {"--peers", nullptr, "also time the other rasterizers built in (ab_glyph_rasterizer, stb_truetype, AGG, cairo) on the same outlines, "
+                         "each with its error against the exact coverage and its ink"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -40,7 +45,7 @@ constexpr CommandSpec kSpec = {
     "our heap allocations and polygon edges per glyph (--flatten freetype gives FreeType's own edges).\n"
     "Whether a glyph's contours overlap is found once per glyph when it is loaded (timed apart, the\n"
     "classify column) and handed to the renderer, as a font's overlap flag would be.",
-    "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--json FILE]",
+    "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--peers] [--json FILE]",
     kOptions,
 };
 
@@ -54,6 +59,74 @@ struct LoadedGlyph {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+// --peers at one size: glyphscan, FreeType and every peer built in, timed on the same glyphs repetition
+// by repetition (each engine over all glyphs in turn), then each measured against the exact coverage on a
+// sample of the glyphs: its error, and its ink against the truth's (an engine doing nothing shows as 0).
+void bench_peers(const Font& font, std::vector<LoadedGlyph>& glyphs, double px, int reps, const Flattening& flattening,
+                 FreeTypeOverlap ft_overlap, std::vector<std::unique_ptr<Peer>>& peers, JsonWriter& json) {
+  Renderer renderer;
+  Outline outline;
+  GrayImage canvas;
+  struct Engine {
+    std::string name;
+    std::function<void(LoadedGlyph&)> render;
+    std::function<void(GrayImage&)> result;  // the last render's image
+    std::vector<double> ns, ratios;
+    DiffStats error;
+  };
+  std::vector<Engine> engines;
+  engines.push_back({"glyphscan", [&](LoadedGlyph& g) {
+                       canvas.resize(g.place.width, g.place.height);
+                       convert_outline(g.outline, g.place, outline);
+                       outline.overlap = g.overlap;
+                       renderer.render(outline, flattening, canvas);
+                     },
+                     [&](GrayImage& out) { out = canvas; }, {}, {}, {}});
+  engines.push_back({"FreeType", [&](LoadedGlyph& g) {
+                       canvas.resize(g.place.width, g.place.height);
+                       freetype_render(font.library(), g.outline, g.place.origin, std::nullopt, canvas, ft_overlap);
+                     },
+                     [&](GrayImage& out) { out = canvas; }, {}, {}, {}});
+  for (auto& peer : peers)
+    engines.push_back({peer->name(), [&, p = peer.get()](LoadedGlyph& g) { p->render(g.outline, g.place); },
+                       [p = peer.get()](GrayImage& out) { p->result(out); }, {}, {}, {}});
+  using Clock = std::chrono::steady_clock;
+  const double count = static_cast<double>(std::max<std::size_t>(glyphs.size(), 1));
+  for (int r = 0; r < reps; ++r) {
+    for (Engine& e : engines) {
+      const auto t0 = Clock::now();
+      for (LoadedGlyph& g : glyphs) e.render(g);
+      e.ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count() / count);
+    }
+    for (Engine& e : engines) e.ratios.push_back(e.ns.back() / engines[1].ns.back());
+  }
+  // The sample: every k-th glyph, about 400 of them.
+  const std::size_t step = std::max<std::size_t>(1, glyphs.size() / 400);
+  GrayImage truth, image;
+  for (std::size_t i = 0; i < glyphs.size(); i += step) {
+    LoadedGlyph& g = glyphs[i];
+    convert_outline(g.outline, g.place, outline);
+    truth.resize(g.place.width, g.place.height);
+    render_truth(renderer, outline, truth);
+    for (Engine& e : engines) {
+      e.render(g);
+      e.result(image);
+      e.error.merge(diff_stats(image, truth));
+    }
+  }
+  json.begin_object().field("font", font.name()).field("px", px).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
+  json.field("error_sample", static_cast<std::int64_t>((glyphs.size() + step - 1) / step)).key("engines").begin_array();
+  for (const Engine& e : engines) {
+    const double ink = e.error.ink_b > 0 ? e.error.ink_a / e.error.ink_b : 0;
+    std::printf("%6s  %-26s %10.0f %10.2f %11.3f %10d %8.3f%s\n", exact_number(px).c_str(), e.name.c_str(), median(e.ns),
+                median(e.ratios), e.error.mean_diff, e.error.max_diff, ink, std::abs(ink - 1) > 0.05 ? "  (ink off by more than 5%!)" : "");
+    json.begin_object().field("engine", e.name).field("ns_per_glyph", median(e.ns)).field("ratio", median(e.ratios));
+    json.field("mean_error", e.error.mean_diff).field("max_error", e.error.max_diff).field("ink_ratio", ink).end_object();
+  }
+  json.end_array().end_object();
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -81,8 +154,16 @@ int run_bench(std::span<const std::string> argv) {
   std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, FreeType overlap %s%s%s\n", font.name().c_str(),
               font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), name_of(ft_overlap),
               glyph_set == "all" ? "" : (", " + glyph_set + " glyphs only").c_str(), accumulate ? ", ours by accumulation alone" : "");
-  std::printf("%6s %8s %8s %14s %14s %8s %14s %12s %12s\n", "px", "glyphs", "overlap", "ours ns/glyph", "FT ns/glyph", "ratio",
-              "allocs/glyph", "edges/glyph", "classify ns");
+  std::vector<std::unique_ptr<Peer>> peers;
+  if (args.flag("--peers")) {
+    if (which != "both") throw Error("--peers times every engine: --engine cannot be given with it");
+    peers = make_peers();
+    for (const MissingPeer& m : missing_peers()) std::printf("not built in: %s (%s)\n", m.name.c_str(), m.why.c_str());
+    std::printf("%6s  %-26s %10s %10s %11s %10s %8s\n", "px", "engine", "ns/glyph", "x FreeType", "mean error", "max error", "ink");
+  } else {
+    std::printf("%6s %8s %8s %14s %14s %8s %14s %12s %12s\n", "px", "glyphs", "overlap", "ours ns/glyph", "FT ns/glyph", "ratio",
+                "allocs/glyph", "edges/glyph", "classify ns");
+  }
   JsonWriter json;
   json.begin_array();
   for (std::size_t si = 0; si < sizes.size(); ++si) {
@@ -121,6 +202,11 @@ int run_bench(std::span<const std::string> argv) {
         FT_Outline_Done(font.library(), &g.outline);
         return true;
       });
+    if (!peers.empty() || args.flag("--peers")) {
+      bench_peers(font, glyphs, sizes[si], reps, flattening, ft_overlap, peers, json);
+      for (LoadedGlyph& g : glyphs) FT_Outline_Done(font.library(), &g.outline);
+      continue;
+    }
     Renderer renderer;
     GrayImage canvas;
     std::vector<double> ours_ns, ft_ns, ratios;
@@ -182,6 +268,15 @@ int run_bench(std::span<const std::string> argv) {
     json.field("classify_ns_per_glyph", classify_ns).field("freetype_overlap", name_of(ft_overlap)).end_object();
   }
   json.end_array();
+  if (args.flag("--peers")) {
+    std::printf("\nmean and max error: levels of 255 against the exact coverage (compare --truth's), on a sample of about\n"
+                "400 glyphs per size; ink: their ink over the truth's. What each engine does:\n");
+    std::printf("  %-26s %s\n", "glyphscan", "exact-area flattening (0.1 px unless --flatten/--tolerance), exact area coverage, overlaps "
+                "counted once, the outline's fill rule; writes every pixel (no clearing)");
+    std::printf("  %-26s %s\n", "FreeType", "FT_Outline_Render's smooth rasterizer: its own curve subdivision, area accumulated (overlaps "
+                "counted twice), the outline's fill rule; into a cleared buffer (the clearing timed)");
+    for (const auto& p : peers) std::printf("  %-26s %s\n", p->name(), p->does());
+  }
   if (const auto path = args.value("--json")) write_text_file(*path, json.str());
   return 0;
 }
