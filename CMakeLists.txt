@@ -127,13 +127,14 @@ target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VE
 
 # The peers of `bench --peers` (src/cli/peers.cpp), each built in when found; the set-up installs them all.
 # ab_glyph_rasterizer is Rust: a static library of src/cli/ab_glyph built by cargo, offline, from Debian's
-# crate registry (librust-ab-glyph-rasterizer-dev), Debian's own cargo first.
+# crate registry (librust-ab-glyph-rasterizer-dev), Debian's own cargo first. Not in sanitizer or fuzzer
+# builds: they are other projects' code, which those builds do not test.
 option(GLYPHSCAN_PEERS "Build the other rasterizers into bench --peers when they are found" ON)
 set(peer_agg 0)
 set(peer_cairo 0)
 set(peer_stb 0)
 set(peer_ab_glyph 0)
-if(GLYPHSCAN_PEERS)
+if(GLYPHSCAN_PEERS AND NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN AND NOT GLYPHSCAN_FUZZ)
   pkg_check_modules(PEER_AGG QUIET IMPORTED_TARGET libagg)
   pkg_check_modules(PEER_CAIRO QUIET IMPORTED_TARGET cairo)
   pkg_check_modules(PEER_STB QUIET IMPORTED_TARGET stb)
@@ -165,6 +166,7 @@ if(GLYPHSCAN_PEERS)
 endif()
 target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_PEER_AGG=${peer_agg} GLYPHSCAN_PEER_CAIRO=${peer_cairo}
   GLYPHSCAN_PEER_STB=${peer_stb} GLYPHSCAN_PEER_AB_GLYPH=${peer_ab_glyph})
+math(EXPR GLYPHSCAN_PEERS_BUILT "${peer_agg} + ${peer_cairo} + ${peer_stb} + ${peer_ab_glyph}")  # for the tests
 
 # ---- the Python module ------------------------------------------------------------
 # import glyphscan: built when Python 3's development files, NumPy and pybind11 are found (Debian's

@@ -25,7 +25,7 @@ find_package(ZLIB REQUIRED)
 pkg_check_modules(BROTLI_ENC REQUIRED IMPORTED_TARGET libbrotlienc)  # to build a WOFF2 file in test_formats
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # the union reference (test-only)
 target_link_libraries(glyphscan_tests PRIVATE glyphscan_text doctest::doctest ZLIB::ZLIB PkgConfig::BROTLI_ENC PkgConfig::POLYCLIPPING)
-target_compile_definitions(glyphscan_tests PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+target_compile_definitions(glyphscan_tests PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLYPHSCAN_PEERS_BUILT=${GLYPHSCAN_PEERS_BUILT}
   GLYPHSCAN_EXE="$<TARGET_FILE:glyphscan_cli>")
 add_dependencies(glyphscan_tests glyphscan_cli)
 doctest_discover_tests(glyphscan_tests)

@@ -103,6 +103,26 @@ TEST_CASE("--help and --version") {
   CHECK(run("bench --help").status == 0);
 }
 
+TEST_CASE("bench --peers: every rasterizer the set-up installs is built in, draws the glyphs, and is measured") {
+  test::TempDir tmp;
+  const Run r = run("bench --peers --sizes 12 --reps 1 --font " + test::font_path(test::kCantarell) + " --json " + tmp.path("p.json"));
+  CHECK(r.status == 0);
+  CHECK(run("bench --peers --engine ours").status == 2);
+  if (GLYPHSCAN_PEERS_BUILT != 4) {  // a sanitizer or fuzzer build: no peers, each named as missing
+    CHECK(r.out.find("not built in: cairo") != std::string::npos);
+    return;
+  }
+  CHECK(r.out.find("not built in") == std::string::npos);
+  CHECK(r.out.find("ink off") == std::string::npos);  // every engine drew about the truth's ink
+  const std::vector<std::uint8_t> bytes = read_file(tmp.path("p.json"), "bench report");
+  const std::string json(bytes.begin(), bytes.end());
+  for (const char* engine : {"glyphscan", "FreeType", "ab_glyph_rasterizer 0.1.7", "stb_truetype 1.26", "AGG 2.6", "cairo 1.16"})
+    CHECK(json.find("\"engine\": \"" + std::string(engine) + "\"") != std::string::npos);
+  // glyphscan is within a level of the truth; the accumulating engines are not.
+  const std::size_t ours = json.find("\"max_error\": ", json.find("\"engine\": \"glyphscan\""));
+  CHECK(std::strtol(json.c_str() + ours + 13, nullptr, 10) <= 1);
+}
+
 TEST_CASE("glyphscan bench: the JSON keys, no allocations, and each flattening's edges") {
   test::TempDir tmp;
   // The figure after a key of the one-object report of one size.
