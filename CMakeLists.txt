@@ -100,9 +100,13 @@ set_source_files_properties(src/default_font.cpp PROPERTIES
   OBJECT_DEPENDS ${GLYPHSCAN_DEFAULT_FONT})
 # The report pages' sources, embedded the same way.
 set(GLYPHSCAN_REPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/report)
+set(GLYPHSCAN_REPORT_SOURCES)
+foreach(file page.html report.css report.js compare.html compare.css compare.js lint.html lint.css lint.js)
+  list(APPEND GLYPHSCAN_REPORT_SOURCES ${GLYPHSCAN_REPORT_DIR}/${file})
+endforeach()
 set_source_files_properties(src/report_html.cpp PROPERTIES
   COMPILE_DEFINITIONS "GLYPHSCAN_REPORT_DIR=\"${GLYPHSCAN_REPORT_DIR}\""
-  OBJECT_DEPENDS "${GLYPHSCAN_REPORT_DIR}/report.css;${GLYPHSCAN_REPORT_DIR}/report.js;${GLYPHSCAN_REPORT_DIR}/compare.html;${GLYPHSCAN_REPORT_DIR}/lint.html")
+  OBJECT_DEPENDS "${GLYPHSCAN_REPORT_SOURCES}")
 
 # ---- the command-line tool ---------------------------------------------------
 add_executable(glyphscan_cli

@@ -20,7 +20,8 @@
 #error "GLYPHSCAN_REPORT_DIR must name the directory of the report page sources"
 #endif
 
-// The page sources, embedded as the default font is (.incbin, hidden symbols), each followed by a 0 byte.
+// The page sources (src/report), embedded as the default font is (.incbin, hidden symbols), each followed
+// by a 0 byte.
 #define GLYPHSCAN_EMBED(name, file)                                              \
   asm(".section .rodata\n"                                                       \
       ".global glyphscan_report_" #name "\n"                                     \
@@ -30,10 +31,15 @@
       ".byte 0\n"                                                                \
       ".previous\n");                                                            \
   extern "C" const char glyphscan_report_##name[];
+GLYPHSCAN_EMBED(page, "page.html")
 GLYPHSCAN_EMBED(css, "report.css")
 GLYPHSCAN_EMBED(js, "report.js")
-GLYPHSCAN_EMBED(compare, "compare.html")
-GLYPHSCAN_EMBED(lint, "lint.html")
+GLYPHSCAN_EMBED(compare_html, "compare.html")
+GLYPHSCAN_EMBED(compare_css, "compare.css")
+GLYPHSCAN_EMBED(compare_js, "compare.js")
+GLYPHSCAN_EMBED(lint_html, "lint.html")
+GLYPHSCAN_EMBED(lint_css, "lint.css")
+GLYPHSCAN_EMBED(lint_js, "lint.js")
 #undef GLYPHSCAN_EMBED
 
 namespace glyphscan {
@@ -143,13 +149,25 @@ std::string fill_template(std::string_view page, std::initializer_list<std::pair
   return out;
 }
 
-std::string page(const char* source, std::string_view title, const std::string& data, const std::string& thumbnails = "",
+// One page's own parts, set into page.html around the shared report.css and report.js.
+struct PageSources {
+  const char* heading;
+  const char* body;
+  const char* css;
+  const char* js;
+};
+constexpr PageSources kComparePage{"glyphscan compare", glyphscan_report_compare_html, glyphscan_report_compare_css, glyphscan_report_compare_js};
+constexpr PageSources kLintPage{"glyphscan lint", glyphscan_report_lint_html, glyphscan_report_lint_css, glyphscan_report_lint_js};
+
+std::string page(const PageSources& sources, std::string_view title, const std::string& data, const std::string& head = "",
                  const std::string& chunks = "") {
-  for (const char* text : {source, glyphscan_report_css, glyphscan_report_js})
+  for (const char* text : {glyphscan_report_page, glyphscan_report_css, glyphscan_report_js, sources.body, sources.css, sources.js})
     for (const char* c = text; *c; ++c)
       if (static_cast<unsigned char>(*c) >= 0x80) throw Error("report page sources must be ASCII (see script_bytes)");
-  return fill_template(source, {{"TITLE", html_escape(title)}, {"CSS", glyphscan_report_css}, {"JS", glyphscan_report_js},
-                                {"DATA", script_json(data)}, {"THUMBNAILS", thumbnails}, {"CHUNKS", chunks}});
+  return fill_template(glyphscan_report_page, {{"TITLE", html_escape(title)}, {"HEADING", sources.heading}, {"CSS", glyphscan_report_css},
+                                               {"PAGE_CSS", sources.css}, {"DATA", script_json(data)}, {"HEAD", head},
+                                               {"BODY", sources.body}, {"JS", glyphscan_report_js}, {"PAGE_JS", sources.js},
+                                               {"CHUNKS", chunks}});
 }
 
 // The glyph list of the page: [index, name, code point or -1] each.
@@ -362,7 +380,9 @@ std::string compare_html(Font& font, const CompareOptions& o, const CompareRepor
   scripts.reserve(total);
   for (std::size_t c = 0; c < encoded.size(); ++c)
     scripts += "<script type=\"application/octet-stream\" id=\"chunk-" + std::to_string(c) + "\">" + encoded[c] + "</script>\n";
-  return page(glyphscan_report_compare, font.name() + " — glyphscan compare", json, thumbnail_atlas(font, glyphs, o.hinting), scripts);
+  const std::string thumbnails =
+      "<script type=\"application/octet-stream\" id=\"thumbnails\">" + thumbnail_atlas(font, glyphs, o.hinting) + "</script>";
+  return page(kComparePage, font.name() + " — glyphscan compare", json, thumbnails, scripts);
 }
 
 std::string lint_html(Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options,
@@ -412,7 +432,7 @@ std::string lint_html(Font& font, const std::vector<unsigned>& glyphs, const Lin
   json += "],\"metrics\":{\"ascender\":" + std::to_string(font.metrics().ascender) +
           ",\"descender\":" + std::to_string(font.metrics().descender) + "}";
   json += ",\"glyphs\":" + glyph_table(font, shown) + ",\"outlines\":" + outlines + "],\"issues\":" + issues + "]}";
-  return page(glyphscan_report_lint, font.name() + " — glyphscan lint", json);
+  return page(kLintPage, font.name() + " — glyphscan lint", json);
 }
 
 }  // namespace glyphscan

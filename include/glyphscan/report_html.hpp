@@ -7,7 +7,8 @@
 // FreeType's, the exact truth with --truth) and the outline that made them (once per glyph when unhinted). They go in as deflated chunks
 // of 16 glyphs (ours as coverage, the others as differences from ours, which are mostly zero), decoded in
 // the page only when a glyph is opened, so a whole-font report loads as fast as its grid of thumbnails.
-// The page's sources are src/report/*.{html,css,js}, embedded in the library at build time.
+// The pages' sources are in src/report (page.html around each page's body, styles and script, and the
+// shared report.css and report.js), embedded in the library at build time.
 #include <atomic>
 #include <cstdint>
 #include <optional>
