@@ -85,18 +85,45 @@ std::vector<Intersection> intersect_by_subdivision(const Bezier& a, const Bezier
 }
 
 std::vector<Intersection> intersect(const Bezier& a, const Bezier& b, double tolerance) {
-  // Two straight segments that are not parallel meet at most once, solved directly: most segments of a CJK
-  // glyph are lines, and subdividing down to the end point that neighbours share took most of lint's time.
+  long budget = kMaxIntersectionWork;
+  return intersect(a, b, tolerance, budget);
+}
+
+std::vector<Intersection> intersect(const Bezier& a, const Bezier& b, double tolerance, long& budget) {
+  // Two straight segments are solved directly: most segments of a CJK glyph are lines, and subdividing
+  // down to the end point that neighbours share took most of lint's time.
   if (a.degree() == 1 && b.degree() == 1) {
     const Vec2 p = a.points[0], d = a.points[1] - p, q = b.points[0], e = b.points[1] - q;
     const double denom = cross(d, e);
-    if (denom != 0) {
+    if (denom != 0) {  // not parallel: at most one point
       const double t = cross(q - p, e) / denom, u = cross(q - p, d) / denom;
       if (t < 0 || t > 1 || u < 0 || u > 1) return {};
       return {{t, u, lerp(p + d * t, q + e * u, 0.5)}};
     }
+    // Parallel: apart by more than the tolerance, they never meet; on one line, they meet along the overlap
+    // of their parameter ranges, given by its two ends. (The subdivision never separates such a pair and
+    // spent its whole budget on each: a contour folding 300 times along one line took lint 14 s.)
+    const double dd = dot(d, d), ee = dot(e, e);
+    if (dd > 0 && ee > 0) {
+      if (std::fabs(cross(d, q - p)) > tolerance * std::sqrt(dd)) return {};
+      const double t0 = dot(q - p, d) / dd, t1 = dot(q + e - p, d) / dd;
+      const double lo = std::max(0.0, std::min(t0, t1)), hi = std::min(1.0, std::max(t0, t1));
+      if (lo > hi) return {};
+      std::vector<Intersection> out;
+      for (const double t : {lo, hi}) {
+        if (!out.empty() && t - out.back().t < kIntersectionMergeParam) break;
+        const Vec2 at = p + d * t;
+        out.push_back({t, std::clamp(dot(at - q, e) / ee, 0.0, 1.0), at});
+      }
+      return out;
+    }
   }
-  return intersect_by_subdivision(a, b, tolerance);
+  if (budget <= 0) return {};
+  long work = std::min(budget, kMaxIntersectionWork);
+  budget -= work;
+  std::vector<Intersection> hits = intersect_pieces({a, 0, 1}, {b, 0, 1}, tolerance, work);
+  budget += std::max(work, 0L);  // what this call left unused
+  return hits;
 }
 
 std::vector<Intersection> self_intersections(const Bezier& c, double tolerance) {

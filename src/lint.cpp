@@ -144,6 +144,9 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
   // Variable fonts overlap contours, and let contours cross themselves, by design (their instances are
   // interpolated from one outline): there, crossings are information.
   const char* crossing_severity = o.variable_font ? "info" : "error";
+  // The crossing tests' subdivision work for the whole glyph: a hostile glyph of hundreds of coincident
+  // curves would otherwise cost the per-pair budget for each of its pairs (minutes).
+  long crossing_budget = kMaxLintCrossingWork;
   const char* fontbakery_severity = o.variable_font ? "info" : "warning";  // fontbakery skips them on variable fonts
   double outline_length = 0;
   for (const ContourInfo& c : contours)
@@ -291,7 +294,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
         for (std::size_t k = i + 1; k < n && !found; ++k) {
           if (!b.boxes[i].meets(b.boxes[k])) continue;
           const bool neighbours = k == i + 1 || (i == 0 && k == n - 1);
-          for (const Intersection& x : intersect(b.curves[i], b.curves[k], 1e-7)) {
+          for (const Intersection& x : intersect(b.curves[i], b.curves[k], 1e-7, crossing_budget)) {
             // Neighbours meet at their shared end points; only a crossing elsewhere counts.
             const double near = 1e-3 * em;
             const Segment& si = *b.segments[i];
@@ -320,7 +323,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
           if (!ca.boxes[i].meets(cb.box)) continue;
           for (std::size_t k = 0; k < cb.curves.size() && !found; ++k) {
             if (!ca.boxes[i].meets(cb.boxes[k])) continue;
-            const auto hits = intersect(ca.curves[i], cb.curves[k], 1e-7);
+            const auto hits = intersect(ca.curves[i], cb.curves[k], 1e-7, crossing_budget);
             if (hits.empty()) continue;
             crossing.emplace(a, b);
             if (on("overlap"))
@@ -330,6 +333,11 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
           }
         }
       }
+
+  if (crossing_budget <= 0 && (on("self-intersection") || on("overlap")))
+    report(on("self-intersection") ? "self-intersection" : "overlap", "warning", -1, -1, Vec2{},
+           "crossing tests stopped after " + std::to_string(kMaxLintCrossingWork) +
+               " subdivision steps (curves running close together over long stretches): later crossings are not reported");
 
   if (on("direction")) {
     // Depth: how many other contours enclose this one (tested at a point of it); even depth is outer. A

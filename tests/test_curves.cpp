@@ -299,6 +299,46 @@ TEST_CASE("two lines: the closed form agrees with the subdivision, shared end po
   CHECK(met > 500);
 }
 
+TEST_CASE("two parallel lines: apart they never meet; on one line they meet along their overlap, given by its ends") {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coord(-4, 4), scale(-3, 3);
+  int overlapping = 0, touching = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Vec2 p{double(coord(rng)), double(coord(rng))}, d{double(coord(rng)), double(coord(rng))};
+    if (d == Vec2{}) continue;
+    // b on a's line (or shifted off it by a unit normal's worth), from p + s0 d / 2 to p + s1 d / 2.
+    const double s0 = scale(rng) / 2.0, s1 = scale(rng) / 2.0;
+    if (s0 == s1) continue;
+    const Vec2 shift = trial % 4 == 0 ? Vec2{-d.y, d.x} : Vec2{};
+    const Bezier a{{p, p + d}}, b{{p + d * s0 + shift, p + d * s1 + shift}};
+    const auto hits = intersect(a, b, 1e-7);
+    if (trial % 4 == 0) {
+      CHECK(hits.empty());
+      continue;
+    }
+    const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(1.0, std::max(s0, s1));
+    if (lo > hi) {
+      CHECK(hits.empty());
+      continue;
+    }
+    REQUIRE(hits.size() == (hi - lo < kIntersectionMergeParam ? 1u : 2u));
+    CHECK(hits.front().t == doctest::Approx(lo));
+    CHECK(hits.back().t == doctest::Approx(hi));
+    for (const Intersection& h : hits) {  // each on both segments, at the parameters given
+      CHECK(distance(h.point, eval(a, h.t)) < 1e-9);
+      CHECK(distance(h.point, eval(b, h.u)) < 1e-9);
+    }
+    // The subdivision's points (its bounded spread) all lie within that overlap.
+    for (const Intersection& h : intersect_by_subdivision(a, b, 1e-7)) {
+      CHECK(h.t >= lo - 1e-6);
+      CHECK(h.t <= hi + 1e-6);
+    }
+    (hi - lo < kIntersectionMergeParam ? touching : overlapping)++;
+  }
+  CHECK(overlapping > 300);
+  CHECK(touching > 30);
+}
+
 TEST_CASE("tangent and overlapping curves end with bounded work") {
   const Bezier a{{{0, 0}, {50, 100}, {100, 0}}};
   const auto same = intersect(a, a);  // overlapping everywhere

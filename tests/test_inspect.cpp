@@ -257,3 +257,16 @@ TEST_CASE("numbers in JSON and listings are exact: the shortest text that reads 
   CHECK(j.str().find("847.5") != std::string::npos);
   CHECK(j.str().find("-0") == std::string::npos);
 }
+
+TEST_CASE("lint's crossing tests end in bounded work: a contour folded 300 times along one line, 200 nested lenses") {
+  const std::string corpus = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/";
+  Font folded = Font::open(corpus + "cff-folded-along-one-line.otf");
+  const LintResult f = lint_glyph(folded, folded.glyph_index('A'), {});
+  CHECK(f.has_error());  // the contour retraces itself: collinear lines meet along their overlap
+  Font lenses = Font::open(corpus + "nested-lenses.ttf");
+  const LintResult l = lint_glyph(lenses, lenses.glyph_index('A'), {});
+  const bool stopped = std::any_of(l.issues.begin(), l.issues.end(), [](const LintIssue& i) {
+    return i.severity == "warning" && i.message.find("crossing tests stopped after") != std::string::npos;
+  });
+  CHECK(stopped);  // curves close together everywhere: the glyph's budget ends the tests, with a warning
+}

@@ -23,8 +23,13 @@ struct Intersection {
 };
 
 // Points where curve a meets curve b, sorted by t, duplicates within `tolerance` in t or u merged.
-// Two lines that are not parallel are solved in closed form; everything else is subdivided.
+// Two lines are solved in closed form (parallel ones on one line give the two ends of their overlap);
+// everything else is subdivided.
 std::vector<Intersection> intersect(const Bezier& a, const Bezier& b, double tolerance = 1e-9);
+// The same with the subdivision's work drawn from `budget` (pairs examined), which many calls share: lint
+// gives each glyph one, so that a glyph of many coincident curves ends in bounded time. Once it is spent,
+// only the closed forms answer (subdivided pairs give no points).
+std::vector<Intersection> intersect(const Bezier& a, const Bezier& b, double tolerance, long& budget);
 // The subdivision alone: the reference twin of intersect's closed form.
 std::vector<Intersection> intersect_by_subdivision(const Bezier& a, const Bezier& b, double tolerance = 1e-9);
 // Where the curve crosses itself: pairs t < u with P(t) = P(u) (a cubic has at most one).

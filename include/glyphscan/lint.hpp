@@ -46,6 +46,10 @@ inline const std::set<std::string> kLintChecks = {"direction",      "kink",     
                                                   "short-contour",  "alignment-miss", "short-segment",  "colinear",
                                                   "jaggy",          "semi-vertical"};
 
+// The subdivision work (pairs of pieces examined) the crossing tests of one glyph may take; past it they stop
+// with a warning. Every glyph of DejaVu Sans, Cantarell, Inter and WenQuanYi stays below it.
+inline constexpr long kMaxLintCrossingWork = long{1} << 22;
+
 struct LintOptions {
   std::set<std::string> checks = kLintChecks;
   double kink_min_deg = 2;     // joins within this angle count as smooth (G1): integer coordinates wobble,

@@ -175,6 +175,24 @@ def main():
     square_cs = [100, 0, "rmoveto", 500, 0, 0, 500, -500, 0, "rlineto", "endchar"]
     save(cff({".notdef": square_cs, "A": program}), "cff-coordinates-accumulate.otf")
 
+    # CFF: a contour folding back and forth along one line, 300 times (lint's crossing tests spent the whole
+    # per-pair subdivision budget on every pair of these collinear lines: 14 s, found by fuzz_font).
+    program = [0, 0, "rmoveto"]
+    for _ in range(150):
+        program += [30000, 30000, "rlineto", -30002, -30002, "rlineto"]
+    program += ["endchar"]
+    save(cff({".notdef": square_cs, "A": program}), "cff-folded-along-one-line.otf")
+
+    # TrueType: 200 nested lenses 1 unit apart, which never cross but whose curves' boxes all meet: the
+    # crossing tests subdivide every pair of them without finding anything, and stop at the glyph's budget.
+    pen = TTGlyphPen(None)
+    for k in range(200):
+        pen.moveTo((-k, 0))
+        pen.qCurveTo((250, 2 * (250 + k)), (500 + k, 0))
+        pen.qCurveTo((250, -2 * (250 + k)), (-k, 0))
+        pen.closePath()
+    save(truetype({".notdef": notdef, "A": pen.glyph()}), "nested-lenses.ttf")
+
     # CFF: a subroutine that calls itself, and a huge operand stack (past the 48 or 513 that the specs allow).
     bias = 107  # the subroutine number bias for fewer than 1240 subroutines
     save(cff({".notdef": square_cs, "A": [0 - bias, "callsubr", "endchar"], "B": [1 - bias, "callsubr", "endchar"],
