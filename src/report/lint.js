@@ -47,25 +47,37 @@ function card(i, issues) {
     svg.append(GS.svg("line", { x1: cx - side, x2: cx + side, y1: -y, y2: -y, class: "metric" }));
   svg.append(GS.drawOutline(contours, (p) => [p[0], -p[1]], side / 160, true));
   const list = el("ol");
+  // Numbers on the drawing only while they can be read; the list shows its first kListed, the rest on demand.
+  const kNumbered = 30, kListed = 25;
   const spots = issues.map((s, k) => {
     const [check, severity, contour, point, x, y, message] = s;
     const spot = GS.svg("circle", { cx: x, cy: -y, r: side / 36, class: "spot " + severity, "data-check": check });
-    const number = GS.svg("text", { x: x + side / 30, y: -y - side / 30, "font-size": side / 18, class: "number", fill: `var(--${severity})` });
-    number.textContent = k + 1;
-    svg.append(spot, number);
+    svg.append(spot);
+    if (issues.length <= kNumbered) {
+      const number = GS.svg("text", { x: x + side / 30, y: -y - side / 30, "font-size": side / 18, class: "number", fill: `var(--${severity})` });
+      number.textContent = k + 1;
+      svg.append(number);
+    }
     const where = `contour ${contour}` + (point >= 0 ? ` point ${point}` : "") + ` at (${x}, ${y})`;
     const item = el("li", { "data-check": check, "data-severity": severity },
       el("span", { class: "badge " + severity }, severity), " ", el("strong", {}, check), " ", el("span", { class: "where" }, where), ": ", message);
     item.addEventListener("mouseenter", () => spot.classList.add("hot"));
     item.addEventListener("mouseleave", () => spot.classList.remove("hot"));
+    if (k >= kListed) item.classList.add("hidden");
     list.append(item);
     return spot;
   });
+  const rest = issues.length > kListed ? el("button", { class: "link" }, `show all ${issues.length}`) : null;
+  if (rest)
+    rest.addEventListener("click", () => {
+      for (const item of list.querySelectorAll("li.hidden")) item.classList.remove("hidden");
+      rest.remove();
+    });
   const badges = ["error", "warning", "info"].map((s) => {
     const n = issues.filter((i) => i[1] === s).length;
     return n ? el("span", { class: "badge " + s }, `${n} ${s}`) : null;
   });
-  return el("div", { class: "card", role: "listitem", "data-index": g[0], "data-spots": spots.length }, el("h3", {}, GS.label(g), ...badges), svg, list);
+  return el("div", { class: "card", role: "listitem", "data-index": g[0], "data-spots": spots.length }, el("h3", {}, GS.label(g), ...badges), svg, list, rest);
 }
 
 const cards = document.getElementById("cards"), more = document.getElementById("more");
@@ -86,7 +98,9 @@ function refresh() {
   matching = [];
   D.glyphs.forEach((g, i) => {
     if (!match(g)) return;
-    const issues = D.issues[i].filter((s) => severityBoxes[s[1]].checked && checkBoxes[s[0]] && checkBoxes[s[0]].checked);
+    const rank = { error: 0, warning: 1, info: 2 };
+    const issues = D.issues[i].filter((s) => severityBoxes[s[1]].checked && checkBoxes[s[0]] && checkBoxes[s[0]].checked)
+      .sort((a, b) => rank[a[1]] - rank[b[1]]);  // stable: each severity in lint's order
     if (issues.length) matching.push({ i, issues });
   });
   // Most severe first: errors, then warnings, then information, and more of them before fewer.
