@@ -164,7 +164,20 @@ function picture(record, scale, colour, caption, outline, ratio) {
   }
   if (outline) {
     const at = (p) => [(p[0] * ratio + record.x64) / 64, (p[1] * ratio + record.y64) / 64];
-    svg.append(GS.drawOutline(outline, at, Math.min(0.5, 2.5 / scale), false));
+    // The baseline and the pen's vertical, as inspect draws them, then the outline and its points.
+    const pen = [record.x64 / 64, record.y64 / 64], metrics = GS.svg("g", { class: "metrics" });
+    metrics.append(GS.svg("line", { x1: 0, x2: w, y1: pen[1], y2: pen[1] }), GS.svg("line", { x1: pen[0], x2: pen[0], y1: 0, y2: h }));
+    svg.append(metrics, GS.drawOutline(outline, at, Math.min(0.5, 2.5 / scale), false));
+    // FreeType's point indices (contour after contour), shown with "point numbers".
+    const numbers = GS.svg("g", { class: "numbers", "font-size": 10 / scale });
+    let index = 0;
+    for (const contour of outline)
+      for (const p of contour) {
+        const [x, y] = at(p), label = GS.svg("text", { x: x + 3 / scale, y: y - 3 / scale });
+        label.textContent = index++;
+        numbers.append(label);
+      }
+    svg.append(numbers);
   }
   return el("figure", {}, el("div", { class: "picture" }, canvas, svg), el("figcaption", {}, caption));
 }
@@ -254,6 +267,7 @@ document.getElementById("previous").addEventListener("click", () => step(-1));
 document.getElementById("next").addEventListener("click", () => step(1));
 document.getElementById("show-outline").addEventListener("change", (e) => document.body.classList.toggle("no-outline", !e.target.checked));
 document.getElementById("show-grid").addEventListener("change", (e) => document.body.classList.toggle("no-grid", !e.target.checked));
+document.getElementById("show-numbers").addEventListener("change", (e) => document.body.classList.toggle("show-numbers", e.target.checked));
 detail.addEventListener("click", (e) => { if (e.target === detail) closeDetail(); });
 document.addEventListener("keydown", (e) => {
   if (detail.hidden || e.target.tagName === "INPUT") return;

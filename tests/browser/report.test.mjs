@@ -140,6 +140,14 @@ try {
   const outlinePoints = await page.locator("#detail-rows svg circle.on").count();
   check(outlinePoints > 0, `the outline's points are drawn over the pictures (${outlinePoints})`);
   await page.screenshot({ path: at("report-detail.png") });
+  // Point numbers: FreeType's indices, one per point of the outline drawn over the first picture.
+  await page.check("#show-numbers");
+  const numbered = await page.locator("#detail-rows .picture svg").first().evaluate((svg) => ({
+    labels: svg.querySelectorAll(".numbers text").length, points: svg.querySelectorAll(".outline circle.on, .outline circle.off").length,
+    shown: getComputedStyle(svg.querySelector(".numbers")).display !== "none" }));
+  check(numbered.shown && numbered.labels === numbered.points && numbered.points > 0,
+        `point numbers label every point of the outline (${numbered.labels} of ${numbered.points})`);
+  await page.uncheck("#show-numbers");
 
   // Flicker: the first picture becomes FreeType's, then ours again.
   const firstPicture = () => page.locator("#detail-rows canvas").first().evaluate((c) =>
