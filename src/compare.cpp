@@ -27,6 +27,10 @@ constexpr int kCompareMarginPx = 2;
 
 }  // namespace
 
+const char* fill_name(const std::optional<FillRule>& fill) {
+  return !fill ? "auto" : *fill == FillRule::NonZero ? "nonzero" : "evenodd";
+}
+
 void DiffStats::merge(const DiffStats& o) {
   max_diff = std::max(max_diff, o.max_diff);
   pixels += o.pixels;
@@ -285,9 +289,9 @@ void compare_report_json(JsonWriter& j, const Font& font, const CompareOptions& 
   j.field("font", font.name());
   j.field("flatten", name_of(o.flattening.mode));
   j.field("tolerance_px", o.flattening.tolerance_px);
-  j.field("hinting", o.hinting == Hinting::None ? "none" : o.hinting == Hinting::Light ? "light" : "normal");
+  j.field("hinting", name_of(o.hinting));
   j.field("phases", o.phases);
-  j.field("fill", !o.fill ? "auto" : *o.fill == FillRule::NonZero ? "nonzero" : "evenodd");
+  j.field("fill", fill_name(o.fill));
   j.field("instance", font.instance_label()).field("freetype_overlap", name_of(o.freetype_overlap));
   j.field("color_glyphs", r.color_glyphs);
   j.key("sizes").begin_array();

@@ -19,6 +19,10 @@
 #include "glyphscan/image.hpp"
 
 namespace glyphscan {
+
+const char* name_of(Hinting hinting) {
+  return hinting == Hinting::None ? "none" : hinting == Hinting::Light ? "light" : "normal";
+}
 namespace {
 
 // FreeType's own table of error strings, expanded from FT_ERRORS_H (its documented idiom).

@@ -115,7 +115,6 @@ std::string script_json(std::string_view json) {
   return out;
 }
 
-std::string quoted(std::string_view s) { return json_escape(s); }  // with its quotes
 
 std::string html_escape(std::string_view s) {  // as ASCII
   std::string out;
@@ -175,7 +174,7 @@ std::string glyph_table(const Font& font, const std::vector<unsigned>& glyphs) {
   std::string out = "[";
   for (std::size_t i = 0; i < glyphs.size(); ++i) {
     const std::optional<char32_t> u = font.unicode_of(glyphs[i]);
-    out += (i ? ",[" : "[") + std::to_string(glyphs[i]) + "," + quoted(font.glyph_name(glyphs[i])) + "," +
+    out += (i ? ",[" : "[") + std::to_string(glyphs[i]) + "," + json_escape(font.glyph_name(glyphs[i])) + "," +
            (u ? std::to_string(static_cast<std::uint32_t>(*u)) : "-1") + "]";
   }
   return out + "]";
@@ -200,17 +199,16 @@ std::string thumbnail_atlas(Font& font, const std::vector<unsigned>& glyphs, Hin
   GrayImage coverage;
   for (std::size_t i = 0; i < glyphs.size(); ++i) {
     try {
-      double px = kThumbEmPx;
-      font.set_pixel_size(px);
-      Placement place = fit_canvas(font.load_outline(glyphs[i], hinting), 0);
-      const int largest = std::max(place.width, place.height);
-      if (largest > kThumbCell - 2) {
-        px = std::max(kMinPixelSize, px * (kThumbCell - 2) / largest);
-        font.set_pixel_size(px);
-        place = fit_canvas(font.load_outline(glyphs[i], hinting), 0);
+      font.set_pixel_size(kThumbEmPx);
+      FT_Outline* ft = &font.load_outline(glyphs[i], hinting);
+      Placement place = fit_canvas(*ft, 0);
+      if (const int largest = std::max(place.width, place.height); largest > kThumbCell - 2) {
+        font.set_pixel_size(std::max(kMinPixelSize, double{kThumbEmPx} * (kThumbCell - 2) / largest));
+        ft = &font.load_outline(glyphs[i], hinting);
+        place = fit_canvas(*ft, 0);
       }
       if (place.width > kThumbCell || place.height > kThumbCell) continue;  // a glyph no size makes small
-      convert_outline(font.load_outline(glyphs[i], hinting), place, outline);
+      convert_outline(*ft, place, outline);
       coverage.resize(place.width, place.height);
       renderer.render(outline, Flattening{}, coverage);
       const int x0 = static_cast<int>(i % kThumbColumns) * kThumbCell + (kThumbCell - place.width) / 2;
@@ -225,15 +223,13 @@ std::string thumbnail_atlas(Font& font, const std::vector<unsigned>& glyphs, Hin
 }
 
 std::string run_fields(const Font& font, const ReportRun& run) {
-  std::string out = "\"font\":" + quoted(font.name()) + ",\"instance\":" + quoted(font.instance_label()) +
-                    ",\"format\":" + quoted(font.format()) + ",\"units_per_em\":" + std::to_string(font.metrics().units_per_em) +
-                    ",\"command\":" + quoted(run.command_line);
+  std::string out = "\"font\":" + json_escape(font.name()) + ",\"instance\":" + json_escape(font.instance_label()) +
+                    ",\"format\":" + json_escape(font.format()) + ",\"units_per_em\":" + std::to_string(font.metrics().units_per_em) +
+                    ",\"command\":" + json_escape(run.command_line);
   out += ",\"max_diff\":" + (run.max_diff ? std::to_string(*run.max_diff) : std::string("null"));
   out += ",\"mean_diff\":" + (run.mean_diff ? number(*run.mean_diff) : std::string("null"));
   return out;
 }
-
-const char* hinting_name(Hinting h) { return h == Hinting::None ? "none" : h == Hinting::Light ? "light" : "normal"; }
 
 }  // namespace
 
@@ -324,10 +320,10 @@ std::string compare_html(Font& font, const CompareOptions& o, const CompareRepor
   for (std::size_t i = 0; i < report.glyphs.size() / sizes; ++i) glyphs.push_back(report.glyphs[i].glyph);
 
   std::string json = "{" + run_fields(font, run);
-  json += ",\"flatten\":" + quoted(describe(o.flattening)) + ",\"hinting\":" + quoted(hinting_name(o.hinting)) +
+  json += ",\"flatten\":" + json_escape(describe(o.flattening)) + ",\"hinting\":" + json_escape(name_of(o.hinting)) +
           ",\"phases\":" + std::to_string(o.phases) +
-          ",\"fill\":" + quoted(!o.fill ? "auto" : *o.fill == FillRule::NonZero ? "nonzero" : "evenodd") +
-          ",\"freetype_overlap\":" + quoted(name_of(o.freetype_overlap)) + ",\"truth\":" + (o.truth ? "true" : "false") +
+          ",\"fill\":" + json_escape(fill_name(o.fill)) +
+          ",\"freetype_overlap\":" + json_escape(name_of(o.freetype_overlap)) + ",\"truth\":" + (o.truth ? "true" : "false") +
           ",\"truth_tolerance_px\":" + exact_number(kTruthTolerancePx);
   json += ",\"thumb\":{\"cell\":" + std::to_string(kThumbCell) + ",\"columns\":" + std::to_string(kThumbColumns) + "}";
   json += ",\"summary\":[";
@@ -355,7 +351,7 @@ std::string compare_html(Font& font, const CompareOptions& o, const CompareRepor
       const GlyphComparison& g = report.glyphs[s * glyphs.size() + i];
       json += s ? "," : "";
       if (!g.error.empty()) {
-        json += quoted(g.error);
+        json += json_escape(g.error);
         continue;
       }
       json += "[" + std::to_string(g.stats.max_diff) + "," + number(g.stats.mean_diff) + "," + number(g.stats.psnr, 1);
@@ -411,8 +407,8 @@ std::string lint_html(Font& font, const std::vector<unsigned>& glyphs, const Lin
     issues += shown.empty() ? "[" : ",[";
     for (std::size_t k = 0; k < results[i].issues.size(); ++k) {
       const LintIssue& is = results[i].issues[k];
-      issues += (k ? ",[" : "[") + quoted(is.check) + "," + quoted(is.severity) + "," + std::to_string(is.contour) + "," +
-                std::to_string(is.point) + "," + exact_number(is.at.x) + "," + exact_number(is.at.y) + "," + quoted(is.message) + "]";
+      issues += (k ? ",[" : "[") + json_escape(is.check) + "," + json_escape(is.severity) + "," + std::to_string(is.contour) + "," +
+                std::to_string(is.point) + "," + exact_number(is.at.x) + "," + exact_number(is.at.y) + "," + json_escape(is.message) + "]";
     }
     issues += "]";
     shown.push_back(glyphs[i]);
@@ -426,7 +422,7 @@ std::string lint_html(Font& font, const std::vector<unsigned>& glyphs, const Lin
   bool first = true;
   for (const std::string& c : kLintChecks) {
     if (!options.checks.count(c)) continue;
-    json += (first ? "" : ",") + quoted(c);
+    json += (first ? "" : ",") + json_escape(c);
     first = false;
   }
   json += "],\"metrics\":{\"ascender\":" + std::to_string(font.metrics().ascender) +

@@ -60,6 +60,9 @@ struct CompareOptions {
   std::function<void(std::size_t item, const FT_Outline&, const Placement&, const GlyphRender&)> on_glyph;
 };
 
+// CompareOptions::fill as --fill takes it: "auto", "nonzero" or "evenodd".
+const char* fill_name(const std::optional<FillRule>& fill);
+
 struct GlyphComparison {
   unsigned glyph = 0;
   double px = 0;

@@ -22,6 +22,7 @@
 namespace glyphscan {
 
 enum class Hinting { None, Light, Normal };
+const char* name_of(Hinting hinting);  // "none", "light" or "normal", as --hinting takes them
 
 inline constexpr double kMinPixelSize = 0.25;
 inline constexpr double kMaxPixelSize = 20000;
