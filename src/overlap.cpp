@@ -2,129 +2,198 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <vector>
+#include <limits>
 
 #include "glyphscan/geometry.hpp"
 
 namespace glyphscan {
 namespace {
 
-struct Edge {
-  Vec2 a, b;
-  double x0, x1, y0, y1;    // bounding box
-  std::uint32_t polygon;    // index into the polygon table
-  std::uint32_t index;      // position among its polygon's edges
-};
+int y_sign(Vec2 a, Vec2 b) { return (b.y > a.y) - (b.y < a.y); }
 
-struct PolygonEdges {
-  std::uint32_t begin = 0, count = 0;  // its edges in the edge table
-};
-
-// Whether segments ab and cd cross or come within `touch` of each other. Most pairs that reach this test
-// are neighbours along a curve, apart by far more than `touch`: when both ends of one segment lie on one
-// side of the other's line, farther than `touch` from it, no point of the first is within `touch` of the
-// second, and the four distances are not needed.
-bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double touch) {
-  const Vec2 cd = d - c, ab = b - a;
-  const double v1 = cross(cd, a - c), v2 = cross(cd, b - c), v3 = cross(ab, c - a), v4 = cross(ab, d - a);
-  if (((v1 > 0 && v2 < 0) || (v1 < 0 && v2 > 0)) && ((v3 > 0 && v4 < 0) || (v3 < 0 && v4 > 0))) return true;
-  // |v| / |cd| is the distance to line cd: compared squared, without a square root.
-  auto apart = [touch](double p, double q, Vec2 line) {
-    const double near = std::min(std::fabs(p), std::fabs(q));
-    return ((p > 0 && q > 0) || (p < 0 && q < 0)) && near * near > touch * touch * dot(line, line);
-  };
-  if (apart(v1, v2, cd) || apart(v3, v4, ab)) return false;
-  return std::min({distance_to_segment(a, c, d), distance_to_segment(b, c, d), distance_to_segment(c, a, b),
-                   distance_to_segment(d, a, b)}) <= touch;
-}
-
-// Consecutive edges of one polygon (its last and first included) share a vertex by construction.
-bool adjacent(const Edge& e, const Edge& f, const std::vector<PolygonEdges>& polygons) {
-  if (e.polygon != f.polygon) return false;
-  const std::uint32_t n = polygons[e.polygon].count;
-  return (e.index + 1) % n == f.index || (f.index + 1) % n == e.index;
-}
-
-// Winding number of q with respect to one polygon's edges, counted as the filler counts it: every edge
-// crossing q's horizontal line left of q adds +1 going down (y growing) and -1 going up.
-int winding_at(Vec2 q, const Edge* edges, std::uint32_t count) {
-  int w = 0;
-  for (std::uint32_t i = 0; i < count; ++i) {
-    const Vec2 a = edges[i].a, b = edges[i].b;
-    if ((a.y <= q.y) == (b.y <= q.y)) continue;
-    const double x = a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x);
-    if (x < q.x) w += b.y > a.y ? 1 : -1;
-  }
-  return w;
+// The vertices of chains are sorted by y: the first at or below y.
+std::uint32_t first_at_or_below(const Vec2* p, std::uint32_t n, double y) {
+  return static_cast<std::uint32_t>(std::lower_bound(p, p + n, y, [](Vec2 v, double t) { return v.y < t; }) - p);
 }
 
 }  // namespace
 
-Overlap classify_overlap(const Polygons& polys) {
-  std::vector<Edge> edges;
-  std::vector<PolygonEdges> polygons;
-  std::vector<double> areas;
-  edges.reserve(polys.points.size());
-  for (std::size_t i = 0; i < polys.count(); ++i) {
-    const std::span<const Vec2> poly = polys.polygon(i);
-    PolygonEdges pe{static_cast<std::uint32_t>(edges.size()), 0};
-    double area = 0;
-    Vec2 prev = poly.empty() ? Vec2{} : poly.back();
-    for (Vec2 p : poly) {
-      if (p != prev) {  // zero-length edges bound nothing and would make non-consecutive edges touch
-        edges.push_back(Edge{prev, p, std::min(prev.x, p.x), std::max(prev.x, p.x), std::min(prev.y, p.y),
-                             std::max(prev.y, p.y), static_cast<std::uint32_t>(polygons.size()), pe.count});
-        ++pe.count;
-        area += cross(prev, p);
-      }
-      prev = p;
+// Cuts one polygon into chains. A chain starts where the walk turns back in y: at the start of the first
+// edge whose y direction is the opposite of the last non-horizontal edge before it. Repeated vertices are
+// dropped and each flat run (consecutive edges on one horizontal line) is cut to its two ends: flat edges
+// add no winding, so the region is the same, and a run folding back over itself is no meeting.
+void OverlapClassifier::add_polygon(std::span<const Vec2> polygon) {
+  const std::size_t size = polygon.size();
+  std::size_t from = 0;  // a vertex reached by an edge that is not flat, so that no run wraps around
+  while (from < size && polygon[from].y == polygon[from == 0 ? size - 1 : from - 1].y) ++from;
+  if (from == size) return;  // all flat (or empty): no height, no winding, nothing to meet
+  ring_.resize(size);
+  std::size_t n = 0;
+  auto keep = [&](Vec2 p) {
+    if (n > 0 && p == ring_[n - 1]) return;
+    if (n >= 2 && ring_[n - 1].y == p.y && ring_[n - 2].y == p.y) {  // a run goes on: move its end
+      ring_[n - 1] = p;
+      if (p == ring_[n - 2]) --n;
+      return;
     }
-    if (pe.count < 3) {  // a point or a line there and back: no area, no winding anywhere
-      edges.resize(pe.begin);
+    ring_[n++] = p;
+  };
+  for (std::size_t i = from; i < size; ++i) keep(polygon[i]);
+  for (std::size_t i = 0; i < from; ++i) keep(polygon[i]);
+  if (n < 3) return;  // a line there and back: no area, no winding anywhere
+  double area = cross(ring_[n - 1], ring_[0]);
+  for (std::size_t i = 1; i < n; ++i) area += cross(ring_[i - 1], ring_[i]);
+  auto next = [n](std::size_t i) { return i + 1 == n ? 0 : i + 1; };
+  const int s = y_sign(ring_[n - 1], ring_[0]);  // the closing edge is not flat
+  std::size_t start = 0;
+  while (y_sign(ring_[start], ring_[next(start)]) != -s) start = next(start);  // a closed walk comes back
+
+  const auto polygon_index = static_cast<std::uint32_t>(polygons_.size());
+  std::uint32_t rank = 0;
+  auto open_chain = [&](Vec2 v, int dir) {
+    chains_.push_back(Chain{static_cast<std::uint32_t>(points_.size()), 0, polygon_index, rank++, dir, v.x, v.x, v.y, v.y, v});
+    points_.push_back(v);
+  };
+  auto close_chain = [&]() {
+    Chain& c = chains_.back();
+    c.end = static_cast<std::uint32_t>(points_.size());
+    if (c.dir < 0) std::reverse(points_.begin() + c.begin, points_.end());
+    c.y0 = points_[c.begin].y;
+    c.y1 = points_[c.end - 1].y;
+  };
+  int dir = -s;
+  Vec2 a = ring_[start];
+  open_chain(a, dir);
+  for (std::size_t k = 0, i = start; k < n; ++k) {
+    i = next(i);
+    const Vec2 b = ring_[i];
+    if (y_sign(a, b) == -dir) {
+      close_chain();
+      dir = -dir;
+      open_chain(a, dir);
+    }
+    points_.push_back(b);
+    Chain& c = chains_.back();
+    c.x0 = std::min(c.x0, b.x);
+    c.x1 = std::max(c.x1, b.x);
+    a = b;
+  }
+  close_chain();
+  polygons_.push_back(PolygonChains{rank, area / 2, ring_[start]});
+}
+
+// Whether two chains meet. In their common range of y, between two consecutive heights of vertices of
+// either, each is one straight edge, so they stay apart there if and only if they are apart, on the same
+// side, at both heights: every vertex of each is tested against the other at its height (against the
+// edge there, or every vertex of the other at that very height). Consecutive chains of one polygon share
+// the vertex where one was cut from the other, at the top or the bottom of both, and touch there.
+OverlapClassifier::Meeting OverlapClassifier::merge(const Chain& a, const Chain& b) {
+  const double top = std::max(a.y0, b.y0), bottom = std::min(a.y1, b.y1);
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  Vec2 shared[2] = {{nan, nan}, {nan, nan}};  // equal to no point
+  if (a.polygon == b.polygon) {
+    const std::uint32_t m = polygons_[a.polygon].count;
+    if ((a.rank + 1) % m == b.rank) shared[0] = b.start;
+    if ((b.rank + 1) % m == a.rank) shared[1] = a.start;
+  }
+  double side = 0;  // +1: a is right of b
+  const Meeting m = vertices_apart(a, b, top, bottom, 1, false, shared, side);
+  return m != Meeting::Apart ? m : vertices_apart(b, a, top, bottom, -1, true, shared, side);
+}
+
+// One half of merge: every vertex of p in [top, bottom] against q at its height, each gap, signed
+// flip * (x of p - x of q), beyond kOverlapTouchPx on the side of all the others. With skip_levels, the
+// vertices at a height where q has vertices too are left out: the first half tested them.
+OverlapClassifier::Meeting OverlapClassifier::vertices_apart(const Chain& p_chain, const Chain& q_chain, double top,
+                                                             double bottom, double flip, bool skip_levels,
+                                                             const Vec2 (&shared)[2], double& side) {
+  const Vec2* p = points_.data() + p_chain.begin;
+  const Vec2* q = points_.data() + q_chain.begin;
+  const std::uint32_t n = p_chain.end - p_chain.begin, m = q_chain.end - q_chain.begin;
+  // gap * (height of the edge it was measured on), and that height times the tolerance.
+  auto apart = [&side](double gap, double touch) {
+    if (side == 0) side = gap > touch ? 1 : gap < -touch ? -1 : 0;
+    return gap * side > touch;
+  };
+  std::uint32_t j = first_at_or_below(q, m, top);
+  for (std::uint32_t i = first_at_or_below(p, n, top); i < n && p[i].y <= bottom; ++i) {
+    if (++work_ > kMaxOverlapPairs) return Meeting::TooMuchWork;
+    const Vec2 v = p[i];
+    while (q[j].y < v.y) ++j;  // q reaches v's height: v.y <= bottom
+    if (q[j].y > v.y) {        // inside q's edge j-1 -> j (j > 0: q starts at or above top)
+      const Vec2 o = q[j - 1], d = q[j] - o;
+      if (!apart(flip * ((v.x - o.x) * d.y - (v.y - o.y) * d.x), kOverlapTouchPx * d.y)) return Meeting::Meet;
       continue;
     }
-    polygons.push_back(pe);
-    areas.push_back(area / 2);
+    if (skip_levels) continue;
+    for (std::uint32_t k = j; k < m && q[k].y == v.y; ++k)
+      if (!(v == q[k] && (v == shared[0] || v == shared[1])) && !apart(flip * (v.x - q[k].x), kOverlapTouchPx))
+        return Meeting::Meet;
   }
-  if (edges.empty()) return Overlap::None;
+  return Meeting::Apart;
+}
 
-  // 1. No two edges meet: sweep over the edges sorted by their left end; only pairs whose x ranges overlap
-  // are examined.
-  std::vector<std::uint32_t> order(edges.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) { return edges[i].x0 < edges[j].x0; });
-  std::size_t work = 0;
+// Winding number of q with respect to every polygon but one, counted as the filler counts it: every edge
+// crossing q's horizontal line left of q adds +1 going down and -1 going up. A chain crosses the line
+// once when its first vertex is at or above it and its last below.
+int OverlapClassifier::winding_at(Vec2 q, std::uint32_t skip_polygon) const {
+  int w = 0;
+  for (const Chain& c : chains_) {
+    if (c.polygon == skip_polygon || c.x0 >= q.x) continue;
+    if (!(c.y0 <= q.y && q.y < c.y1)) continue;
+    const Vec2* p = points_.data() + c.begin;
+    const std::uint32_t n = c.end - c.begin;
+    if (c.x1 < q.x) {
+      w += c.dir;
+      continue;
+    }
+    const Vec2* k = std::upper_bound(p, p + n, q.y, [](double t, Vec2 v) { return t < v.y; });
+    const Vec2 a = k[-1], b = k[0];
+    if (a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x) < q.x) w += c.dir;
+  }
+  return w;
+}
+
+Overlap OverlapClassifier::classify(const Polygons& polys) {
+  points_.clear();
+  chains_.clear();
+  polygons_.clear();
+  work_ = 0;
+  for (std::size_t i = 0; i < polys.count(); ++i) add_polygon(polys.polygon(i));
+  if (chains_.empty()) return Overlap::None;
+
+  // 1. No two chains meet: swept in x by their left sides; pairs whose boxes meet are merged in y.
+  std::sort(chains_.begin(), chains_.end(), [](const Chain& a, const Chain& b) { return a.x0 < b.x0; });
   bool contours_meet = false;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const Edge& e = edges[order[i]];
-    for (std::size_t j = i + 1; j < order.size(); ++j) {
-      const Edge& f = edges[order[j]];
-      if (f.x0 > e.x1 + kOverlapTouchPx) break;
-      if (++work > kMaxOverlapPairs) return Overlap::Present;
-      if (f.y0 > e.y1 + kOverlapTouchPx || e.y0 > f.y1 + kOverlapTouchPx || adjacent(e, f, polygons)) continue;
-      if (contours_meet && e.polygon != f.polygon) continue;  // known already: only self-meetings matter now
-      if (segments_meet(e.a, e.b, f.a, f.b, kOverlapTouchPx)) {
-        if (e.polygon == f.polygon) return Overlap::Present;  // a contour meets itself
-        contours_meet = true;
+  for (std::size_t i = 0; i < chains_.size(); ++i) {
+    const Chain& a = chains_[i];
+    for (std::size_t j = i + 1; j < chains_.size(); ++j) {
+      const Chain& b = chains_[j];
+      if (b.x0 > a.x1 + kOverlapTouchPx) break;
+      if (++work_ > kMaxOverlapPairs) return Overlap::Present;
+      if (b.y0 > a.y1 || a.y0 > b.y1) continue;  // no common height: a chain is within its box
+      if (contours_meet && a.polygon != b.polygon) continue;  // known already: only self-meetings matter now
+      switch (merge(a, b)) {
+        case Meeting::Apart: break;
+        case Meeting::TooMuchWork: return Overlap::Present;
+        case Meeting::Meet:
+          if (a.polygon == b.polygon) return Overlap::Present;  // a contour meets itself
+          contours_meet = true;
       }
     }
   }
   if (contours_meet) return Overlap::BetweenContours;
 
   // 2. The polygons are now disjoint simple curves: the winding just outside and just inside each one,
-  // at its first vertex, must be 0 or s. Inside, the polygon adds its own orientation, which is the
+  // at one of its vertices, must be 0 or s. Inside, the polygon adds its own orientation, which is the
   // opposite of its shoelace area's sign in this counting (a clockwise square on screen has area > 0 and
   // winding -1).
-  if (polygons.size() > 1 && polygons.size() * edges.size() > kMaxOverlapPairs) return Overlap::Present;
+  if (polygons_.size() > 1 && polygons_.size() * chains_.size() > kMaxOverlapPairs - work_) return Overlap::Present;
   bool positive = false, negative = false;
-  for (std::size_t p = 0; p < polygons.size(); ++p) {
-    if (areas[p] == 0) continue;  // a simple polygon of no area is a segment folded on itself
-    const Vec2 q = edges[polygons[p].begin].a;
-    int outside = 0;
-    for (std::size_t o = 0; o < polygons.size(); ++o)
-      if (o != p) outside += winding_at(q, &edges[polygons[o].begin], polygons[o].count);
-    const int inside = outside + (areas[p] > 0 ? -1 : 1);
+  for (std::uint32_t p = 0; p < polygons_.size(); ++p) {
+    if (polygons_[p].area == 0) continue;  // a simple polygon of no area is a segment folded on itself
+    const int outside = polygons_.size() > 1 ? winding_at(polygons_[p].probe, p) : 0;
+    const int inside = outside + (polygons_[p].area > 0 ? -1 : 1);
     for (int w : {outside, inside}) {
       if (w > 1 || w < -1) return Overlap::BetweenContours;
       positive |= w > 0;
@@ -132,6 +201,11 @@ Overlap classify_overlap(const Polygons& polys) {
     }
   }
   return positive && negative ? Overlap::BetweenContours : Overlap::None;
+}
+
+Overlap classify_overlap(const Polygons& polygons) {
+  OverlapClassifier classifier;
+  return classifier.classify(polygons);
 }
 
 }  // namespace glyphscan

@@ -24,6 +24,12 @@ double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py);
 // the pixel, overlaps included.
 Polygons filled_region(const Polygons& polys, FillRule rule);
 
+// The overlap classification's twin (overlap.hpp), the edge-pair sweep it replaced: flat runs cut to their
+// ends, every pair of edges whose boxes meet tested by distance, then the windings. The two answer alike
+// unless edges come within kOverlapTouchPx of each other (this one measures the distance, the chains the
+// horizontal distance) or a contour turns back along the edge it came by (a spike: Present for the chains).
+Overlap classify_overlap(const Polygons& polys);
+
 // convert_outline against its oracle, FreeType's own FT_Outline_Decompose through callbacks on the outline
 // translated into the canvas frame (and back): the same contours, starts, segments and fill rule bit for
 // bit, a refusal by both, or a difference (which includes one refusing what the other takes).

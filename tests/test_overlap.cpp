@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <chrono>
+#include <numbers>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -35,6 +36,98 @@ TEST_CASE("classify_overlap: holes and separate contours are None; meeting, nest
   CHECK(classify_overlap(polygons({box(0, 0, 3, 3), box(3, 0, 6, 3)})) == Overlap::BetweenContours);    // a shared edge
   CHECK(classify_overlap(polygons({box(0, 0, 4, 4), box(6, 0, 9, 4, true)})) == Overlap::BetweenContours);  // +1 and -1
   CHECK(classify_overlap(polygons({{{0, 0}, {10, 10}, {10, 0}, {0, 10}}})) == Overlap::Present);        // a bow-tie
+}
+
+TEST_CASE("classify_overlap: chains meeting only at the vertex they share, at a top and at a bottom, with flat runs there") {
+  // A triangle, a box (its flat top and bottom belong to the chains before the turn), a diamond.
+  CHECK(classify_overlap(polygons({{{5, 0}, {9, 8}, {1, 8}}})) == Overlap::None);
+  CHECK(classify_overlap(polygons({box(0, 0, 4, 4)})) == Overlap::None);
+  CHECK(classify_overlap(polygons({{{5, 0}, {9, 4}, {5, 8}, {1, 4}}})) == Overlap::None);
+  // A spike: the walk turns back along the edge it came by (the chains meet beyond the shared vertex).
+  CHECK(classify_overlap(polygons({{{0, 0}, {4, 0}, {4, 4}, {4, 2}, {4, 6}, {0, 6}}})) == Overlap::Present);
+  // A polygon touching itself at a vertex it visits twice (a figure eight): Present.
+  CHECK(classify_overlap(polygons({{{0, 0}, {4, 4}, {8, 0}, {8, 8}, {4, 4}, {0, 8}}})) == Overlap::Present);
+  // A vertex of one contour on an edge of another: they meet.
+  CHECK(classify_overlap(polygons({box(0, 0, 4, 4), {{4, 2}, {8, 0}, {8, 4}}})) == Overlap::BetweenContours);
+  // Apart by 1e-6 px along a horizontal line: apart; by 1e-8: touching.
+  CHECK(classify_overlap(polygons({box(0, 0, 4, 4), box(4 + 1e-6, 1, 8, 3)})) == Overlap::None);
+  CHECK(classify_overlap(polygons({box(0, 0, 4, 4), box(4 + 1e-8, 1, 8, 3)})) == Overlap::BetweenContours);
+  // A flat run of one contour across another's edge at the height of its vertices: a crossing.
+  CHECK(classify_overlap(polygons({{{0, 0}, {2, 0}, {2, 2}, {6, 2}, {6, 4}, {0, 4}}, box(3, 1, 5, 3, true)})) == Overlap::BetweenContours);
+  // Contours of nothing but flat edges bound nothing: left out.
+  CHECK(classify_overlap(polygons({box(0, 0, 4, 4), {{1, 2}, {3, 2}, {2, 2}}})) == Overlap::None);
+  CHECK(classify_overlap(Polygons{}) == Overlap::None);
+}
+
+namespace {
+
+// Random sets in general position, where the chains and the edge-pair sweep must answer alike: random
+// polygons (self-intersecting in general), and rings of regular polygons around random centres, nested or
+// apart, in random directions (None whenever the directions alternate and nothing crosses).
+Polygons general_position_set(std::mt19937& rng, int trial) {
+  std::uniform_real_distribution<double> u(0, 40), radius(0.5, 12), turn(0, 2 * std::numbers::pi);
+  Polygons p;
+  if (trial % 2 == 0) {
+    for (int k = 0, n = 1 + trial % 3; k < n; ++k) {
+      for (int v = 0; v < 3 + trial % 11; ++v) p.points.push_back({u(rng), u(rng)});
+      p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+    }
+    return p;
+  }
+  const Vec2 centre{u(rng), u(rng)};
+  for (int k = 0, n = 1 + trial % 4; k < n; ++k) {
+    const Vec2 c = k % 2 ? centre + Vec2{radius(rng) * 0.2, radius(rng) * 0.2} : Vec2{u(rng), u(rng)};
+    const double r = radius(rng), phase = turn(rng);
+    const int sides = 3 + static_cast<int>(rng() % 30);
+    const bool reversed = rng() % 2;
+    for (int v = 0; v < sides; ++v) {
+      const double a = phase + (reversed ? -1 : 1) * 2 * std::numbers::pi * v / sides;
+      p.points.push_back(c + Vec2{r * std::cos(a), r * std::sin(a)});
+    }
+    p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("differential: the chains answer as the edge-pair sweep (their twin) on random sets and every glyph of both bundled fonts") {
+  std::mt19937 rng(314);
+  int answers[4] = {};
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Polygons p = general_position_set(rng, trial);
+    const Overlap got = classify_overlap(p);
+    ++answers[static_cast<int>(got)];
+    REQUIRE(got == reference::classify_overlap(p));
+  }
+  MESSAGE("random sets: None " << answers[1] << ", BetweenContours " << answers[2] << ", Present " << answers[3]);
+  CHECK(answers[1] > 400);  // every answer is reached often
+  CHECK(answers[2] > 400);
+  CHECK(answers[3] > 400);
+  OverlapClassifier classifier;  // one classifier for every glyph: its scratch kept between outlines
+  for (const char* file : {kDejaVu, kCantarell}) {
+    Font font = Font::open(font_path(file));
+    Outline outline;
+    Polygons polys;
+    for (double px : {8.0, 16.0, 64.0}) {
+      font.set_pixel_size(px);
+      int differ = 0, overlapping = 0;
+      for (int g = 0; g < font.num_glyphs(); ++g) {
+        const FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
+        if (ft.n_points == 0) continue;
+        convert_outline(ft, fit_canvas(ft, 0), outline);
+        flatten(outline, Flattening{}, polys);
+        const Overlap got = classifier.classify(polys);
+        overlapping += got != Overlap::None;
+        differ += got != reference::classify_overlap(polys);
+      }
+      const std::string name = file;
+      CAPTURE(name);
+      CAPTURE(px);
+      CHECK(differ == 0);
+      if (name == kDejaVu) CHECK(overlapping > 80);  // composites such as U+01EC (Cantarell has none)
+    }
+  }
 }
 
 TEST_CASE("two overlapping squares give their union's area, pixel by pixel") {

@@ -11,6 +11,7 @@
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/image.hpp"
 #include "glyphscan/outline.hpp"
+#include "glyphscan/overlap.hpp"
 
 namespace glyphscan {
 
@@ -146,6 +147,7 @@ class Rasterizer {
   std::vector<Crossing> cell_order_;
   double exact_budget_ = kExactBudget;    // left for this fill
   bool every_cell_exact_ = false;         // tests: exact_cell_area for every cell of the exact path
+  OverlapClassifier classifier_;          // for fills told Overlap::Unknown
 };
 
 // Outline -> polygons -> coverage, with its scratch kept between calls: the whole of our pipeline after
@@ -164,6 +166,7 @@ class Renderer {
  private:
   Polygons polygons_;
   Rasterizer rasterizer_;
+  OverlapClassifier classifier_;
 };
 
 }  // namespace glyphscan

@@ -185,12 +185,13 @@ int run_bench(std::span<const std::string> argv) {
     }
     Outline outline;
     Polygons polygons;
+    OverlapClassifier classifier;
     // The overlap classification, once per glyph (as a font's own flag would be), timed on its own.
     const auto c0 = Clock::now();
     for (LoadedGlyph& g : glyphs) {
       convert_outline(g.outline, g.place, outline);
       flatten(outline, flattening, polygons);
-      g.overlap = classify_overlap(polygons);
+      g.overlap = classifier.classify(polygons);
     }
     const double classify_ns =
         std::chrono::duration<double, std::nano>(Clock::now() - c0).count() / std::max<std::size_t>(glyphs.size(), 1);
