@@ -130,6 +130,40 @@ TEST_CASE("differential: the chains answer as the edge-pair sweep (their twin) o
   }
 }
 
+TEST_CASE("degenerate sets on a half-pixel grid (touching, shared edges and vertices, spikes, flat runs): whatever the chains answer, the fill is the union's area") {
+  // On a grid, contours touch and run along each other, walks fold back on their own edges, and flat
+  // runs double back: the cases where a classification could call overlapping contours None.
+  std::mt19937 rng(2718);
+  std::uniform_int_distribution<int> coord(0, 20), count(1, 3), nvert(3, 9);
+  Rasterizer raster;
+  int worst = 0, answers[4] = {};
+  for (int trial = 0; trial < 1500; ++trial) {
+    Polygons p;
+    for (int k = count(rng); k > 0; --k) {
+      if (trial % 3 == 0) {  // boxes: apart, touching, nested, in either direction
+        const double x0 = coord(rng) / 2.0, y0 = coord(rng) / 2.0;
+        const auto b = box(x0, y0, x0 + 0.5 + coord(rng) / 4.0, y0 + 0.5 + coord(rng) / 4.0, rng() % 2);
+        p.points.insert(p.points.end(), b.begin(), b.end());
+      } else {
+        for (int v = nvert(rng); v > 0; --v) p.points.push_back({coord(rng) / 2.0, coord(rng) / 2.0});
+      }
+      p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+    }
+    ++answers[static_cast<int>(classify_overlap(p))];
+    for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
+      GrayImage img(11, 11);
+      raster.fill(p, rule, img);
+      const Polygons region = reference::filled_region(p, rule);
+      for (int y = 0; y < 11; ++y)
+        for (int x = 0; x < 11; ++x)
+          worst = std::max(worst, std::abs(img.at(x, y) - level(reference::pixel_coverage(region, FillRule::NonZero, x, y))));
+    }
+  }
+  MESSAGE("None " << answers[1] << ", BetweenContours " << answers[2] << ", Present " << answers[3] << "; worst " << worst << " levels");
+  CHECK(answers[1] > 150);
+  CHECK(worst <= 1);
+}
+
 TEST_CASE("two overlapping squares give their union's area, pixel by pixel") {
   // [0.5, 6.5]^2 and [3.25, 9.25]^2 overlap in 3.25 x 3.25; accumulation would count that twice where
   // the overlap's edges cut pixels, under either rule.

@@ -18,13 +18,15 @@
 // BetweenContours. The answer is Present when the work passes kMaxOverlapPairs (hostile or enormous
 // outlines), which costs speed, never exactness.
 //
-// How test 1 is fast. Each polygon is cut into chains, maximal runs of edges that never turn back in y
-// (horizontal edges join the run before them); a chain is a function of y, so a chain cannot cross itself
-// and two chains can meet only where their boxes do. Chains sorted by their left side are swept in x; two
-// whose boxes meet are merged in y: between consecutive vertices of either, both are straight, so they
-// cross or touch there only if their order in x changes or closes up at a vertex's height. A glyph of 50
-// edges at 8 px has about ten chains and a dozen such merges (the edge-pair sweep it replaces, kept in
-// tests/reference.cpp as the twin, examined every pair of neighbouring edges with a distance test).
+// How test 1 is fast. Each polygon is cut into chains, maximal runs of edges that turn back neither in y
+// nor in x (flat edges join the run before them in y, vertical ones in x); a chain is a function of y,
+// so it cannot cross itself, and two chains can meet only where their boxes do. Chains sorted by their
+// left side are swept in x; two whose boxes meet are merged in y: between consecutive vertices of either,
+// both are straight, so they cross or touch there only if their order in x changes or closes up at a
+// vertex's height. Consecutive chains of one contour share a vertex; where that is all they can share (a
+// turn in x, or the top of an arch with one chain on each side) no merge is needed. A glyph of 56
+// vertices at 8 px has about 12 chains, 14 merges and 90 vertex tests (the edge-pair sweep it replaces,
+// kept in tests/reference.cpp as the twin, examined about 50 pairs of edges with a distance test each).
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -62,12 +64,8 @@ class OverlapClassifier {
     double area;          // shoelace, > 0 clockwise on screen (winding -1 inside)
     Vec2 probe;           // a vertex, for test 2
   };
-  enum class Meeting { Apart, Meet, TooMuchWork };
-
   void add_polygon(std::span<const Vec2> polygon);
-  Meeting merge(const Chain& a, const Chain& b);
-  Meeting vertices_apart(const Chain& p, const Chain& q, double top, double bottom, double flip, bool skip_levels,
-                         const Vec2 (&shared)[2], double& side);
+  bool meet(const Chain& a, const Chain& b);  // or the work ran out (out_of_work_)
   int winding_at(Vec2 q, std::uint32_t skip_polygon) const;
 
   std::vector<Vec2> ring_;  // one polygon's vertices, repeated points dropped
@@ -75,6 +73,7 @@ class OverlapClassifier {
   std::vector<Chain> chains_;
   std::vector<PolygonChains> polygons_;
   std::size_t work_ = 0;
+  bool out_of_work_ = false;
 };
 
 // One classification with scratch of its own. Allocates per call; for glyphs, about a microsecond.
