@@ -5,7 +5,7 @@
 
 namespace glyphscan {
 
-GlyphImage render_glyph(Font& font, unsigned glyph, double size_px, const GlyphOptions& options) {
+GlyphImage GlyphRenderer::render(Font& font, unsigned glyph, double size_px, const GlyphOptions& options) {
   font.set_pixel_size(size_px);
   FT_Outline& ft = font.load_outline(glyph, options.hinting);
   Placement place = fit_canvas(ft, options.margin_px);
@@ -24,14 +24,25 @@ GlyphImage render_glyph(Font& font, unsigned glyph, double size_px, const GlyphO
     freetype_render(font.library(), ft, place.origin, options.fill, out.image, options.freetype_overlap);
     return out;
   }
-  Outline outline;
-  convert_outline(ft, place, outline);
-  if (options.fill) outline.fill_rule = *options.fill;
-  Renderer renderer;
+  convert_outline(ft, place, outline_);
+  if (options.fill) outline_.fill_rule = *options.fill;
   if (options.engine == GlyphEngine::Truth)
-    render_truth(renderer, outline, out.image);
+    render_truth(renderer_, outline_, out.image);
   else
-    renderer.render(outline, options.flattening, out.image);
+    renderer_.render(outline_, options.flattening, out.image);
+  return out;
+}
+
+GlyphImage render_glyph(Font& font, unsigned glyph, double size_px, const GlyphOptions& options) {
+  GlyphRenderer renderer;
+  return renderer.render(font, glyph, size_px, options);
+}
+
+std::vector<GlyphImage> render_glyphs(Font& font, std::span<const unsigned> glyphs, double size_px, const GlyphOptions& options) {
+  GlyphRenderer renderer;
+  std::vector<GlyphImage> out;
+  out.reserve(glyphs.size());
+  for (unsigned g : glyphs) out.push_back(renderer.render(font, g, size_px, options));
   return out;
 }
 

@@ -2,12 +2,15 @@
 // grid. Differences on curves come from FreeType's coarse flattening (conics to 1/16 px, cubics to about
 // 1/6 px), not from our filler; on straight edges the two agree within a level or so.
 #include <algorithm>
+#include <vector>
 #include <doctest/doctest.h>
 
 #include "glyphscan/compare.hpp"
+#include "glyphscan/error.hpp"
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
 #include "glyphscan/freetype_raster.hpp"
+#include "glyphscan/glyph.hpp"
 #include "glyphscan/raster.hpp"
 #include "test_support.hpp"
 
@@ -136,4 +139,32 @@ TEST_CASE("the renderer writes every pixel: a dirty canvas gives what a cleared 
     CHECK(std::equal(clean.pixels().begin(), clean.pixels().end(), dirty.pixels().begin()));
     CHECK(clean.at(0, 0) == 0);
   }
+}
+
+TEST_CASE("render_glyphs (one set of scratch for a whole font) gives what render_glyph gives glyph by glyph") {
+  for (const char* file : {test::kDejaVu, test::kCantarell}) {
+    Font font = Font::open(test::font_path(file));
+    std::vector<unsigned> glyphs;
+    for (int g = 0; g < font.num_glyphs(); g += 7) glyphs.push_back(static_cast<unsigned>(g));
+    for (GlyphEngine engine : {GlyphEngine::Ours, GlyphEngine::Truth, GlyphEngine::FreeType}) {
+      GlyphOptions options;
+      options.engine = engine;
+      for (double px : {8.0, 33.5}) {
+        const std::vector<GlyphImage> batch = render_glyphs(font, glyphs, px, options);
+        REQUIRE(batch.size() == glyphs.size());
+        int differ = 0;
+        for (std::size_t i = 0; i < glyphs.size(); ++i) {
+          const GlyphImage one = render_glyph(font, glyphs[i], px, options);
+          const bool same = one.image.width() == batch[i].image.width() && one.image.height() == batch[i].image.height() &&
+                            std::equal(one.image.pixels().begin(), one.image.pixels().end(), batch[i].image.pixels().begin()) &&
+                            one.origin == batch[i].origin && one.ink_box.x0 == batch[i].ink_box.x0 && one.ink_box.y1 == batch[i].ink_box.y1;
+          differ += !same;
+        }
+        CHECK(differ == 0);
+      }
+    }
+  }
+  Font font = Font::open(test::font_path(test::kDejaVu));
+  const std::vector<unsigned> with_a_bad_index = {36, 99999, 37};
+  CHECK_THROWS_AS(render_glyphs(font, with_a_bad_index, 16), Error);
 }

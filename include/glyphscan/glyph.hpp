@@ -3,12 +3,15 @@
 // module): the pipeline that compare and inspect assemble from Font, fit_canvas, convert_outline and
 // Renderer, without FreeType's types.
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/image.hpp"
 #include "glyphscan/outline.hpp"
+#include "glyphscan/raster.hpp"
 
 namespace glyphscan {
 
@@ -43,6 +46,21 @@ struct GlyphImage {
 // The glyph at `size_px` (pixels per em). Sets the font's pixel size. Throws Error for a glyph index the
 // font does not have or cannot load, or a canvas past the limits.
 GlyphImage render_glyph(Font& font, unsigned glyph, double size_px, const GlyphOptions& options = {});
+
+// render_glyph with its scratch (our outline, polygons and cells) kept between calls, for many glyphs:
+// the same pixels, with no allocation per glyph but the image returned. Not thread-safe; one per thread.
+class GlyphRenderer {
+ public:
+  GlyphImage render(Font& font, unsigned glyph, double size_px, const GlyphOptions& options = {});
+
+ private:
+  Outline outline_;
+  Renderer renderer_;
+};
+
+// The glyphs at one size, in order, through one GlyphRenderer (a whole font for render_many, bench's
+// batch column). Throws as render_glyph does, at the first glyph that fails.
+std::vector<GlyphImage> render_glyphs(Font& font, std::span<const unsigned> glyphs, double size_px, const GlyphOptions& options = {});
 // The same for the glyph the font maps `character` to (its .notdef when it maps none).
 GlyphImage render_character(Font& font, char32_t character, double size_px, const GlyphOptions& options = {});
 

@@ -271,11 +271,11 @@ PYBIND11_MODULE(_glyphscan, m) {
               double tolerance, std::optional<std::string> fill, const std::string& hinting, const std::string& freetype_overlap) {
              const GlyphOptions options = render_options(engine, flatten, tolerance, fill, hinting, freetype_overlap, std::nullopt, std::nullopt);
              check_size(size);
-             std::vector<GlyphImage> images(glyphs.size());
+             std::vector<GlyphImage> images;
              {
                py::gil_scoped_release release;
                PyFont::Lease font(f);
-               for (std::size_t i = 0; i < glyphs.size(); ++i) images[i] = render_glyph(*font, glyphs[i], size, options);
+               images = render_glyphs(*font, glyphs, size, options);
              }
              py::list out;
              for (GlyphImage& g : images) out.append(glyph_tuple(std::move(g)));

@@ -28,9 +28,15 @@ class GlyphImage(_np.ndarray):
     `origin` (x, y), the pen's position on the image, and `box` (x0, y0, x1, y1), the outline's control box
     on it (None for an empty glyph); pixels, y down."""
 
+    origin = None
+    box = None
+
     def __array_finalize__(self, obj):
-        self.origin = getattr(obj, "origin", None)
-        self.box = getattr(obj, "box", None)
+        # Views, slices and copies of a GlyphImage keep its origin and box; a view of a plain array starts
+        # from the class's None (render sets both), without the cost of looking them up on it.
+        if isinstance(obj, GlyphImage):
+            self.origin = obj.origin
+            self.box = obj.box
 
 
 def _glyph_image(result):
