@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -149,6 +150,22 @@ TEST_CASE("glyphscan bench: the JSON keys, no allocations, and each flattening's
   const double exact_edges = number(exact, "ours_edges_per_glyph"), ft_edges = number(ft, "ours_edges_per_glyph");
   CHECK(ft_edges >= 3);
   CHECK(exact_edges > 1.3 * ft_edges);
+}
+
+TEST_CASE("bench --batch: render_glyphs timed for both engines, in the table and the JSON; without it, neither") {
+  test::TempDir tmp;
+  const Run r = run("bench --batch --sizes 12 --reps 1 --font " + test::font_path(test::kCantarell) + " --json " + tmp.path("b.json"));
+  CHECK(r.status == 0);
+  CHECK(r.out.find("FT batch") != std::string::npos);
+  const std::vector<std::uint8_t> bytes = read_file(tmp.path("b.json"), "json");
+  const std::string json(bytes.begin(), bytes.end());
+  for (const char* key : {"batch_ours_ns_per_glyph", "batch_freetype_ns_per_glyph", "batch_ratio"}) {
+    const std::size_t at = json.find("\"" + std::string(key) + "\": ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::strtod(json.c_str() + at + std::strlen(key) + 4, nullptr) > 0);
+  }
+  const Run plain = run("bench --sizes 12 --reps 1");
+  CHECK(plain.out.find("batch") == std::string::npos);
 }
 
 TEST_CASE("an empty glyph renders a blank canvas") {

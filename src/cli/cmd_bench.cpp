@@ -34,6 +34,8 @@ constexpr OptionSpec kOptions[] = {
     {"--accumulate", nullptr, "fill by accumulation alone, overlaps counted twice as FreeType does: the exact sweep's baseline"},
     {"--json", "FILE", "also write the figures as JSON"},
     {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
+    {"--batch", nullptr, "also time the same glyphs as a program rendering a whole font pays for them (render_glyphs: loading, "
+                         "the classification, a new image each), ours and FreeType's: the batch columns"},
     {"--peers", nullptr, "also time the other rasterizers built in (ab_glyph_rasterizer, stb_truetype, AGG, cairo) on the same outlines, "
                          "each with its error against the exact coverage and its ink"},
 };
@@ -46,10 +48,10 @@ constexpr CommandSpec kSpec = {
     "our heap allocations and polygon edges per glyph (--flatten freetype gives FreeType's own edges).\n"
     "Whether a glyph's contours overlap is found once per glyph when it is loaded (timed apart, the\n"
     "classify column, which includes conversion and flattening) and handed to the renderer, as a font's\n"
-    "overlap flag would be. The batch columns time the same glyphs as a program that renders a whole font\n"
-    "pays for them (render_glyphs, as Python's render_many and compare do): loading each glyph from the\n"
+    "overlap flag would be. --batch adds columns that time the same glyphs as a program that renders a\n"
+    "whole font pays for them (render_glyphs, as Python's render_many does): loading each glyph from the\n"
     "font, the classification and a new image each, ours and FreeType's FT_Outline_Render.",
-    "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--peers] [--json FILE]",
+    "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--batch] [--peers] [--json FILE]",
     kOptions,
 };
 
@@ -155,6 +157,7 @@ int run_bench(std::span<const std::string> argv) {
   if (glyph_set != "all" && glyph_set != "plain" && glyph_set != "overlapping")
     throw Error("--glyph-set: '" + glyph_set + "' is not one of all, plain, overlapping");
   const bool accumulate = args.flag("--accumulate");
+  const bool batch = args.flag("--batch");
   using Clock = std::chrono::steady_clock;
   std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, FreeType overlap %s%s%s\n", font.name().c_str(),
               font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), name_of(ft_overlap),
@@ -166,8 +169,8 @@ int run_bench(std::span<const std::string> argv) {
     for (const MissingPeer& m : missing_peers()) std::printf("not built in: %s (%s)\n", m.name.c_str(), m.why.c_str());
     std::printf("%6s  %-26s %10s %10s %11s %10s %8s\n", "px", "engine", "ns/glyph", "x FreeType", "mean error", "max error", "ink");
   } else {
-    std::printf("%6s %8s %8s %14s %14s %8s %14s %12s %12s %10s %10s %8s\n", "px", "glyphs", "overlap", "ours ns/glyph", "FT ns/glyph", "ratio",
-                "allocs/glyph", "edges/glyph", "classify ns", "batch ns", "FT batch", "ratio");
+    std::printf("%6s %8s %8s %14s %14s %8s %14s %12s %12s%s\n", "px", "glyphs", "overlap", "ours ns/glyph", "FT ns/glyph", "ratio",
+                "allocs/glyph", "edges/glyph", "classify ns", batch ? "   batch ns   FT batch    ratio" : "");
   }
   JsonWriter json;
   json.begin_array();
@@ -242,26 +245,28 @@ int run_bench(std::span<const std::string> argv) {
       ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / glyph_count);
       ratios.push_back(ours_ns.back() / ft_ns.back());
     }
-    // The batch: the same glyphs through render_glyphs, as render_many and compare pay for them (loading,
-    // the overlap classification, a new image each), ours and FreeType interleaved.
-    std::vector<unsigned> indices;
-    for (const LoadedGlyph& g : glyphs) indices.push_back(g.index);
-    GlyphOptions batch_options;
-    batch_options.flattening = flattening;
-    batch_options.hinting = hinting;
-    batch_options.freetype_overlap = ft_overlap;
+    // --batch: the same glyphs through render_glyphs, as render_many pays for them (loading, the overlap
+    // classification, a new image each), ours and FreeType interleaved.
     std::vector<double> batch_ours_ns, batch_ft_ns, batch_ratios;
-    for (int r = 0; r < reps; ++r) {
-      auto t0 = Clock::now();
-      batch_options.engine = GlyphEngine::Ours;
-      if (run_ours) render_glyphs(font, indices, sizes[si], batch_options);
-      auto t1 = Clock::now();
-      batch_options.engine = GlyphEngine::FreeType;
-      if (run_ft) render_glyphs(font, indices, sizes[si], batch_options);
-      auto t2 = Clock::now();
-      batch_ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / glyph_count);
-      batch_ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / glyph_count);
-      batch_ratios.push_back(batch_ours_ns.back() / batch_ft_ns.back());
+    if (batch) {
+      std::vector<unsigned> indices;
+      for (const LoadedGlyph& g : glyphs) indices.push_back(g.index);
+      GlyphOptions options;
+      options.flattening = flattening;
+      options.hinting = hinting;
+      options.freetype_overlap = ft_overlap;
+      for (int r = 0; r < reps; ++r) {
+        auto t0 = Clock::now();
+        options.engine = GlyphEngine::Ours;
+        if (run_ours) render_glyphs(font, indices, sizes[si], options);
+        auto t1 = Clock::now();
+        options.engine = GlyphEngine::FreeType;
+        if (run_ft) render_glyphs(font, indices, sizes[si], options);
+        auto t2 = Clock::now();
+        batch_ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / glyph_count);
+        batch_ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / glyph_count);
+        batch_ratios.push_back(batch_ours_ns.back() / batch_ft_ns.back());
+      }
     }
     // The polygon edges our filler walks (each closed polygon has as many edges as vertices), outside the
     // timing: with --flatten freetype they are FreeType's own, so the two rules' work can be compared.
@@ -276,8 +281,8 @@ int run_bench(std::span<const std::string> argv) {
     // milliseconds apart, so a machine that speeds up or slows down between repetitions moves both.
     // An engine not timed has no time: NaN, printed as "-" and written as null (the loop's empty half is noise).
     const double ours = run_ours ? median(ours_ns) : NAN, ft = run_ft ? median(ft_ns) : NAN, ratio = run_ours && run_ft ? median(ratios) : NAN;
-    const double batch_ours = run_ours ? median(batch_ours_ns) : NAN, batch_ft = run_ft ? median(batch_ft_ns) : NAN;
-    const double batch_ratio = run_ours && run_ft ? median(batch_ratios) : NAN;
+    const double batch_ours = batch && run_ours ? median(batch_ours_ns) : NAN, batch_ft = batch && run_ft ? median(batch_ft_ns) : NAN;
+    const double batch_ratio = batch && run_ours && run_ft ? median(batch_ratios) : NAN;
     const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / glyph_count : NAN;
     const double edges_per_glyph = static_cast<double>(edges) / glyph_count;
     auto cell = [](double v, int decimals) {
@@ -286,17 +291,19 @@ int run_bench(std::span<const std::string> argv) {
       std::snprintf(b, sizeof b, "%.*f", decimals, v);
       return std::string(b);
     };
-    std::printf("%6s %8zu %8zu %14s %14s %8s %14s %12.1f %12.0f %10s %10s %8s\n", exact_number(sizes[si]).c_str(), glyphs.size(),
+    std::printf("%6s %8zu %8zu %14s %14s %8s %14s %12.1f %12.0f", exact_number(sizes[si]).c_str(), glyphs.size(),
                 glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0, cell(ours, 0).c_str(), cell(ft, 0).c_str(),
-                cell(ratio, 2).c_str(), cell(allocs, 3).c_str(), edges_per_glyph, classify_ns, cell(batch_ours, 0).c_str(),
-                cell(batch_ft, 0).c_str(), cell(batch_ratio, 2).c_str());
+                cell(ratio, 2).c_str(), cell(allocs, 3).c_str(), edges_per_glyph, classify_ns);
+    if (batch) std::printf(" %10s %10s %8s", cell(batch_ours, 0).c_str(), cell(batch_ft, 0).c_str(), cell(batch_ratio, 2).c_str());
+    std::printf("\n");
     std::fflush(stdout);
     json.begin_object().field("font", font.name()).field("px", sizes[si]).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
     json.field("ours_ns_per_glyph", ours).field("freetype_ns_per_glyph", ft).field("ratio", ratio);
     json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).field("ours_edges_per_glyph", edges_per_glyph);
     json.field("glyph_set", glyph_set);
     json.field("overlapping_glyphs", static_cast<std::int64_t>(glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0));
-    json.field("batch_ours_ns_per_glyph", batch_ours).field("batch_freetype_ns_per_glyph", batch_ft).field("batch_ratio", batch_ratio);
+    if (batch)
+      json.field("batch_ours_ns_per_glyph", batch_ours).field("batch_freetype_ns_per_glyph", batch_ft).field("batch_ratio", batch_ratio);
     json.field("classify_ns_per_glyph", classify_ns).field("freetype_overlap", name_of(ft_overlap)).end_object();
   }
   json.end_array();
