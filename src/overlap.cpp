@@ -54,62 +54,62 @@ void OverlapClassifier::add_polygon(std::span<const Vec2> polygon) {
   std::size_t from = 0;  // a vertex reached by an edge that is not flat, so that no run wraps around
   while (from < size && polygon[from].y == polygon[from == 0 ? size - 1 : from - 1].y) ++from;
   if (from == size) return;  // all flat (or empty): no height, no winding, nothing to meet
-  if (ring_.size() < size) ring_.resize(size);
+  if (ring_.size() < 2 * size) ring_.resize(2 * size);
+  Vec2* ring = ring_.data();
   std::size_t n = 0;
   auto keep = [&](Vec2 p) {
-    if (n > 0 && p == ring_[n - 1]) return;
-    if (n >= 2 && ring_[n - 1].y == p.y && ring_[n - 2].y == p.y) {  // a run goes on: move its end
-      ring_[n - 1] = p;
-      if (p == ring_[n - 2]) --n;
+    if (n > 0 && p == ring[n - 1]) return;
+    if (n >= 2 && ring[n - 1].y == p.y && ring[n - 2].y == p.y) {  // a run goes on: move its end
+      ring[n - 1] = p;
+      if (p == ring[n - 2]) --n;
       return;
     }
-    ring_[n++] = p;
+    ring[n++] = p;
   };
   for (std::size_t i = from; i < size; ++i) keep(polygon[i]);
   for (std::size_t i = 0; i < from; ++i) keep(polygon[i]);
   if (n < 3) return;  // a line there and back: no area, no winding anywhere
-  double area = cross(ring_[n - 1], ring_[0]);
-  for (std::size_t i = 1; i < n; ++i) area += cross(ring_[i - 1], ring_[i]);
-  auto next = [n](std::size_t i) { return i + 1 == n ? 0 : i + 1; };
-  const int s = y_sign(ring_[n - 1], ring_[0]);  // the closing edge is not flat
+  std::copy(ring, ring + n, ring + n);  // twice round: the walk from any vertex is contiguous
+  double area = 0;
+  for (std::size_t i = 0; i < n; ++i) area += cross(ring[i], ring[i + 1]);
+  const int s = y_sign(ring[n - 1], ring[n]);  // the closing edge is not flat
   std::size_t start = 0;
-  while (y_sign(ring_[start], ring_[next(start)]) != -s) start = next(start);  // a closed walk comes back
+  while (y_sign(ring[start], ring[start + 1]) != -s) ++start;  // a closed walk comes back
 
+  // Room for the walk and for the vertex each chain shares with the one before it (at most n chains).
+  const std::size_t base = points_.size();
+  points_.resize(base + 2 * n + 1);
+  Vec2* out = points_.data() + base;
+  const Vec2* walk = ring + start;
   const auto polygon_index = static_cast<std::uint32_t>(polygons_.size());
-  std::uint32_t rank = 0;
-  auto open_chain = [&](Vec2 v, int dir) {
-    chains_.push_back(Chain{static_cast<std::uint32_t>(points_.size()), 0, polygon_index, rank++, dir, v.x, v.x, v.y, v.y, v});
-    points_.push_back(v);
-  };
-  auto close_chain = [&]() {
-    Chain& c = chains_.back();
-    c.end = static_cast<std::uint32_t>(points_.size());
-    if (c.dir < 0) std::reverse(points_.begin() + c.begin, points_.end());
-    c.y0 = points_[c.begin].y;
-    c.y1 = points_[c.end - 1].y;
-  };
+  const auto first_chain = static_cast<std::uint32_t>(chains_.size());
+  Vec2* chain_begin = out;
   int dir = -s, xdir = 0;  // xdir: 0 until the chain's first edge that is not vertical
-  Vec2 a = ring_[start];
-  open_chain(a, dir);
-  for (std::size_t k = 0, i = start; k < n; ++k) {
-    i = next(i);
-    const Vec2 b = ring_[i];
+  auto close_chain = [&](Vec2* end) {
+    const Vec2 first = *chain_begin, last = end[-1];
+    const auto begin = static_cast<std::uint32_t>(chain_begin - points_.data()), count = static_cast<std::uint32_t>(end - chain_begin);
+    if (dir < 0) std::reverse(chain_begin, end);
+    chains_.push_back(Chain{begin, begin + count, polygon_index, static_cast<std::uint32_t>(chains_.size()) - first_chain, dir,
+                            std::min(first.x, last.x), std::max(first.x, last.x), std::min(first.y, last.y),
+                            std::max(first.y, last.y), first});
+  };
+  *out++ = walk[0];
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 a = walk[k], b = walk[k + 1];
     const int sy = y_sign(a, b), sx = (b.x > a.x) - (b.x < a.x);
     if (sy == -dir || (sx != 0 && sx == -xdir)) {  // turns back in y or in x: a new chain from a
-      close_chain();
+      close_chain(out);
+      chain_begin = out;
+      *out++ = a;
       if (sy != 0) dir = sy;
-      open_chain(a, dir);
       xdir = 0;
     }
     if (sx != 0) xdir = sx;
-    points_.push_back(b);
-    Chain& c = chains_.back();
-    c.x0 = std::min(c.x0, b.x);
-    c.x1 = std::max(c.x1, b.x);
-    a = b;
+    *out++ = b;
   }
-  close_chain();
-  polygons_.push_back(PolygonChains{rank, area / 2, ring_[start]});
+  close_chain(out);
+  points_.resize(static_cast<std::size_t>(out - points_.data()));
+  polygons_.push_back(PolygonChains{static_cast<std::uint32_t>(chains_.size()) - first_chain, area / 2, ring[start]});
 }
 
 // Whether two chains meet. In their common range of y, between two consecutive heights of vertices of
@@ -150,11 +150,26 @@ bool OverlapClassifier::meet(const Chain& a, const Chain& b) {
         return false;
     }
   }
-  // Where both start testing: one of them starts at the top.
-  auto first_at_or_below = [top](const Vec2* p, std::uint32_t n) {
-    return p[0].y == top ? 0 : static_cast<std::uint32_t>(std::partition_point(p, p + n, [top](Vec2 v) { return v.y < top; }) - p);
+  // Where both start testing (one of them starts at the top), and the x range of each between the top and
+  // the bottom: a chain monotone in x spans it between its positions there, and two chains apart in x
+  // there do not meet.
+  auto first_at_or_below = [](const Vec2* p, std::uint32_t n, double y) {
+    return p[0].y >= y ? 0 : static_cast<std::uint32_t>(std::partition_point(p, p + n, [y](Vec2 v) { return v.y < y; }) - p);
   };
-  const std::uint32_t ia = first_at_or_below(pa, na), ib = first_at_or_below(pb, nb);
+  auto x_at = [](const Vec2* p, std::uint32_t k, double y) {  // p[k] the first vertex at or below y
+    return p[k].y == y ? p[k].x : p[k - 1].x + (y - p[k - 1].y) / (p[k].y - p[k - 1].y) * (p[k].x - p[k - 1].x);
+  };
+  auto x_range = [&](const Vec2* p, std::uint32_t n, std::uint32_t first) {
+    const double x_top = x_at(p, first, top);
+    std::uint32_t k = p[n - 1].y <= bottom ? n - 1 : first_at_or_below(p, n, bottom);  // at or below the bottom
+    while (k + 1 < n && p[k + 1].y == bottom) ++k;  // the last vertex at the bottom, where it leaves it
+    const double x_bottom = p[k].y == bottom ? p[k].x : x_at(p, k, bottom);
+    return std::pair{std::min(x_top, x_bottom), std::max(x_top, x_bottom)};
+  };
+  const std::uint32_t ia = first_at_or_below(pa, na, top), ib = first_at_or_below(pb, nb, top);
+  const auto [a0, a1] = x_range(pa, na, ia);
+  const auto [b0, b1] = x_range(pb, nb, ib);
+  if (a1 + kOverlapTouchPx < b0 || b1 + kOverlapTouchPx < a0) return false;
   double side = 0;  // +1: a is right of b
   Meeting m = vertices_apart(pa, ia, na, pb, ib, nb, bottom, 1, false, shared, side, work_);
   if (m == Meeting::Apart) m = vertices_apart(pb, ib, nb, pa, ia, na, bottom, -1, true, shared, side, work_);

@@ -21,12 +21,14 @@
 // How test 1 is fast. Each polygon is cut into chains, maximal runs of edges that turn back neither in y
 // nor in x (flat edges join the run before them in y, vertical ones in x); a chain is a function of y,
 // so it cannot cross itself, and two chains can meet only where their boxes do. Chains sorted by their
-// left side are swept in x; two whose boxes meet are merged in y: between consecutive vertices of either,
-// both are straight, so they cross or touch there only if their order in x changes or closes up at a
-// vertex's height. Consecutive chains of one contour share a vertex; where that is all they can share (a
-// turn in x, or the top of an arch with one chain on each side) no merge is needed. A glyph of 56
-// vertices at 8 px has about 12 chains, 14 merges and 90 vertex tests (the edge-pair sweep it replaces,
-// kept in tests/reference.cpp as the twin, examined about 50 pairs of edges with a distance test each).
+// left side are swept in x; two whose boxes meet, and whose x ranges over their common height still meet
+// (each is monotone in x, so its range there lies between its positions at the top and at the bottom), are
+// merged in y: between consecutive vertices of either, both are straight, so they cross or touch there only
+// if their order in x changes or closes up at a vertex's height. Consecutive chains of one contour share a
+// vertex; where that is all they can share (a turn in x, or the top of an arch with one chain on each side)
+// no merge is needed. A glyph of 59 vertices at 8 px has about 12 chains, 22 pairs whose boxes meet, 5
+// merges and 29 vertex tests (the edge-pair sweep it replaces, kept in tests/reference.cpp as the twin,
+// examined about 50 pairs of edges with a distance test each).
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -34,6 +36,7 @@
 
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/outline.hpp"
+#include "glyphscan/uninitialized.hpp"
 
 namespace glyphscan {
 
@@ -68,8 +71,8 @@ class OverlapClassifier {
   bool meet(const Chain& a, const Chain& b);  // or the work ran out (out_of_work_)
   int winding_at(Vec2 q, std::uint32_t skip_polygon) const;
 
-  std::vector<Vec2> ring_;  // one polygon's vertices, repeated points dropped
-  std::vector<Vec2> points_;
+  std::vector<Vec2, UninitializedAllocator<Vec2>> ring_;  // one polygon's vertices, repeated points dropped, twice
+  std::vector<Vec2, UninitializedAllocator<Vec2>> points_;
   std::vector<Chain> chains_;
   std::vector<PolygonChains> polygons_;
   std::size_t work_ = 0;
