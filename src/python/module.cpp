@@ -32,13 +32,6 @@ using namespace glyphscan;
 namespace {
 
 // Arrays that own glyphscan's pixel buffers: the image is moved to the heap and freed with the array.
-py::array_t<std::uint8_t> gray_array(GrayImage&& image) {
-  auto* owned = new GrayImage(std::move(image));
-  py::capsule free_it(owned, [](void* p) { delete static_cast<GrayImage*>(p); });
-  const py::ssize_t w = owned->width(), h = owned->height();
-  return py::array_t<std::uint8_t>({h, w}, {w, py::ssize_t{1}}, owned->pixels().data(), free_it);
-}
-
 py::array_t<std::uint8_t> rgba_array(RgbaImage&& image) {
   auto* owned = new RgbaImage(std::move(image));
   py::capsule free_it(owned, [](void* p) { delete static_cast<RgbaImage*>(p); });
@@ -161,11 +154,30 @@ GlyphOptions render_options(const std::string& engine, const std::string& flatte
   return o;
 }
 
-py::tuple glyph_tuple(GlyphImage&& g) {
+// The Python GlyphImage class (an ndarray subclass), handed over by glyphscan/__init__.py at import: each
+// image is made as an instance of it at once, over glyphscan's buffer, instead of as an array that Python
+// then views as a GlyphImage (a second array object and a Python call per glyph).
+py::object glyph_image_class;
+py::object origin_name, box_name;  // interned: setting an attribute by a C string makes a str each time
+
+py::object glyph_image(GlyphImage&& g) {
+  if (!glyph_image_class) throw Error("glyphscan: the module is not initialised (import glyphscan, not glyphscan._glyphscan)");
   const Rect b = g.ink_box;
-  py::object box = b.empty() ? py::object(py::none()) : py::object(py::make_tuple(b.x0, b.y0, b.x1, b.y1));
   const Vec2 origin = g.origin;
-  return py::make_tuple(gray_array(std::move(g.image)), py::make_tuple(origin.x, origin.y), box);
+  auto* owned = new GrayImage(std::move(g.image));
+  py::capsule free_it(owned, [](void* p) { delete static_cast<GrayImage*>(p); });
+  auto& api = py::detail::npy_api::get();
+  Py_intptr_t shape[2] = {owned->height(), owned->width()}, strides[2] = {owned->width(), 1};
+  auto image = py::reinterpret_steal<py::object>(api.PyArray_NewFromDescr_(
+      reinterpret_cast<PyTypeObject*>(glyph_image_class.ptr()), py::dtype::of<std::uint8_t>().release().ptr(), 2, shape, strides,
+      owned->pixels().data(), py::detail::npy_api::NPY_ARRAY_WRITEABLE_, nullptr));
+  if (!image) throw py::error_already_set();
+  api.PyArray_SetBaseObject_(image.ptr(), free_it.release().ptr());  // the array owns the buffer now
+  const py::object box = b.empty() ? py::object(py::none()) : py::object(py::make_tuple(b.x0, b.y0, b.x1, b.y1));
+  if (PyObject_SetAttr(image.ptr(), origin_name.ptr(), py::make_tuple(origin.x, origin.y).ptr()) != 0 ||
+      PyObject_SetAttr(image.ptr(), box_name.ptr(), box.ptr()) != 0)
+    throw py::error_already_set();
+  return image;
 }
 
 std::vector<Font> text_fonts(std::vector<PyFont*>& fonts) {
@@ -207,6 +219,13 @@ Bezier bezier_of(const py::array_t<double, py::array::c_style | py::array::force
 PYBIND11_MODULE(_glyphscan, m) {
   m.doc() = "glyphscan's C++ core; import glyphscan instead.";
   py::register_exception<Error>(m, "Error", PyExc_ValueError);
+  m.def("_set_glyph_image_class", [](py::object cls) {
+    glyph_image_class = std::move(cls);
+    origin_name = py::reinterpret_steal<py::object>(PyUnicode_InternFromString("origin"));
+    box_name = py::reinterpret_steal<py::object>(PyUnicode_InternFromString("box"));
+  });
+  // They outlive every image, but not the interpreter: let go of them when the module is freed.
+  m.add_object("_cleanup", py::capsule([] { glyph_image_class = origin_name = box_name = py::object(); }));
 
   py::class_<PyFont>(m, "Font")
       .def(py::init([](const std::string& path, int face_index) {
@@ -264,7 +283,7 @@ PYBIND11_MODULE(_glyphscan, m) {
                PyFont::Lease font(f);
                g = render_glyph(*font, glyph, size, options);
              }
-             return glyph_tuple(std::move(g));
+             return glyph_image(std::move(g));
            })
       .def("_render_many",
            [](PyFont& f, const std::vector<unsigned>& glyphs, double size, const std::string& engine, const std::string& flatten,
@@ -278,7 +297,7 @@ PYBIND11_MODULE(_glyphscan, m) {
                images = render_glyphs(*font, glyphs, size, options);
              }
              py::list out;
-             for (GlyphImage& g : images) out.append(glyph_tuple(std::move(g)));
+             for (GlyphImage& g : images) out.append(glyph_image(std::move(g)));
              return out;
            })
       .def("_outline_json",

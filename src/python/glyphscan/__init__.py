@@ -39,12 +39,7 @@ class GlyphImage(_np.ndarray):
             self.box = obj.box
 
 
-def _glyph_image(result):
-    array, origin, box = result
-    image = array.view(GlyphImage)
-    image.origin = origin
-    image.box = box
-    return image
+_glyphscan._set_glyph_image_class(GlyphImage)  # render and render_many make GlyphImages directly
 
 
 def _axes_text(variations):
@@ -121,15 +116,15 @@ class Font:
         canvas=(width, height) with origin=(x, y), the pen in pixels (y down), instead of the glyph's box
         and a 2 px margin. flatten: "exact", "chords" or "freetype"; fill: None (the outline's rule),
         "nonzero" or "evenodd"."""
-        return _glyph_image(self._font._render(self._gid(glyph), size, engine, flatten, tolerance, fill, hinting or self.hinting,
-                                               freetype_overlap, canvas, origin))
+        return self._font._render(self._gid(glyph), size, engine, flatten, tolerance, fill, hinting or self.hinting,
+                                  freetype_overlap, canvas, origin)
 
     def render_many(self, glyphs, size, *, engine="ours", flatten="exact", tolerance=0.1, fill=None, hinting=None,
                     freetype_overlap="auto"):
         """render() for many glyphs in one call (the Python overhead paid once): a list of GlyphImage."""
         gids = [self._gid(g) for g in glyphs]
-        return [_glyph_image(r) for r in self._font._render_many(gids, size, engine, flatten, tolerance, fill, hinting or self.hinting,
-                                                               freetype_overlap)]
+        return self._font._render_many(gids, size, engine, flatten, tolerance, fill, hinting or self.hinting,
+                                       freetype_overlap)
 
     def outline(self, glyph, size=64, *, hinting=None, tolerance=0.1):
         """The glyph's outline data as `glyphscan inspect --format json` gives it: contours with their points
