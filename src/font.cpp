@@ -436,9 +436,10 @@ Rect outline_box_px(const FT_Outline& ft) {
   return r;
 }
 
-Placement fit_canvas(const FT_Outline& ft, int margin_px) {
+Placement fit_canvas(const FT_Outline& ft, int margin_px) { return fit_canvas(outline_box_px(ft), margin_px); }
+
+Placement fit_canvas(const Rect& box, int margin_px) {
   Placement p;
-  const Rect box = outline_box_px(ft);
   if (box.empty()) {
     p.width = p.height = 2 * margin_px + 1;
     p.origin = GlyphOrigin::from_pixels({static_cast<double>(margin_px), static_cast<double>(margin_px)});

@@ -8,16 +8,17 @@ namespace glyphscan {
 GlyphImage GlyphRenderer::render(Font& font, unsigned glyph, double size_px, const GlyphOptions& options) {
   font.set_pixel_size(size_px);
   FT_Outline& ft = font.load_outline(glyph, options.hinting);
-  Placement place = fit_canvas(ft, options.margin_px);
+  const Rect box = outline_box_px(ft);
+  Placement place = fit_canvas(box, options.margin_px);
   if (options.canvas) {
     check_canvas_size(options.canvas->first, options.canvas->second);
     place.width = options.canvas->first;
     place.height = options.canvas->second;
     place.origin = GlyphOrigin::from_pixels(options.origin);
   }
-  GlyphImage out{GrayImage(place.width, place.height), place.origin.pixels(), {}};
+  GlyphImage out{GrayImage(), place.origin.pixels(), {}};
+  out.image.resize(place.width, place.height);  // every engine below writes every pixel: no clearing first
   if (ft.n_points > 0) {
-    const Rect box = outline_box_px(ft);
     out.ink_box = Rect{out.origin.x + box.x0, out.origin.y + box.y0, out.origin.x + box.x1, out.origin.y + box.y1};
   }
   if (options.engine == GlyphEngine::FreeType) {

@@ -161,5 +161,7 @@ Rect outline_box_px(const FT_Outline& ft);
 // The glyph's pixel box (its control box rounded out to whole pixels, the pen at a whole pixel) with
 // `margin_px` blank pixels around it; an empty outline gives a margin-only canvas with the pen in it.
 Placement fit_canvas(const FT_Outline& ft, int margin_px);
+// The same from the control box outline_box_px gave (empty for an empty outline).
+Placement fit_canvas(const Rect& box_px, int margin_px);
 
 }  // namespace glyphscan
