@@ -9,13 +9,17 @@
 namespace glyphscan {
 namespace {
 
-int y_sign(Vec2 a, Vec2 b) { return (b.y > a.y) - (b.y < a.y); }
+// -1, 0 or +1 as `to` is below, at or above `from`.
+int step_sign(double from, double to) { return (to > from) - (to < from); }
 
-// One half of OverlapClassifier::merge: every vertex of chain p from p[i] down to `bottom` against chain q
+// x of the line through a and b (not flat) at height y.
+double x_at_height(Vec2 a, Vec2 b, double y) { return a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x); }
+
+// One half of OverlapClassifier::meet: every vertex of chain p from p[i] down to `bottom` against chain q
 // at its height (q[j] is q's first vertex at or below p[i]), each gap, signed flip * (x of p - x of q),
 // beyond kOverlapTouchPx on the side of all the others. With skip_levels, the vertices at a height where
 // q has vertices too are left out: the first half tested them.
-enum class Meeting { Apart, Meet, TooMuchWork };
+using Meeting = OverlapClassifier::Meeting;
 
 Meeting vertices_apart(const Vec2* p, std::uint32_t i, std::uint32_t n, const Vec2* q, std::uint32_t j, std::uint32_t m,
                        double bottom, double flip, bool skip_levels, const Vec2 (&shared)[2], double& side, std::size_t& work) {
@@ -72,9 +76,9 @@ void OverlapClassifier::add_polygon(std::span<const Vec2> polygon) {
   std::copy(ring, ring + n, ring + n);  // twice round: the walk from any vertex is contiguous
   double area = 0;
   for (std::size_t i = 0; i < n; ++i) area += cross(ring[i], ring[i + 1]);
-  const int s = y_sign(ring[n - 1], ring[n]);  // the closing edge is not flat
+  const int s = step_sign(ring[n - 1].y, ring[n].y);  // the closing edge is not flat
   std::size_t start = 0;
-  while (y_sign(ring[start], ring[start + 1]) != -s) ++start;  // a closed walk comes back
+  while (step_sign(ring[start].y, ring[start + 1].y) != -s) ++start;  // a closed walk comes back
 
   // Room for the walk and for the vertex each chain shares with the one before it (at most n chains).
   const std::size_t base = points_.size();
@@ -87,16 +91,15 @@ void OverlapClassifier::add_polygon(std::span<const Vec2> polygon) {
   int dir = -s, xdir = 0;  // xdir: 0 until the chain's first edge that is not vertical
   auto close_chain = [&](Vec2* end) {
     const Vec2 first = *chain_begin, last = end[-1];
-    const auto begin = static_cast<std::uint32_t>(chain_begin - points_.data()), count = static_cast<std::uint32_t>(end - chain_begin);
     if (dir < 0) std::reverse(chain_begin, end);
-    chains_.push_back(Chain{begin, begin + count, polygon_index, static_cast<std::uint32_t>(chains_.size()) - first_chain, dir,
+    chains_.push_back(Chain{static_cast<std::uint32_t>(chain_begin - points_.data()), static_cast<std::uint32_t>(end - points_.data()), polygon_index, static_cast<std::uint32_t>(chains_.size()) - first_chain, dir,
                             std::min(first.x, last.x), std::max(first.x, last.x), std::min(first.y, last.y),
                             std::max(first.y, last.y), first});
   };
   *out++ = walk[0];
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2 a = walk[k], b = walk[k + 1];
-    const int sy = y_sign(a, b), sx = (b.x > a.x) - (b.x < a.x);
+    const int sy = step_sign(a.y, b.y), sx = step_sign(a.x, b.x);
     if (sy == -dir || (sx != 0 && sx == -xdir)) {  // turns back in y or in x: a new chain from a
       close_chain(out);
       chain_begin = out;
@@ -117,7 +120,7 @@ void OverlapClassifier::add_polygon(std::span<const Vec2> polygon) {
 // side, at both heights: every vertex of each is tested against the other at its height (against the
 // edge there, or every vertex of the other at that very height). Consecutive chains of one polygon share
 // the vertex where one was cut from the other, at an end of both, and touch there.
-bool OverlapClassifier::meet(const Chain& a, const Chain& b) {
+OverlapClassifier::Meeting OverlapClassifier::meet(const Chain& a, const Chain& b) {
   const double top = std::max(a.y0, b.y0), bottom = std::min(a.y1, b.y1);
   const Vec2* pa = points_.data() + a.begin;
   const Vec2* pb = points_.data() + b.begin;
@@ -133,7 +136,7 @@ bool OverlapClassifier::meet(const Chain& a, const Chain& b) {
       // each has no other vertex there.
       if ((v == pa[na - 1] && v == pb[0] && pa[na - 2].y != v.y && pb[1].y != v.y) ||
           (v == pa[0] && v == pb[nb - 1] && pa[1].y != v.y && pb[nb - 2].y != v.y))
-        return false;
+        return Meeting::Apart;
       // Cut where it turned in y, at the top or the bottom of both, with a vertical line through v that
       // has one on each side (the top of an arch): a chain monotone in x whose edge from v leaves that
       // line meets it at v alone, and so do the two chains.
@@ -147,7 +150,7 @@ bool OverlapClassifier::meet(const Chain& a, const Chain& b) {
       }
       if ((a.x1 <= v.x && b.x0 >= v.x && (an.x < v.x || bn.x > v.x)) ||
           (b.x1 <= v.x && a.x0 >= v.x && (bn.x < v.x || an.x > v.x)))
-        return false;
+        return Meeting::Apart;
     }
   }
   // Where both start testing (one of them starts at the top), and the x range of each between the top and
@@ -157,7 +160,7 @@ bool OverlapClassifier::meet(const Chain& a, const Chain& b) {
     return p[0].y >= y ? 0 : static_cast<std::uint32_t>(std::partition_point(p, p + n, [y](Vec2 v) { return v.y < y; }) - p);
   };
   auto x_at = [](const Vec2* p, std::uint32_t k, double y) {  // p[k] the first vertex at or below y
-    return p[k].y == y ? p[k].x : p[k - 1].x + (y - p[k - 1].y) / (p[k].y - p[k - 1].y) * (p[k].x - p[k - 1].x);
+    return p[k].y == y ? p[k].x : x_at_height(p[k - 1], p[k], y);
   };
   auto x_range = [&](const Vec2* p, std::uint32_t n, std::uint32_t first) {
     const double x_top = x_at(p, first, top);
@@ -169,12 +172,11 @@ bool OverlapClassifier::meet(const Chain& a, const Chain& b) {
   const std::uint32_t ia = first_at_or_below(pa, na, top), ib = first_at_or_below(pb, nb, top);
   const auto [a0, a1] = x_range(pa, na, ia);
   const auto [b0, b1] = x_range(pb, nb, ib);
-  if (a1 + kOverlapTouchPx < b0 || b1 + kOverlapTouchPx < a0) return false;
+  if (a1 + kOverlapTouchPx < b0 || b1 + kOverlapTouchPx < a0) return Meeting::Apart;
   double side = 0;  // +1: a is right of b
   Meeting m = vertices_apart(pa, ia, na, pb, ib, nb, bottom, 1, false, shared, side, work_);
   if (m == Meeting::Apart) m = vertices_apart(pb, ib, nb, pa, ia, na, bottom, -1, true, shared, side, work_);
-  if (m == Meeting::TooMuchWork) out_of_work_ = true;
-  return m != Meeting::Apart;
+  return m;
 }
 
 // Winding number of q with respect to every polygon but one, counted as the filler counts it: every edge
@@ -192,8 +194,7 @@ int OverlapClassifier::winding_at(Vec2 q, std::uint32_t skip_polygon) const {
       continue;
     }
     const Vec2* k = std::upper_bound(p, p + n, q.y, [](double t, Vec2 v) { return t < v.y; });
-    const Vec2 a = k[-1], b = k[0];
-    if (a.x + (q.y - a.y) / (b.y - a.y) * (b.x - a.x) < q.x) w += c.dir;
+    if (x_at_height(k[-1], k[0], q.y) < q.x) w += c.dir;
   }
   return w;
 }
@@ -203,7 +204,6 @@ Overlap OverlapClassifier::classify(const Polygons& polys) {
   chains_.clear();
   polygons_.clear();
   work_ = 0;
-  out_of_work_ = false;
   for (std::size_t i = 0; i < polys.count(); ++i) add_polygon(polys.polygon(i));
   if (chains_.empty()) return Overlap::None;
 
@@ -218,9 +218,13 @@ Overlap OverlapClassifier::classify(const Polygons& polys) {
       if (++work_ > kMaxOverlapPairs) return Overlap::Present;
       if (b.y0 > a.y1 || a.y0 > b.y1) continue;  // no common height: a chain is within its box
       if (contours_meet && a.polygon != b.polygon) continue;  // known already: only self-meetings matter now
-      if (!meet(a, b)) continue;
-      if (out_of_work_ || a.polygon == b.polygon) return Overlap::Present;  // a contour meets itself
-      contours_meet = true;
+      switch (meet(a, b)) {
+        case Meeting::Apart: break;
+        case Meeting::TooMuchWork: return Overlap::Present;
+        case Meeting::Meet:
+          if (a.polygon == b.polygon) return Overlap::Present;  // a contour meets itself
+          contours_meet = true;
+      }
     }
   }
   if (contours_meet) return Overlap::BetweenContours;

@@ -929,7 +929,7 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
   if (cells_.size() < rows_kept * stride) cells_.resize(rows_kept * stride, 0.0f);
   if (touched_.size() < rows_kept * words_) touched_.resize(rows_kept * words_, 0);
 
-  if (overlap == Overlap::Unknown) overlap = classifier_.classify(polygons);
+  if (overlap == Overlap::Unknown) overlap = classify(polygons);
   const bool exact = overlap != Overlap::None;
   exact_budget_ = kExactBudget;
   // The common case, a glyph inside its canvas and one band: no edge needs clipping.
@@ -964,7 +964,7 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
 
 Overlap Renderer::render(const Outline& outline, const Flattening& how, GrayImage& canvas) {
   flatten(outline, how, polygons_);
-  const Overlap overlap = outline.overlap == Overlap::Unknown ? classifier_.classify(polygons_) : outline.overlap;
+  const Overlap overlap = outline.overlap == Overlap::Unknown ? rasterizer_.classify(polygons_) : outline.overlap;
   const PixelBox box = rasterizer_.fill(polygons_, outline.fill_rule, canvas, overlap);
   // Every other pixel is blank: written here once, so that the canvas needs no clearing beforehand.
   const int w = canvas.width(), h = canvas.height();

@@ -9,6 +9,7 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/geometry.hpp"
 #include "glyphscan/overlap.hpp"
+#include "test_support.hpp"
 
 namespace glyphscan::reference {
 
@@ -50,6 +51,14 @@ double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py) {
   if (rule == FillRule::NonZero) return std::min(a, 1.0);
   const double f = a - 2 * std::floor(a / 2);
   return f > 1 ? 2 - f : f;
+}
+
+int worst_level_difference(const GrayImage& image, const Polygons& region, FillRule rule) {
+  int worst = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x)
+      worst = std::max(worst, std::abs(image.at(x, y) - test::level(pixel_coverage(region, rule, x, y))));
+  return worst;
 }
 
 Polygons filled_region(const Polygons& polys, FillRule rule) {

@@ -4,6 +4,7 @@
 
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/font.hpp"
+#include "glyphscan/image.hpp"
 #include "glyphscan/outline.hpp"
 
 namespace glyphscan::reference {
@@ -17,6 +18,9 @@ double signed_area(const std::vector<Vec2>& poly);
 // square, then the fill rule: non-zero min(|w|, 1), even-odd |w| folded mod 2. This is what accumulation
 // computes; it is the exact area only where no two contours overlap inside the pixel.
 double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py);
+
+// The largest difference in levels between `image` and pixel_coverage(region, rule, x, y), over its pixels.
+int worst_level_difference(const GrayImage& image, const Polygons& region, FillRule rule);
 
 // The region the rule calls inside, as non-overlapping polygons (outer contours and holes of opposite
 // orientation), by Clipper's boolean union (an independent implementation, exact on a 2^-32 px grid):

@@ -153,10 +153,7 @@ TEST_CASE("degenerate sets on a half-pixel grid (touching, shared edges and vert
     for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
       GrayImage img(11, 11);
       raster.fill(p, rule, img);
-      const Polygons region = reference::filled_region(p, rule);
-      for (int y = 0; y < 11; ++y)
-        for (int x = 0; x < 11; ++x)
-          worst = std::max(worst, std::abs(img.at(x, y) - level(reference::pixel_coverage(region, FillRule::NonZero, x, y))));
+      worst = std::max(worst, reference::worst_level_difference(img, reference::filled_region(p, rule), FillRule::NonZero));
     }
   }
   MESSAGE("None " << answers[1] << ", BetweenContours " << answers[2] << ", Present " << answers[3] << "; worst " << worst << " levels");

@@ -199,9 +199,7 @@ int worst_difference_from_reference(int w, int h, double margin, int trials, uns
       raster.fill(p, rule, img, overlap);
       const Polygons region = overlap == Overlap::None ? p : reference::filled_region(p, rule);
       const FillRule region_rule = overlap == Overlap::None ? rule : FillRule::NonZero;
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-          worst = std::max(worst, std::abs(img.at(x, y) - level(reference::pixel_coverage(region, region_rule, x, y))));
+      worst = std::max(worst, reference::worst_level_difference(img, region, region_rule));
     }
   }
   return worst;

@@ -53,6 +53,9 @@ class OverlapClassifier {
   // None, BetweenContours or Present (never Unknown).
   Overlap classify(const Polygons& polygons);
 
+  // What a pair of chains comes to (the implementation's; not part of the answer).
+  enum class Meeting { Apart, Meet, TooMuchWork };
+
  private:
   struct Chain {
     std::uint32_t begin, end;  // its vertices in points_, y non-decreasing
@@ -68,7 +71,7 @@ class OverlapClassifier {
     Vec2 probe;           // a vertex, for test 2
   };
   void add_polygon(std::span<const Vec2> polygon);
-  bool meet(const Chain& a, const Chain& b);  // or the work ran out (out_of_work_)
+  Meeting meet(const Chain& a, const Chain& b);
   int winding_at(Vec2 q, std::uint32_t skip_polygon) const;
 
   std::vector<Vec2, UninitializedAllocator<Vec2>> ring_;  // one polygon's vertices, repeated points dropped, twice
@@ -76,7 +79,6 @@ class OverlapClassifier {
   std::vector<Chain> chains_;
   std::vector<PolygonChains> polygons_;
   std::size_t work_ = 0;
-  bool out_of_work_ = false;
 };
 
 // One classification with scratch of its own. Allocates per call; for glyphs, about a microsecond.

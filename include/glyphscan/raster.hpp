@@ -55,6 +55,8 @@ class Rasterizer {
   // contours meet. Throws Error for a non-finite coordinate or one beyond kMaxCoordinatePx. Allocates
   // only when a box is larger than any before it (and for the classification).
   PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas, Overlap overlap = Overlap::Unknown);
+  // The classification fill makes when told Overlap::Unknown, with this rasterizer's scratch.
+  Overlap classify(const Polygons& polygons) { return classifier_.classify(polygons); }
   // Tests only: compute every cell of the exact path by exact_cell_area, not only the cells where two
   // contours (or chains) meet: the reference of the proof that the others are exact by accumulation.
   void use_every_cell_exact(bool on) { every_cell_exact_ = on; }
@@ -166,7 +168,6 @@ class Renderer {
  private:
   Polygons polygons_;
   Rasterizer rasterizer_;
-  OverlapClassifier classifier_;
 };
 
 }  // namespace glyphscan
