@@ -9,7 +9,6 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/geometry.hpp"
 #include "glyphscan/overlap.hpp"
-#include "test_support.hpp"
 
 namespace glyphscan::reference {
 
@@ -57,7 +56,7 @@ int worst_level_difference(const GrayImage& image, const Polygons& region, FillR
   int worst = 0;
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x)
-      worst = std::max(worst, std::abs(image.at(x, y) - test::level(pixel_coverage(region, rule, x, y))));
+      worst = std::max(worst, std::abs(image.at(x, y) - static_cast<int>(std::lround(pixel_coverage(region, rule, x, y) * 255))));
   return worst;
 }
 

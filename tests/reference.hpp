@@ -19,7 +19,8 @@ double signed_area(const std::vector<Vec2>& poly);
 // computes; it is the exact area only where no two contours overlap inside the pixel.
 double pixel_coverage(const Polygons& polys, FillRule rule, int px, int py);
 
-// The largest difference in levels between `image` and pixel_coverage(region, rule, x, y), over its pixels.
+// The largest difference in levels between `image` and pixel_coverage(region, rule, x, y), rounded to the
+// nearest level, over its pixels. (Also built into fuzz_outline: no test_support here.)
 int worst_level_difference(const GrayImage& image, const Polygons& region, FillRule rule);
 
 // The region the rule calls inside, as non-overlapping polygons (outer contours and holes of opposite
