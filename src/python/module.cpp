@@ -154,30 +154,106 @@ GlyphOptions render_options(const std::string& engine, const std::string& flatte
   return o;
 }
 
-// The Python GlyphImage class (an ndarray subclass), handed over by glyphscan/__init__.py at import: each
-// image is made as an instance of it at once, over glyphscan's buffer, instead of as an array that Python
-// then views as a GlyphImage (a second array object and a Python call per glyph).
-py::object glyph_image_class;
-py::object origin_name, box_name;  // interned: setting an attribute by a C string makes a str each time
+// GlyphImage, the ndarray subclass that render and render_many return, is defined here rather than in
+// Python, so that making one costs no Python call: numpy calls a subclass's __array_finalize__ for every
+// new array, and a Python class would keep origin and box in a dict made per image. Its origin and box are
+// kept as numbers behind ndarray's fields and made into tuples when they are read.
+struct ImagePlace {
+  double origin[2];
+  double box[4];
+  bool has_origin, has_box;  // false in an array viewed as a GlyphImage from a plain one: None
+};
+PyTypeObject* glyph_image_type;  // owned by the module, which holds it as GlyphImage
+Py_ssize_t place_offset;         // where ImagePlace sits in a GlyphImage: after ndarray's fields
+
+ImagePlace& place_of(PyObject* image) { return *reinterpret_cast<ImagePlace*>(reinterpret_cast<char*>(image) + place_offset); }
+
+PyObject* image_origin(PyObject* self, void*) {
+  const ImagePlace& p = place_of(self);
+  if (!p.has_origin) Py_RETURN_NONE;
+  return Py_BuildValue("(dd)", p.origin[0], p.origin[1]);
+}
+
+PyObject* image_box(PyObject* self, void*) {
+  const ImagePlace& p = place_of(self);
+  if (!p.has_box) Py_RETURN_NONE;
+  return Py_BuildValue("(dddd)", p.box[0], p.box[1], p.box[2], p.box[3]);
+}
+
+// Views, slices, copies and ufunc results of a GlyphImage keep its origin and box.
+PyObject* image_array_finalize(PyObject* self, PyObject* from) {
+  place_of(self) = PyObject_TypeCheck(from, glyph_image_type) ? place_of(from) : ImagePlace{};
+  Py_RETURN_NONE;
+}
+
+// A heap type's instances hold a reference to it, which ndarray's dealloc does not drop.
+void image_dealloc(PyObject* self) {
+  PyTypeObject* type = Py_TYPE(self);
+  py::detail::npy_api::get().PyArray_Type_->tp_dealloc(self);
+  Py_DECREF(type);
+}
+
+PyGetSetDef image_getset[] = {
+    {"origin", image_origin, nullptr, "(x, y): the pen's position on the image, pixels, y down", nullptr},
+    {"box", image_box, nullptr, "(x0, y0, x1, y1): the outline's control box on the image; None for an empty glyph", nullptr},
+    {nullptr, nullptr, nullptr, nullptr, nullptr}};
+PyMethodDef image_methods[] = {{"__array_finalize__", image_array_finalize, METH_O, nullptr}, {nullptr, nullptr, 0, nullptr}};
+
+py::object make_glyph_image_type() {
+  PyTypeObject* ndarray = py::detail::npy_api::get().PyArray_Type_;
+  place_offset = (ndarray->tp_basicsize + alignof(ImagePlace) - 1) / alignof(ImagePlace) * alignof(ImagePlace);
+  static PyType_Slot slots[] = {
+      {Py_tp_doc, const_cast<char*>("A glyph's coverage: a numpy uint8 array (H, W) over glyphscan's own buffer (no copy), with "
+                                    "origin (x, y), the pen's position on the image, and box (x0, y0, x1, y1), the outline's "
+                                    "control box on it (None for an empty glyph); pixels, y down.")},
+      {Py_tp_getset, image_getset},
+      {Py_tp_methods, image_methods},
+      {Py_tp_dealloc, reinterpret_cast<void*>(image_dealloc)},
+      {0, nullptr}};
+  static PyType_Spec spec = {"glyphscan.GlyphImage", static_cast<int>(place_offset + sizeof(ImagePlace)), 0, Py_TPFLAGS_DEFAULT, slots};
+  auto type = py::reinterpret_steal<py::object>(PyType_FromSpecWithBases(&spec, py::make_tuple(py::handle(reinterpret_cast<PyObject*>(ndarray))).ptr()));
+  if (!type) throw py::error_already_set();
+  glyph_image_type = reinterpret_cast<PyTypeObject*>(type.ptr());
+  return type;
+}
 
 py::object glyph_image(GlyphImage&& g) {
-  if (!glyph_image_class) throw Error("glyphscan: the module is not initialised (import glyphscan, not glyphscan._glyphscan)");
-  const Rect b = g.ink_box;
-  const Vec2 origin = g.origin;
   auto* owned = new GrayImage(std::move(g.image));
   py::capsule free_it(owned, [](void* p) { delete static_cast<GrayImage*>(p); });
   auto& api = py::detail::npy_api::get();
   Py_intptr_t shape[2] = {owned->height(), owned->width()}, strides[2] = {owned->width(), 1};
-  auto image = py::reinterpret_steal<py::object>(api.PyArray_NewFromDescr_(
-      reinterpret_cast<PyTypeObject*>(glyph_image_class.ptr()), py::dtype::of<std::uint8_t>().release().ptr(), 2, shape, strides,
-      owned->pixels().data(), py::detail::npy_api::NPY_ARRAY_WRITEABLE_, nullptr));
+  auto image = py::reinterpret_steal<py::object>(api.PyArray_NewFromDescr_(glyph_image_type, py::dtype::of<std::uint8_t>().release().ptr(), 2, shape,
+                                                                           strides, owned->pixels().data(),
+                                                                           py::detail::npy_api::NPY_ARRAY_WRITEABLE_, nullptr));
   if (!image) throw py::error_already_set();
   api.PyArray_SetBaseObject_(image.ptr(), free_it.release().ptr());  // the array owns the buffer now
-  const py::object box = b.empty() ? py::object(py::none()) : py::object(py::make_tuple(b.x0, b.y0, b.x1, b.y1));
-  if (PyObject_SetAttr(image.ptr(), origin_name.ptr(), py::make_tuple(origin.x, origin.y).ptr()) != 0 ||
-      PyObject_SetAttr(image.ptr(), box_name.ptr(), box.ptr()) != 0)
-    throw py::error_already_set();
+  const Rect& b = g.ink_box;
+  place_of(image.ptr()) = {{g.origin.x, g.origin.y}, {b.x0, b.y0, b.x1, b.y1}, true, !b.empty()};
   return image;
+}
+
+// A glyph as Python names it: a one-character str (through the font's character map) or a glyph index.
+unsigned glyph_of(PyFont& f, py::handle glyph) {
+  if (PyUnicode_Check(glyph.ptr())) {
+    if (PyUnicode_GetLength(glyph.ptr()) != 1)
+      throw Error("glyph: " + py::repr(glyph).cast<std::string>() + " is not one character (give a glyph index as an int)");
+    return f.base().glyph_index(static_cast<char32_t>(PyUnicode_ReadChar(glyph.ptr(), 0)));
+  }
+  if (!PyIndex_Check(glyph.ptr()))
+    throw py::type_error("glyph: " + py::repr(glyph).cast<std::string>() + " is neither one character nor a glyph index");
+  auto as_int = py::reinterpret_steal<py::object>(PyNumber_Index(glyph.ptr()));  // numpy's integers too
+  if (!as_int) throw py::error_already_set();
+  int overflow = 0;
+  const long index = PyLong_AsLongAndOverflow(as_int.ptr(), &overflow);
+  if (overflow) throw Error("glyph index " + py::repr(glyph).cast<std::string>() + " is out of range for '" + f.base().name() + "'");
+  f.base().check_glyph_index(index);
+  return static_cast<unsigned>(index);
+}
+
+std::vector<unsigned> glyphs_of(PyFont& f, const py::iterable& glyphs) {
+  std::vector<unsigned> out;
+  for (py::handle g : glyphs) out.push_back(glyph_of(f, g));
+  return out;
 }
 
 std::vector<Font> text_fonts(std::vector<PyFont*>& fonts) {
@@ -219,13 +295,7 @@ Bezier bezier_of(const py::array_t<double, py::array::c_style | py::array::force
 PYBIND11_MODULE(_glyphscan, m) {
   m.doc() = "glyphscan's C++ core; import glyphscan instead.";
   py::register_exception<Error>(m, "Error", PyExc_ValueError);
-  m.def("_set_glyph_image_class", [](py::object cls) {
-    glyph_image_class = std::move(cls);
-    origin_name = py::reinterpret_steal<py::object>(PyUnicode_InternFromString("origin"));
-    box_name = py::reinterpret_steal<py::object>(PyUnicode_InternFromString("box"));
-  });
-  // They outlive every image, but not the interpreter: let go of them when the module is freed.
-  m.add_object("_cleanup", py::capsule([] { glyph_image_class = origin_name = box_name = py::object(); }));
+  m.add_object("GlyphImage", make_glyph_image_type());
 
   py::class_<PyFont>(m, "Font")
       .def(py::init([](const std::string& path, int face_index) {
@@ -271,10 +341,12 @@ PYBIND11_MODULE(_glyphscan, m) {
              return f.base().glyph_name(static_cast<unsigned>(glyph));
            },
            py::arg("glyph"))
+      .def("_glyphs", &glyphs_of, py::arg("glyphs"))
       .def("_render",
-           [](PyFont& f, unsigned glyph, double size, const std::string& engine, const std::string& flatten, double tolerance,
+           [](PyFont& f, py::handle glyph_name, double size, const std::string& engine, const std::string& flatten, double tolerance,
               std::optional<std::string> fill, const std::string& hinting, const std::string& freetype_overlap,
               std::optional<std::pair<int, int>> canvas, std::optional<std::pair<double, double>> origin) {
+             const unsigned glyph = glyph_of(f, glyph_name);
              const GlyphOptions options = render_options(engine, flatten, tolerance, fill, hinting, freetype_overlap, canvas, origin);
              check_size(size);
              GlyphImage g;
@@ -286,8 +358,9 @@ PYBIND11_MODULE(_glyphscan, m) {
              return glyph_image(std::move(g));
            })
       .def("_render_many",
-           [](PyFont& f, const std::vector<unsigned>& glyphs, double size, const std::string& engine, const std::string& flatten,
+           [](PyFont& f, const py::iterable& glyph_names, double size, const std::string& engine, const std::string& flatten,
               double tolerance, std::optional<std::string> fill, const std::string& hinting, const std::string& freetype_overlap) {
+             const std::vector<unsigned> glyphs = glyphs_of(f, glyph_names);
              const GlyphOptions options = render_options(engine, flatten, tolerance, fill, hinting, freetype_overlap, std::nullopt, std::nullopt);
              check_size(size);
              std::vector<GlyphImage> images;
@@ -301,7 +374,8 @@ PYBIND11_MODULE(_glyphscan, m) {
              return out;
            })
       .def("_outline_json",
-           [](PyFont& f, unsigned glyph, double size, const std::string& hinting, double tolerance) {
+           [](PyFont& f, py::handle glyph_name, double size, const std::string& hinting, double tolerance) {
+             const unsigned glyph = glyph_of(f, glyph_name);
              check_size(size);
              const Hinting h = hinting_of(hinting);
              py::gil_scoped_release release;

@@ -71,6 +71,12 @@ def test_the_array_owns_glyphscans_buffer_and_knows_its_origin_and_box():
     assert x0 >= 0 and y0 >= 0 and x1 <= image.shape[1] and y1 <= image.shape[0]
     assert y0 < y < y1  # a g has a descender
     assert glyphscan.Font.default().render(" ", 24).box is None  # the space: no outline
+    # Views, slices, copies and arithmetic keep them; a plain array viewed as a GlyphImage has neither.
+    for derived in (image[1:, 2:], image.copy(), image + 1, image.view(glyphscan.GlyphImage)):
+        assert isinstance(derived, glyphscan.GlyphImage) and derived.origin == image.origin and derived.box == image.box
+    plain = np.zeros((2, 3), np.uint8).view(glyphscan.GlyphImage)
+    assert plain.origin is None and plain.box is None
+    del image, derived  # the buffer is freed with the last array over it (ASan would see otherwise)
 
 
 def test_render_many_equals_render():
@@ -81,6 +87,10 @@ def test_render_many_equals_render():
     for g, image in zip(glyphs, many):
         single = font.render(g, 16)
         assert np.array_equal(image, single) and image.origin == single.origin
+    # Glyphs as characters, glyph indices or numpy integers, in any iterable.
+    by_name = font.render_many("ag", 16)
+    by_index = font.render_many(np.array([font.glyph_index("a"), font.glyph_index("g")]), 16)
+    assert all(np.array_equal(a, b) for a, b in zip(by_name, by_index))
 
 
 def test_outline_equals_inspect_json():
@@ -128,6 +138,14 @@ def test_errors_are_exceptions_with_glyphscans_messages():
         font.render(100000, 12)
     with pytest.raises(glyphscan.Error, match="size"):
         font.render("g", 0)
+    with pytest.raises(glyphscan.Error, match="out of range"):
+        font.render_many([1, -1], 12)
+    with pytest.raises(glyphscan.Error, match="out of range"):
+        font.render(10**30, 12)
+    with pytest.raises(glyphscan.Error, match="not one character"):
+        font.render_many(["a", "ab"], 12)
+    with pytest.raises(TypeError, match="neither one character nor a glyph index"):
+        font.render_many([1.5], 12)
     with pytest.raises(glyphscan.Error, match="engine"):
         font.render("g", 12, engine="cairo")
     with pytest.raises(glyphscan.Error, match="origin goes with canvas"):

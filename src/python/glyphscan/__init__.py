@@ -15,31 +15,13 @@ The work runs without the GIL, so threads over glyphs use every core.
 import json as _json
 import os as _os
 
-import numpy as _np
-
 from . import _glyphscan
 from ._glyphscan import Error, curves
 
 __all__ = ["Font", "GlyphImage", "Error", "compare", "lint", "render_text", "curves"]
 
 
-class GlyphImage(_np.ndarray):
-    """A glyph's coverage: a numpy uint8 array (H, W) over glyphscan's own buffer (no copy), with
-    `origin` (x, y), the pen's position on the image, and `box` (x0, y0, x1, y1), the outline's control box
-    on it (None for an empty glyph); pixels, y down."""
-
-    origin = None
-    box = None
-
-    def __array_finalize__(self, obj):
-        # Views, slices and copies of a GlyphImage keep its origin and box; a view of a plain array starts
-        # from the class's None (render sets both), without the cost of looking them up on it.
-        if isinstance(obj, GlyphImage):
-            self.origin = obj.origin
-            self.box = obj.box
-
-
-_glyphscan._set_glyph_image_class(GlyphImage)  # render and render_many make GlyphImages directly
+GlyphImage = _glyphscan.GlyphImage  # defined in C++ (no Python call per image); see its docstring
 
 
 def _axes_text(variations):
@@ -100,13 +82,6 @@ class Font:
     def glyph_name(self, glyph):
         return self._font.glyph_name(glyph)
 
-    def _gid(self, glyph):
-        if isinstance(glyph, str):
-            if len(glyph) != 1:
-                raise Error(f"glyph: {glyph!r} is not one character (give a glyph index as an int)")
-            return self.glyph_index(glyph)
-        return glyph
-
     def render(self, glyph, size, *, origin=None, canvas=None, engine="ours", flatten="exact", tolerance=0.1, fill=None,
                hinting=None, freetype_overlap="auto"):
         """The glyph (a character or a glyph index) at `size` px as a GlyphImage, as `glyphscan glyph` renders it.
@@ -116,20 +91,19 @@ class Font:
         canvas=(width, height) with origin=(x, y), the pen in pixels (y down), instead of the glyph's box
         and a 2 px margin. flatten: "exact", "chords" or "freetype"; fill: None (the outline's rule),
         "nonzero" or "evenodd"."""
-        return self._font._render(self._gid(glyph), size, engine, flatten, tolerance, fill, hinting or self.hinting,
+        return self._font._render(glyph, size, engine, flatten, tolerance, fill, hinting or self.hinting,
                                   freetype_overlap, canvas, origin)
 
     def render_many(self, glyphs, size, *, engine="ours", flatten="exact", tolerance=0.1, fill=None, hinting=None,
                     freetype_overlap="auto"):
         """render() for many glyphs in one call (the Python overhead paid once): a list of GlyphImage."""
-        gids = [self._gid(g) for g in glyphs]
-        return self._font._render_many(gids, size, engine, flatten, tolerance, fill, hinting or self.hinting,
+        return self._font._render_many(glyphs, size, engine, flatten, tolerance, fill, hinting or self.hinting,
                                        freetype_overlap)
 
     def outline(self, glyph, size=64, *, hinting=None, tolerance=0.1):
         """The glyph's outline data as `glyphscan inspect --format json` gives it: contours with their points
         (font units, y up; on-curve, conic or cubic), implied points, segments, metrics and pixel data at `size`."""
-        return _json.loads(self._font._outline_json(self._gid(glyph), size, hinting or self.hinting, tolerance))
+        return _json.loads(self._font._outline_json(glyph, size, hinting or self.hinting, tolerance))
 
 
 def _glyph_list(font, glyphs):
@@ -137,7 +111,7 @@ def _glyph_list(font, glyphs):
         return None
     if isinstance(glyphs, str):
         return list(dict.fromkeys(font.glyph_index(c) for c in glyphs))
-    return [font._gid(g) for g in glyphs]
+    return font._font._glyphs(glyphs)
 
 
 def compare(font, sizes=None, *, truth=False, phases=1, glyphs=None, flatten="exact", tolerance=0.1, fill=None, hinting=None,

@@ -16,8 +16,10 @@ Glyph = str | int
 class Error(ValueError): ...
 
 class GlyphImage(np.ndarray[Any, np.dtype[np.uint8]]):
-    origin: tuple[float, float]
-    box: tuple[float, float, float, float] | None
+    @property
+    def origin(self) -> tuple[float, float] | None: ...  # None only in a plain array viewed as a GlyphImage
+    @property
+    def box(self) -> tuple[float, float, float, float] | None: ...
 
 class Font:
     hinting: HintingMode
