@@ -73,6 +73,13 @@ add_library(glyphscan
   src/text/color.cpp
   src/text/colr.cpp
   src/text/paint.cpp)
+# The resolve's AVX2 steps (src/raster_avx2.cpp), chosen at run time where the CPU has AVX2; that file
+# alone is compiled for AVX2. x86-64 only; elsewhere the baseline path is all there is.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(glyphscan PRIVATE src/raster_avx2.cpp)
+  set_source_files_properties(src/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  target_compile_definitions(glyphscan PRIVATE GLYPHSCAN_HAVE_AVX2)
+endif()
 add_library(glyphscan::glyphscan ALIAS glyphscan)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -63,6 +63,7 @@
 #include "glyphscan/raster.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -75,6 +76,7 @@
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/overlap.hpp"
+#include "resolve_rows.hpp"
 
 // The deposit's steps are inlined into its loops whatever the compiler's budget says: called from the
 // exact path too, GCC 12 stopped inlining them into the fast path's vertex loop (+4-10% there).
@@ -385,38 +387,45 @@ inline __m128 prefix4(__m128 v) {
   return _mm_add_ps(v, _mm_castsi128_ps(_mm_slli_si128(_mm_castps_si128(v), 8)));
 }
 
-// Eight cells to eight levels. Both halves' prefix sums, and the low half's total carried into the high
-// half, are independent of the row's running total (in all four lanes): only one add and one broadcast
-// per eight cells wait for the cells before them, half the chain of two four-cell steps. Leaves the
-// cells zero and the running total in all lanes for the next eight.
-inline void resolve8(float* cells, __m128& running, FillRule rule, std::uint8_t* out) {
-  const __m128 lo = prefix4(_mm_loadu_ps(cells)), hi4 = prefix4(_mm_loadu_ps(cells + 4));
-  const __m128 hi = _mm_add_ps(hi4, _mm_shuffle_ps(lo, lo, _MM_SHUFFLE(3, 3, 3, 3)));
-  const __m128 lo_sum = _mm_add_ps(lo, running), hi_sum = _mm_add_ps(hi, running);
-  running = _mm_shuffle_ps(hi_sum, hi_sum, _MM_SHUFFLE(3, 3, 3, 3));
-  _mm_storeu_ps(cells, _mm_setzero_ps());
-  _mm_storeu_ps(cells + 4, _mm_setzero_ps());
-  const __m128i q = _mm_packs_epi32(levels_of(lo_sum, rule), levels_of(hi_sum, rule));
-  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(q, q));
-}
-
-// A row's running total: in all four lanes of a register, so that neither the resolve steps nor the gaps
-// between touched chunks move it to and from a scalar.
-using RunningSum = __m128;
-inline RunningSum running_from(float sum) { return _mm_set1_ps(sum); }
-inline float running_value(RunningSum s) { return _mm_cvtss_f32(s); }
-// The pixels of a gap take the level of the running total: 16 copies of it by two packs, rather than a
-// scalar level and a byte broadcast (which was an eighth of the resolve at 256 px).
-inline void fill_gap(std::uint8_t* out, int n, RunningSum s, FillRule rule) {
-  const __m128i level = levels_of(s, rule), q = _mm_packs_epi32(level, level);
-  fill_vector(out, n, _mm_packus_epi16(q, q));
-}
+// The resolve's steps (src/resolve_rows.hpp). The running total is in all four lanes of a register, so
+// that neither the eight-cell steps nor the gaps between touched chunks move it to and from a scalar. A
+// gap's pixels take the level of the running total: 16 copies of it by two packs, rather than a scalar
+// level and a byte broadcast (which was an eighth of the resolve at 256 px).
+struct Sse2Lanes {
+  using Running = __m128;
+  static Running running_from(float sum) { return _mm_set1_ps(sum); }
+  static float running_value(Running s) { return _mm_cvtss_f32(s); }
+  // Eight cells to eight levels. Both halves' prefix sums, and the low half's total carried into the high
+  // half, are independent of the row's running total (in all four lanes): only one add and one broadcast
+  // per eight cells wait for the cells before them, half the chain of two four-cell steps. Leaves the
+  // cells zero and the running total in all lanes for the next eight.
+  static void resolve8(float* cells, Running& running, FillRule rule, std::uint8_t* out) {
+    const __m128 lo = prefix4(_mm_loadu_ps(cells)), hi4 = prefix4(_mm_loadu_ps(cells + 4));
+    const __m128 hi = _mm_add_ps(hi4, _mm_shuffle_ps(lo, lo, _MM_SHUFFLE(3, 3, 3, 3)));
+    const __m128 lo_sum = _mm_add_ps(lo, running), hi_sum = _mm_add_ps(hi, running);
+    running = _mm_shuffle_ps(hi_sum, hi_sum, _MM_SHUFFLE(3, 3, 3, 3));
+    _mm_storeu_ps(cells, _mm_setzero_ps());
+    _mm_storeu_ps(cells + 4, _mm_setzero_ps());
+    const __m128i q = _mm_packs_epi32(levels_of(lo_sum, rule), levels_of(hi_sum, rule));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(q, q));
+  }
+  static void fill(std::uint8_t* out, int n, Running s, FillRule rule) {
+    const __m128i level = levels_of(s, rule), q = _mm_packs_epi32(level, level);
+    fill_vector(out, n, _mm_packus_epi16(q, q));
+  }
+};
+using BaselineLanes = Sse2Lanes;
 #else
 inline void fill_level(std::uint8_t* out, int n, std::uint8_t level) { std::memset(out, level, static_cast<std::size_t>(n)); }
-using RunningSum = float;
-inline RunningSum running_from(float sum) { return sum; }
-inline float running_value(RunningSum s) { return s; }
-inline void fill_gap(std::uint8_t* out, int n, RunningSum s, FillRule rule) { fill_level(out, n, level_of(s, rule)); }
+
+struct ScalarLanes {
+  using Running = float;
+  static Running running_from(float sum) { return sum; }
+  static float running_value(Running s) { return s; }
+  static void resolve8(float* cells, Running& running, FillRule rule, std::uint8_t* out) { resolve_cells_scalar(cells, 8, running, rule, out); }
+  static void fill(std::uint8_t* out, int n, Running s, FillRule rule) { fill_level(out, n, level_of(s, rule)); }
+};
+using BaselineLanes = ScalarLanes;
 #endif
 
 }  // namespace
@@ -431,93 +440,39 @@ void resolve_cells_scalar(float* cells, int n, float& sum, FillRule rule, std::u
   }
 }
 
-namespace {
+void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
+  resolve_cells_with<BaselineLanes>(cells, n, sum, rule, out);
+}
 
-// resolve_cells, inline for the row loops below.
-inline void resolve_span(float* cells, int n, RunningSum& running, FillRule rule, std::uint8_t* out) {
-#if defined(__SSE2__)
-  int x = 0;
-  for (; x + 8 <= n; x += 8) resolve8(cells + x, running, rule, out + x);
-  if (const int rest = n - x; rest > 0) {  // 1 to 7 pixels: eight cells resolved, two overlapping stores
-    std::uint8_t levels[8];
-    resolve8(cells + x, running, rule, levels);
-    if (rest >= 4) {
-      std::memcpy(out + x, levels, 4);
-      std::memcpy(out + x + rest - 4, levels + rest - 4, 4);
-    } else if (rest >= 2) {
-      std::memcpy(out + x, levels, 2);
-      std::memcpy(out + x + rest - 2, levels + rest - 2, 2);
-    } else {
-      out[x] = levels[0];
-    }
-  }
+ResolvePath widest_resolve_path() {
+#if defined(GLYPHSCAN_HAVE_AVX2)
+  static const ResolvePath widest = [] {
+    __builtin_cpu_init();  // the CPU's features, also when first asked from a static initialiser
+    return __builtin_cpu_supports("avx2") ? ResolvePath::Avx2 : ResolvePath::Baseline;
+  }();
+  return widest;
 #else
-  resolve_cells_scalar(cells, n, running, rule, out);
+  return ResolvePath::Baseline;
 #endif
 }
 
+#if !defined(GLYPHSCAN_HAVE_AVX2)
+void resolve_cells_avx2(float*, int, float&, FillRule, std::uint8_t*) { throw Error("resolve_cells_avx2: this build has no AVX2 path"); }
+#endif
+
+namespace {
+std::atomic<ResolvePath> requested_path{ResolvePath::Avx2};  // the widest, unless asked for less
 }  // namespace
 
-void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out) {
-  RunningSum running = running_from(sum);
-  resolve_span(cells, n, running, rule, out);
-  sum = running_value(running);
-}
+ResolvePath resolve_path() { return std::min(requested_path.load(std::memory_order_relaxed), widest_resolve_path()); }
+void set_resolve_path(ResolvePath path) { requested_path.store(path, std::memory_order_relaxed); }
 
-// Row by row, only the touched chunks are read (and cleared); between them the running total is constant,
-// so the pixels there are wide stores of its level. Big glyphs are mostly such gaps: outside the ink and
-// inside the stems. The fill rule is a template parameter so that no eight-cell step tests it
-// (GCC does not hoist the test out of the row loops by itself; it was 2.5% of a 128 px glyph).
 void Rasterizer::resolve(FillRule rule, GrayImage& canvas, int x0, int y0) {
-  if (rule == FillRule::NonZero)
-    resolve<FillRule::NonZero>(canvas, x0, y0);
-  else
-    resolve<FillRule::EvenOdd>(canvas, x0, y0);
-}
-
-template <FillRule rule>
-void Rasterizer::resolve(GrayImage& canvas, int x0, int y0) {
-  if (!sparse_) {
-    for (int row = 0; row < rows_; ++row) {
-      float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
-      RunningSum running = running_from(0);
-      resolve_span(cell, width_, running, rule, canvas.row(y0 + row) + x0);
-      cell[width_] = 0;
-      cell[width_ + 1] = 0;
-    }
-    return;
-  }
-  for (int row = 0; row < rows_; ++row) {
-    float* cell = cells_.data() + static_cast<std::size_t>(row) * stride_;
-    std::uint64_t* mask = touched_.data() + static_cast<std::size_t>(row) * words_;
-    std::uint8_t* out = canvas.row(y0 + row) + x0;
-    RunningSum running = running_from(0);
-    int x = 0;  // pixels left of x are written
-    for (int w = 0; w < words_; ++w) {
-      std::uint64_t bits = mask[w];
-      mask[w] = 0;
-      // Chunk by chunk, not run by run: most runs are one chunk (an edge's crossing of the row), and
-      // finding a run's length cost more than the chunk's own resolve.
-      while (bits) {
-        const int begin = (w * 64 + std::countr_zero(bits)) * kChunkCells;
-        bits &= bits - 1;
-        if (begin + kChunkCells <= width_) {
-          if (begin > x) fill_gap(out + x, begin - x, running, rule);
-          resolve_span(cell + begin, kChunkCells, running, rule, out + begin);
-          x = begin + kChunkCells;
-        } else if (begin < width_) {  // the row's last pixels: the chunk's cells are all read and cleared
-          fill_gap(out + x, begin - x, running, rule);
-          resolve_span(cell + begin, width_ - begin, running, rule, out + begin);
-          x = width_;
-        } else {  // spare cells right of the region hold remainders that no pixel shows
-          std::fill_n(cell + begin, kChunkCells, 0.0f);
-        }
-      }
-    }
-    fill_gap(out + x, width_ - x, running, rule);
-  }
-  // The spare row's cells only ever receive zeros; its marks are cleared here.
-  std::fill_n(touched_.data() + static_cast<std::size_t>(rows_) * words_, words_, 0);
+  const ResolveGrid grid{cells_.data(), touched_.data(), width_, stride_, words_, rows_, sparse_};
+#if defined(GLYPHSCAN_HAVE_AVX2)
+  if (resolve_path() == ResolvePath::Avx2) return resolve_rows_avx2(grid, rule, canvas, x0, y0);
+#endif
+  resolve_rows<BaselineLanes>(grid, rule, canvas, x0, y0);
 }
 
 namespace {

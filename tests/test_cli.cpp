@@ -20,6 +20,7 @@
 
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/png.hpp"
+#include "glyphscan/raster.hpp"
 #include "glyphscan/text/fonts.hpp"
 #include "test_support.hpp"
 
@@ -166,6 +167,20 @@ TEST_CASE("bench --batch: render_glyphs timed for both engines, in the table and
   }
   const Run plain = run("bench --sizes 12 --reps 1");
   CHECK(plain.out.find("batch") == std::string::npos);
+}
+
+TEST_CASE("bench --simd: the resolve's width is named in the header, chosen, and refused when unknown or unavailable") {
+  const bool avx2 = widest_resolve_path() == ResolvePath::Avx2;
+  const Run widest = run("bench --sizes 12 --reps 1 --engine ours");
+  CHECK(widest.status == 0);
+  CHECK(widest.out.find(avx2 ? "resolve avx2" : "resolve baseline") != std::string::npos);
+  const Run baseline = run("bench --sizes 12 --reps 1 --engine ours --simd baseline");
+  CHECK(baseline.status == 0);
+  CHECK(baseline.out.find("resolve baseline") != std::string::npos);
+  CHECK(run("bench --simd avx2 --sizes 12 --reps 1 --engine ours").status == (avx2 ? 0 : 2));
+  const Run bad = run("bench --simd avx1024");
+  CHECK(bad.status == 2);
+  CHECK(bad.out.find("--simd: 'avx1024'") != std::string::npos);
 }
 
 TEST_CASE("an empty glyph renders a blank canvas") {

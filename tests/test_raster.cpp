@@ -8,6 +8,7 @@
 #include <random>
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/glyph.hpp"
 #include "glyphscan/overlap.hpp"
 #include "glyphscan/raster.hpp"
 #include "reference.hpp"
@@ -303,4 +304,76 @@ TEST_CASE("differential: the SSE2 resolve gives the scalar reference's levels, c
   CHECK(coverage_level(-1.25f, FillRule::NonZero) == 255);
   CHECK(coverage_level(1.5f, FillRule::EvenOdd) == 128);
   CHECK(coverage_level(2.0f, FillRule::EvenOdd) == 0);
+}
+
+// Runs f with the resolve's path set to `path`, then back to the widest.
+template <class F>
+auto with_resolve_path(ResolvePath path, F&& f) {
+  set_resolve_path(path);
+  auto result = f();
+  set_resolve_path(ResolvePath::Avx2);
+  return result;
+}
+
+TEST_CASE("differential: the AVX2 resolve gives the SSE2 resolve's levels, cells and running sums, bit for bit") {
+  if (widest_resolve_path() != ResolvePath::Avx2) {
+    MESSAGE("this CPU or build has no AVX2: only the baseline resolve runs here");
+    CHECK(with_resolve_path(ResolvePath::Avx2, [] { return resolve_path(); }) == ResolvePath::Baseline);  // clamped
+    return;
+  }
+  CHECK(with_resolve_path(ResolvePath::Baseline, [] { return resolve_path(); }) == ResolvePath::Baseline);
+  CHECK(resolve_path() == ResolvePath::Avx2);
+  std::mt19937 rng(78);
+  std::uniform_real_distribution<float> delta(-1.5f, 1.5f);
+  std::uniform_int_distribution<int> kind(0, 9);
+  for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
+    for (int n = 0; n <= 41; ++n) {
+      for (int trial = 0; trial < 50; ++trial) {
+        std::vector<float> a((n + 7) / 8 * 8, 0.0f), b;
+        for (int i = 0; i < n; ++i) {  // some exact zeros, negative zeros and whole steps among the deltas
+          const int k = kind(rng);
+          a[i] = k == 0 ? 0.0f : k == 1 ? -0.0f : k == 2 ? std::round(delta(rng)) : delta(rng);
+        }
+        b = a;
+        std::vector<std::uint8_t> out_a(n), out_b(n);
+        float sum_a = trial % 5 == 0 ? -0.0f : delta(rng), sum_b = sum_a;
+        resolve_cells_avx2(a.data(), n, sum_a, rule, out_a.data());
+        resolve_cells(b.data(), n, sum_b, rule, out_b.data());
+        CHECK(out_a == out_b);
+        CHECK(sum_a == sum_b);
+        CHECK(std::all_of(a.begin(), a.end(), [](float c) { return c == 0.0f; }));
+      }
+    }
+  }
+  // Whole fills, dense (narrow) and sparse (96 cells wide or more) regions, both rules: random polygons
+  // crossing each other and the canvas's sides.
+  std::uniform_real_distribution<double> coordinate(-20, 320);
+  for (int trial = 0; trial < 400; ++trial) {
+    Polygons p;
+    const int count = 1 + trial % 3;
+    for (int c = 0; c < count; ++c) {
+      for (int v = 0; v < 3 + trial % 7; ++v) p.points.push_back({coordinate(rng) * (trial % 2 ? 1.0 : 0.2), coordinate(rng) / 4});
+      p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+    }
+    for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
+      const GrayImage wide = with_resolve_path(ResolvePath::Avx2, [&] { return filled(p, rule, 300, 80); });
+      const GrayImage narrow = with_resolve_path(ResolvePath::Baseline, [&] { return filled(p, rule, 300, 80); });
+      CHECK(std::equal(wide.pixels().begin(), wide.pixels().end(), narrow.pixels().begin()));
+    }
+  }
+  // Every glyph of both bundled fonts, small (dense resolve) and large (sparse).
+  for (const char* file : {kDejaVu, kCantarell}) {
+    Font font = Font::open(font_path(file));
+    std::vector<unsigned> glyphs(static_cast<std::size_t>(font.num_glyphs()));
+    for (std::size_t g = 0; g < glyphs.size(); ++g) glyphs[g] = static_cast<unsigned>(g);
+    for (double px : {8.0, 64.0, 256.0}) {
+      const auto wide = with_resolve_path(ResolvePath::Avx2, [&] { return render_glyphs(font, glyphs, px); });
+      const auto narrow = with_resolve_path(ResolvePath::Baseline, [&] { return render_glyphs(font, glyphs, px); });
+      int differ = 0;
+      for (std::size_t g = 0; g < glyphs.size(); ++g)
+        differ += !std::equal(wide[g].image.pixels().begin(), wide[g].image.pixels().end(), narrow[g].image.pixels().begin(),
+                              narrow[g].image.pixels().end());
+      CHECK_MESSAGE(differ == 0, file << " at " << px << " px");
+    }
+  }
 }

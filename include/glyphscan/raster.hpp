@@ -35,6 +35,16 @@ inline constexpr double kExactBudget = 1 << 26;
 // resolve_cells_scalar is its reference (and the path elsewhere).
 void resolve_cells(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out);
 void resolve_cells_scalar(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out);
+// The resolve's vector width. Baseline is SSE2 on x86-64 (scalar on targets without it); Avx2 is
+// src/raster_avx2.cpp, built on x86-64 and used where the CPU has AVX2. Both give the same pixels, bit for
+// bit (the same additions in the same order). resolve_path() is the one fills use: the widest the CPU
+// runs, or a narrower one chosen by set_resolve_path (process-wide; for tests and `bench --simd`).
+enum class ResolvePath { Baseline, Avx2 };
+ResolvePath widest_resolve_path();
+ResolvePath resolve_path();
+void set_resolve_path(ResolvePath path);  // clamped to widest_resolve_path()
+// resolve_cells with AVX2 steps, the same contract; only when widest_resolve_path() is Avx2.
+void resolve_cells_avx2(float* cells, int n, float& sum, FillRule rule, std::uint8_t* out);
 // The level of a running total under `rule`: round(255 min(|a|, 1)) for non-zero, |a| folded mod 2 for even-odd.
 std::uint8_t coverage_level(float sum, FillRule rule);
 
@@ -102,8 +112,6 @@ class Rasterizer {
                         int x0, int y0);
   double exact_cell_area(std::span<const RowPiece> touching, std::span<const Step> left_of_cell, int column, FillRule rule);
   void resolve(FillRule rule, GrayImage& canvas, int x0, int y0);
-  template <FillRule Rule>
-  void resolve(GrayImage& canvas, int x0, int y0);
 
   std::vector<float> cells_;              // rows_ x stride_, all zero between calls
   std::vector<std::uint64_t> touched_;    // rows_ x words_: bit k set when chunk k of the row was written

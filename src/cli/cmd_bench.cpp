@@ -32,6 +32,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--glyph-set", "SET", "all (default), plain (contours that do not overlap) or overlapping (our exact path; FreeType's 4x4 one with --freetype-overlap force)"},
     {"--accumulate", nullptr, "fill by accumulation alone, overlaps counted twice as FreeType does: the exact sweep's baseline"},
+    {"--simd", "WIDTH", "the resolve's vector width: avx2 (the default where the CPU has it) or baseline (SSE2), its twin"},
     {"--json", "FILE", "also write the figures as JSON"},
     {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
     {"--batch", nullptr, "also time the same glyphs as a program rendering a whole font pays for them (render_glyphs: loading, "
@@ -158,9 +159,13 @@ int run_bench(std::span<const std::string> argv) {
     throw Error("--glyph-set: '" + glyph_set + "' is not one of all, plain, overlapping");
   const bool accumulate = args.flag("--accumulate");
   const bool batch = args.flag("--batch");
+  const std::string simd = args.value("--simd").value_or(widest_resolve_path() == ResolvePath::Avx2 ? "avx2" : "baseline");
+  if (simd == "avx2" && widest_resolve_path() != ResolvePath::Avx2) throw Error("--simd: avx2 is not available on this CPU or in this build");
+  if (simd != "avx2" && simd != "baseline") throw Error("--simd: '" + simd + "' is not one of avx2, baseline");
+  set_resolve_path(simd == "avx2" ? ResolvePath::Avx2 : ResolvePath::Baseline);
   using Clock = std::chrono::steady_clock;
-  std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, FreeType overlap %s%s%s\n", font.name().c_str(),
-              font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), name_of(ft_overlap),
+  std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, resolve %s, FreeType overlap %s%s%s\n", font.name().c_str(),
+              font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), simd.c_str(), name_of(ft_overlap),
               glyph_set == "all" ? "" : (", " + glyph_set + " glyphs only").c_str(), accumulate ? ", ours by accumulation alone" : "");
   std::vector<std::unique_ptr<Peer>> peers;
   if (args.flag("--peers")) {
