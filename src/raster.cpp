@@ -13,7 +13,8 @@
 // adds), and each row keeps a bitmask of the chunks of kChunkCells cells that deposits wrote. Resolve
 // reads only those chunks; between them the running sum is constant and the pixels are a memset. Small
 // glyphs cost what a dense resolve costs; a 256 px glyph, whose rows are mostly empty or inside a stem,
-// costs in proportion to its edges rather than its area.
+// costs in proportion to its edges rather than its area. The resolve's row loop is src/resolve_rows.hpp,
+// with SSE2 steps here and AVX2 steps in src/raster_avx2.cpp, chosen at run time (resolve_path()).
 //
 // Invariants. The accumulator covers the polygons' bounding box clipped to the canvas, with two spare
 // columns per row (rounded up to whole chunks) so that the piece at the right edge has somewhere to put
