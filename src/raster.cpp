@@ -346,26 +346,6 @@ inline std::uint8_t level_of(float sum, FillRule rule) {
 }
 
 #if defined(__SSE2__)
-// n bytes of v (16 equal bytes) from out: a few wide stores, the last one overlapping the one before
-// rather than a byte loop, and no libc call.
-inline void fill_vector(std::uint8_t* out, int n, __m128i v) {
-  if (n >= 16) {
-    for (int x = 0; x + 16 < n; x += 16) _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), v);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + n - 16), v);
-  } else if (n >= 8) {
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(out), v);
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + n - 8), v);
-  } else {
-    const int word = _mm_cvtsi128_si32(v);
-    if (n >= 4) {
-      std::memcpy(out, &word, 4);
-      std::memcpy(out + n - 4, &word, 4);
-    } else {
-      for (int x = 0; x < n; ++x) out[x] = static_cast<std::uint8_t>(word);
-    }
-  }
-}
-
 inline void fill_level(std::uint8_t* out, int n, std::uint8_t level) { fill_vector(out, n, _mm_set1_epi8(static_cast<char>(level))); }
 
 // The fill rule and the conversion to levels of four running totals, the same operations as level_of.

@@ -17,29 +17,12 @@
 namespace glyphscan {
 namespace {
 
-// n bytes of v (32 equal bytes) from out: wide stores, the last overlapping the one before.
+// n bytes of v (32 equal bytes) from out: 32-byte stores, the last overlapping the one before; short
+// runs as resolve_rows.hpp's 16-byte fill_vector does them.
 inline void fill_vector(std::uint8_t* out, int n, __m256i v) {
-  if (n >= 32) {
-    for (int x = 0; x + 32 < n; x += 32) _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + x), v);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + n - 32), v);
-    return;
-  }
-  const __m128i half = _mm256_castsi256_si128(v);
-  if (n >= 16) {
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), half);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + n - 16), half);
-  } else if (n >= 8) {
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(out), half);
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + n - 8), half);
-  } else {
-    const int word = _mm_cvtsi128_si32(half);
-    if (n >= 4) {
-      std::memcpy(out, &word, 4);
-      std::memcpy(out + n - 4, &word, 4);
-    } else {
-      for (int x = 0; x < n; ++x) out[x] = static_cast<std::uint8_t>(word);
-    }
-  }
+  if (n < 32) return fill_vector(out, n, _mm256_castsi256_si128(v));
+  for (int x = 0; x + 32 < n; x += 32) _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + x), v);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + n - 32), v);
 }
 
 // The fill rule and the conversion to levels of eight running totals: raster.cpp's levels_of, eight wide.

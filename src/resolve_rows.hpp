@@ -11,6 +11,10 @@
 #include <cstdint>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "glyphscan/image.hpp"
 #include "glyphscan/raster.hpp"
 
@@ -28,6 +32,28 @@ struct ResolveGrid {
 void resolve_rows_avx2(const ResolveGrid& grid, FillRule rule, GrayImage& canvas, int x0, int y0);
 
 namespace {
+
+#if defined(__SSE2__)
+// n bytes of v (16 equal bytes) from out: a few wide stores, the last one overlapping the one before
+// rather than a byte loop, and no libc call.
+inline void fill_vector(std::uint8_t* out, int n, __m128i v) {
+  if (n >= 16) {
+    for (int x = 0; x + 16 < n; x += 16) _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), v);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + n - 16), v);
+  } else if (n >= 8) {
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out), v);
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + n - 8), v);
+  } else {
+    const int word = _mm_cvtsi128_si32(v);
+    if (n >= 4) {
+      std::memcpy(out, &word, 4);
+      std::memcpy(out + n - 4, &word, 4);
+    } else {
+      for (int x = 0; x < n; ++x) out[x] = static_cast<std::uint8_t>(word);
+    }
+  }
+}
+#endif
 
 // n cells, n rounded up to eight read and cleared: eight at a time, the last 1 to 7 pixels resolved as
 // eight and stored by two overlapping copies.
