@@ -73,12 +73,10 @@ void OverlapClassifier::add_polygon(std::span<const Vec2> polygon) {
   for (std::size_t i = from; i < size; ++i) keep(polygon[i]);
   for (std::size_t i = 0; i < from; ++i) keep(polygon[i]);
   if (n < 3) return;  // a line there and back: no area, no winding anywhere
-  std::copy(ring, ring + n, ring + n);  // twice round: the walk from any vertex is contiguous
-  double area = 0;
-  for (std::size_t i = 0; i < n; ++i) area += cross(ring[i], ring[i + 1]);
-  const int s = step_sign(ring[n - 1].y, ring[n].y);  // the closing edge is not flat
+  const int s = step_sign(ring[n - 1].y, ring[0].y);  // the closing edge is not flat
   std::size_t start = 0;
-  while (step_sign(ring[start].y, ring[start + 1].y) != -s) ++start;  // a closed walk comes back
+  while (step_sign(ring[start].y, ring[start + 1 == n ? 0 : start + 1].y) != -s) ++start;  // a closed walk comes back
+  std::copy(ring, ring + start + 1, ring + n);  // the walk from start round to it again, contiguous
 
   // Room for the walk and for the vertex each chain shares with the one before it (at most n chains).
   const std::size_t base = points_.size();
@@ -97,8 +95,10 @@ void OverlapClassifier::add_polygon(std::span<const Vec2> polygon) {
                             std::max(first.y, last.y), first});
   };
   *out++ = walk[0];
+  double area = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2 a = walk[k], b = walk[k + 1];
+    area += cross(a, b);
     const int sy = step_sign(a.y, b.y), sx = step_sign(a.x, b.x);
     if (sy == -dir || (sx != 0 && sx == -xdir)) {  // turns back in y or in x: a new chain from a
       close_chain(out);
