@@ -174,9 +174,12 @@ TEST_CASE("bench --simd: the resolve's width is named in the header, chosen, and
   const Run widest = run("bench --sizes 12 --reps 1 --engine ours");
   CHECK(widest.status == 0);
   CHECK(widest.out.find(avx2 ? "resolve avx2" : "resolve baseline") != std::string::npos);
-  const Run baseline = run("bench --sizes 12 --reps 1 --engine ours --simd baseline");
+  test::TempDir tmp;
+  const Run baseline = run("bench --sizes 12 --reps 1 --engine ours --simd baseline --json " + tmp.path("b.json"));
   CHECK(baseline.status == 0);
   CHECK(baseline.out.find("resolve baseline") != std::string::npos);
+  const std::vector<std::uint8_t> bytes = read_file(tmp.path("b.json"), "json");
+  CHECK(std::string(bytes.begin(), bytes.end()).find("\"resolve\": \"baseline\"") != std::string::npos);
   CHECK(run("bench --simd avx2 --sizes 12 --reps 1 --engine ours").status == (avx2 ? 0 : 2));
   const Run bad = run("bench --simd avx1024");
   CHECK(bad.status == 2);

@@ -305,7 +305,7 @@ int run_bench(std::span<const std::string> argv) {
     json.begin_object().field("font", font.name()).field("px", sizes[si]).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
     json.field("ours_ns_per_glyph", ours).field("freetype_ns_per_glyph", ft).field("ratio", ratio);
     json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).field("ours_edges_per_glyph", edges_per_glyph);
-    json.field("glyph_set", glyph_set);
+    json.field("glyph_set", glyph_set).field("resolve", simd);
     json.field("overlapping_glyphs", static_cast<std::int64_t>(glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0));
     if (batch)
       json.field("batch_ours_ns_per_glyph", batch_ours).field("batch_freetype_ns_per_glyph", batch_ft).field("batch_ratio", batch_ratio);
