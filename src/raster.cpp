@@ -254,7 +254,7 @@ inline void Rasterizer::mark_touched(std::uint64_t* mask, unsigned first, unsign
 // Tags a cell (given by its place in cells_) as holding a piece of the current chain or contour; when a
 // piece of another one of this fill is there already, the cell is shared: it is listed once, for
 // exact_cell_area, and keeps kSharedTag until then. Only the exact path's first pass.
-inline void Rasterizer::tag_cell(const float* cell) {
+GLYPHSCAN_HOT_INLINE void Rasterizer::tag_cell(const float* cell) {
   const std::size_t i = static_cast<std::size_t>(cell - cells_.data());
   std::uint32_t& t = tags_[i];
   if (t == tag_) return;
@@ -267,12 +267,15 @@ inline void Rasterizer::tag_cell(const float* cell) {
 }
 
 // Keeps a piece of the exact path's first pass (ya <= yb within `row`, x at each end) for the shared
-// cells; past kMaxSweepPieces they are gathered again from the edges instead.
-inline void Rasterizer::record_piece(int row, double xa, double ya, double xb, double yb, double dir) {
+// cells, linked to the one kept before it in its row; past kMaxSweepPieces they are gathered again from the
+// edges instead.
+GLYPHSCAN_HOT_INLINE void Rasterizer::record_piece(int row, double xa, double ya, double xb, double yb, double dir) {
   if (ya == yb) return;  // no height: it changes no winding
-  if (pieces_.size() < kMaxSweepPieces)
-    pieces_.push_back(RowPiece{xa, ya, xb, yb, static_cast<int>(dir), row});
-  else
+  if (pieces_.size() < kMaxSweepPieces) {
+    std::uint32_t& last = row_last_[static_cast<std::size_t>(row)];
+    pieces_.push_back(RowPiece{xa, ya, xb, yb, static_cast<int>(dir), last});
+    last = static_cast<std::uint32_t>(pieces_.size() - 1);
+  } else
     pieces_overflow_ = true;
 }
 
@@ -593,7 +596,7 @@ void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Vi
         const int last = std::min(static_cast<int>(yb), rows_ - 1);
         for (int row = static_cast<int>(ya); row <= last; ++row) {
           const double top = std::max(ya, static_cast<double>(row)), bottom = std::min(yb, row + 1.0);
-          if (bottom > top && shared_rows_[row]) visit(row, RowPiece{x_at(top), top, x_at(bottom), bottom, static_cast<int>(dir), row});
+          if (bottom > top && shared_rows_[row]) visit(row, RowPiece{x_at(top), top, x_at(bottom), bottom, static_cast<int>(dir), kNoPiece});
         }
       });
     }
@@ -621,57 +624,59 @@ void sort_small(It first, It last, Less less) {
     for (It j = i; j != first && less(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
 }
 
-// The x of a straight piece at height y (within its span), clamped so that rounding cannot carry it off.
-template <class Piece>
-inline double x_on(const Piece& p, double y) {
-  return std::clamp(p.xa + (y - p.ya) / (p.yb - p.ya) * (p.xb - p.xa), std::min(p.xa, p.xb), std::max(p.xa, p.xb));
-}
-
 }  // namespace
 
 // The exact area inside the rule in the square of `column` of a row. `touching` are the row pieces that
 // reach into the square (the others are left or right of it), `left_of_cell` the steps of the winding on its
-// left side, w_left, from the pieces left of it. Each touching piece is cut where it crosses the square's
-// sides x = column and x = column + 1: a part left of the square is a step of w_left over its heights, a part
-// right of it changes nothing inside, and the parts inside are kept. The square is then cut into slabs at
-// every part's ends and steps and at every crossing of two parts, so that in each slab the parts inside are
-// straight and keep one x order: walking them from w_left, the area right of each part where the rule's
-// inside begins is added, where it ends taken away (a trapezoid: height times the distance from its mean x to
-// the right side), and a slab whose w_left is inside starts with its whole width.
+// left side, w_left, from the pieces left of it, in height order. Each touching piece is cut where it crosses
+// the square's sides x = column and x = column + 1 (the cut's x is the side's): a part left of the square is
+// a step of w_left over its heights, a part right of it changes nothing inside, and the parts inside are
+// kept. The square is then cut into slabs at every part's ends and steps and at every crossing of two
+// parts, so that in each slab the parts inside are straight and keep one x order: walking them from w_left,
+// the area right of each part where the rule's inside begins is added, where it ends taken away (a
+// trapezoid: height times the distance from its x at mid-height to the right side), and a slab whose w_left
+// is inside starts with its whole width. The steps of `left_of_cell` are merged into the slabs as they
+// come, not sorted again with the square's own.
 double Rasterizer::exact_cell_area(std::span<const RowPiece> touching, std::span<const Step> left_of_cell, int column, FillRule rule) {
   const double left = column, right = column + 1.0;
   cell_parts_.clear();
-  cell_steps_.assign(left_of_cell.begin(), left_of_cell.end());
+  cell_steps_.clear();
   slab_ys_.clear();
-  for (const Step& s : left_of_cell) slab_ys_.push_back(s.y);
-  auto keep = [&](const RowPiece& p, double top, double bottom) {
-    if (bottom <= top) return;
-    const double xt = x_on(p, top), xb = x_on(p, bottom), mid = (xt + xb) * 0.5;
+  // A stretch of a piece from (xt, top) to (xb, bottom) that no side of the square crosses.
+  auto keep = [&](double xt, double top, double xb, double bottom, int dir) {
+    if (!(bottom > top)) return;
+    const double mid = (xt + xb) * 0.5;
     if (mid >= right) return;
-    slab_ys_.push_back(top);
+    if (slab_ys_.empty() || slab_ys_.back() != top) slab_ys_.push_back(top);  // (the cut a piece's stretches share)
     slab_ys_.push_back(bottom);
     if (mid <= left) {
-      cell_steps_.push_back({top, p.dir});
-      cell_steps_.push_back({bottom, -p.dir});
+      cell_steps_.push_back({top, dir});
+      cell_steps_.push_back({bottom, -dir});
     } else {
-      cell_parts_.push_back(Part{top, bottom, std::clamp(xt, left, right), std::clamp(xb, left, right), p.dir});
+      cell_parts_.push_back(Part::between(std::clamp(xt, left, right), top, std::clamp(xb, left, right), bottom, dir));
     }
   };
   for (const RowPiece& p : touching) {
-    const double lo = std::min(p.xa, p.xb), hi = std::max(p.xa, p.xb);
+    const double lo = ordered_min(p.xa, p.xb), hi = ordered_max(p.xa, p.xb);
     if (lo >= left && hi <= right) {
-      keep(p, p.ya, p.yb);
+      keep(p.xa, p.ya, p.xb, p.yb, p.dir);
       continue;
     }
-    // It crosses a side (so xa != xb): the heights where it does, in y order.
+    // It crosses a side (so xa != xb): the points where it does, in y order (the order in which a piece
+    // going right meets the left side first).
     auto y_at = [&](double x) { return std::clamp(p.ya + (x - p.xa) / (p.xb - p.xa) * (p.yb - p.ya), p.ya, p.yb); };
-    double cuts[4] = {p.ya, 0, 0, 0};
+    const double first_side = p.xa < p.xb ? left : right, second_side = p.xa < p.xb ? right : left;
+    double xs[4] = {p.xa}, ys[4] = {p.ya};
     int n = 1;
-    if (lo < left && left < hi) cuts[n++] = y_at(left);
-    if (lo < right && right < hi) cuts[n++] = y_at(right);
-    cuts[n++] = p.yb;
-    if (n == 4 && cuts[1] > cuts[2]) std::swap(cuts[1], cuts[2]);  // the sides' heights; ya and yb are the ends
-    for (int k = 0; k + 1 < n; ++k) keep(p, cuts[k], cuts[k + 1]);
+    for (double side : {first_side, second_side})
+      if (lo < side && side < hi) {
+        xs[n] = side;
+        ys[n] = std::max(y_at(side), ys[n - 1]);  // rounding cannot put the second cut above the first
+        ++n;
+      }
+    xs[n] = p.xb;
+    ys[n++] = p.yb;
+    for (int k = 0; k + 1 < n; ++k) keep(xs[k], ys[k], xs[k + 1], ys[k + 1], p.dir);
   }
   // Crossings of two parts inside the square: with the parts by top, only pairs that share heights.
   sort_small(cell_parts_.begin(), cell_parts_.end(), [](const Part& a, const Part& b) { return a.ya < b.ya; });
@@ -684,46 +689,58 @@ double Rasterizer::exact_cell_area(std::span<const RowPiece> touching, std::span
     }
   sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
   sort_small(cell_steps_.begin(), cell_steps_.end(), [](const Step& a, const Step& b) { return a.y < b.y; });
-  // The slabs top to bottom, with the parts spanning each (cell_active_) kept as the heights pass.
-  double area = 0;
+  // The slabs top to bottom, their heights those of the square and of the left side's steps merged; the
+  // parts spanning each (cell_active_) kept as the heights pass.
+  constexpr double kEnd = std::numeric_limits<double>::infinity();
+  const std::size_t n_slab = slab_ys_.size(), n_left = left_of_cell.size(), n_own = cell_steps_.size(), n_parts = cell_parts_.size();
+  std::size_t k = 0, a = 0, s = 0, next_part = 0;
+  auto next_height = [&] { return std::min(k < n_slab ? slab_ys_[k] : kEnd, a < n_left ? left_of_cell[a].y : kEnd); };
+  double area = 0, y0 = next_height();
   int w_left = 0;
-  std::size_t step = 0, next_part = 0;
-  cell_active_.clear();
-  for (std::size_t k = 0; k + 1 < slab_ys_.size(); ++k) {
-    const double y0 = slab_ys_[k], y1 = slab_ys_[k + 1];
-    for (; step < cell_steps_.size() && cell_steps_[step].y <= y0; ++step) w_left += cell_steps_[step].delta;
-    if (y1 <= y0) continue;
-    std::erase_if(cell_active_, [&](std::uint32_t i) { return cell_parts_[i].yb <= y0; });
-    for (; next_part < cell_parts_.size() && cell_parts_[next_part].ya <= y0; ++next_part)
-      cell_active_.push_back(static_cast<std::uint32_t>(next_part));
-    const double h = y1 - y0;
-    cell_order_.clear();
-    for (std::uint32_t i : cell_active_) {
-      const Part& p = cell_parts_[i];
-      cell_order_.push_back({(p.x_at(y0) + p.x_at(y1)) * 0.5, p.dir});  // no two cross inside the slab: the mean orders them
+  // The parts spanning the slab are cell_active_[0, active), and cell_order_[0, active) their crossings.
+  cell_active_.resize(n_parts);
+  cell_order_.resize(n_parts);
+  std::size_t active = 0;
+  while (y0 < kEnd) {
+    for (; a < n_left && left_of_cell[a].y <= y0; ++a) w_left += left_of_cell[a].delta;
+    for (; s < n_own && cell_steps_[s].y <= y0; ++s) w_left += cell_steps_[s].delta;
+    while (k < n_slab && slab_ys_[k] <= y0) ++k;
+    const double y1 = next_height();
+    if (y1 == kEnd) break;
+    const double h = y1 - y0, y_mid = (y0 + y1) * 0.5;
+    std::size_t kept = 0;
+    for (std::size_t j = 0; j < active; ++j)
+      if (cell_parts_[cell_active_[j]].yb > y0) cell_active_[kept++] = cell_active_[j];
+    active = kept;
+    for (; next_part < n_parts && cell_parts_[next_part].ya <= y0; ++next_part) cell_active_[active++] = static_cast<std::uint32_t>(next_part);
+    if (inside(w_left, rule)) area += h;
+    if (active > 0) {
+      for (std::size_t j = 0; j < active; ++j) {  // no two cross inside the slab: x at mid-height orders them
+        const Part& p = cell_parts_[cell_active_[j]];
+        cell_order_[j] = {p.x_at(y_mid), p.dir};
+      }
+      const auto order = cell_order_.begin(), order_end = order + static_cast<std::ptrdiff_t>(active);
+      sort_small(order, order_end, [](const Crossing& c, const Crossing& d) { return c.mean_x < d.mean_x; });
+      int w = w_left;
+      for (auto c = order; c != order_end; ++c) {
+        const bool was = inside(w, rule);
+        w += c->dir;
+        if (inside(w, rule) != was) area += (was ? -h : h) * (right - c->mean_x);
+      }
     }
-    sort_small(cell_order_.begin(), cell_order_.end(), [](const Crossing& a, const Crossing& b) { return a.mean_x < b.mean_x; });
-    int w = w_left;
-    if (inside(w, rule)) area += h;
-    for (const Crossing& c : cell_order_) {
-      const bool was = inside(w, rule);
-      w += c.dir;
-      if (inside(w, rule) != was) area += (was ? -h : h) * (right - c.mean_x);
-    }
+    y0 = y1;
   }
   return std::clamp(area, 0.0, 1.0);
 }
 
 // The shared cells `cells` of one row (places in cells_, in column order), written with their exact areas
-// from the row's pieces. Left to right: the pieces by their right end, each moved into left_steps_ once the
+// from the row's pieces, which row_order_ holds (their places in `pieces`). Left to right: the pieces by their right end, each moved into left_steps_ once the
 // cells reached are right of it. Its steps there are summed by height, so that where two pieces left of the
 // cell join (at a vertex inside the row) they cancel and the list stays short: it holds the ends joining
 // pieces not yet left of the cell.
 void Rasterizer::write_shared_row(int row, std::span<const RowPiece> pieces, std::span<const std::uint32_t> cells, FillRule rule,
                                   GrayImage& canvas, int x0, int y0) {
-  const std::size_t n = pieces.size();
-  row_order_.resize(n);
-  for (std::uint32_t i = 0; i < n; ++i) row_order_[i] = i;
+  const std::size_t n = row_order_.size();
   auto hi = [&](std::uint32_t i) { return std::max(pieces[i].xa, pieces[i].xb); };
   sort_small(row_order_.begin(), row_order_.end(), [&](std::uint32_t a, std::uint32_t b) { return hi(a) < hi(b); });
   left_steps_.clear();
@@ -771,6 +788,7 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
   shared_cells_.clear();
   pieces_.clear();
   pieces_overflow_ = false;
+  row_last_.assign(static_cast<std::size_t>(rows_) + 1, kNoPiece);
   if (clip)
     deposit_polygons<Mode | kTagged, true>(polygons, x0, y0, overlap);
   else
@@ -798,32 +816,29 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
   }
   shared_cells_.resize(kept);
   std::size_t next = 0;  // the first shared cell not yet written
-  // Writes the shared cells of the rows before `end`, whose pieces row_pieces_ holds from row_starts_[row] - base.
-  auto write_rows = [&](int end, std::uint32_t base) {
+  // Writes the shared cells of the rows before `end`, with the pieces that row_of(row) puts in row_order_
+  // (their places in `pieces`).
+  auto write_rows = [&](int end, std::span<const RowPiece> pieces, auto&& row_of) {
     while (next < shared_cells_.size()) {
       const int row = static_cast<int>(shared_cells_[next] / stride_);
       if (row >= end) break;
       std::size_t last = next + 1;
       while (last < shared_cells_.size() && static_cast<int>(shared_cells_[last] / stride_) == row) ++last;
-      write_shared_row(row, std::span<const RowPiece>(row_pieces_).subspan(row_starts_[row] - base, row_starts_[row + 1] - row_starts_[row]),
-                       std::span<const std::uint32_t>(shared_cells_).subspan(next, last - next), rule, canvas, x0, y0);
+      row_order_.clear();
+      row_of(row);
+      write_shared_row(row, pieces, std::span<const std::uint32_t>(shared_cells_).subspan(next, last - next), rule, canvas, x0, y0);
       next = last;
     }
   };
-  row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
-  if (!pieces_overflow_) {  // the pieces the first pass kept, of the shared rows, in row order
-    for (const RowPiece& p : pieces_)
-      if (p.row < rows_ && shared_rows_[p.row]) ++row_starts_[static_cast<std::size_t>(p.row) + 1];
-    for (int row = 0; row < rows_; ++row) row_starts_[row + 1] += row_starts_[row];
-    cursor_.assign(row_starts_.begin(), row_starts_.end() - 1);
-    row_pieces_.resize(row_starts_[rows_]);
-    for (const RowPiece& p : pieces_)
-      if (p.row < rows_ && shared_rows_[p.row]) row_pieces_[cursor_[p.row]++] = p;
-    write_rows(rows_, 0);
+  if (!pieces_overflow_) {  // the pieces the first pass kept, each row's linked from its last
+    write_rows(rows_, pieces_, [&](int row) {
+      for (std::uint32_t i = row_last_[static_cast<std::size_t>(row)]; i != kNoPiece; i = pieces_[i].previous) row_order_.push_back(i);
+    });
     return;
   }
   // Too many pieces to keep: the shared rows' pieces are gathered again from the edges, a group of rows at
   // a time.
+  row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
   shared_before_.assign(static_cast<std::size_t>(rows_) + 1, 0);
   for (int row = 0; row < rows_; ++row) shared_before_[row + 1] = shared_before_[row] + shared_rows_[row];
   for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece&) { ++row_starts_[static_cast<std::size_t>(row) + 1]; });
@@ -837,7 +852,9 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
     for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece& p) {
       if (row >= first && row < end) row_pieces_[cursor_[row - first]++ - base] = p;
     });
-    write_rows(end, base);
+    write_rows(end, row_pieces_, [&](int row) {
+      for (std::uint32_t i = row_starts_[row]; i < row_starts_[row + 1]; ++i) row_order_.push_back(i - base);
+    });
     first = end;
   }
 }

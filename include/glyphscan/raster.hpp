@@ -95,10 +95,11 @@ class Rasterizer {
   bool touches_shared_row(double ya, double yb) const;
 
   // The exact path (src/raster.cpp, "Overlaps"): the band's edges cut into row pieces.
+  static constexpr std::uint32_t kNoPiece = 0xffffffff;
   struct RowPiece {
     double xa, ya, xb, yb;  // ya < yb within one row of the band; x at ya and at yb
     int dir;                // +1 for an edge going down, -1 up
-    int row;
+    std::uint32_t previous; // the first pass: the piece kept before it in its row, or kNoPiece
   };
   template <class Visit>
   void for_each_row_piece(const Polygons& polygons, int x0, int y0, Visit&& visit);
@@ -123,6 +124,7 @@ class Rasterizer {
   // Scratch of the exact path, kept between calls.
   static constexpr std::uint32_t kSharedTag = 0xffffffff;  // a cell listed in shared_cells_
   std::vector<RowPiece> pieces_;          // the first pass's pieces, in the order of the edges
+  std::vector<std::uint32_t> row_last_;   // rows_ + 1: the last piece kept in each row, or kNoPiece
   bool pieces_overflow_ = false;          // more than kMaxSweepPieces: gathered again from the edges
   std::vector<std::uint32_t> tags_;       // like cells_: the chain or contour whose piece was last there
   std::uint32_t tag_base_ = 1;            // tags below it are stale (earlier fills or bands)
@@ -130,7 +132,7 @@ class Rasterizer {
   std::vector<std::uint32_t> shared_cells_;   // cells (places in cells_) where two tags met
   std::vector<std::uint8_t> shared_rows_;     // rows_: whether the row has a shared cell
   std::vector<std::uint32_t> shared_before_;  // rows_ + 1: shared rows above each row, to skip edges
-  std::vector<RowPiece> row_pieces_;      // the shared rows' pieces, row by row
+  std::vector<RowPiece> row_pieces_;      // past kMaxSweepPieces: a group of shared rows' pieces, row by row
   std::vector<std::uint32_t> row_starts_; // where each row's pieces begin
   std::vector<std::uint32_t> cursor_;
   // write_shared_row's: the row's pieces by right end, the steps of the pieces left of the cell, the pieces
@@ -144,11 +146,15 @@ class Rasterizer {
     int dir;
   };
   struct Part {  // a straight part inside a cell, from (xa, ya) to (xb, yb), ya < yb
-    double ya, yb, xa, xb;
+    double ya, yb, xa, xb, per_y;  // per_y: 1 / (yb - ya), infinite for a part a denormal high
     int dir;
-    // By the share of the height, clamped, never by a slope: a part a denormal high has an infinite slope,
-    // and 0 * inf at its top is NaN (fuzz_outline found it).
-    double x_at(double y) const { return xa + std::clamp((y - ya) / (yb - ya), 0.0, 1.0) * (xb - xa); }
+    static Part between(double xa, double ya, double xb, double yb, int dir) { return {ya, yb, xa, xb, 1.0 / (yb - ya), dir}; }
+    // By the share of the height, clamped with NaN going to 0, never by a slope: a part a denormal high
+    // has an infinite slope, and 0 * inf at its top is NaN (fuzz_outline found it).
+    double x_at(double y) const {
+      const double t = (y - ya) * per_y;
+      return xa + (t > 0 ? (t < 1 ? t : 1.0) : 0.0) * (xb - xa);
+    }
   };
   std::vector<Part> cell_parts_;
   std::vector<Step> cell_steps_;
