@@ -734,10 +734,10 @@ double Rasterizer::exact_cell_area(std::span<const RowPiece> touching, std::span
 }
 
 // The shared cells `cells` of one row (places in cells_, in column order), written with their exact areas
-// from the row's pieces, which row_order_ holds (their places in `pieces`). Left to right: the pieces by their right end, each moved into left_steps_ once the
-// cells reached are right of it. Its steps there are summed by height, so that where two pieces left of the
-// cell join (at a vertex inside the row) they cancel and the list stays short: it holds the ends joining
-// pieces not yet left of the cell.
+// from the row's pieces, which row_order_ holds (their places in `pieces`). Left to right: the pieces by
+// their right end, each moved into left_steps_ once the cells reached are right of it. Its steps there are
+// summed by height, so that where two pieces left of the cell join (at a vertex inside the row) they cancel
+// and the list stays short: it holds the ends joining pieces not yet left of the cell.
 void Rasterizer::write_shared_row(int row, std::span<const RowPiece> pieces, std::span<const std::uint32_t> cells, FillRule rule,
                                   GrayImage& canvas, int x0, int y0) {
   const std::size_t n = row_order_.size();

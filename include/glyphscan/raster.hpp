@@ -136,8 +136,9 @@ class Rasterizer {
   std::vector<std::uint32_t> row_starts_; // where each row's pieces begin
   std::vector<std::uint32_t> cursor_;
   // write_shared_row's: the row's pieces by right end, the steps of the pieces left of the cell, the pieces
-  // touching it; exact_cell_area's: the parts inside the square, all steps on its left side, the slabs'
-  // heights and the parts crossing one slab, in x order.
+  // touching it; exact_cell_area's: the parts inside the square, the steps of its touching pieces' parts
+  // left of it (those of the pieces wholly left are write_shared_row's), the slabs' heights and the parts
+  // crossing one slab, in x order.
   std::vector<std::uint32_t> row_order_;
   std::vector<Step> left_steps_;
   std::vector<RowPiece> cell_pieces_;
