@@ -33,34 +33,33 @@
 // the rule tells apart as accumulation does: {c, c + 1} (even-odd), or {0, +-1} or values of one sign
 // (non-zero). Two contours of the same direction overlapping inside a pixel ({0, 1, 2}) come out too
 // dark, a +1 and a -1 region sharing one ({-1, 0, 1}) too light, as in FreeType and every accumulation
-// rasterizer. The filled region is found exactly in three steps:
+// rasterizer. The filled region is found exactly in two steps:
 //   1. classify_overlap (overlap.hpp) proves, once per outline, that w is 0 or one sign's 1 everywhere
 //      (no two edges meet, and the contours nest with alternating directions): then this is the fast path
 //      above, untouched. Static fonts are nearly all there (DejaVu Sans: 82-102 of 6190 glyphs are not).
-//   2. Otherwise every edge is accumulated and resolved as on the fast path, and each cell is tagged with the
-//      contour its pieces belong to (or the chain, a maximal run of edges going one way in y, when a contour
-//      crosses itself; horizontal edges tag too: they bound regions without adding height). A cell whose
-//      pieces all carry one tag is exact: the other contours are constant across it, and one simple contour
-//      (or one y-monotone chain) splits it into two winding values c and c + s, for which the rule applied
-//      to the integral is the integral of the rule (accumulation integrates w exactly in every cell). A cell
-//      that a second tag reaches is listed, once, as shared.
-//   3. Each shared cell's pixel is then written again with its exact area (exact_cell_area), from the pieces
-//      of its row: the winding on the cell's left side w_left(y) changes only where a piece crosses that
-//      side, so the pieces wholly left of the cell enter only as steps of w_left summed by height (where
-//      two of them join, the steps cancel); the pieces reaching into the cell are cut at its sides, and the
-//      cell is swept in slabs between their ends and crossings, the parts ordered by x in each slab and
-//      the winding counted from w_left across them: exact trapezoids. The cells right of a shared cell are
-//      untouched, since the running sum is the exact integral of w whatever the rule makes of it.
-//      A row's shared cells are done left to right, moving each piece into the steps once it is left of
-//      the cell, so a row costs about its pieces plus the pieces touching each shared cell.
+//   2. Otherwise the band is swept top to bottom (fill_band_exact), not by rows but by chains: maximal runs
+//      of a contour's edges going one way in y, about 4 to 20 a glyph at any size. The sweep cuts the band
+//      into slabs where a chain begins or ends and where two cross. In a slab no two chains cross, so they
+//      keep one order by x, and walking them from the left with the winding (0 left of the band, whose
+//      left edge holds what is left of it) tells which of them bound the filled region: +1 where it
+//      begins, -1 where it ends; the others lie inside it or outside. Only the bounding parts are
+//      deposited, with those directions: they enclose the filled region exactly, as a region of winding 0
+//      or 1, which accumulation integrates exactly in every cell. A chain keeps its sign from slab to slab
+//      as a run, deposited when the sign changes, so that a chain bounding the region from end to end (most
+//      of a glyph's) is deposited once, through the same deposit_rows as the fast path; a chain inside the
+//      region (the overlaps) is not deposited at all. Crossings are sought only between neighbours in the
+//      order (the first crossing below a height is between two chains that are neighbours just above it),
+//      by walking their edges together; each chain remembers how far it was found to keep its order with
+//      its right neighbour, so that two chains side by side are walked once, not once per slab.
 // Tested against Clipper's boolean union (tests/test_raster.cpp: random sets of crossing, coincident,
 // nested, sliver and self-intersecting polygons, both rules, partly off the canvas; tests/test_overlap.cpp:
-// exact values, every overlapping glyph of Inter at three weights and five sizes, and the differential test
-// of shared cells only against every cell of the box computed by exact_cell_area), within one level.
+// exact values, every overlapping glyph of Inter at three weights and five sizes), within one level, and
+// against the fast path, its twin, on random sets and glyphs where accumulation is exact.
 // Known limits. Floats accumulate the deltas: the error stays far below half a level of 255 for any
-// glyph-sized row. A fill whose shared cells would take more than kExactBudget work (hostile outlines:
-// thousands of edges through one row) keeps the accumulated level in the rest of them. The classification tests the polygon being filled, so an outline whose curves pass
-// within the flattening's deviation of each other without meeting may be classified by polygons that do.
+// glyph-sized row. A fill whose sweep would take more than kExactBudget work (hostile outlines: thousands
+// of edges crossing in a few rows) accumulates the rest of its band as it is, overlaps counted twice. The
+// classification tests the polygon being filled, so an outline whose curves pass within the flattening's
+// deviation of each other without meeting may be classified by polygons that do.
 #include "glyphscan/raster.hpp"
 
 #include <algorithm>
@@ -111,23 +110,20 @@ inline double ordered_max(double a, double b) { return std::max(a, b); }
 namespace {
 
 // y0 < y1, both within the band [0, h]: splits the edge where it crosses x = 0 or x = w and drops or
-// clamps the outside parts as the essay above says, handing each part to rows(x0, y0, x1, y1, dir). With
-// KeepRight the parts right of the region are moved onto x = w instead of dropped (they touch only the
-// spare column), so that every chain of the exact path stays whole.
-template <bool KeepRight = false, class Rows>
+// clamps the outside parts as the essay above says, handing each part to rows(x0, y0, x1, y1, dir), in the
+// order the edge runs (bottom first for dir = -1), so that the exact path's chains come end to end.
+template <class Rows>
 void clip_columns(double x0, double y0, double x1, double y1, double dir, double w, Rows& rows) {
-  if (x0 >= w && x1 >= w) {
-    if (KeepRight) rows(w, y0, w, y1, dir);
-    return;
-  }
+  if (x0 >= w && x1 >= w) return;
   if (x0 <= 0 && x1 <= 0) {
     rows(0.0, y0, 0.0, y1, dir);
     return;
   }
   auto split_at = [&](double xc) {
     const double yc = std::clamp(y0 + std::clamp((xc - x0) / (x1 - x0), 0.0, 1.0) * (y1 - y0), y0, y1);
-    clip_columns<KeepRight>(x0, y0, xc, yc, dir, w, rows);
-    clip_columns<KeepRight>(xc, yc, x1, y1, dir, w, rows);
+    if (dir > 0) clip_columns(x0, y0, xc, yc, dir, w, rows);
+    clip_columns(xc, yc, x1, y1, dir, w, rows);
+    if (dir < 0) clip_columns(x0, y0, xc, yc, dir, w, rows);
   };
   if ((x0 < 0) != (x1 < 0)) return split_at(0);
   if ((x0 > w) != (x1 > w)) return split_at(w);
@@ -136,7 +132,7 @@ void clip_columns(double x0, double y0, double x1, double y1, double dir, double
 
 // An edge of the band's frame, clipped to the band (rows [0, h), columns [0, w)): each part that can
 // change a pixel goes to rows(x0, y0, x1, y1, dir) with y0 < y1 and dir = +1 for an edge going down.
-template <bool KeepRight = false, class Rows>
+template <class Rows>
 void clip_edge(double x0, double y0, double x1, double y1, double w, double h, Rows&& rows) {
   if (y0 == y1) return;  // horizontal edges add no height anywhere
   double dir = 1;
@@ -157,7 +153,7 @@ void clip_edge(double x0, double y0, double x1, double y1, double w, double h, R
     x1 = xa + std::clamp((h - ya) / dy, 0.0, 1.0) * dx;
     y1 = h;
   }
-  clip_columns<KeepRight>(x0, y0, x1, y1, dir, w, rows);
+  clip_columns(x0, y0, x1, y1, dir, w, rows);
 }
 
 }  // namespace
@@ -171,7 +167,6 @@ inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1,
   // for the band's last row is the spare row below it (no test for it here).
   const int last = static_cast<int>(y1);
   if (first == last) {
-    if constexpr (Mode & kTagged) record_piece(first, x0, y0, x1, y1, dir);
     deposit_row<Mode>(first, x0, x1, (y1 - y0) * dir);
   } else
     deposit_across<Mode>(first, last, x0, y0, x1, y1, dir);
@@ -188,7 +183,6 @@ GLYPHSCAN_HOT_INLINE void Rasterizer::deposit_across(int first, int last, double
   const double dxdy = (x1 - x0) / (y1 - y0), lo = std::min(x0, x1), hi = std::max(x0, x1);
   // The first row, from y0 down to its lower boundary.
   double xa = x0, xb = std::clamp(x0 + (first + 1 - y0) * dxdy, lo, hi);
-  if constexpr (Mode & kTagged) record_piece(first, xa, y0, xb, first + 1, dir);
   deposit_row<Mode>(first, xa, xb, (first + 1 - y0) * dir);
   // Whole rows: each of height dir, with x stepping by dxdy (clamped, so that rounding cannot carry it
   // off the edge's span) and the row's cells and mask by one stride: the long edges of large glyphs.
@@ -197,12 +191,10 @@ GLYPHSCAN_HOT_INLINE void Rasterizer::deposit_across(int first, int last, double
   for (int row = first + 1; row < last; ++row) {
     xa = xb;
     xb = std::clamp(xa + dxdy, lo, hi);
-    if constexpr (Mode & kTagged) record_piece(row, xa, row, xb, row + 1, dir);
     deposit_piece<Mode>(cell, mask, xa, xb, dir);
     cell += stride_;
     mask += words_;
   }
-  if constexpr (Mode & kTagged) record_piece(last, xb, last, x1, y1, dir);
   deposit_row<Mode>(last, xb, x1, (y1 - last) * dir);
 }
 
@@ -215,27 +207,20 @@ void Rasterizer::deposit_column(int first, int last, double x, double y0, double
   std::uint64_t* mask = touched_.data() + static_cast<std::size_t>(first) * words_;
   auto add = [&](double dy) {
     if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
-    if constexpr (Mode & kTagged) tag_cell(cell);
     cell[0] += static_cast<float>(dy * (1 - f));
     cell[1] += static_cast<float>(dy * f);
     cell += stride_;
     mask += words_;
   };
-  if constexpr (Mode & kTagged) record_piece(first, x, y0, x, first + 1, dir);
   add((first + 1 - y0) * dir);
   const float left = static_cast<float>(dir * (1 - f)), right = static_cast<float>(dir * f);
   for (int row = first + 1; row < last; ++row) {
     if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(c), static_cast<unsigned>(c) + 1);
-    if constexpr (Mode & kTagged) {
-      tag_cell(cell);
-      record_piece(row, x, row, x, row + 1, dir);
-    }
     cell[0] += left;
     cell[1] += right;
     cell += stride_;
     mask += words_;
   }
-  if constexpr (Mode & kTagged) record_piece(last, x, last, x, y1, dir);
   add((y1 - last) * dir);
 }
 
@@ -251,40 +236,11 @@ inline void Rasterizer::mark_touched(std::uint64_t* mask, unsigned first, unsign
   }
 }
 
-// Tags a cell (given by its place in cells_) as holding a piece of the current chain or contour; when a
-// piece of another one of this fill is there already, the cell is shared: it is listed once, for
-// exact_cell_area, and keeps kSharedTag until then. Only the exact path's first pass.
-GLYPHSCAN_HOT_INLINE void Rasterizer::tag_cell(const float* cell) {
-  const std::size_t i = static_cast<std::size_t>(cell - cells_.data());
-  std::uint32_t& t = tags_[i];
-  if (t == tag_) return;
-  if (t < tag_base_) {
-    t = tag_;
-  } else if (t != kSharedTag) {
-    t = kSharedTag;
-    shared_cells_.push_back(static_cast<std::uint32_t>(i));
-  }
-}
-
-// Keeps a piece of the exact path's first pass (ya <= yb within `row`, x at each end) for the shared
-// cells, linked to the one kept before it in its row; past kMaxSweepPieces they are gathered again from the
-// edges instead.
-GLYPHSCAN_HOT_INLINE void Rasterizer::record_piece(int row, double xa, double ya, double xb, double yb, double dir) {
-  if (ya == yb) return;  // no height: it changes no winding
-  if (pieces_.size() < kMaxSweepPieces) {
-    std::uint32_t& last = row_last_[static_cast<std::size_t>(row)];
-    pieces_.push_back(RowPiece{xa, ya, xb, yb, static_cast<int>(dir), last});
-    last = static_cast<std::uint32_t>(pieces_.size() - 1);
-  } else
-    pieces_overflow_ = true;
-}
-
 // A piece within the cell of `column` of a row (given by its cells and mask words): most pieces of a
 // small glyph.
 template <unsigned Mode>
 GLYPHSCAN_HOT_INLINE void Rasterizer::deposit_cell(float* cell, std::uint64_t* mask, int column, double xa, double xb, double dy) {
   if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(column), static_cast<unsigned>(column) + 1);
-  if constexpr (Mode & kTagged) tag_cell(cell + column);
   const double right = dy * ((xa + xb) * 0.5 - column);  // dy times the mean offset within the cell
   cell[column] += static_cast<float>(dy - right);
   cell[column + 1] += static_cast<float>(right);
@@ -312,8 +268,6 @@ GLYPHSCAN_HOT_INLINE void Rasterizer::deposit_piece(float* cell, std::uint64_t* 
   c0 = c_lo;
   c1 = c_hi;
   if constexpr (Mode & kSparse) mark_touched(mask, static_cast<unsigned>(c0), static_cast<unsigned>(c1) + 1);
-  if constexpr (Mode & kTagged)
-    for (int c = c0; c <= c1; ++c) tag_cell(cell + c);
   // Height per unit of x. Finite: xb - xa spans a column boundary k >= 1, so it is at least one ulp of k;
   // each part below is that times an x extent no longer than xb - xa.
   const double per_x = dy / (xb - xa);
@@ -503,39 +457,18 @@ Rect checked_bounds(std::span<const Vec2> points) {
 }  // namespace
 
 // Every edge of every polygon, moved by (-x0, -y0) into the band. Without Clip the edges must lie inside
-// it (the common case: a glyph inside its canvas); with Clip they are clipped as the essay says. Tagged,
-// each chain (Overlap::Present) or each contour (Overlap::BetweenContours, whose contours are simple) tags
-// the cells its pieces pass through, horizontal edges included: they add no height, but they bound regions.
+// it (the common case: a glyph inside its canvas); with Clip they are clipped as the essay says.
 template <unsigned Mode, bool Clip>
-void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Overlap overlap) {
+void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0) {
   const double dx = x0, dy = y0;
-  [[maybe_unused]] int sense = 0;  // of the current chain, when tagging chains
   for (std::size_t i = 0; i < polygons.count(); ++i) {
     const std::span<const Vec2> poly = polygons.polygon(i);
     if (poly.size() < 2) continue;  // encloses nothing (flatten makes none; a caller's Polygons might)
     Vec2 prev{poly.back().x - dx, poly.back().y - dy};
-    if constexpr (Mode & kTagged) {
-      ++tag_;
-      sense = 0;
-    }
-    // Tagging: a new chain where the edge turns in y; a horizontal edge tags the cells along it.
-    [[maybe_unused]] auto tag_edge = [&](Vec2 a, Vec2 b) {
-      if (const int v = (b.y > a.y) - (b.y < a.y); v != 0 && v != sense) {
-        if (sense != 0 && overlap == Overlap::Present) ++tag_;
-        sense = v;
-      }
-      if (a.y == b.y && a.y > 0 && a.y < rows_ && a.y != std::floor(a.y)) {
-        const double lo = std::clamp(std::min(a.x, b.x), 0.0, static_cast<double>(width_)),
-                     hi = std::clamp(std::max(a.x, b.x), 0.0, static_cast<double>(width_));
-        float* row = cells_.data() + static_cast<std::size_t>(a.y) * stride_;
-        for (int c = static_cast<int>(lo); c <= static_cast<int>(hi); ++c) tag_cell(row + c);
-      }
-    };
     if constexpr (Clip) {
       auto rows = [this](double xa, double ya, double xb, double yb, double dir) { deposit_rows<Mode>(xa, ya, xb, yb, dir); };
       for (Vec2 p : poly) {
         p = {p.x - dx, p.y - dy};
-        if constexpr (Mode & kTagged) tag_edge(prev, p);
         clip_edge(prev.x, prev.y, p.x, p.y, width_, rows_, rows);
         prev = p;
       }
@@ -550,14 +483,9 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Over
       int prev_row = static_cast<int>(prev.y), prev_column = static_cast<int>(prev.x);
       for (Vec2 p : poly) {
         p = {p.x - dx, p.y - dy};
-        if constexpr (Mode & kTagged) tag_edge(prev, p);
         const int row = static_cast<int>(p.y), column = static_cast<int>(p.x);
         // An edge within one row needs neither ordering nor a direction: its signed height says both.
         if (row == prev_row) {
-          if constexpr (Mode & kTagged) {
-            if (prev.y < p.y) record_piece(row, prev.x, prev.y, p.x, p.y, 1);
-            if (prev.y > p.y) record_piece(row, p.x, p.y, prev.x, prev.y, -1);
-          }
           if (column == prev_column)  // (a horizontal one adds zeros)
             deposit_cell<Mode>(cells + row * stride, masks + row * words, column, prev.x, p.x, p.y - prev.y);
           else if (p.y != prev.y)  // a horizontal edge adds nothing
@@ -577,45 +505,12 @@ void Rasterizer::deposit_polygons(const Polygons& polygons, int x0, int y0, Over
 
 // ---- Overlaps: the exact path -----------------------------------------------------------------------
 
-template <class Visit>
-void Rasterizer::for_each_row_piece(const Polygons& polygons, int x0, int y0, Visit&& visit) {
-  const double dx = x0, dy = y0;
-  for (std::size_t i = 0; i < polygons.count(); ++i) {
-    const std::span<const Vec2> poly = polygons.polygon(i);
-    if (poly.size() < 2) continue;
-    Vec2 prev{poly.back().x - dx, poly.back().y - dy};
-    for (Vec2 p : poly) {
-      p = {p.x - dx, p.y - dy};
-      const Vec2 a = prev;
-      prev = p;
-      if (a.y == p.y || !touches_shared_row(a.y, p.y)) continue;
-      clip_edge<true>(a.x, a.y, p.x, p.y, width_, rows_, [&](double xa, double ya, double xb, double yb, double dir) {
-        // Cut at row boundaries; x by interpolation, clamped to the part's span.
-        const double lo = std::min(xa, xb), hi = std::max(xa, xb), per_y = (xb - xa) / (yb - ya);
-        auto x_at = [&](double y) { return std::clamp(xa + (y - ya) * per_y, lo, hi); };
-        const int last = std::min(static_cast<int>(yb), rows_ - 1);
-        for (int row = static_cast<int>(ya); row <= last; ++row) {
-          const double top = std::max(ya, static_cast<double>(row)), bottom = std::min(yb, row + 1.0);
-          if (bottom > top && shared_rows_[row]) visit(row, RowPiece{x_at(top), top, x_at(bottom), bottom, static_cast<int>(dir), kNoPiece});
-        }
-      });
-    }
-  }
-}
-
-// Whether an edge from height ya to yb (band rows) reaches a row with a shared cell.
-bool Rasterizer::touches_shared_row(double ya, double yb) const {
-  const double top = std::min(ya, yb), bottom = std::max(ya, yb);
-  if (bottom <= 0 || top >= rows_) return false;
-  const int first = top <= 0 ? 0 : static_cast<int>(top), last = bottom >= rows_ ? rows_ - 1 : static_cast<int>(bottom);
-  return shared_before_[static_cast<std::size_t>(last) + 1] > shared_before_[static_cast<std::size_t>(first)];
-}
-
 namespace {
 
 inline bool inside(int winding, FillRule rule) { return rule == FillRule::NonZero ? winding != 0 : (winding & 1) != 0; }
 
-// Insertion sort for the few parts of a cell; std::sort past kSmallSort.
+// Insertion sort for the few chains of a slab (nearly in order from the slab before); std::sort past
+// kSmallSort.
 constexpr std::ptrdiff_t kSmallSort = 24;
 template <class It, class Less>
 void sort_small(It first, It last, Less less) {
@@ -626,237 +521,257 @@ void sort_small(It first, It last, Less less) {
 
 }  // namespace
 
-// The exact area inside the rule in the square of `column` of a row. `touching` are the row pieces that
-// reach into the square (the others are left or right of it), `left_of_cell` the steps of the winding on its
-// left side, w_left, from the pieces left of it, in height order. Each touching piece is cut where it crosses
-// the square's sides x = column and x = column + 1 (the cut's x is the side's): a part left of the square is
-// a step of w_left over its heights, a part right of it changes nothing inside, and the parts inside are
-// kept. The square is then cut into slabs at every part's ends and steps and at every crossing of two
-// parts, so that in each slab the parts inside are straight and keep one x order: walking them from w_left,
-// the area right of each part where the rule's inside begins is added, where it ends taken away (a
-// trapezoid: height times the distance from its x at mid-height to the right side), and a slab whose w_left
-// is inside starts with its whole width. The steps of `left_of_cell` are merged into the slabs as they
-// come, not sorted again with the square's own.
-double Rasterizer::exact_cell_area(std::span<const RowPiece> touching, std::span<const Step> left_of_cell, int column, FillRule rule) {
-  const double left = column, right = column + 1.0;
-  cell_parts_.clear();
-  cell_steps_.clear();
-  slab_ys_.clear();
-  // A stretch of a piece from (xt, top) to (xb, bottom) that no side of the square crosses.
-  auto keep = [&](double xt, double top, double xb, double bottom, int dir) {
-    if (!(bottom > top)) return;
-    const double mid = (xt + xb) * 0.5;
-    if (mid >= right) return;
-    if (slab_ys_.empty() || slab_ys_.back() != top) slab_ys_.push_back(top);  // (the cut a piece's stretches share)
-    slab_ys_.push_back(bottom);
-    if (mid <= left) {
-      cell_steps_.push_back({top, dir});
-      cell_steps_.push_back({bottom, -dir});
-    } else {
-      cell_parts_.push_back(Part::between(std::clamp(xt, left, right), top, std::clamp(xb, left, right), bottom, dir));
-    }
+// x of the edge at height y within it: by the share of its height, clamped with NaN going to 0, never by
+// a slope (an edge a denormal high has an infinite one, and an infinite per_y: 0 * inf is NaN).
+inline double Rasterizer::SweepEdge::x_at(double y) const {
+  const double t = (y - ya) * per_y;
+  return xa + (t > 0 ? (t < 1 ? t : 1.0) : 0.0) * (xb - xa);
+}
+
+// x of chain c at height y, from its edge `at` on (y is at or below that edge's top).
+inline double Rasterizer::chain_x(const Chain& c, double y) const {
+  std::uint32_t i = c.at;
+  while (i + 1 < c.end && sweep_edges_[i].yb < y) ++i;
+  return sweep_edges_[i].x_at(y);
+}
+
+// The band's edges, clipped as the fast path clips them (unless `clip` is false: the edges are inside the
+// band), joined into chains: maximal runs of edges one after another in a contour going one way in y,
+// each chain's edges top to bottom in sweep_edges_. A horizontal edge ends a chain: its x jumps there.
+void Rasterizer::build_chains(const Polygons& polygons, int x0, int y0, bool clip) {
+  sweep_edges_.clear();
+  chains_.clear();
+  const double dx = x0, dy = y0;
+  auto finish = [&] {  // the chain being built: its edges top to bottom, its heights
+    if (chains_.empty() || chains_.back().end != kOpenChain) return;
+    Chain& c = chains_.back();
+    c.end = static_cast<std::uint32_t>(sweep_edges_.size());
+    if (c.dir < 0) std::reverse(sweep_edges_.begin() + c.first, sweep_edges_.end());
+    c.ya = sweep_edges_[c.first].ya;
+    c.yb = sweep_edges_[c.end - 1].yb;
   };
-  for (const RowPiece& p : touching) {
-    const double lo = ordered_min(p.xa, p.xb), hi = ordered_max(p.xa, p.xb);
-    if (lo >= left && hi <= right) {
-      keep(p.xa, p.ya, p.xb, p.yb, p.dir);
+  auto begin = [&](int dir) {
+    finish();
+    Chain c{};
+    c.first = static_cast<std::uint32_t>(sweep_edges_.size());
+    c.end = kOpenChain;
+    c.dir = dir;
+    chains_.push_back(c);
+  };
+  auto push = [&](double xa, double ya, double xb, double yb) { sweep_edges_.push_back(SweepEdge{xa, ya, xb, yb, 1.0 / (yb - ya)}); };
+  // A clipped part of an edge, after the last (in the order the contour runs): it continues the chain
+  // when it goes the same way from where the chain's last part ended.
+  auto add = [&](double xa, double ya, double xb, double yb, double dir) {
+    const int d = static_cast<int>(dir);
+    bool joins = false;
+    if (!chains_.empty() && chains_.back().end == kOpenChain && chains_.back().dir == d) {
+      const SweepEdge& q = sweep_edges_.back();
+      joins = d > 0 ? ya == q.yb && xa == q.xb : yb == q.ya && xb == q.xa;
+    }
+    if (!joins) begin(d);
+    push(xa, ya, xb, yb);
+  };
+  for (std::size_t i = 0; i < polygons.count(); ++i) {
+    const std::span<const Vec2> poly = polygons.polygon(i);
+    if (poly.size() < 2) continue;
+    Vec2 prev{poly.back().x - dx, poly.back().y - dy};
+    if (clip) {
+      for (Vec2 p : poly) {
+        p = {p.x - dx, p.y - dy};
+        clip_edge(prev.x, prev.y, p.x, p.y, width_, rows_, add);
+        prev = p;
+      }
+    } else {
+      int sense = 0;  // of the chain being built; 0 after a horizontal edge
+      for (Vec2 p : poly) {
+        p = {p.x - dx, p.y - dy};
+        const int d = (p.y > prev.y) - (p.y < prev.y);
+        if (d != sense && d != 0) begin(d);
+        if (d > 0) push(prev.x, prev.y, p.x, p.y);
+        if (d < 0) push(p.x, p.y, prev.x, prev.y);
+        sense = d;
+        prev = p;
+      }
+    }
+    finish();  // a chain ends with its contour
+  }
+}
+
+// The first height below `top` and above `until` where chains a and b change their order (one strictly
+// right of the other on one side of it, not on the other), or `until` when they keep it from `from` (>= top)
+// on: both chains' edges walked from `from`, the difference of their x piecewise linear between the edges'
+// ends. `in_order` says whether a is not right of b at the height returned.
+double Rasterizer::first_crossing(const Chain& a, const Chain& b, double from, double top, double until, bool& in_order) {
+  std::uint32_t i = a.at, j = b.at;
+  auto advance = [&](std::uint32_t& k, const Chain& c, double y) {
+    while (k + 1 < c.end && sweep_edges_[k].yb <= y) ++k;
+  };
+  advance(i, a, from);
+  advance(j, b, from);
+  double y = from, d = sweep_edges_[i].x_at(from) - sweep_edges_[j].x_at(from);
+  // Going on from where the two were last found in order, they are in order there, whatever the rounding
+  // of x at that height says (it may be a crossing, reached then by other edges).
+  if (from > top) d = std::min(d, 0.0);
+  while (y < until) {
+    const SweepEdge &u = sweep_edges_[i], &v = sweep_edges_[j];
+    const double y_next = std::min({u.yb, v.yb, until});
+    const double d_next = u.x_at(y_next) - v.x_at(y_next);
+    exact_budget_ -= 1;
+    if ((d > 0) != (d_next > 0)) {
+      const double yc = d == 0 ? y : d_next == 0 ? y_next : std::clamp(y + (y_next - y) * (d / (d - d_next)), y, y_next);
+      if (yc > top) {
+        in_order = !(d > 0);
+        return std::min(yc, until);
+      }
+    }
+    y = y_next;
+    d = d_next;
+    advance(i, a, y);
+    advance(j, b, y);
+  }
+  in_order = !(d > 0);
+  return until;
+}
+
+// Deposits chain c's run from run_top down to `bottom` (its edges clipped to those heights) with the run's
+// sign as direction: +1 where the chain enters the filled region going right, -1 where it leaves it.
+template <unsigned Mode>
+void Rasterizer::deposit_run(Chain& c, double bottom) {
+  if (c.run_sign != 0 && bottom > c.run_top) {
+    std::uint32_t i = c.run_at;
+    while (sweep_edges_[i].yb <= c.run_top) ++i;
+    for (; i < c.end; ++i) {
+      const SweepEdge& e = sweep_edges_[i];
+      if (e.ya >= bottom) break;
+      const double top = std::max(e.ya, c.run_top), low = std::min(e.yb, bottom);
+      if (!(low > top)) continue;
+      deposit_rows<Mode>(top == e.ya ? e.xa : e.x_at(top), top, low == e.yb ? e.xb : e.x_at(low), low, c.run_sign);
+    }
+    c.run_at = i - 1;  // the edge holding `bottom`, where the next run begins
+  }
+  c.run_top = bottom;
+}
+
+// The exact path for a band. The chains are swept top to bottom in slabs, cut where a chain begins or ends
+// and where two cross: inside a slab no two cross, so their order by x at mid-height is their order
+// throughout it, and walking them from the left (where the winding is 0: what is left of the band is on
+// its left edge) finds the chains where the rule's inside begins (+1) and where it ends (-1). Only those
+// are deposited, with those directions: between them is the filled region exactly, a region of winding 0
+// or 1, which accumulation integrates exactly in every cell. A chain keeps its sign as a run from slab to
+// slab and is deposited when it changes, so that a chain on the region's boundary from end to end is
+// deposited once, as the fast path deposits it; chains inside the region (the overlaps) are not deposited.
+// Crossings need only be sought between chains next to each other in the order: the first crossing below
+// a height is between two that are neighbours just above it. Past the budget (hostile outlines) the rest of
+// the band is accumulated as it is, overlaps counted twice.
+template <unsigned Mode>
+void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayImage& canvas, int x0, int y0, bool clip) {
+  build_chains(polygons, x0, y0, clip);
+  const std::size_t n = chains_.size();
+  by_top_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) by_top_[i] = static_cast<std::uint32_t>(i);
+  std::sort(by_top_.begin(), by_top_.end(), [&](std::uint32_t a, std::uint32_t b) { return chains_[a].ya < chains_[b].ya; });
+  active_.clear();
+  std::size_t next = 0;  // by_top_[next] is the first chain not yet reached
+  double y = n > 0 ? chains_[by_top_[0]].ya : 0;
+  while (next < n || !active_.empty()) {
+    // The chains that end here leave, with their runs deposited; those that begin here join.
+    std::size_t kept = 0;
+    for (const std::uint32_t k : active_) {
+      Chain& c = chains_[k];
+      if (c.yb <= y) {
+        deposit_run<Mode>(c, c.yb);
+        continue;
+      }
+      while (sweep_edges_[c.at].yb <= y) ++c.at;
+      active_[kept++] = k;
+    }
+    active_.resize(kept);
+    for (; next < n && chains_[by_top_[next]].ya <= y; ++next) {
+      Chain& c = chains_[by_top_[next]];
+      c.at = c.run_at = c.first;
+      c.run_top = c.ya;
+      c.run_sign = 0;
+      c.kept_with = kOpenChain;
+      active_.push_back(by_top_[next]);
+    }
+    if (active_.empty()) {
+      if (next < n) y = chains_[by_top_[next]].ya;
       continue;
     }
-    // It crosses a side (so xa != xb): the points where it does, in y order (the order in which a piece
-    // going right meets the left side first).
-    auto y_at = [&](double x) { return std::clamp(p.ya + (x - p.xa) / (p.xb - p.xa) * (p.yb - p.ya), p.ya, p.yb); };
-    const double first_side = p.xa < p.xb ? left : right, second_side = p.xa < p.xb ? right : left;
-    double xs[4] = {p.xa}, ys[4] = {p.ya};
-    int n = 1;
-    for (double side : {first_side, second_side})
-      if (lo < side && side < hi) {
-        xs[n] = side;
-        ys[n] = std::max(y_at(side), ys[n - 1]);  // rounding cannot put the second cut above the first
-        ++n;
+    if (exact_budget_ < 0) break;
+    // The slab: down to the next end or beginning of a chain, then to the first crossing of neighbours
+    // in the order at its mid-height, until no neighbours cross inside it.
+    double y_end = next < n ? chains_[by_top_[next]].ya : std::numeric_limits<double>::infinity();
+    for (const std::uint32_t k : active_) y_end = std::min(y_end, chains_[k].yb);
+    bool sort = true;
+    while (exact_budget_ >= 0) {
+      if (sort) {
+        const double y_mid = (y + y_end) * 0.5;
+        for (const std::uint32_t k : active_) chains_[k].key = chain_x(chains_[k], y_mid);
+        sort_small(active_.begin(), active_.end(), [&](std::uint32_t a, std::uint32_t b) { return chains_[a].key < chains_[b].key; });
+        exact_budget_ -= static_cast<double>(active_.size());
       }
-    xs[n] = p.xb;
-    ys[n++] = p.yb;
-    for (int k = 0; k + 1 < n; ++k) keep(xs[k], ys[k], xs[k + 1], ys[k + 1], p.dir);
-  }
-  // Crossings of two parts inside the square: with the parts by top, only pairs that share heights.
-  sort_small(cell_parts_.begin(), cell_parts_.end(), [](const Part& a, const Part& b) { return a.ya < b.ya; });
-  for (std::size_t i = 0; i < cell_parts_.size(); ++i)
-    for (std::size_t j = i + 1; j < cell_parts_.size() && cell_parts_[j].ya < cell_parts_[i].yb; ++j) {
-      const Part &a = cell_parts_[i], &b = cell_parts_[j];
-      const double top = b.ya, bottom = std::min(a.yb, b.yb);
-      const double d0 = a.x_at(top) - b.xa, d1 = a.x_at(bottom) - b.x_at(bottom);
-      if ((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0)) slab_ys_.push_back(top + (bottom - top) * (d0 / (d0 - d1)));
-    }
-  sort_small(slab_ys_.begin(), slab_ys_.end(), std::less<double>());
-  sort_small(cell_steps_.begin(), cell_steps_.end(), [](const Step& a, const Step& b) { return a.y < b.y; });
-  // The slabs top to bottom, their heights those of the square and of the left side's steps merged; the
-  // parts spanning each (cell_active_) kept as the heights pass.
-  constexpr double kEnd = std::numeric_limits<double>::infinity();
-  const std::size_t n_slab = slab_ys_.size(), n_left = left_of_cell.size(), n_own = cell_steps_.size(), n_parts = cell_parts_.size();
-  std::size_t k = 0, a = 0, s = 0, next_part = 0;
-  auto next_height = [&] { return std::min(k < n_slab ? slab_ys_[k] : kEnd, a < n_left ? left_of_cell[a].y : kEnd); };
-  double area = 0, y0 = next_height();
-  int w_left = 0;
-  // The parts spanning the slab are cell_active_[0, active), and cell_order_[0, active) their crossings.
-  cell_active_.resize(n_parts);
-  cell_order_.resize(n_parts);
-  std::size_t active = 0;
-  while (y0 < kEnd) {
-    for (; a < n_left && left_of_cell[a].y <= y0; ++a) w_left += left_of_cell[a].delta;
-    for (; s < n_own && cell_steps_[s].y <= y0; ++s) w_left += cell_steps_[s].delta;
-    while (k < n_slab && slab_ys_[k] <= y0) ++k;
-    const double y1 = next_height();
-    if (y1 == kEnd) break;
-    const double h = y1 - y0, y_mid = (y0 + y1) * 0.5;
-    std::size_t kept = 0;
-    for (std::size_t j = 0; j < active; ++j)
-      if (cell_parts_[cell_active_[j]].yb > y0) cell_active_[kept++] = cell_active_[j];
-    active = kept;
-    for (; next_part < n_parts && cell_parts_[next_part].ya <= y0; ++next_part) cell_active_[active++] = static_cast<std::uint32_t>(next_part);
-    if (inside(w_left, rule)) area += h;
-    if (active > 0) {
-      for (std::size_t j = 0; j < active; ++j) {  // no two cross inside the slab: x at mid-height orders them
-        const Part& p = cell_parts_[cell_active_[j]];
-        cell_order_[j] = {p.x_at(y_mid), p.dir};
+      // Each chain remembers the neighbour on its right it was last found to keep its order with, and down to
+      // where: the walk goes on from there, so that two chains side by side are walked once, not per slab.
+      // Two found the wrong way round all through the slab (equal at mid-height, apart by rounding at the
+      // edges' ends) are swapped, and their new neighbours walked in turn.
+      double cut = y_end;
+      bool swapped = false;
+      for (std::size_t i = 0; i + 1 < active_.size(); ++i) {
+        Chain& a = chains_[active_[i]];
+        const std::uint32_t b = active_[i + 1];
+        const bool known = a.kept_with == b;
+        if (known && a.kept_until >= cut) continue;
+        bool in_order = false;
+        const double crossing = first_crossing(a, chains_[b], known ? std::max(y, a.kept_until) : y, y, cut, in_order);
+        if (crossing < cut) {
+          cut = crossing;
+        } else if (in_order) {
+          a.kept_with = b;
+          a.kept_until = cut;
+        } else {
+          std::swap(active_[i], active_[i + 1]);
+          swapped = true;
+        }
       }
-      const auto order = cell_order_.begin(), order_end = order + static_cast<std::ptrdiff_t>(active);
-      sort_small(order, order_end, [](const Crossing& c, const Crossing& d) { return c.mean_x < d.mean_x; });
-      int w = w_left;
-      for (auto c = order; c != order_end; ++c) {
-        const bool was = inside(w, rule);
-        w += c->dir;
-        if (inside(w, rule) != was) area += (was ? -h : h) * (right - c->mean_x);
+      if (cut < y_end) {
+        y_end = cut;
+        sort = true;
+      } else if (swapped) {
+        sort = false;  // the keys are those of this slab still; sorting them again would undo the swaps
+      } else {
+        break;
       }
     }
-    y0 = y1;
-  }
-  return std::clamp(area, 0.0, 1.0);
-}
-
-// The shared cells `cells` of one row (places in cells_, in column order), written with their exact areas
-// from the row's pieces, which row_order_ holds (their places in `pieces`). Left to right: the pieces by
-// their right end, each moved into left_steps_ once the cells reached are right of it. Its steps there are
-// summed by height, so that where two pieces left of the cell join (at a vertex inside the row) they cancel
-// and the list stays short: it holds the ends joining pieces not yet left of the cell.
-void Rasterizer::write_shared_row(int row, std::span<const RowPiece> pieces, std::span<const std::uint32_t> cells, FillRule rule,
-                                  GrayImage& canvas, int x0, int y0) {
-  const std::size_t n = row_order_.size();
-  auto hi = [&](std::uint32_t i) { return std::max(pieces[i].xa, pieces[i].xb); };
-  sort_small(row_order_.begin(), row_order_.end(), [&](std::uint32_t a, std::uint32_t b) { return hi(a) < hi(b); });
-  left_steps_.clear();
-  auto add_step = [&](double y, int delta) {
-    auto at = std::lower_bound(left_steps_.begin(), left_steps_.end(), y, [](const Step& s, double v) { return s.y < v; });
-    if (at != left_steps_.end() && at->y == y) {
-      if ((at->delta += delta) == 0) left_steps_.erase(at);
-    } else {
-      left_steps_.insert(at, Step{y, delta});
+    int w = 0;
+    for (const std::uint32_t k : active_) {
+      Chain& c = chains_[k];
+      const bool was = inside(w, rule);
+      w += c.dir;
+      const int sign = static_cast<int>(inside(w, rule)) - static_cast<int>(was);
+      if (sign != c.run_sign) {
+        deposit_run<Mode>(c, y);
+        c.run_sign = sign;
+      }
     }
-  };
-  std::size_t k = 0;  // pieces left of the current cell: row_order_[0, k)
-  for (std::uint32_t i : cells) {
-    const int column = static_cast<int>(i % stride_);
-    for (; k < n && hi(row_order_[k]) <= column; ++k) {
-      const RowPiece& p = pieces[row_order_[k]];
-      exact_budget_ -= static_cast<double>(left_steps_.size()) + 1;
-      add_step(p.ya, p.dir);
-      add_step(p.yb, -p.dir);
+    y = y_end;
+  }
+  if (next < n || !active_.empty()) {  // past the budget: the runs so far, then the rest accumulated
+    for (const std::uint32_t k : active_) {
+      Chain& c = chains_[k];
+      deposit_run<Mode>(c, y);
+      c.run_sign = c.dir;
+      deposit_run<Mode>(c, c.yb);
     }
-    cell_pieces_.clear();
-    for (std::size_t j = k; j < n; ++j)
-      if (const RowPiece& p = pieces[row_order_[j]]; std::min(p.xa, p.xb) < column + 1.0) cell_pieces_.push_back(p);
-    // exact_cell_area's work: at most 3 parts per touching piece, each slab visiting them all.
-    const double t = static_cast<double>(cell_pieces_.size()), l = static_cast<double>(left_steps_.size());
-    const double cost = static_cast<double>(n - k) + (l + 3 * t) * (3 * t + 1) + 9 * t * t;
-    if (cost > exact_budget_) return;  // past the budget (hostile outlines only): overlaps counted twice
-    exact_budget_ -= cost;
-    const double area = exact_cell_area(cell_pieces_, left_steps_, column, rule);
-    canvas.row(y0 + row)[x0 + column] = level_of(static_cast<float>(area), FillRule::NonZero);
+    for (; next < n; ++next) {
+      Chain& c = chains_[by_top_[next]];
+      c.at = c.run_at = c.first;
+      c.run_top = c.ya;
+      c.run_sign = c.dir;
+      deposit_run<Mode>(c, c.yb);
+    }
   }
-}
-
-// The exact path for a band: every edge accumulated and resolved as on the fast path, tagging the cells;
-// then each cell where two tags met is written again with its exact area (exact_cell_area). Every other
-// cell is exact as it is (the essay's proof).
-template <unsigned Mode>
-void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayImage& canvas, int x0, int y0, bool clip, Overlap overlap) {
-  if (tags_.size() < cells_.size()) tags_.resize(cells_.size(), 0);
-  if (tag_base_ > kSharedTag - polygons.points.size() - polygons.count() - 2) {
-    std::fill(tags_.begin(), tags_.end(), 0);  // the tags would wrap around: forget them all
-    tag_base_ = 1;
-  }
-  tag_ = tag_base_;
-  shared_cells_.clear();
-  pieces_.clear();
-  pieces_overflow_ = false;
-  row_last_.assign(static_cast<std::size_t>(rows_) + 1, kNoPiece);
-  if (clip)
-    deposit_polygons<Mode | kTagged, true>(polygons, x0, y0, overlap);
-  else
-    deposit_polygons<Mode | kTagged, false>(polygons, x0, y0, overlap);
-  tag_base_ = tag_ + 1;
   resolve(rule, canvas, x0, y0);
-  if (every_cell_exact_) {  // the reference: every cell of the band, not only the shared ones
-    for (std::uint32_t i : shared_cells_) tags_[i] = 0;
-    shared_cells_.clear();
-    for (int row = 0; row < rows_; ++row)
-      for (int column = 0; column < width_; ++column) shared_cells_.push_back(static_cast<std::size_t>(row) * stride_ + column);
-  }
-  if (shared_cells_.empty()) return;
-
-  // The shared cells in row order, cells of the spare row and columns dropped (no pixel shows them).
-  std::sort(shared_cells_.begin(), shared_cells_.end());
-  shared_rows_.assign(static_cast<std::size_t>(rows_), 0);
-  std::size_t kept = 0;
-  for (std::uint32_t i : shared_cells_) {
-    tags_[i] = 0;
-    const int row = static_cast<int>(i / stride_), column = static_cast<int>(i % stride_);
-    if (row >= rows_ || column >= width_) continue;
-    shared_rows_[row] = 1;
-    shared_cells_[kept++] = i;
-  }
-  shared_cells_.resize(kept);
-  std::size_t next = 0;  // the first shared cell not yet written
-  // Writes the shared cells of the rows before `end`, with the pieces that row_of(row) puts in row_order_
-  // (their places in `pieces`).
-  auto write_rows = [&](int end, std::span<const RowPiece> pieces, auto&& row_of) {
-    while (next < shared_cells_.size()) {
-      const int row = static_cast<int>(shared_cells_[next] / stride_);
-      if (row >= end) break;
-      std::size_t last = next + 1;
-      while (last < shared_cells_.size() && static_cast<int>(shared_cells_[last] / stride_) == row) ++last;
-      row_order_.clear();
-      row_of(row);
-      write_shared_row(row, pieces, std::span<const std::uint32_t>(shared_cells_).subspan(next, last - next), rule, canvas, x0, y0);
-      next = last;
-    }
-  };
-  if (!pieces_overflow_) {  // the pieces the first pass kept, each row's linked from its last
-    write_rows(rows_, pieces_, [&](int row) {
-      for (std::uint32_t i = row_last_[static_cast<std::size_t>(row)]; i != kNoPiece; i = pieces_[i].previous) row_order_.push_back(i);
-    });
-    return;
-  }
-  // Too many pieces to keep: the shared rows' pieces are gathered again from the edges, a group of rows at
-  // a time.
-  row_starts_.assign(static_cast<std::size_t>(rows_) + 1, 0);
-  shared_before_.assign(static_cast<std::size_t>(rows_) + 1, 0);
-  for (int row = 0; row < rows_; ++row) shared_before_[row + 1] = shared_before_[row] + shared_rows_[row];
-  for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece&) { ++row_starts_[static_cast<std::size_t>(row) + 1]; });
-  for (int row = 0; row < rows_; ++row) row_starts_[row + 1] += row_starts_[row];
-  for (int first = 0; first < rows_;) {
-    int end = first + 1;  // rows [first, end) form the group
-    while (end < rows_ && row_starts_[end + 1] - row_starts_[first] <= kMaxSweepPieces) ++end;
-    const std::uint32_t base = row_starts_[first];
-    row_pieces_.resize(row_starts_[end] - base);
-    cursor_.assign(row_starts_.begin() + first, row_starts_.begin() + end);
-    for_each_row_piece(polygons, x0, y0, [&](int row, const RowPiece& p) {
-      if (row >= first && row < end) row_pieces_[cursor_[row - first]++ - base] = p;
-    });
-    write_rows(end, row_pieces_, [&](int row) {
-      for (std::uint32_t i = row_starts_[row]; i < row_starts_[row + 1]; ++i) row_order_.push_back(i - base);
-    });
-    first = end;
-  }
 }
 
 PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& canvas, Overlap overlap) {
@@ -899,11 +814,11 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
 
   for (int band_y = ry0; band_y < ry1; band_y += band_rows) {
     rows_ = std::min(band_rows, ry1 - band_y);
-    if (exact) {  // deposits, resolves and writes the shared cells again
+    if (exact) {  // sweeps the band, deposits the region's boundary and resolves
       if (sparse_)
-        fill_band_exact<kSparse>(polygons, rule, canvas, rx0, band_y, !unclipped, overlap);
+        fill_band_exact<kSparse>(polygons, rule, canvas, rx0, band_y, !unclipped);
       else
-        fill_band_exact<0>(polygons, rule, canvas, rx0, band_y, !unclipped, overlap);
+        fill_band_exact<0>(polygons, rule, canvas, rx0, band_y, !unclipped);
       continue;
     }
     if (sparse_)

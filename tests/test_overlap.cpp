@@ -222,47 +222,58 @@ TEST_CASE("coincident edges: an identical copy of a contour adds nothing, a shar
   CHECK(three.at(1, 1) == 255);
 }
 
-TEST_CASE("differential: exact work in the shared cells only matches exact work in every cell (its reference) on Inter and random sets") {
-  Rasterizer chains, pieces;
-  pieces.use_every_cell_exact(true);
+TEST_CASE("differential: the exact sweep matches accumulation, its twin, wherever accumulation is exact (random simple sets, glyphs without overlaps)") {
+  // Accumulation is the exact area where the winding is 0 or one sign's 1: a simple polygon, with a hole
+  // of the other direction inside it. Both forced through the sweep must agree with it within a level.
+  Rasterizer raster;
   int worst = 0, compared = 0;
-  auto compare = [&](const Polygons& p, FillRule rule, int w, int h, Overlap overlap) {
-    GrayImage a(w, h), b(w, h);
-    chains.fill(p, rule, a, overlap);
-    pieces.fill(p, rule, b, overlap);
-    for (std::size_t i = 0; i < a.pixels().size(); ++i) worst = std::max(worst, std::abs(a.pixels()[i] - b.pixels()[i]));
+  auto compare = [&](const Polygons& p, FillRule rule, int w, int h) {
+    GrayImage swept(w, h), accumulated(w, h);
+    raster.fill(p, rule, swept, Overlap::Present);
+    raster.fill(p, rule, accumulated, Overlap::None);
+    for (std::size_t i = 0; i < swept.pixels().size(); ++i) worst = std::max(worst, std::abs(swept.pixels()[i] - accumulated.pixels()[i]));
     ++compared;
   };
   std::mt19937 rng(99);
-  std::uniform_real_distribution<double> u(-2, 26);
-  for (int trial = 0; trial < 400; ++trial) {  // random polygons, self-intersecting in general
-    Polygons p;
-    for (int k = 0, n = 1 + trial % 3; k < n; ++k) {
-      for (int v = 0; v < 4 + trial % 9; ++v) p.points.push_back({u(rng), u(rng)});
-      p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
+  std::uniform_real_distribution<double> centre(2, 22), radius(0.05, 14), turn(0, 2 * std::numbers::pi);
+  // A star-shaped polygon around c, radii scaled by `scale`: simple, its direction that of `sense`.
+  auto star = [&](Vec2 c, const std::vector<double>& angles, const std::vector<double>& radii, double scale, int sense) {
+    std::vector<Vec2> poly;
+    for (std::size_t k = 0; k < angles.size(); ++k) {
+      const double a = sense * angles[k];
+      poly.push_back({c.x + scale * radii[k] * std::cos(a), c.y + scale * radii[k] * std::sin(a)});
     }
-    for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) compare(p, rule, 24, 24, Overlap::Present);
+    return poly;
+  };
+  for (int trial = 0; trial < 600; ++trial) {
+    const int n = 3 + trial % 23;
+    std::vector<double> angles(n), radii(n);
+    for (double& a : angles) a = turn(rng);
+    std::sort(angles.begin(), angles.end());
+    for (double& r : radii) r = radius(rng);
+    const Vec2 c{centre(rng), centre(rng)};
+    const int sense = trial % 2 ? 1 : -1;
+    const Polygons set = trial % 3 == 0 ? polygons({star(c, angles, radii, 1, sense), star(c, angles, radii, 0.5, -sense)})  // a hole
+                                        : polygons({star(c, angles, radii, 1, sense)});
+    if (classify_overlap(set) != Overlap::None) continue;  // a hole may leave a star whose centre is outside it
+    for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) compare(set, rule, 24, 24);
   }
-  const std::string path = "/usr/share/fonts/truetype/inter-vf/Inter.var.ttf";
-  if (std::filesystem::exists(path)) {  // curves: many short pieces per chain
-    Font font = Font::open(path);
-    font.set_variations("wght=900");
-    Outline outline;
-    Polygons polys;
-    for (double px : {8.0, 40.0}) {
-      font.set_pixel_size(px);
-      for (int g = 0; g < font.num_glyphs(); g += 3) {
-        FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
-        if (ft.n_points == 0) continue;
-        const Placement place = fit_canvas(ft, 1);
-        convert_outline(ft, place, outline);
-        flatten(outline, Flattening{}, polys);
-        if (const Overlap overlap = classify_overlap(polys); overlap != Overlap::None)
-          compare(polys, outline.fill_rule, place.width, place.height, overlap);
-      }
+  Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/fonts/DejaVuSans.ttf");
+  Outline outline;
+  Polygons polys;
+  for (double px : {8.0, 40.0}) {
+    font.set_pixel_size(px);
+    for (int g = 0; g < font.num_glyphs(); g += 5) {
+      FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
+      if (ft.n_points == 0) continue;
+      const Placement place = fit_canvas(ft, 1);
+      convert_outline(ft, place, outline);
+      flatten(outline, Flattening{}, polys);
+      if (classify_overlap(polys) == Overlap::None) compare(polys, outline.fill_rule, place.width, place.height);
     }
   }
   MESSAGE(compared << " fills compared, worst difference " << worst);
+  CHECK(compared > 2000);
   CHECK(worst <= 1);
 }
 
@@ -318,7 +329,7 @@ TEST_CASE("every glyph of Inter (wght 100, 400, 900) at 8-128 px is the area of 
 TEST_CASE("hostile: thousands of edges crossing in a few rows take bounded time (the sweep's budget)") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> y(0, 8);
-  for (int n : {300, 20000}) {  // a group swept until the budget runs out; one too large to sweep
+  for (int n : {300, 20000}) {  // tens of thousands of crossings; far more, past the budget
     Polygons p;
     for (int i = 0; i < n; ++i) p.points.push_back({i % 2 ? 63.5 : 0.5, y(rng)});
     p.ends.push_back(static_cast<std::uint32_t>(p.points.size()));
@@ -331,12 +342,12 @@ TEST_CASE("hostile: thousands of edges crossing in a few rows take bounded time 
   }
 }
 
-TEST_CASE("past kMaxSweepPieces the shared rows' pieces are gathered again from the edges, with the same result") {
-  // Three overlapping boxes 400000 rows tall: 6 vertical edges x 131072 rows per band is more row pieces
-  // than kMaxSweepPieces. Their union covers x 0.25 .. 2.5: pixels 0.75, 1 and 0.5 in every row (the
-  // classical result is 1 in pixel 0: 0.5 + 0.75 clamped).
+TEST_CASE("three overlapping boxes 400000 rows tall, filled in bands, are their union in every row") {
+  // 131072 rows per band (kBandCells over 8 cells a row): four bands, each sweeping the same six edges.
+  // Their union covers x 0.25 .. 2.5: pixels 0.75, 1 and 0.5 in every row (the classical result is 1 in
+  // pixel 0: 0.5 + 0.75 clamped).
   const int h = 400000;
-  static_assert(6 * (kBandCells / 8) > kMaxSweepPieces);
+  static_assert(kBandCells / 8 < 400000 / 3);
   const Polygons p = polygons({box(0.5, 0, 2.5, h), box(1, 0, 2, h), box(0.25, 0, 1.5, h)});
   const GrayImage img = filled(p, FillRule::NonZero, 3, h);
   for (int y : {0, 1, 131071, 131072, 200000, h - 1}) {
