@@ -599,10 +599,11 @@ void Rasterizer::build_chains(const Polygons& polygons, int x0, int y0, bool cli
 
 // The first height below `top` and above `until` where chains a and b change their order (one strictly
 // right of the other on one side of it, not on the other), or `until` when they keep it from `from` (>= top)
-// on: both chains' edges walked from `from`, the difference of their x piecewise linear between the edges'
-// ends. `in_order` says whether a is not right of b at the height returned.
-double Rasterizer::first_crossing(const Chain& a, const Chain& b, double from, double top, double until, bool& in_order) {
-  std::uint32_t i = a.at, j = b.at;
+// on: both chains' edges walked from `from`, from their edges i and j (at or above it), the difference of
+// their x piecewise linear between the edges' ends. Leaves i and j at the edges holding the height
+// returned, and says in `in_order` whether a is not right of b above it.
+double Rasterizer::first_crossing(const Chain& a, const Chain& b, double from, double top, double until, std::uint32_t& i, std::uint32_t& j,
+                                  bool& in_order) {
   auto advance = [&](std::uint32_t& k, const Chain& c, double y) {
     while (k + 1 < c.end && sweep_edges_[k].yb <= y) ++k;
   };
@@ -612,22 +613,33 @@ double Rasterizer::first_crossing(const Chain& a, const Chain& b, double from, d
   // Going on from where the two were last found in order, they are in order there, whatever the rounding
   // of x at that height says (it may be a crossing, reached then by other edges).
   if (from > top) d = std::min(d, 0.0);
+  bool exact = true;  // whether d is the difference at y, or only its sign (d > 0 or not)
   while (y < until) {
     const SweepEdge &u = sweep_edges_[i], &v = sweep_edges_[j];
     const double y_next = std::min({u.yb, v.yb, until});
-    const double d_next = u.x_at(y_next) - v.x_at(y_next);
     exact_budget_ -= 1;
-    if ((d > 0) != (d_next > 0)) {
-      const double yc = d == 0 ? y : d_next == 0 ? y_next : std::clamp(y + (y_next - y) * (d / (d - d_next)), y, y_next);
-      if (yc > top) {
-        in_order = !(d > 0);
-        return std::min(yc, until);
+    // Most steps are of edges apart in x, one wholly on the side of the other where it already is: the
+    // order holds through the step, with no x computed.
+    const bool right = d > 0;
+    if (right ? ordered_min(u.xa, u.xb) > ordered_max(v.xa, v.xb) : ordered_max(u.xa, u.xb) <= ordered_min(v.xa, v.xb)) {
+      exact = false;
+    } else {
+      if (!exact) d = right ? std::max(u.x_at(y) - v.x_at(y), std::numeric_limits<double>::min()) : std::min(u.x_at(y) - v.x_at(y), 0.0);
+      exact = true;
+      const double d_next = u.x_at(y_next) - v.x_at(y_next);
+      if (right != (d_next > 0)) {
+        const double yc = d == 0 ? y : d_next == 0 ? y_next : std::clamp(y + (y_next - y) * (d / (d - d_next)), y, y_next);
+        if (yc > top) {
+          in_order = !right;
+          return std::min(yc, until);
+        }
       }
+      d = d_next;
     }
     y = y_next;
-    d = d_next;
-    advance(i, a, y);
-    advance(j, b, y);
+    // On to the next edge of a chain whose edge ends here (a chain's edges meet end to end).
+    if (u.yb <= y && i + 1 < a.end) ++i;
+    if (v.yb <= y && j + 1 < b.end) ++j;
   }
   in_order = !(d > 0);
   return until;
@@ -720,15 +732,18 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
       for (std::size_t i = 0; i + 1 < active_.size(); ++i) {
         Chain& a = chains_[active_[i]];
         const std::uint32_t b = active_[i + 1];
-        const bool known = a.kept_with == b;
+        const bool known = a.kept_with == b && a.kept_until > y;
         if (known && a.kept_until >= cut) continue;
         bool in_order = false;
-        const double crossing = first_crossing(a, chains_[b], known ? std::max(y, a.kept_until) : y, y, cut, in_order);
+        std::uint32_t i_a = known ? a.kept_edge : a.at, i_b = known ? a.kept_edge_right : chains_[b].at;
+        const double crossing = first_crossing(a, chains_[b], known ? a.kept_until : y, y, cut, i_a, i_b, in_order);
         if (crossing < cut) {
           cut = crossing;
         } else if (in_order) {
           a.kept_with = b;
           a.kept_until = cut;
+          a.kept_edge = i_a;
+          a.kept_edge_right = i_b;
         } else {
           std::swap(active_[i], active_[i + 1]);
           swapped = true;

@@ -103,11 +103,13 @@ class Rasterizer {
     int run_sign;              // +1 where it enters the filled region going right, -1 where it leaves, 0 neither
     double key;                // its x at the slab's mid-height
     std::uint32_t kept_with;   // the chain on its right it was last found to keep its order with, down to
-    double kept_until;         // kept_until (kOpenChain: none)
+    double kept_until;         // kept_until (kOpenChain: none), where its edge and that chain's are
+    std::uint32_t kept_edge, kept_edge_right;
   };
   void build_chains(const Polygons& polygons, int x0, int y0, bool clip);
   double chain_x(const Chain& c, double y) const;
-  double first_crossing(const Chain& a, const Chain& b, double from, double top, double until, bool& in_order);
+  double first_crossing(const Chain& a, const Chain& b, double from, double top, double until, std::uint32_t& i, std::uint32_t& j,
+                        bool& in_order);
   template <unsigned Mode>
   void deposit_run(Chain& c, double bottom);
   template <unsigned Mode>
