@@ -528,11 +528,12 @@ inline double Rasterizer::SweepEdge::x_at(double y) const {
   return xa + (t > 0 ? (t < 1 ? t : 1.0) : 0.0) * (xb - xa);
 }
 
-// x of chain c at height y, from its edge `at` on (y is at or below that edge's top).
+// x of chain c at height y, from its edge `at` on (y is at or below that edge's top): the edge holding y
+// found by bisection, since a slab may span many edges of a long chain.
 inline double Rasterizer::chain_x(const Chain& c, double y) const {
-  std::uint32_t i = c.at;
-  while (i + 1 < c.end && sweep_edges_[i].yb < y) ++i;
-  return sweep_edges_[i].x_at(y);
+  const auto first = sweep_edges_.begin() + c.at, last = sweep_edges_.begin() + c.end - 1;
+  const auto edge = std::lower_bound(first, last, y, [](const SweepEdge& e, double v) { return e.yb < v; });
+  return edge->x_at(y);
 }
 
 // The band's edges, clipped as the fast path clips them (unless `clip` is false: the edges are inside the
@@ -549,6 +550,11 @@ void Rasterizer::build_chains(const Polygons& polygons, int x0, int y0, bool cli
     if (c.dir < 0) std::reverse(sweep_edges_.begin() + c.first, sweep_edges_.end());
     c.ya = sweep_edges_[c.first].ya;
     c.yb = sweep_edges_[c.end - 1].yb;
+    c.x_lo = c.x_hi = sweep_edges_[c.first].xa;
+    for (std::uint32_t k = c.first; k < c.end; ++k) {
+      c.x_lo = ordered_min(c.x_lo, sweep_edges_[k].xb);
+      c.x_hi = ordered_max(c.x_hi, sweep_edges_[k].xb);
+    }
   };
   auto begin = [&](int dir) {
     finish();
@@ -614,10 +620,14 @@ double Rasterizer::first_crossing(const Chain& a, const Chain& b, double from, d
   // of x at that height says (it may be a crossing, reached then by other edges).
   if (from > top) d = std::min(d, 0.0);
   bool exact = true;  // whether d is the difference at y, or only its sign (d > 0 or not)
+  const std::uint32_t i0 = i, j0 = j;
+  auto charged = [&](double height) {  // the budget pays a unit per edge walked
+    exact_budget_ -= 1.0 + (i - i0) + (j - j0);
+    return height;
+  };
   while (y < until) {
     const SweepEdge &u = sweep_edges_[i], &v = sweep_edges_[j];
     const double y_next = std::min({u.yb, v.yb, until});
-    exact_budget_ -= 1;
     // Most steps are of edges apart in x, one wholly on the side of the other where it already is: the
     // order holds through the step, with no x computed.
     const bool right = d > 0;
@@ -631,7 +641,7 @@ double Rasterizer::first_crossing(const Chain& a, const Chain& b, double from, d
         const double yc = d == 0 ? y : d_next == 0 ? y_next : std::clamp(y + (y_next - y) * (d / (d - d_next)), y, y_next);
         if (yc > top) {
           in_order = !right;
-          return std::min(yc, until);
+          return charged(std::min(yc, until));
         }
       }
       d = d_next;
@@ -642,7 +652,7 @@ double Rasterizer::first_crossing(const Chain& a, const Chain& b, double from, d
     if (v.yb <= y && j + 1 < b.end) ++j;
   }
   in_order = !(d > 0);
-  return until;
+  return charged(until);
 }
 
 // Deposits chain c's run from run_top down to `bottom` (its edges clipped to those heights) with the run's
@@ -734,6 +744,7 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
         const std::uint32_t b = active_[i + 1];
         const bool known = a.kept_with == b && a.kept_until > y;
         if (known && a.kept_until >= cut) continue;
+        if (a.x_hi <= chains_[b].x_lo) continue;  // apart all along: b never left of a
         bool in_order = false;
         std::uint32_t i_a = known ? a.kept_edge : a.at, i_b = known ? a.kept_edge_right : chains_[b].at;
         const double crossing = first_crossing(a, chains_[b], known ? a.kept_until : y, y, cut, i_a, i_b, in_order);

@@ -96,6 +96,7 @@ class Rasterizer {
   struct Chain {  // edges of a contour end to end, going one way: sweep_edges_[first, end), top to bottom
     std::uint32_t first, end;  // end is kOpenChain while the chain is being built
     double ya, yb;             // its heights
+    double x_lo, x_hi;         // its x span
     int dir;                   // +1 going down, -1 up
     std::uint32_t at;          // the sweep: its first edge reaching below the slab's top
     std::uint32_t run_at;      // its first edge not wholly above run_top
