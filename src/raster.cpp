@@ -528,12 +528,11 @@ inline double Rasterizer::SweepEdge::x_at(double y) const {
   return xa + (t > 0 ? (t < 1 ? t : 1.0) : 0.0) * (xb - xa);
 }
 
-// x of chain c at height y, from its edge `at` on (y is at or below that edge's top): the edge holding y
-// found by bisection, since a slab may span many edges of a long chain.
+// x of chain c at height y, from its edge `at` on (y is at or below that edge's top).
 inline double Rasterizer::chain_x(const Chain& c, double y) const {
-  const auto first = sweep_edges_.begin() + c.at, last = sweep_edges_.begin() + c.end - 1;
-  const auto edge = std::lower_bound(first, last, y, [](const SweepEdge& e, double v) { return e.yb < v; });
-  return edge->x_at(y);
+  std::uint32_t i = c.at;
+  while (i + 1 < c.end && sweep_edges_[i].yb < y) ++i;
+  return sweep_edges_[i].x_at(y);
 }
 
 // The band's edges, clipped as the fast path clips them (unless `clip` is false: the edges are inside the
