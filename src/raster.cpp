@@ -161,7 +161,7 @@ void clip_edge(double x0, double y0, double x1, double y1, double w, double h, R
 // 0 <= x <= width, 0 <= y0 < y1 <= rows: cut at row boundaries. Inline, since most edges of a finely
 // flattened outline stay within one row.
 template <unsigned Mode>
-inline void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
+GLYPHSCAN_HOT_INLINE void Rasterizer::deposit_rows(double x0, double y0, double x1, double y1, double dir) {
   const int first = static_cast<int>(y0);
   // The row holding the end; when y1 is a row boundary the row below gets a piece of height zero, which
   // for the band's last row is the spare row below it (no test for it here).
@@ -626,7 +626,7 @@ double Rasterizer::first_crossing(const Chain& a, const Chain& b, double from, d
   };
   while (y < until) {
     const SweepEdge &u = sweep_edges_[i], &v = sweep_edges_[j];
-    const double y_next = std::min({u.yb, v.yb, until});
+    const double y_next = ordered_min(ordered_min(u.yb, v.yb), until);
     // Most steps are of edges apart in x, one wholly on the side of the other where it already is: the
     // order holds through the step, with no x computed.
     const bool right = d > 0;
@@ -659,16 +659,25 @@ double Rasterizer::first_crossing(const Chain& a, const Chain& b, double from, d
 template <unsigned Mode>
 void Rasterizer::deposit_run(Chain& c, double bottom) {
   if (c.run_sign != 0 && bottom > c.run_top) {
+    const double top = c.run_top, sign = c.run_sign;
     std::uint32_t i = c.run_at;
-    while (sweep_edges_[i].yb <= c.run_top) ++i;
-    for (; i < c.end; ++i) {
-      const SweepEdge& e = sweep_edges_[i];
-      if (e.ya >= bottom) break;
-      const double top = std::max(e.ya, c.run_top), low = std::min(e.yb, bottom);
-      if (!(low > top)) continue;
-      deposit_rows<Mode>(top == e.ya ? e.xa : e.x_at(top), top, low == e.yb ? e.xb : e.x_at(low), low, c.run_sign);
+    while (sweep_edges_[i].yb <= top) ++i;  // the edge holding top
+    const SweepEdge& first = sweep_edges_[i];
+    const double x_top = top == first.ya ? first.xa : first.x_at(top);
+    if (bottom <= first.yb) {  // the run within one edge
+      deposit_rows<Mode>(x_top, top, bottom == first.yb ? first.xb : first.x_at(bottom), bottom, sign);
+    } else {  // the first edge from top, whole edges, then the one holding bottom cut there
+      deposit_rows<Mode>(x_top, top, first.xb, first.yb, sign);
+      for (++i; i < c.end && sweep_edges_[i].yb <= bottom; ++i) {
+        const SweepEdge& e = sweep_edges_[i];
+        deposit_rows<Mode>(e.xa, e.ya, e.xb, e.yb, sign);
+      }
+      if (i < c.end && sweep_edges_[i].ya < bottom) {
+        const SweepEdge& e = sweep_edges_[i];
+        deposit_rows<Mode>(e.xa, e.ya, e.x_at(bottom), bottom, sign);
+      }
     }
-    c.run_at = i - 1;  // the edge holding `bottom`, where the next run begins
+    c.run_at = std::min(i, c.end - 1);  // at or above the edge holding bottom, where the next run begins
   }
   c.run_top = bottom;
 }
