@@ -58,9 +58,10 @@ class Rasterizer {
   // box is returned; pixels outside it are left as they are. Geometry off the canvas is clipped without
   // losing winding. `overlap` says what the caller knows: Unknown classifies the polygons first
   // (classify_overlap); None trusts the caller and accumulates only (for overlapping polygons that is the
-  // classical result, overlaps counted twice and clamped); Present sweeps where pieces of different
-  // contours meet. Throws Error for a non-finite coordinate or one beyond kMaxCoordinatePx. Allocates
-  // only when a box is larger than any before it (and for the classification).
+  // classical result, overlaps counted twice and clamped); BetweenContours or Present sweeps the band by
+  // chains and deposits only the filled region's boundary. Throws Error for a non-finite coordinate or
+  // one beyond kMaxCoordinatePx. Allocates only when a box is larger, or an overlapping outline has more
+  // edges, than any before it (and for the classification).
   PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas, Overlap overlap = Overlap::Unknown);
   // The classification fill makes when told Overlap::Unknown, with this rasterizer's scratch.
   Overlap classify(const Polygons& polygons) { return classifier_.classify(polygons); }
@@ -103,8 +104,10 @@ class Rasterizer {
     double run_top;            // where its current run (of one sign) began
     int run_sign;              // +1 where it enters the filled region going right, -1 where it leaves, 0 neither
     double key;                // its x at the slab's mid-height
-    std::uint32_t kept_with;   // the chain on its right it was last found to keep its order with, down to
-    double kept_until;         // kept_until (kOpenChain: none), where its edge and that chain's are
+    // The neighbour on its right it was last found to keep its order with (kOpenChain: none), down to
+    // kept_until, where its edge kept_edge and the neighbour's kept_edge_right are.
+    std::uint32_t kept_with;
+    double kept_until;
     std::uint32_t kept_edge, kept_edge_right;
   };
   void build_chains(const Polygons& polygons, int x0, int y0, bool clip);
