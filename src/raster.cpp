@@ -704,7 +704,10 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
   std::size_t next = 0;  // by_top_[next] is the first chain not yet reached
   double y = n > 0 ? chains_[by_top_[0]].ya : 0;
   while (next < n || !active_.empty()) {
-    // The chains that end here leave, with their runs deposited; those that begin here join.
+    // The chains that end here leave, with their runs deposited; those that begin here join. The slab
+    // reaches down to the next end or beginning of a chain, then to the first crossing of neighbours in
+    // the order at its mid-height, until no neighbours cross inside it.
+    double y_end = std::numeric_limits<double>::infinity();
     std::size_t kept = 0;
     for (const std::uint32_t k : active_) {
       Chain& c = chains_[k];
@@ -713,6 +716,7 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
         continue;
       }
       while (sweep_edges_[c.at].yb <= y) ++c.at;
+      y_end = ordered_min(y_end, c.yb);
       active_[kept++] = k;
     }
     active_.resize(kept);
@@ -722,6 +726,7 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
       c.run_top = c.ya;
       c.run_sign = 0;
       c.kept_with = kOpenChain;
+      y_end = ordered_min(y_end, c.yb);
       active_.push_back(by_top_[next]);
     }
     if (active_.empty()) {
@@ -729,10 +734,7 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
       continue;
     }
     if (exact_budget_ < 0) break;
-    // The slab: down to the next end or beginning of a chain, then to the first crossing of neighbours
-    // in the order at its mid-height, until no neighbours cross inside it.
-    double y_end = next < n ? chains_[by_top_[next]].ya : std::numeric_limits<double>::infinity();
-    for (const std::uint32_t k : active_) y_end = std::min(y_end, chains_[k].yb);
+    if (next < n) y_end = ordered_min(y_end, chains_[by_top_[next]].ya);
     bool sort = true;
     while (exact_budget_ >= 0) {
       if (sort) {
