@@ -682,17 +682,8 @@ void Rasterizer::deposit_run(Chain& c, double bottom) {
   c.run_top = bottom;
 }
 
-// The exact path for a band. The chains are swept top to bottom in slabs, cut where a chain begins or ends
-// and where two cross: inside a slab no two cross, so their order by x at mid-height is their order
-// throughout it, and walking them from the left (where the winding is 0: what is left of the band is on
-// its left edge) finds the chains where the rule's inside begins (+1) and where it ends (-1). Only those
-// are deposited, with those directions: between them is the filled region exactly, a region of winding 0
-// or 1, which accumulation integrates exactly in every cell. A chain keeps its sign as a run from slab to
-// slab and is deposited when it changes, so that a chain on the region's boundary from end to end is
-// deposited once, as the fast path deposits it; chains inside the region (the overlaps) are not deposited.
-// Crossings need only be sought between chains next to each other in the order: the first crossing below
-// a height is between two that are neighbours just above it. Past the budget (hostile outlines) the rest of
-// the band is accumulated as it is, overlaps counted twice.
+// The exact path for a band: the sweep by chains of the essay above ("Overlaps", step 2), then one resolve.
+// Past the budget (hostile outlines) the rest of the band is accumulated as it is, overlaps counted twice.
 template <unsigned Mode>
 void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayImage& canvas, int x0, int y0, bool clip) {
   build_chains(polygons, x0, y0, clip);
@@ -701,6 +692,12 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
   for (std::size_t i = 0; i < n; ++i) by_top_[i] = static_cast<std::uint32_t>(i);
   std::sort(by_top_.begin(), by_top_.end(), [&](std::uint32_t a, std::uint32_t b) { return chains_[a].ya < chains_[b].ya; });
   active_.clear();
+  auto reach = [&](Chain& c, int run_sign) {  // a chain the sweep reaches, its run from its top
+    c.at = c.run_at = c.first;
+    c.run_top = c.ya;
+    c.run_sign = run_sign;
+    c.kept_with = kOpenChain;
+  };
   std::size_t next = 0;  // by_top_[next] is the first chain not yet reached
   double y = n > 0 ? chains_[by_top_[0]].ya : 0;
   while (next < n || !active_.empty()) {
@@ -722,10 +719,7 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
     active_.resize(kept);
     for (; next < n && chains_[by_top_[next]].ya <= y; ++next) {
       Chain& c = chains_[by_top_[next]];
-      c.at = c.run_at = c.first;
-      c.run_top = c.ya;
-      c.run_sign = 0;
-      c.kept_with = kOpenChain;
+      reach(c, 0);
       y_end = ordered_min(y_end, c.yb);
       active_.push_back(by_top_[next]);
     }
@@ -801,9 +795,7 @@ void Rasterizer::fill_band_exact(const Polygons& polygons, FillRule rule, GrayIm
     }
     for (; next < n; ++next) {
       Chain& c = chains_[by_top_[next]];
-      c.at = c.run_at = c.first;
-      c.run_top = c.ya;
-      c.run_sign = c.dir;
+      reach(c, c.dir);
       deposit_run<Mode>(c, c.yb);
     }
   }
