@@ -13,6 +13,7 @@
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/json.hpp"
+#include "outline_walk.hpp"
 
 namespace glyphscan {
 namespace {
@@ -367,50 +368,116 @@ CubicBounds cubic_bounds_scalar(const CubicBezier& c) { return scalar_bounds_of_
 
 void flatten(const Outline& outline, double tol, Polygons& out) { flatten(outline, Flattening{FlattenMode::Exact, tol}, out); }
 
-void flatten(const Outline& outline, const Flattening& how, Polygons& out) {
-  const FlattenMode mode = how.mode;
-  const double tol = how.tolerance_px;
-  if (mode != FlattenMode::FreeType) check_tolerance(tol);
-  const BalancedRule rule(mode == FlattenMode::Exact ? tol : kDefaultTolerancePx);
-  out.clear();
+namespace {
+
+// Segments to polygons as a builder hands them over, in Outline's builder interface: flatten() drives it
+// over an Outline's segments, flatten_outline() over FreeType's points as outline_walk finds them, so
+// that a glyph on the hot path is never stored as segments. Each contour starts with its first point and
+// ends with its last segment's end (its start again: the closing edge has length zero, which adds
+// nothing); a contour of fewer than three points encloses nothing and is dropped. The mode is a template
+// parameter, so that the walk's inlined steps test it nowhere.
+template <FlattenMode mode_>
+class PolygonBuilder {
+ public:
+  PolygonBuilder(const Flattening& how, Polygons& out)
+      : tol_(how.tolerance_px), rule_(mode_ == FlattenMode::Exact ? how.tolerance_px : kDefaultTolerancePx), out_(out) {
+    if constexpr (mode_ != FlattenMode::FreeType) check_tolerance(tol_);
+    out.clear();
+  }
+  [[gnu::always_inline]] void move_to(Vec2 p) {
+    end_contour();
+    first_ = out_.points.size();
+    open_ = true;
+    line_to(p);
+  }
+  [[gnu::always_inline]] void line_to(Vec2 p) {
+    reserve_or_throw(out_, 1);
+    out_.points.push_back(p);
+    current_ = p;
+  }
+  [[gnu::always_inline]] void quad_to(Vec2 c, Vec2 p) {
+    const Vec2 p0 = current_;
+    current_ = p;
+    if constexpr (mode_ == FlattenMode::Exact)
+      emit_balanced(p0, c, p, rule_.pieces(p0, c, p), out_);
+    else if constexpr (mode_ == FlattenMode::FreeType)
+      flatten_quad_like_freetype(Segment{SegmentKind::Quad, {p0, c, p, {}}}, out_);
+    else  // power basis P0 + t (2 (P1 - P0) + t (P0 - 2 P1 + P2))
+      emit_chords(p0, 2.0 * (c - p0), p0 - 2.0 * c + p, Vec2{}, p, pieces_for(QuadBezier{p0, c, p}, tol_), out_);
+  }
+  [[gnu::always_inline]] void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) {
+    const Vec2 p0 = current_;
+    current_ = p;
+    if constexpr (mode_ == FlattenMode::Exact)
+      emit_balanced(p0, c1, c2, p, rule_.pieces(p0, c1, c2, p), out_);
+    else if constexpr (mode_ == FlattenMode::FreeType)
+      flatten_cubic_like_freetype(Segment{SegmentKind::Cubic, {p0, c1, c2, p}}, out_);
+    else  // power basis P0 + t (3 (P1 - P0) + t (3 (P0 - 2 P1 + P2) + t (P3 - P0 + 3 (P1 - P2))))
+      emit_chords(p0, 3.0 * (c1 - p0), 3.0 * (p0 - 2.0 * c1 + c2), p - p0 + 3.0 * (c1 - c2), p, pieces_for(CubicBezier{p0, c1, c2, p}, tol_),
+                  out_);
+  }
+  void finish() { end_contour(); }
+
+ private:
+  void end_contour() {
+    if (!open_) return;
+    open_ = false;
+    if (out_.points.size() - first_ < 3)  // a point or a back-and-forth line encloses nothing
+      out_.points.resize(first_);
+    else
+      out_.ends.push_back(static_cast<std::uint32_t>(out_.points.size()));
+  }
+
+  double tol_;
+  BalancedRule rule_;
+  Polygons& out_;
+  Vec2 current_{};
+  std::size_t first_ = 0;
+  bool open_ = false;
+};
+
+template <FlattenMode mode>
+void flatten_with(const Outline& outline, const Flattening& how, Polygons& out) {
+  PolygonBuilder<mode> builder(how, out);
   for (std::size_t c = 0; c < outline.contour_count(); ++c) {
     const std::span<const Segment> segments = outline.contour(c);
     if (segments.empty()) continue;
-    const std::size_t first = out.points.size();
-    reserve_or_throw(out, 1);
-    out.points.push_back(segments.front().start());
+    builder.move_to(segments.front().start());
     for (const Segment& s : segments) {
       const Vec2* p = s.p;
       switch (s.kind) {
-        case SegmentKind::Line:
-          reserve_or_throw(out, 1);
-          out.points.push_back(p[1]);
-          break;
-        case SegmentKind::Quad:
-          if (mode == FlattenMode::Exact)
-            emit_balanced(p[0], p[1], p[2], rule.pieces(p[0], p[1], p[2]), out);
-          else if (mode == FlattenMode::FreeType)
-            flatten_quad_like_freetype(s, out);
-          else  // power basis P0 + t (2 (P1 - P0) + t (P0 - 2 P1 + P2))
-            emit_chords(p[0], 2.0 * (p[1] - p[0]), p[0] - 2.0 * p[1] + p[2], Vec2{}, p[2], pieces_for(s.quad(), tol), out);
-          break;
-        case SegmentKind::Cubic:
-          if (mode == FlattenMode::Exact)
-            emit_balanced(p[0], p[1], p[2], p[3], rule.pieces(p[0], p[1], p[2], p[3]), out);
-          else if (mode == FlattenMode::FreeType)
-            flatten_cubic_like_freetype(s, out);
-          else  // power basis P0 + t (3 (P1 - P0) + t (3 (P0 - 2 P1 + P2) + t (P3 - P0 + 3 (P1 - P2))))
-            emit_chords(p[0], 3.0 * (p[1] - p[0]), 3.0 * (p[0] - 2.0 * p[1] + p[2]), p[3] - p[0] + 3.0 * (p[1] - p[2]), p[3],
-                        pieces_for(s.cubic(), tol), out);
-          break;
+        case SegmentKind::Line: builder.line_to(p[1]); break;
+        case SegmentKind::Quad: builder.quad_to(p[1], p[2]); break;
+        case SegmentKind::Cubic: builder.cubic_to(p[1], p[2], p[3]); break;
       }
     }
-    if (out.points.size() - first < 3) {  // a point or a back-and-forth line encloses nothing
-      out.points.resize(first);
-      continue;
-    }
-    out.ends.push_back(static_cast<std::uint32_t>(out.points.size()));
   }
+  builder.finish();
+}
+
+template <FlattenMode mode>
+void flatten_with(const FT_Outline& ft, const Placement& place, const Flattening& how, Polygons& out) {
+  PolygonBuilder<mode> builder(how, out);
+  outline_walk::walk(ft, place, builder);
+  builder.finish();
+}
+
+// The source (an Outline, or FreeType's outline and its placement) flattened by the builder of how.mode.
+template <class... Source>
+void flatten_by_mode(const Flattening& how, Polygons& out, const Source&... source) {
+  switch (how.mode) {
+    case FlattenMode::Exact: return flatten_with<FlattenMode::Exact>(source..., how, out);
+    case FlattenMode::Chords: return flatten_with<FlattenMode::Chords>(source..., how, out);
+    case FlattenMode::FreeType: return flatten_with<FlattenMode::FreeType>(source..., how, out);
+  }
+}
+
+}  // namespace
+
+void flatten(const Outline& outline, const Flattening& how, Polygons& out) { flatten_by_mode(how, out, outline); }
+
+void flatten_outline(const FT_Outline& ft, const Placement& place, const Flattening& how, Polygons& out) {
+  flatten_by_mode(how, out, ft, place);
 }
 
 }  // namespace glyphscan

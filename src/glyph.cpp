@@ -25,12 +25,14 @@ GlyphImage GlyphRenderer::render(Font& font, unsigned glyph, double size_px, con
     freetype_render(font.library(), ft, place.origin, options.fill, out.image, options.freetype_overlap);
     return out;
   }
-  convert_outline(ft, place, outline_);
-  if (options.fill) outline_.fill_rule = *options.fill;
-  if (options.engine == GlyphEngine::Truth)
+  if (options.engine == GlyphEngine::Truth) {
+    convert_outline(ft, place, outline_);
+    if (options.fill) outline_.fill_rule = *options.fill;
     render_truth(renderer_, outline_, out.image);
-  else
-    renderer_.render(outline_, options.flattening, out.image);
+  } else {
+    flatten_outline(ft, place, options.flattening, polygons_);
+    renderer_.render(polygons_, options.fill.value_or(fill_rule_of(ft)), Overlap::Unknown, out.image);
+  }
   return out;
 }
 

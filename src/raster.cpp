@@ -860,8 +860,12 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
 
 Overlap Renderer::render(const Outline& outline, const Flattening& how, GrayImage& canvas) {
   flatten(outline, how, polygons_);
-  const Overlap overlap = outline.overlap == Overlap::Unknown ? rasterizer_.classify(polygons_) : outline.overlap;
-  const PixelBox box = rasterizer_.fill(polygons_, outline.fill_rule, canvas, overlap);
+  return render(polygons_, outline.fill_rule, outline.overlap, canvas);
+}
+
+Overlap Renderer::render(const Polygons& polygons, FillRule rule, Overlap known, GrayImage& canvas) {
+  const Overlap overlap = known == Overlap::Unknown ? rasterizer_.classify(polygons) : known;
+  const PixelBox box = rasterizer_.fill(polygons, rule, canvas, overlap);
   // Every other pixel is blank: written here once, so that the canvas needs no clearing beforehand.
   const int w = canvas.width(), h = canvas.height();
   if (box.empty()) {

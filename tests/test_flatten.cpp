@@ -2,7 +2,10 @@
 // being converged (finer flattening changes no pixel by more than one level).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/flatten.hpp"
@@ -188,6 +191,86 @@ TEST_CASE("flatten refuses a bad tolerance") {
   CHECK_THROWS_AS(flatten(o, 0, p), Error);
   CHECK_THROWS_AS(flatten(o, -1, p), Error);
   CHECK_THROWS_AS(flatten(o, NAN, p), Error);
+}
+
+// flatten_outline, FreeType's points straight to polygons, against its twin: convert_outline, then flatten.
+bool same_polygons(const Polygons& a, const Polygons& b) {
+  return a.ends == b.ends && a.points.size() == b.points.size() &&
+         std::equal(a.points.begin(), a.points.end(), b.points.begin(), [](Vec2 p, Vec2 q) { return p.x == q.x && p.y == q.y; });
+}
+
+TEST_CASE("differential: flatten_outline gives convert_outline + flatten's polygons, to the bit, every glyph of both fonts") {
+  const Flattening ways[] = {{}, {FlattenMode::Chords, 0.01}, {FlattenMode::FreeType, kDefaultTolerancePx}, {FlattenMode::Exact, 0.003}};
+  Outline outline;
+  Polygons direct, twin;
+  for (const char* file : {"DejaVuSans.ttf", "Cantarell-Regular.otf"}) {
+    Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/fonts/" + file);
+    std::size_t points = 0;
+    for (double px : {7.0, 61.0}) {
+      font.set_pixel_size(px);
+      for (int g = 0; g < font.num_glyphs(); ++g) {
+        FT_Outline& ft = font.load_outline(static_cast<unsigned>(g));
+        Placement fitted = fit_canvas(ft, 1), across = fitted;  // across: negative coordinates too
+        across.origin.x64 -= 64 * fitted.width / 2 + 13;
+        across.origin.y64 -= 64 * fitted.height / 2 + 29;
+        for (const Placement& place : {fitted, across})
+          for (const Flattening& how : ways) {
+            convert_outline(ft, place, outline);
+            flatten(outline, how, twin);
+            flatten_outline(ft, place, how, direct);
+            if (!same_polygons(direct, twin)) FAIL_CHECK(file << " glyph " << g << " at " << px << " px, " << describe(how));
+            points += direct.points.size();
+          }
+      }
+    }
+    MESSAGE(std::string(file) << ": " << points << " points compared");
+    CHECK(points > 100000);
+  }
+}
+
+TEST_CASE("differential: flatten_outline refuses what convert_outline refuses, and agrees elsewhere, on random tag soups") {
+  std::mt19937 rng(11);
+  Outline outline;
+  Polygons direct, twin;
+  int refused = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 9), contours = 1 + static_cast<int>(rng() % std::min(n, 3));
+    std::vector<FT_Vector> pts(n);
+    std::vector<char> tags(n);
+    std::vector<short> ends(contours);
+    for (int i = 0; i < n; ++i) {
+      pts[i] = {static_cast<FT_Pos>(rng() % 2001) - 1000, static_cast<FT_Pos>(rng() % 2001) - 1000};
+      tags[i] = static_cast<char>(rng() % 4);
+    }
+    for (int c = 0; c < contours; ++c) ends[c] = static_cast<short>(c + 1 == contours ? n - 1 : (n - 1) * (c + 1) / contours);
+    if (rng() % 8 == 0) ends[0] = static_cast<short>(n + 2);  // a contour end past the points
+    FT_Outline ft{};
+    ft.n_points = static_cast<short>(n);
+    ft.n_contours = static_cast<short>(contours);
+    ft.points = pts.data();
+    ft.tags = tags.data();
+    ft.contours = ends.data();
+    const Placement place{10, 10, {static_cast<std::int64_t>(rng() % 1000) - 500, static_cast<std::int64_t>(rng() % 1000) - 500}};
+    std::string twin_error, direct_error;
+    try {
+      convert_outline(ft, place, outline);
+      flatten(outline, Flattening{}, twin);
+    } catch (const Error& e) {
+      twin_error = e.what();
+    }
+    try {
+      flatten_outline(ft, place, Flattening{}, direct);
+    } catch (const Error& e) {
+      direct_error = e.what();
+    }
+    REQUIRE(direct_error == twin_error);
+    if (!twin_error.empty())
+      ++refused;
+    else
+      REQUIRE(same_polygons(direct, twin));
+  }
+  MESSAGE(refused << " of 20000 refused by both");
+  CHECK(refused > 1000);
 }
 
 TEST_CASE("the default tolerance is converged: flattening 8x finer changes no pixel by more than one level") {

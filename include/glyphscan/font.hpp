@@ -16,6 +16,7 @@
 #include FT_FREETYPE_H
 #include FT_OUTLINE_H
 
+#include "glyphscan/flatten.hpp"
 #include "glyphscan/geometry.hpp"
 #include "glyphscan/outline.hpp"
 
@@ -155,6 +156,12 @@ FT_Vector canvas_frame_offset(GlyphOrigin origin, int canvas_height);
 // translated into the canvas frame (tests/test_font.cpp checks it on every glyph), without the callbacks
 // or the translation. Throws Error for tags or contour ends FreeType would refuse, or past the points.
 void convert_outline(const FT_Outline& ft, const Placement& place, Outline& out);
+// The fill rule convert_outline gives: FT_OUTLINE_EVEN_ODD_FILL's.
+FillRule fill_rule_of(const FT_Outline& ft);
+// convert_outline and flatten (flatten.hpp) in one pass, FreeType's points straight to polygons with no
+// Outline between them: the same polygons, bit for bit (tests/test_flatten.cpp), for the pipeline's hot
+// path (src/flatten.cpp). Throws as both do.
+void flatten_outline(const FT_Outline& ft, const Placement& place, const Flattening& how, Polygons& out);
 
 // Control box of a FreeType outline in pixels relative to the pen, y down.
 Rect outline_box_px(const FT_Outline& ft);

@@ -54,7 +54,8 @@ class GlyphRenderer {
   GlyphImage render(Font& font, unsigned glyph, double size_px, const GlyphOptions& options = {});
 
  private:
-  Outline outline_;
+  Outline outline_;  // the truth's
+  Polygons polygons_;
   Renderer renderer_;
 };
 

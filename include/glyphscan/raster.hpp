@@ -146,6 +146,9 @@ class Renderer {
   Overlap render(const Outline& outline, double tolerance_px, GrayImage& canvas) {
     return render(outline, Flattening{FlattenMode::Exact, tolerance_px}, canvas);
   }
+  // The same for polygons flattened elsewhere (flatten_outline, font.hpp: a FreeType outline straight to
+  // polygons), with the fill rule, and what is known of the overlaps, that the outline would carry.
+  Overlap render(const Polygons& polygons, FillRule rule, Overlap overlap, GrayImage& canvas);
   const Polygons& polygons() const { return polygons_; }
 
  private:

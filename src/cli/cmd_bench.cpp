@@ -76,6 +76,7 @@ void bench_peers(const Font& font, std::vector<LoadedGlyph>& glyphs, double px, 
                  FreeTypeOverlap ft_overlap, std::vector<std::unique_ptr<Peer>>& peers, JsonWriter& json) {
   Renderer renderer;
   Outline outline;
+  Polygons polygons;
   GrayImage canvas;
   struct Engine {
     std::string name;
@@ -87,9 +88,8 @@ void bench_peers(const Font& font, std::vector<LoadedGlyph>& glyphs, double px, 
   std::vector<Engine> engines;
   engines.push_back({"glyphscan", [&](LoadedGlyph& g) {
                        canvas.resize(g.place.width, g.place.height);
-                       convert_outline(g.outline, g.place, outline);
-                       outline.overlap = g.overlap;
-                       renderer.render(outline, flattening, canvas);
+                       flatten_outline(g.outline, g.place, flattening, polygons);
+                       renderer.render(polygons, fill_rule_of(g.outline), g.overlap, canvas);
                      },
                      [&](GrayImage& out) { out = canvas; }, {}, {}, {}});
   engines.push_back({"FreeType", [&](LoadedGlyph& g) {
@@ -233,9 +233,8 @@ int run_bench(std::span<const std::string> argv) {
       if (run_ours)
         for (LoadedGlyph& g : glyphs) {
           canvas.resize(g.place.width, g.place.height);  // the renderer writes every pixel: no clearing
-          convert_outline(g.outline, g.place, outline);
-          outline.overlap = accumulate ? Overlap::None : g.overlap;
-          renderer.render(outline, flattening, canvas);
+          flatten_outline(g.outline, g.place, flattening, polygons);
+          renderer.render(polygons, fill_rule_of(g.outline), accumulate ? Overlap::None : g.overlap, canvas);
         }
       auto t1 = Clock::now();
       // The first repetition warms the reused buffers; allocations after it are per-glyph costs.

@@ -82,12 +82,13 @@ std::optional<ColorGlyph> paint_layers(Font& font, unsigned glyph, Vec2 phase, c
   const int height = static_cast<int>(std::ceil(-box.yMin / 64.0 + phase.y)) - out.top + 1;
   out.pixels = RgbaImage(width, height);
   const Placement place{width, height, GlyphOrigin::from_pixels({phase.x - out.left, phase.y - out.top})};
-  Outline outline;
+  Polygons polygons;
   Renderer renderer;
   GrayImage coverage(width, height);
   for (const ColorLayer& l : layers) {
-    convert_outline(font.load_outline(l.glyph, o.hinting), place, outline);
-    renderer.render(outline, o.flattening, coverage);
+    const FT_Outline& ft = font.load_outline(l.glyph, o.hinting);
+    flatten_outline(ft, place, o.flattening, polygons);
+    renderer.render(polygons, fill_rule_of(ft), Overlap::Unknown, coverage);
     const Rgba c = l.color.value_or(o.foreground);
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x)
