@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <numbers>
+#include <span>
 #include <string>
 
 #if defined(__SSE2__)
@@ -375,7 +376,9 @@ namespace {
 // that a glyph on the hot path is never stored as segments. Each contour starts with its first point and
 // ends with its last segment's end (its start again: the closing edge has length zero, which adds
 // nothing); a contour of fewer than three points encloses nothing and is dropped. The mode is a template
-// parameter, so that the walk's inlined steps test it nowhere.
+// parameter, so that the walk's inlined steps test it nowhere. Lines and quadratics are forced inline into
+// the walk (left to GCC, the walk called them, and DejaVu's 8 px glyphs took 10% longer); cubics are not:
+// forced, the walk ran short of registers and Cantarell's took 7% longer (pinned runs, ratios to FreeType).
 template <FlattenMode mode_>
 class PolygonBuilder {
  public:
@@ -405,7 +408,7 @@ class PolygonBuilder {
     else  // power basis P0 + t (2 (P1 - P0) + t (P0 - 2 P1 + P2))
       emit_chords(p0, 2.0 * (c - p0), p0 - 2.0 * c + p, Vec2{}, p, pieces_for(QuadBezier{p0, c, p}, tol_), out_);
   }
-  [[gnu::always_inline]] void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) {
+  void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) {
     const Vec2 p0 = current_;
     current_ = p;
     if constexpr (mode_ == FlattenMode::Exact)
