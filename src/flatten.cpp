@@ -274,8 +274,10 @@ class BalancedRule {
 // The area-balanced polygon of a quadratic P(t) = P0 + t (B + t A), A = P0 - 2 P1 + P2, B = 2 (P1 - P0),
 // in n pieces: vertex i is P(t_i) - (h^2 / 12) P''(t_i) = P(t_i) - (h^2 / 6) A at t_i = e + (i - 1) h, a
 // quadratic in i with constant second difference 2 A h^2, so two additions per vertex (forward
-// differences, whose rounding grows only linearly in n).
-void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
+// differences, whose rounding grows only linearly in n). Forced inline into the walk (PolygonBuilder):
+// called, a DejaVu glyph took 5% longer at 8 px, 4% at 16 (pinned runs); the cubic's, forced inline,
+// made Cantarell's 20% slower.
+[[gnu::always_inline]] inline void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
   Vec2* vertex = extend(out, n);
   if (n > 1) {
     const Vec2 a = p0 - 2.0 * p1 + p2, b = 2.0 * (p1 - p0);
