@@ -90,7 +90,7 @@ namespace glyphscan {
 
 // Regions at least this many cells wide keep the touched-chunk masks and resolve sparsely; narrower
 // ones resolve every cell, which is cheaper than the bookkeeping (measured: 96 beat 64 at 64 and 128 px
-// on both bundled fonts, and 128 lost at 256 px).
+// on both bundled fonts, and 128 lost at 256 px; again so with 16-cell chunks).
 constexpr int kSparseMinStride = 96;
 
 namespace {

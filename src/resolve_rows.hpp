@@ -110,9 +110,10 @@ void resolve_rows(const ResolveGrid& g, GrayImage& canvas, int x0, int y0) {
           if (begin > x) Lanes::fill(out + x, begin - x, running, rule);
           resolve_span<Lanes>(cell + begin, kChunkCells, running, rule, out + begin);
           x = begin + kChunkCells;
-        } else if (begin < g.width) {  // the row's last pixels: the chunk's cells are all read and cleared
+        } else if (begin < g.width) {  // the row's last pixels; the rest of the chunk's cells hold remainders
           Lanes::fill(out + x, begin - x, running, rule);
           resolve_span<Lanes>(cell + begin, g.width - begin, running, rule, out + begin);
+          std::fill_n(cell + begin, kChunkCells, 0.0f);  // that no pixel shows: cleared with the cells read
           x = g.width;
         } else {  // spare cells right of the region hold remainders that no pixel shows
           std::fill_n(cell + begin, kChunkCells, 0.0f);

@@ -18,8 +18,11 @@ namespace glyphscan {
 // Cells of accumulator the filler keeps at once (4 MiB of floats); larger boxes are filled in bands.
 inline constexpr std::size_t kBandCells = std::size_t{1} << 20;
 // The accumulator is resolved in chunks of this many cells: a chunk no edge touched holds only zeros, so
-// its pixels all take the running sum's level and are written without reading a cell.
-inline constexpr int kChunkCells = 8;
+// its pixels all take the running sum's level and are written without reading a cell. 16 rather than 8:
+// two eight-cell steps per chunk, but half the chunks to find and gaps to fill (pinned, ratios to FreeType:
+// 128 px 0.78 -> 0.75 on DejaVu Sans, 0.84-0.86 -> 0.82-0.83 on Cantarell, 256 px 2-3% faster, 16-64 px
+// unchanged; 32 cells lost at 128 and 256 px).
+inline constexpr int kChunkCells = 16;
 // Work the exact sweep of one fill may take (a unit per chain per slab, and per pair of edges two
 // neighbouring chains are compared on): glyphs use hundreds to tens of thousands; a hostile outline past
 // it gets the rest of its band accumulated, overlaps counted twice, so that its time stays bounded.
