@@ -12,6 +12,7 @@
 #include "glyphscan/font.hpp"
 #include "glyphscan/inspect.hpp"
 #include "glyphscan/raster.hpp"
+#include "test_support.hpp"
 
 using namespace glyphscan;
 
@@ -234,32 +235,16 @@ TEST_CASE("differential: flatten_outline refuses what convert_outline refuses, a
   Polygons direct, twin;
   int refused = 0;
   for (int trial = 0; trial < 20000; ++trial) {
-    const int n = 1 + static_cast<int>(rng() % 9), contours = 1 + static_cast<int>(rng() % std::min(n, 3));
-    std::vector<FT_Vector> pts(n);
-    std::vector<char> tags(n);
-    std::vector<short> ends(contours);
-    for (int i = 0; i < n; ++i) {
-      pts[i] = {static_cast<FT_Pos>(rng() % 2001) - 1000, static_cast<FT_Pos>(rng() % 2001) - 1000};
-      tags[i] = static_cast<char>(rng() % 4);
-    }
-    for (int c = 0; c < contours; ++c) ends[c] = static_cast<short>(c + 1 == contours ? n - 1 : (n - 1) * (c + 1) / contours);
-    if (rng() % 8 == 0) ends[0] = static_cast<short>(n + 2);  // a contour end past the points
-    FT_Outline ft{};
-    ft.n_points = static_cast<short>(n);
-    ft.n_contours = static_cast<short>(contours);
-    ft.points = pts.data();
-    ft.tags = tags.data();
-    ft.contours = ends.data();
-    const Placement place{10, 10, {static_cast<std::int64_t>(rng() % 1000) - 500, static_cast<std::int64_t>(rng() % 1000) - 500}};
+    const test::TagSoup soup(rng, true);
     std::string twin_error, direct_error;
     try {
-      convert_outline(ft, place, outline);
+      convert_outline(soup.ft, soup.place, outline);
       flatten(outline, Flattening{}, twin);
     } catch (const Error& e) {
       twin_error = e.what();
     }
     try {
-      flatten_outline(ft, place, Flattening{}, direct);
+      flatten_outline(soup.ft, soup.place, Flattening{}, direct);
     } catch (const Error& e) {
       direct_error = e.what();
     }

@@ -191,23 +191,8 @@ TEST_CASE("convert_outline agrees with FreeType on random tag soups, refusals in
   std::mt19937 rng(5);
   int refused = 0;
   for (int trial = 0; trial < 20000; ++trial) {
-    const int n = 1 + static_cast<int>(rng() % 9), contours = 1 + static_cast<int>(rng() % std::min(n, 3));
-    std::vector<FT_Vector> pts(n);
-    std::vector<char> tags(n);
-    std::vector<short> ends(contours);
-    for (int i = 0; i < n; ++i) {
-      pts[i] = {static_cast<FT_Pos>(rng() % 2001) - 1000, static_cast<FT_Pos>(rng() % 2001) - 1000};
-      tags[i] = static_cast<char>(rng() % 4);  // on, conic, cubic, and 3 (which FreeType also takes as cubic)
-    }
-    for (int c = 0; c < contours; ++c) ends[c] = static_cast<short>(c + 1 == contours ? n - 1 : (n - 1) * (c + 1) / contours);
-    FT_Outline ft{};
-    ft.n_points = static_cast<short>(n);
-    ft.n_contours = static_cast<short>(contours);
-    ft.points = pts.data();
-    ft.tags = tags.data();
-    ft.contours = ends.data();
-    const Placement place{10, 10, {static_cast<std::int64_t>(rng() % 1000) - 500, static_cast<std::int64_t>(rng() % 1000) - 500}};
-    const reference::Agreement agreement = reference::convert_like_freetype(ft, place);
+    test::TagSoup soup(rng, false);
+    const reference::Agreement agreement = reference::convert_like_freetype(soup.ft, soup.place);
     REQUIRE(agreement != reference::Agreement::Differ);
     if (agreement == reference::Agreement::BothRefuse) ++refused;
   }

@@ -1,8 +1,11 @@
 #pragma once
 // Shared helpers for the tests: bundled font paths, temporary directories.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
+#include <random>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -11,6 +14,7 @@
 #include FT_FREETYPE_H
 
 #include "glyphscan/flatten.hpp"
+#include "glyphscan/font.hpp"
 #include "glyphscan/image.hpp"
 #include "glyphscan/raster.hpp"
 
@@ -42,6 +46,38 @@ struct HandOutline {
   }
 };
 inline constexpr char kOn = FT_CURVE_TAG_ON, kConic = FT_CURVE_TAG_CONIC, kCubic = FT_CURVE_TAG_CUBIC;
+
+// A random FreeType outline for the decomposition tests, with a random canvas placement: 1 to 9 points in
+// 26.6 within +-1000, random tags (on, conic, cubic, and 3, which FreeType also takes as cubic), in 1 to 3
+// contours; with `end_past_points`, one outline in eight has a contour end past its points. It owns the
+// arrays `ft` points into, so it moves but does not copy.
+struct TagSoup {
+  std::vector<FT_Vector> points;
+  std::vector<char> tags;
+  std::vector<short> ends;
+  FT_Outline ft{};
+  Placement place;
+  TagSoup(std::mt19937& rng, bool end_past_points) {
+    const int n = 1 + static_cast<int>(rng() % 9), contours = 1 + static_cast<int>(rng() % std::min(n, 3));
+    points.resize(n);
+    tags.resize(n);
+    ends.resize(contours);
+    for (int i = 0; i < n; ++i) {
+      points[i] = {static_cast<FT_Pos>(rng() % 2001) - 1000, static_cast<FT_Pos>(rng() % 2001) - 1000};
+      tags[i] = static_cast<char>(rng() % 4);
+    }
+    for (int c = 0; c < contours; ++c) ends[c] = static_cast<short>(c + 1 == contours ? n - 1 : (n - 1) * (c + 1) / contours);
+    if (end_past_points && rng() % 8 == 0) ends[0] = static_cast<short>(n + 2);
+    ft.n_points = static_cast<short>(n);
+    ft.n_contours = static_cast<short>(contours);
+    ft.points = points.data();
+    ft.tags = tags.data();
+    ft.contours = ends.data();
+    place = {10, 10, {static_cast<std::int64_t>(rng() % 1000) - 500, static_cast<std::int64_t>(rng() % 1000) - 500}};
+  }
+  TagSoup(const TagSoup&) = delete;
+  TagSoup& operator=(const TagSoup&) = delete;
+};
 
 // For the filler's tests: an axis-aligned box (reversed: the other direction), a set of polygons, an
 // image's ink in pixels, a coverage as a level of 255, and a fill into a new canvas.
