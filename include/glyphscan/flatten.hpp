@@ -1,5 +1,6 @@
 #pragma once
 // Flattening: Outline (Bezier segments, pixels) -> Polygons (closed polylines, pixels), the filler's input.
+// (flatten_outline, font.hpp, does the same from FreeType's points, with no Outline stored.)
 //
 // Three ways to cut a curve B(t), t in [0, 1], into n straight pieces, n in closed form per curve (no
 // recursion, no stack, one evaluation per vertex):

@@ -5,6 +5,8 @@
 //
 // convert_outline() is the one place in glyphscan that knows FreeType's 26.6 fixed point and its y-up
 // axis: it turns FreeType's outline into our Outline in pixel space (y down), placed at a GlyphOrigin.
+// flatten_outline() walks the points the same way (src/outline_walk.hpp, shared) and flattens each
+// segment as it is found, for the render paths that need no Outline.
 #include <cstdint>
 #include <memory>
 #include <optional>
