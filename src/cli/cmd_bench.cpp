@@ -197,14 +197,12 @@ int run_bench(std::span<const std::string> argv) {
       lg.place = fit_canvas(lg.outline, 0);
       glyphs.push_back(lg);
     }
-    Outline outline;
     Polygons polygons;
     OverlapClassifier classifier;
     // The overlap classification, once per glyph (as a font's own flag would be), timed on its own.
     const auto c0 = Clock::now();
     for (LoadedGlyph& g : glyphs) {
-      convert_outline(g.outline, g.place, outline);
-      flatten(outline, flattening, polygons);
+      flatten_outline(g.outline, g.place, flattening, polygons);
       g.overlap = classifier.classify(polygons);
     }
     const double classify_ns =
@@ -276,8 +274,7 @@ int run_bench(std::span<const std::string> argv) {
     // timing: with --flatten freetype they are FreeType's own, so the two rules' work can be compared.
     std::size_t edges = 0;
     for (LoadedGlyph& g : glyphs) {
-      convert_outline(g.outline, g.place, outline);
-      flatten(outline, flattening, polygons);
+      flatten_outline(g.outline, g.place, flattening, polygons);
       edges += polygons.points.size();
     }
     for (LoadedGlyph& g : glyphs) FT_Outline_Done(font.library(), &g.outline);
