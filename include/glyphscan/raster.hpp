@@ -150,8 +150,8 @@ class Renderer {
     return render(outline, Flattening{FlattenMode::Exact, tolerance_px}, canvas);
   }
   // The same for polygons flattened elsewhere (flatten_outline, font.hpp: a FreeType outline straight to
-  // polygons), with the fill rule, and what is known of the overlaps, that the outline would carry.
-  Overlap render(const Polygons& polygons, FillRule rule, Overlap overlap, GrayImage& canvas);
+  // polygons), with the fill rule and what is `known` of the overlaps, as the outline would carry them.
+  Overlap render(const Polygons& polygons, FillRule rule, Overlap known, GrayImage& canvas);
   const Polygons& polygons() const { return polygons_; }
 
  private:
