@@ -30,8 +30,7 @@ GlyphImage GlyphRenderer::render(Font& font, unsigned glyph, double size_px, con
     if (options.fill) outline_.fill_rule = *options.fill;
     render_truth(renderer_, outline_, out.image);
   } else {
-    flatten_outline(ft, place, options.flattening, polygons_);
-    renderer_.render(polygons_, options.fill.value_or(fill_rule_of(ft)), Overlap::Unknown, out.image);
+    render_outline(renderer_, ft, place, options.flattening, out.image, Overlap::Unknown, options.fill);
   }
   return out;
 }

@@ -55,7 +55,6 @@ class GlyphRenderer {
 
  private:
   Outline outline_;  // the truth's
-  Polygons polygons_;
   Renderer renderer_;
 };
 

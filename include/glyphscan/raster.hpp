@@ -152,7 +152,9 @@ class Renderer {
   // The same for polygons flattened elsewhere (flatten_outline, font.hpp: a FreeType outline straight to
   // polygons), with the fill rule and what is `known` of the overlaps, as the outline would carry them.
   Overlap render(const Polygons& polygons, FillRule rule, Overlap known, GrayImage& canvas);
-  const Polygons& polygons() const { return polygons_; }
+  // The polygons render(outline, ...) flattens into, for callers that flatten elsewhere into them
+  // (render_outline, font.hpp).
+  Polygons& scratch() { return polygons_; }
 
  private:
   Polygons polygons_;

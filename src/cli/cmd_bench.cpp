@@ -76,7 +76,6 @@ void bench_peers(const Font& font, std::vector<LoadedGlyph>& glyphs, double px, 
                  FreeTypeOverlap ft_overlap, std::vector<std::unique_ptr<Peer>>& peers, JsonWriter& json) {
   Renderer renderer;
   Outline outline;
-  Polygons polygons;
   GrayImage canvas;
   struct Engine {
     std::string name;
@@ -88,8 +87,7 @@ void bench_peers(const Font& font, std::vector<LoadedGlyph>& glyphs, double px, 
   std::vector<Engine> engines;
   engines.push_back({"glyphscan", [&](LoadedGlyph& g) {
                        canvas.resize(g.place.width, g.place.height);
-                       flatten_outline(g.outline, g.place, flattening, polygons);
-                       renderer.render(polygons, fill_rule_of(g.outline), g.overlap, canvas);
+                       render_outline(renderer, g.outline, g.place, flattening, canvas, g.overlap);
                      },
                      [&](GrayImage& out) { out = canvas; }, {}, {}, {}});
   engines.push_back({"FreeType", [&](LoadedGlyph& g) {
@@ -231,8 +229,7 @@ int run_bench(std::span<const std::string> argv) {
       if (run_ours)
         for (LoadedGlyph& g : glyphs) {
           canvas.resize(g.place.width, g.place.height);  // the renderer writes every pixel: no clearing
-          flatten_outline(g.outline, g.place, flattening, polygons);
-          renderer.render(polygons, fill_rule_of(g.outline), accumulate ? Overlap::None : g.overlap, canvas);
+          render_outline(renderer, g.outline, g.place, flattening, canvas, accumulate ? Overlap::None : g.overlap);
         }
       auto t1 = Clock::now();
       // The first repetition warms the reused buffers; allocations after it are per-glyph costs.

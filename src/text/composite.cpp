@@ -75,7 +75,6 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
   paint.flattening = o.flattening;
   constexpr int kBandRows = 64;
   std::vector<std::vector<Stamp>> bands(static_cast<std::size_t>((layout.height + kBandRows - 1) / kBandRows));
-  Polygons polygons;
   Renderer renderer;
   for (Font& f : fonts) f.set_pixel_size(o.size_px);
   const int n = o.subpixel;
@@ -114,8 +113,7 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
         if (o.engine == Engine::FreeType) {
           freetype_render(fonts[g.font].library(), ft, place.origin, std::nullopt, c.bitmap, o.freetype_overlap);
         } else {
-          flatten_outline(ft, place, o.flattening, polygons);
-          renderer.render(polygons, fill_rule_of(ft), Overlap::Unknown, c.bitmap);
+          render_outline(renderer, ft, place, o.flattening, c.bitmap);
         }
         out.rasterize_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         c.left = static_cast<int>(-ox);

@@ -82,13 +82,10 @@ std::optional<ColorGlyph> paint_layers(Font& font, unsigned glyph, Vec2 phase, c
   const int height = static_cast<int>(std::ceil(-box.yMin / 64.0 + phase.y)) - out.top + 1;
   out.pixels = RgbaImage(width, height);
   const Placement place{width, height, GlyphOrigin::from_pixels({phase.x - out.left, phase.y - out.top})};
-  Polygons polygons;
   Renderer renderer;
   GrayImage coverage(width, height);
   for (const ColorLayer& l : layers) {
-    const FT_Outline& ft = font.load_outline(l.glyph, o.hinting);
-    flatten_outline(ft, place, o.flattening, polygons);
-    renderer.render(polygons, fill_rule_of(ft), Overlap::Unknown, coverage);
+    render_outline(renderer, font.load_outline(l.glyph, o.hinting), place, o.flattening, coverage);
     const Rgba c = l.color.value_or(o.foreground);
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x)
