@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The Python module's speed per glyph, side by side in one run: glyphscan's render_many over every glyph of
-a font that has an outline, the C++ bench's figures for the same glyphs (glyphscan bench --engine ours --batch:
-its per-glyph column, which times already-loaded and already-classified outlines, and its batch column,
+a font that has an outline, the C++ bench's figures for the same glyphs (glyphscan bench --engine ours: its
+hoisted column, which times already-loaded and already-classified outlines, and its full path,
 render_glyphs, the same work as render_many in C++), and freetype-py (Debian's python3-freetype) loading
 and rendering each glyph into a numpy array, as its users do. Interleaved, median of REPS.
 
@@ -47,16 +47,16 @@ def ours(size):
 
 
 def bench(size):
-    """One repetition of the C++ bench at one size: (per-glyph ns, batch ns)."""
+    """One repetition of the C++ bench at one size: (hoisted ns, full-path ns)."""
     with tempfile.NamedTemporaryFile(suffix=".json") as out:
-        subprocess.run([exe, "bench", "--font", path, "--sizes", str(size), "--reps", "1", "--engine", "ours", "--batch", "--json", out.name],
+        subprocess.run([exe, "bench", "--font", path, "--sizes", str(size), "--reps", "1", "--engine", "ours", "--json", out.name],
                        check=True, capture_output=True)
         figures = json.load(open(out.name))[0]
-    return figures["ours_ns_per_glyph"], figures["batch_ours_ns_per_glyph"]
+    return figures["hoisted_ours_ns_per_glyph"], figures["ours_ns_per_glyph"]
 
 
 print(f"{path}, {len(glyphs)} glyphs, median of {reps} interleaved runs, ns per glyph")
-print("| px | glyphscan render_many | C++ batch (render_glyphs) | ratio | C++ per glyph (loaded outlines) | ratio | "
+print("| px | glyphscan render_many | C++ full path (render_glyphs) | ratio | C++ per glyph (loaded outlines) | ratio | "
       "freetype-py load+render+numpy | ours / freetype-py |")
 print("|---|---|---|---|---|---|---|---|")
 for size in sizes:

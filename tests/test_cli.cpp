@@ -153,20 +153,24 @@ TEST_CASE("glyphscan bench: the JSON keys, no allocations, and each flattening's
   CHECK(exact_edges > 1.3 * ft_edges);
 }
 
-TEST_CASE("bench --batch: render_glyphs timed for both engines, in the table and the JSON; without it, neither") {
+TEST_CASE("bench: the full path (render_glyphs, the decision included) is the headline; the hoisted fill a labelled column") {
   test::TempDir tmp;
-  const Run r = run("bench --batch --sizes 12 --reps 1 --font " + test::font_path(test::kCantarell) + " --json " + tmp.path("b.json"));
+  const Run r = run("bench --sizes 12 --reps 1 --font " + test::font_path(test::kCantarell) + " --json " + tmp.path("b.json"));
   CHECK(r.status == 0);
-  CHECK(r.out.find("FT batch") != std::string::npos);
+  CHECK(r.out.find("full path") < r.out.find("decision hoisted"));
   const std::vector<std::uint8_t> bytes = read_file(tmp.path("b.json"), "json");
   const std::string json(bytes.begin(), bytes.end());
-  for (const char* key : {"batch_ours_ns_per_glyph", "batch_freetype_ns_per_glyph", "batch_ratio"}) {
-    const std::size_t at = json.find("\"" + std::string(key) + "\": ");
+  auto value = [&](const std::string& key) {
+    const std::size_t at = json.find("\"" + key + "\": ");
     REQUIRE(at != std::string::npos);
-    CHECK(std::strtod(json.c_str() + at + std::strlen(key) + 4, nullptr) > 0);
-  }
-  const Run plain = run("bench --sizes 12 --reps 1");
-  CHECK(plain.out.find("batch") == std::string::npos);
+    return std::strtod(json.c_str() + at + key.size() + 4, nullptr);
+  };
+  for (const char* key : {"ours_ns_per_glyph", "freetype_ns_per_glyph", "ratio", "hoisted_ours_ns_per_glyph",
+                          "hoisted_freetype_ns_per_glyph", "hoisted_ratio", "classify_ns_per_glyph"})
+    CHECK(value(key) > 0);
+  // The full path does all the hoisted fill does and more (loading, the decision, an image each).
+  CHECK(value("ours_ns_per_glyph") > value("hoisted_ours_ns_per_glyph"));
+  CHECK(run("bench --batch --sizes 12 --reps 1").status == 2);  // the full path is always timed: no such option
 }
 
 TEST_CASE("bench --simd: the resolve's width is named in the header, chosen, and refused when unknown or unavailable") {

@@ -31,28 +31,27 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FLATTEN_OPTIONS,
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--glyph-set", "SET", "all (default), plain (contours that do not overlap) or overlapping (our exact path; FreeType's 4x4 one with --freetype-overlap force)"},
-    {"--accumulate", nullptr, "fill by accumulation alone, overlaps counted twice as FreeType does: the exact sweep's baseline"},
+    {"--accumulate", nullptr, "the hoisted columns fill by accumulation alone, overlaps counted twice as FreeType does: the exact sweep's baseline"},
     {"--simd", "WIDTH", "the resolve's vector width: avx2 (the default where the CPU has it) or baseline (SSE2), its twin"},
     {"--json", "FILE", "also write the figures as JSON"},
     {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
-    {"--batch", nullptr, "also time the same glyphs as a program rendering a whole font pays for them (render_glyphs: loading, "
-                         "the classification, a new image each), ours and FreeType's: the batch columns"},
     {"--peers", nullptr, "also time the other rasterizers built in (ab_glyph_rasterizer, stb_truetype, AGG, cairo) on the same outlines, "
                          "each with its error against the exact coverage and its ink"},
 };
 
 constexpr CommandSpec kSpec = {
     "bench",
-    "Times our pipeline (outline conversion, flattening, filling into a reused buffer) against FreeType's\n"
-    "FT_Outline_Render (anti-aliased, into a preallocated cleared buffer of the same size) on the same\n"
-    "already-loaded outlines of every glyph, and prints ns per glyph and the ratio ours / FreeType, with\n"
-    "our heap allocations and polygon edges per glyph (--flatten freetype gives FreeType's own edges).\n"
-    "Whether a glyph's contours overlap is found once per glyph when it is loaded (timed apart, the\n"
-    "classify column, which includes conversion and flattening) and handed to the renderer, as a font's\n"
-    "overlap flag would be. --batch adds columns that time the same glyphs as a program that renders a\n"
-    "whole font pays for them (render_glyphs, as Python's render_many does): loading each glyph from the\n"
-    "font, the classification and a new image each, ours and FreeType's FT_Outline_Render.",
-    "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--batch] [--peers] [--json FILE]",
+    "Times every outline glyph of a font, single-threaded, per pixel size, ours against FreeType, as ns per\n"
+    "glyph and the ratio ours / FreeType (the median of interleaved repetitions' own ratios).\n"
+    "The headline, the full path, is what a library user pays: render_glyphs (as Python's render_many),\n"
+    "which loads each glyph from the font, decides whether its contours overlap, flattens, fills and\n"
+    "returns a new image, against the same loading with FreeType's FT_Outline_Render (what FT_Render_Glyph\n"
+    "calls; 4x4 oversampling for glyphs flagged as overlapping, as it does).\n"
+    "The hoisted columns time the fill alone on outlines loaded beforehand, with the overlap decision made\n"
+    "once per glyph outside the timing (its cost, with conversion and flattening, is the classify column),\n"
+    "into a reused buffer, against FT_Outline_Render into a cleared one; also our heap allocations and\n"
+    "polygon edges per glyph (--flatten freetype gives FreeType's own edges).",
+    "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--peers] [--json FILE]",
     kOptions,
 };
 
@@ -156,7 +155,6 @@ int run_bench(std::span<const std::string> argv) {
   if (glyph_set != "all" && glyph_set != "plain" && glyph_set != "overlapping")
     throw Error("--glyph-set: '" + glyph_set + "' is not one of all, plain, overlapping");
   const bool accumulate = args.flag("--accumulate");
-  const bool batch = args.flag("--batch");
   const std::string simd = args.value("--simd").value_or(widest_resolve_path() == ResolvePath::Avx2 ? "avx2" : "baseline");
   if (simd == "avx2" && widest_resolve_path() != ResolvePath::Avx2) throw Error("--simd: avx2 is not available on this CPU or in this build");
   if (simd != "avx2" && simd != "baseline") throw Error("--simd: '" + simd + "' is not one of avx2, baseline");
@@ -172,8 +170,10 @@ int run_bench(std::span<const std::string> argv) {
     for (const MissingPeer& m : missing_peers()) std::printf("not built in: %s (%s)\n", m.name.c_str(), m.why.c_str());
     std::printf("%6s  %-26s %10s %10s %11s %10s %8s\n", "px", "engine", "ns/glyph", "x FreeType", "mean error", "max error", "ink");
   } else {
-    std::printf("%6s %8s %8s %14s %14s %8s %14s %12s %12s%s\n", "px", "glyphs", "overlap", "ours ns/glyph", "FT ns/glyph", "ratio",
-                "allocs/glyph", "edges/glyph", "classify ns", batch ? "   batch ns   FT batch    ratio" : "");
+    std::printf("%6s %8s %8s | %10s %10s %7s | %10s %10s %7s %9s | %7s %7s\n", "", "", "", "full path", "", "", "decision hoisted",
+                "", "", "", "", "");
+    std::printf("%6s %8s %8s | %10s %10s %7s | %10s %10s %7s %9s | %7s %7s\n", "px", "glyphs", "overlap", "ours ns", "FT ns", "ratio",
+                "ours ns", "FT ns", "ratio", "classify", "allocs", "edges");
   }
   JsonWriter json;
   json.begin_array();
@@ -220,18 +220,36 @@ int run_bench(std::span<const std::string> argv) {
     }
     Renderer renderer;
     GrayImage canvas;
-    std::vector<double> ours_ns, ft_ns, ratios;
+    std::vector<unsigned> indices;
+    for (const LoadedGlyph& g : glyphs) indices.push_back(g.index);
+    GlyphOptions options;
+    options.flattening = flattening;
+    options.hinting = hinting;
+    options.freetype_overlap = ft_overlap;
+    // Each repetition times, in turn: the full path, ours then FreeType's (render_glyphs: loading, the
+    // overlap decision, a new image each, as render_many pays for them), then the hoisted fill, ours then
+    // FreeType's, on the outlines loaded above with the decision made beforehand.
+    std::vector<double> full_ours_ns, full_ft_ns, full_ratios, ours_ns, ft_ns, ratios;
     const double glyph_count = static_cast<double>(std::max<std::size_t>(glyphs.size(), 1));  // per-glyph divisor
+    auto per_glyph = [&](Clock::time_point from, Clock::time_point to) {
+      return std::chrono::duration<double, std::nano>(to - from).count() / glyph_count;
+    };
     unsigned long long steady_allocations = 0;
     for (int r = 0; r < reps; ++r) {
+      const auto f0 = Clock::now();
+      options.engine = GlyphEngine::Ours;
+      if (run_ours) render_glyphs(font, indices, sizes[si], options);
+      const auto f1 = Clock::now();
+      options.engine = GlyphEngine::FreeType;
+      if (run_ft) render_glyphs(font, indices, sizes[si], options);
+      const auto f2 = Clock::now();
       const unsigned long long allocations_before = allocation_count();
-      auto t0 = Clock::now();
       if (run_ours)
         for (LoadedGlyph& g : glyphs) {
           canvas.resize(g.place.width, g.place.height);  // the renderer writes every pixel: no clearing
           render_outline(renderer, g.outline, g.place, flattening, canvas, accumulate ? Overlap::None : g.overlap);
         }
-      auto t1 = Clock::now();
+      const auto t1 = Clock::now();
       // The first repetition warms the reused buffers; allocations after it are per-glyph costs.
       if (r == reps - 1) steady_allocations = allocation_count() - allocations_before;
       if (run_ft)
@@ -239,33 +257,13 @@ int run_bench(std::span<const std::string> argv) {
           canvas.resize(g.place.width, g.place.height);  // freetype_render clears it: the one clear FreeType needs
           freetype_render(font.library(), g.outline, g.place.origin, std::nullopt, canvas, ft_overlap);
         }
-      auto t2 = Clock::now();
-      ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / glyph_count);
-      ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / glyph_count);
+      const auto t2 = Clock::now();
+      full_ours_ns.push_back(per_glyph(f0, f1));
+      full_ft_ns.push_back(per_glyph(f1, f2));
+      full_ratios.push_back(full_ours_ns.back() / full_ft_ns.back());
+      ours_ns.push_back(per_glyph(f2, t1));
+      ft_ns.push_back(per_glyph(t1, t2));
       ratios.push_back(ours_ns.back() / ft_ns.back());
-    }
-    // --batch: the same glyphs through render_glyphs, as render_many pays for them (loading, the overlap
-    // classification, a new image each), ours and FreeType interleaved.
-    std::vector<double> batch_ours_ns, batch_ft_ns, batch_ratios;
-    if (batch) {
-      std::vector<unsigned> indices;
-      for (const LoadedGlyph& g : glyphs) indices.push_back(g.index);
-      GlyphOptions options;
-      options.flattening = flattening;
-      options.hinting = hinting;
-      options.freetype_overlap = ft_overlap;
-      for (int r = 0; r < reps; ++r) {
-        auto t0 = Clock::now();
-        options.engine = GlyphEngine::Ours;
-        if (run_ours) render_glyphs(font, indices, sizes[si], options);
-        auto t1 = Clock::now();
-        options.engine = GlyphEngine::FreeType;
-        if (run_ft) render_glyphs(font, indices, sizes[si], options);
-        auto t2 = Clock::now();
-        batch_ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / glyph_count);
-        batch_ft_ns.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / glyph_count);
-        batch_ratios.push_back(batch_ours_ns.back() / batch_ft_ns.back());
-      }
     }
     // The polygon edges our filler walks (each closed polygon has as many edges as vertices), outside the
     // timing: with --flatten freetype they are FreeType's own, so the two rules' work can be compared.
@@ -275,12 +273,12 @@ int run_bench(std::span<const std::string> argv) {
       edges += polygons.points.size();
     }
     for (LoadedGlyph& g : glyphs) FT_Outline_Done(font.library(), &g.outline);
-    // The ratio is the median of each repetition's own ratio: the two halves of a repetition run
+    // A ratio is the median of each repetition's own ratio: the two halves of a repetition run
     // milliseconds apart, so a machine that speeds up or slows down between repetitions moves both.
     // An engine not timed has no time: NaN, printed as "-" and written as null (the loop's empty half is noise).
-    const double ours = run_ours ? median(ours_ns) : NAN, ft = run_ft ? median(ft_ns) : NAN, ratio = run_ours && run_ft ? median(ratios) : NAN;
-    const double batch_ours = batch && run_ours ? median(batch_ours_ns) : NAN, batch_ft = batch && run_ft ? median(batch_ft_ns) : NAN;
-    const double batch_ratio = batch && run_ours && run_ft ? median(batch_ratios) : NAN;
+    auto times = [&](const std::vector<double>& v, bool timed) { return timed ? median(v) : NAN; };
+    const double full_ours = times(full_ours_ns, run_ours), full_ft = times(full_ft_ns, run_ft), full_ratio = times(full_ratios, run_ours && run_ft);
+    const double ours = times(ours_ns, run_ours), ft = times(ft_ns, run_ft), ratio = times(ratios, run_ours && run_ft);
     const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / glyph_count : NAN;
     const double edges_per_glyph = static_cast<double>(edges) / glyph_count;
     auto cell = [](double v, int decimals) {
@@ -289,20 +287,19 @@ int run_bench(std::span<const std::string> argv) {
       std::snprintf(b, sizeof b, "%.*f", decimals, v);
       return std::string(b);
     };
-    std::printf("%6s %8zu %8zu %14s %14s %8s %14s %12.1f %12.0f", exact_number(sizes[si]).c_str(), glyphs.size(),
-                glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0, cell(ours, 0).c_str(), cell(ft, 0).c_str(),
-                cell(ratio, 2).c_str(), cell(allocs, 3).c_str(), edges_per_glyph, classify_ns);
-    if (batch) std::printf(" %10s %10s %8s", cell(batch_ours, 0).c_str(), cell(batch_ft, 0).c_str(), cell(batch_ratio, 2).c_str());
-    std::printf("\n");
+    const std::size_t overlapping_shown = glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0;
+    std::printf("%6s %8zu %8zu | %10s %10s %7s | %10s %10s %7s %9.0f | %7s %7.1f\n", exact_number(sizes[si]).c_str(), glyphs.size(),
+                overlapping_shown, cell(full_ours, 0).c_str(), cell(full_ft, 0).c_str(), cell(full_ratio, 2).c_str(), cell(ours, 0).c_str(),
+                cell(ft, 0).c_str(), cell(ratio, 2).c_str(), classify_ns, cell(allocs, 3).c_str(), edges_per_glyph);
     std::fflush(stdout);
     json.begin_object().field("font", font.name()).field("px", sizes[si]).field("glyphs", static_cast<std::int64_t>(glyphs.size()));
-    json.field("ours_ns_per_glyph", ours).field("freetype_ns_per_glyph", ft).field("ratio", ratio);
+    json.field("ours_ns_per_glyph", full_ours).field("freetype_ns_per_glyph", full_ft).field("ratio", full_ratio);
+    json.field("hoisted_ours_ns_per_glyph", ours).field("hoisted_freetype_ns_per_glyph", ft).field("hoisted_ratio", ratio);
+    json.field("classify_ns_per_glyph", classify_ns);
     json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).field("ours_edges_per_glyph", edges_per_glyph);
     json.field("glyph_set", glyph_set).field("resolve", simd);
-    json.field("overlapping_glyphs", static_cast<std::int64_t>(glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0));
-    if (batch)
-      json.field("batch_ours_ns_per_glyph", batch_ours).field("batch_freetype_ns_per_glyph", batch_ft).field("batch_ratio", batch_ratio);
-    json.field("classify_ns_per_glyph", classify_ns).field("freetype_overlap", name_of(ft_overlap)).end_object();
+    json.field("overlapping_glyphs", static_cast<std::int64_t>(overlapping_shown));
+    json.field("freetype_overlap", name_of(ft_overlap)).end_object();
   }
   json.end_array();
   if (args.flag("--peers")) {
