@@ -128,16 +128,24 @@ add_executable(glyphscan_cli
   src/cli/cmd_lint.cpp
   src/cli/cmd_render.cpp
   src/cli/progress.cpp
-  src/cli/peers.cpp
-  src/cli/alloc_count.cpp)
+  src/cli/bench_plain.cpp)
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)
 find_package(Threads REQUIRED)
 target_link_libraries(glyphscan_cli PRIVATE glyphscan_text)
 target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}")
 
-# The peers of `bench --peers` (src/cli/peers.cpp), each built in when found; the set-up installs them all.
-# ab_glyph_rasterizer is Rust: a static library of src/cli/ab_glyph built by cargo, offline, from Debian's
+# ---- glyphscan-bench: bench with the peers and the allocation counter; never installed -----------------
+# The installed glyphscan links no other rasterizer and keeps the runtime's operator new (its bench has
+# src/cli/bench_plain.cpp in their place); this one, for the tests and for measuring, has bench/.
+add_executable(glyphscan_bench bench/main.cpp bench/peers.cpp bench/alloc_count.cpp src/cli/cmd_bench.cpp src/cli/args.cpp
+  src/cli/progress.cpp)
+set_target_properties(glyphscan_bench PROPERTIES OUTPUT_NAME glyphscan-bench)
+target_include_directories(glyphscan_bench PRIVATE src/cli)
+target_link_libraries(glyphscan_bench PRIVATE glyphscan_text)
+
+# The peers of `bench --peers` (bench/peers.cpp), each built in when found; the set-up installs them all.
+# ab_glyph_rasterizer is Rust: a static library of bench/ab_glyph built by cargo, offline, from Debian's
 # crate registry (librust-ab-glyph-rasterizer-dev), Debian's own cargo first. Not in sanitizer or fuzzer
 # builds: they are other projects' code, which those builds do not test.
 option(GLYPHSCAN_PEERS "Build the other rasterizers into bench --peers when they are found" ON)
@@ -153,7 +161,7 @@ if(GLYPHSCAN_PEERS AND NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN AND NOT GLY
     if(PEER_${peer}_FOUND)
       string(TOLOWER ${peer} name)
       set(peer_${name} 1)
-      target_link_libraries(glyphscan_cli PRIVATE PkgConfig::PEER_${peer})
+      target_link_libraries(glyphscan_bench PRIVATE PkgConfig::PEER_${peer})
     endif()
   endforeach()
   find_program(GLYPHSCAN_CARGO cargo PATHS /usr/bin NO_DEFAULT_PATH)
@@ -167,15 +175,15 @@ if(GLYPHSCAN_PEERS AND NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN AND NOT GLY
     set(ab_glyph_lib ${ab_glyph_dir}/release/libglyphscan_ab_glyph.a)
     add_custom_command(OUTPUT ${ab_glyph_lib}
       COMMAND ${CMAKE_COMMAND} -E env CARGO_HOME=${ab_glyph_dir}/cargo-home ${GLYPHSCAN_CARGO} build --offline --locked
-              --release --quiet --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/ab_glyph/Cargo.toml --target-dir ${ab_glyph_dir}
-      DEPENDS src/cli/ab_glyph/lib.rs src/cli/ab_glyph/Cargo.toml src/cli/ab_glyph/Cargo.lock
+              --release --quiet --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/bench/ab_glyph/Cargo.toml --target-dir ${ab_glyph_dir}
+      DEPENDS bench/ab_glyph/lib.rs bench/ab_glyph/Cargo.toml bench/ab_glyph/Cargo.lock
       COMMENT "cargo: ab_glyph_rasterizer for bench --peers")
     add_custom_target(glyphscan_ab_glyph DEPENDS ${ab_glyph_lib})
-    add_dependencies(glyphscan_cli glyphscan_ab_glyph)
-    target_link_libraries(glyphscan_cli PRIVATE ${ab_glyph_lib} ${CMAKE_DL_LIBS} m)
+    add_dependencies(glyphscan_bench glyphscan_ab_glyph)
+    target_link_libraries(glyphscan_bench PRIVATE ${ab_glyph_lib} ${CMAKE_DL_LIBS} m)
   endif()
 endif()
-target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_PEER_AGG=${peer_agg} GLYPHSCAN_PEER_CAIRO=${peer_cairo}
+target_compile_definitions(glyphscan_bench PRIVATE GLYPHSCAN_PEER_AGG=${peer_agg} GLYPHSCAN_PEER_CAIRO=${peer_cairo}
   GLYPHSCAN_PEER_STB=${peer_stb} GLYPHSCAN_PEER_AB_GLYPH=${peer_ab_glyph})
 math(EXPR GLYPHSCAN_PEERS_BUILT "${peer_agg} + ${peer_cairo} + ${peer_stb} + ${peer_ab_glyph}")  # for the tests
 

@@ -26,8 +26,8 @@ pkg_check_modules(BROTLI_ENC REQUIRED IMPORTED_TARGET libbrotlienc)  # to build 
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # the union reference (test-only)
 target_link_libraries(glyphscan_tests PRIVATE glyphscan_text doctest::doctest ZLIB::ZLIB PkgConfig::BROTLI_ENC PkgConfig::POLYCLIPPING)
 target_compile_definitions(glyphscan_tests PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLYPHSCAN_PEERS_BUILT=${GLYPHSCAN_PEERS_BUILT}
-  GLYPHSCAN_EXE="$<TARGET_FILE:glyphscan_cli>")
-add_dependencies(glyphscan_tests glyphscan_cli)
+  GLYPHSCAN_EXE="$<TARGET_FILE:glyphscan_cli>" GLYPHSCAN_BENCH_EXE="$<TARGET_FILE:glyphscan_bench>")
+add_dependencies(glyphscan_tests glyphscan_cli glyphscan_bench)
 doctest_discover_tests(glyphscan_tests)
 
 # The installed library and its CMake package config work for another project (a plain build only: the

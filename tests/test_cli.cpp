@@ -33,8 +33,8 @@ struct Run {
   std::string out;  // stdout and stderr together
 };
 
-Run run(const std::string& args) {
-  const std::string cmd = std::string(GLYPHSCAN_EXE) + " " + args + " 2>&1";
+Run run(const std::string& args, const char* exe = GLYPHSCAN_EXE) {
+  const std::string cmd = std::string(exe) + " " + args + " 2>&1";
   std::FILE* p = ::popen(cmd.c_str(), "r");
   Run r{-1, {}};
   std::array<char, 4096> buf;
@@ -107,9 +107,10 @@ TEST_CASE("--help and --version") {
 
 TEST_CASE("bench --peers: every rasterizer the set-up installs is built in, draws the glyphs, and is measured") {
   test::TempDir tmp;
-  const Run r = run("bench --peers --sizes 12 --reps 1 --font " + test::font_path(test::kCantarell) + " --json " + tmp.path("p.json"));
+  const Run r = run("--peers --sizes 12 --reps 1 --font " + test::font_path(test::kCantarell) + " --json " + tmp.path("p.json"),
+                    GLYPHSCAN_BENCH_EXE);
   CHECK(r.status == 0);
-  CHECK(run("bench --peers --engine ours").status == 2);
+  CHECK(run("--peers --engine ours", GLYPHSCAN_BENCH_EXE).status == 2);
   if (GLYPHSCAN_PEERS_BUILT != 4) {  // a sanitizer or fuzzer build: no peers, each named as missing
     CHECK(r.out.find("not built in: cairo") != std::string::npos);
     return;
@@ -125,6 +126,22 @@ TEST_CASE("bench --peers: every rasterizer the set-up installs is built in, draw
   CHECK(std::strtol(json.c_str() + ours + 13, nullptr, 10) <= 1);
 }
 
+TEST_CASE("the glyphscan executable links no peer and counts no allocations: those are glyphscan-bench's") {
+  std::FILE* p = ::popen(("ldd " + std::string(GLYPHSCAN_EXE) + " 2>&1").c_str(), "r");
+  REQUIRE(p);
+  std::string libraries;
+  std::array<char, 4096> buf;
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) libraries.append(buf.data(), n);
+  ::pclose(p);
+  CHECK(libraries.find("libfreetype") != std::string::npos);  // ldd worked
+  for (const char* peer : {"libcairo", "libX11", "libxcb", "libpixman", "libagg"}) CHECK(libraries.find(peer) == std::string::npos);
+  const Run r = run("bench --peers --sizes 12 --reps 2");
+  CHECK(r.status == 0);
+  CHECK(r.out.find("not built in: every peer (they are built into glyphscan-bench") != std::string::npos);
+  const Run plain = run("bench --sizes 12 --reps 2 --engine ours");
+  CHECK(plain.out.find("0.000") == std::string::npos);  // no allocation count: "-"
+}
+
 TEST_CASE("glyphscan bench: the JSON keys, no allocations, and each flattening's edges") {
   test::TempDir tmp;
   // The figure after a key of the one-object report of one size.
@@ -135,7 +152,7 @@ TEST_CASE("glyphscan bench: the JSON keys, no allocations, and each flattening's
   };
   auto report = [&](const std::string& flatten) {
     const std::string path = tmp.path(flatten.empty() ? "exact.json" : "freetype.json");
-    const Run r = run("bench --sizes 8 --reps 2 --font " + test::font_path(test::kCantarell) + flatten + " --json " + path);
+    const Run r = run("--sizes 8 --reps 2 --font " + test::font_path(test::kCantarell) + flatten + " --json " + path, GLYPHSCAN_BENCH_EXE);
     CHECK(r.status == 0);
     CHECK(r.out.find("edges/glyph") != std::string::npos);
     const std::vector<std::uint8_t> bytes = read_file(path, "bench report");

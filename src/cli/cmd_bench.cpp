@@ -170,10 +170,9 @@ int run_bench(std::span<const std::string> argv) {
     for (const MissingPeer& m : missing_peers()) std::printf("not built in: %s (%s)\n", m.name.c_str(), m.why.c_str());
     std::printf("%6s  %-26s %10s %10s %11s %10s %8s\n", "px", "engine", "ns/glyph", "x FreeType", "mean error", "max error", "ink");
   } else {
-    std::printf("%6s %8s %8s | %10s %10s %7s | %10s %10s %7s %9s | %7s %7s\n", "", "", "", "full path", "", "", "decision hoisted",
-                "", "", "", "", "");
-    std::printf("%6s %8s %8s | %10s %10s %7s | %10s %10s %7s %9s | %7s %7s\n", "px", "glyphs", "overlap", "ours ns", "FT ns", "ratio",
-                "ours ns", "FT ns", "ratio", "classify", "allocs", "edges");
+    std::printf("%6s %8s %8s | %-30s | %-40s |\n", "", "", "", "full path (what a user pays)", "decision hoisted (the fill alone)");
+    std::printf("%6s %8s %8s | %10s %10s %7s | %10s %10s %7s %9s | %12s %11s\n", "px", "glyphs", "overlap", "ours ns", "FT ns", "ratio",
+                "ours ns", "FT ns", "ratio", "classify", "allocs/glyph", "edges/glyph");
   }
   JsonWriter json;
   json.begin_array();
@@ -279,7 +278,7 @@ int run_bench(std::span<const std::string> argv) {
     auto times = [&](const std::vector<double>& v, bool timed) { return timed ? median(v) : NAN; };
     const double full_ours = times(full_ours_ns, run_ours), full_ft = times(full_ft_ns, run_ft), full_ratio = times(full_ratios, run_ours && run_ft);
     const double ours = times(ours_ns, run_ours), ft = times(ft_ns, run_ft), ratio = times(ratios, run_ours && run_ft);
-    const double allocs = reps > 1 ? static_cast<double>(steady_allocations) / glyph_count : NAN;
+    const double allocs = reps > 1 && allocations_counted() ? static_cast<double>(steady_allocations) / glyph_count : NAN;
     const double edges_per_glyph = static_cast<double>(edges) / glyph_count;
     auto cell = [](double v, int decimals) {
       char b[32];
@@ -288,7 +287,7 @@ int run_bench(std::span<const std::string> argv) {
       return std::string(b);
     };
     const std::size_t overlapping_shown = glyph_set == "all" ? overlapping : glyph_set == "overlapping" ? glyphs.size() : 0;
-    std::printf("%6s %8zu %8zu | %10s %10s %7s | %10s %10s %7s %9.0f | %7s %7.1f\n", exact_number(sizes[si]).c_str(), glyphs.size(),
+    std::printf("%6s %8zu %8zu | %10s %10s %7s | %10s %10s %7s %9.0f | %12s %11.1f\n", exact_number(sizes[si]).c_str(), glyphs.size(),
                 overlapping_shown, cell(full_ours, 0).c_str(), cell(full_ft, 0).c_str(), cell(full_ratio, 2).c_str(), cell(ours, 0).c_str(),
                 cell(ft, 0).c_str(), cell(ratio, 2).c_str(), classify_ns, cell(allocs, 3).c_str(), edges_per_glyph);
     std::fflush(stdout);
@@ -296,7 +295,7 @@ int run_bench(std::span<const std::string> argv) {
     json.field("ours_ns_per_glyph", full_ours).field("freetype_ns_per_glyph", full_ft).field("ratio", full_ratio);
     json.field("hoisted_ours_ns_per_glyph", ours).field("hoisted_freetype_ns_per_glyph", ft).field("hoisted_ratio", ratio);
     json.field("classify_ns_per_glyph", classify_ns);
-    json.field("ours_allocations_per_glyph", reps > 1 ? allocs : 0.0).field("ours_edges_per_glyph", edges_per_glyph);
+    json.field("ours_allocations_per_glyph", allocs).field("ours_edges_per_glyph", edges_per_glyph);
     json.field("glyph_set", glyph_set).field("resolve", simd);
     json.field("overlapping_glyphs", static_cast<std::int64_t>(overlapping_shown));
     json.field("freetype_overlap", name_of(ft_overlap)).end_object();

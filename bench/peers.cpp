@@ -28,7 +28,7 @@
 extern "C" {
 struct glyphscan_ab_peer;
 struct PeerSegment {
-  std::uint32_t kind;  // 1 line, 2 quadratic, 3 cubic: src/cli/ab_glyph/lib.rs's Segment
+  std::uint32_t kind;  // 1 line, 2 quadratic, 3 cubic: bench/ab_glyph/lib.rs's Segment
   float p[8];
 };
 glyphscan_ab_peer* glyphscan_ab_new();

@@ -1,4 +1,4 @@
-// Counts heap allocations in the glyphscan executable, so that `glyphscan bench` can show that the
+// Counts heap allocations in glyphscan-bench (never in the installed glyphscan), so that bench can show that the
 // steady-state per-glyph path allocates nothing. Replacing the global operator new is the standard hook.
 // The counter is per thread: a shared atomic made allocation-heavy parallel work (lint) contend on one
 // cache line and lose its whole speed-up; bench counts on its own thread.
@@ -12,6 +12,7 @@ thread_local unsigned long long t_allocations = 0;
 }
 
 namespace glyphscan::cli {
+bool allocations_counted() { return true; }
 unsigned long long allocation_count() { return t_allocations; }
 }  // namespace glyphscan::cli
 
