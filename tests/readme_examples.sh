@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every shell example of the README runs: each line of a ``` block (not cpp or cmake) that calls glyphscan
-# (as `glyphscan`, `./build/glyphscan`, or after a pipe), with a trailing `\` joining the next line, and the
+# (as `glyphscan`, `./build/glyphscan`, `./build/glyphscan-bench`, or after a pipe), with a trailing `\` joining the next line, and the
 # lines that make its input files (`printf ... >`), run in one scratch folder with the repository's fonts/
 # and tests/ beside it, glyphscan being the build's. A command passes when it exits 0, or 1 for a check
 # that found failures (the thresholds of compare, the errors of lint); 2 (bad usage), a crash or a
@@ -10,6 +10,7 @@ exe=$(realpath "$1") source=$(realpath "$2") work=$3
 rm -rf "$work" && mkdir -p "$work/bin" && cd "$work" || exit 2
 ln -s "$source/fonts" fonts && ln -s "$source/tests" tests && mkdir build
 ln -s "$exe" bin/glyphscan && ln -s "$exe" build/glyphscan
+ln -s "$(dirname "$exe")/glyphscan-bench" build/glyphscan-bench  # the benchmark executable, built beside it
 export PATH="$work/bin:$PATH"
 failed=0 ran=0
 while IFS= read -r command; do
