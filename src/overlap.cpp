@@ -128,9 +128,11 @@ OverlapClassifier::Meeting OverlapClassifier::meet(const Chain& a, const Chain& 
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   Vec2 shared[2] = {{nan, nan}, {nan, nan}};  // equal to no point
   if (a.polygon == b.polygon) {
+    // Consecutive round the polygon (without a division: this runs for most pairs a glyph has).
     const std::uint32_t m = polygons_[a.polygon].count;
-    if ((a.rank + 1) % m == b.rank) shared[0] = b.start;
-    if ((b.rank + 1) % m == a.rank) shared[1] = a.start;
+    auto follows = [m](std::uint32_t r, std::uint32_t next) { return r + 1 == next || (r + 1 == m && next == 0); };
+    if (follows(a.rank, b.rank)) shared[0] = b.start;
+    if (follows(b.rank, a.rank)) shared[1] = a.start;
     for (const Vec2 v : shared) {
       // Cut where the walk turned in x: v ends one and starts the other, their only common height, and
       // each has no other vertex there.
@@ -156,22 +158,46 @@ OverlapClassifier::Meeting OverlapClassifier::meet(const Chain& a, const Chain& 
   // Where both start testing (one of them starts at the top), and the x range of each between the top and
   // the bottom: a chain monotone in x spans it between its positions there, and two chains apart in x
   // there do not meet.
+  // The first vertex at or below y, and the last one at or above it (chains are short: a scan
+  // below 8 vertices, which a binary search does not beat).
   auto first_at_or_below = [](const Vec2* p, std::uint32_t n, double y) {
-    return p[0].y >= y ? 0 : static_cast<std::uint32_t>(std::partition_point(p, p + n, [y](Vec2 v) { return v.y < y; }) - p);
+    if (p[0].y >= y) return std::uint32_t{0};
+    if (n <= 8) {
+      std::uint32_t k = 1;
+      while (k < n && p[k].y < y) ++k;
+      return k;
+    }
+    return static_cast<std::uint32_t>(std::partition_point(p, p + n, [y](Vec2 v) { return v.y < y; }) - p);
   };
+  auto last_at_bottom = [&](const Vec2* p, std::uint32_t n) {  // the vertex at or below the bottom where the chain leaves it
+    std::uint32_t k = p[n - 1].y <= bottom ? n - 1 : first_at_or_below(p, n, bottom);
+    while (k + 1 < n && p[k + 1].y == bottom) ++k;
+    return k;
+  };
+  const std::uint32_t ia = first_at_or_below(pa, na, top), ib = first_at_or_below(pb, nb, top);
+  const std::uint32_t ka = last_at_bottom(pa, na), kb = last_at_bottom(pb, nb);
+  // Between the vertex before (or at) the top and the one at or below the bottom, a chain monotone in x
+  // stays between their x: ranges apart there are apart, with no division.
+  auto loose = [](const Vec2* p, std::uint32_t first, double top_y, std::uint32_t k) {
+    const double xa = p[first].y == top_y ? p[first].x : p[first - 1].x;
+    return std::pair{std::min(xa, p[k].x), std::max(xa, p[k].x)};
+  };
+  {
+    const auto [a0, a1] = loose(pa, ia, top, ka);
+    const auto [b0, b1] = loose(pb, ib, top, kb);
+    if (a1 + kOverlapTouchPx < b0 || b1 + kOverlapTouchPx < a0) return Meeting::Apart;
+  }
+  // The same with the chains' x at the top and the bottom themselves.
   auto x_at = [](const Vec2* p, std::uint32_t k, double y) {  // p[k] the first vertex at or below y
     return p[k].y == y ? p[k].x : x_at_height(p[k - 1], p[k], y);
   };
-  auto x_range = [&](const Vec2* p, std::uint32_t n, std::uint32_t first) {
+  auto x_range = [&](const Vec2* p, std::uint32_t first, std::uint32_t k) {
     const double x_top = x_at(p, first, top);
-    std::uint32_t k = p[n - 1].y <= bottom ? n - 1 : first_at_or_below(p, n, bottom);  // at or below the bottom
-    while (k + 1 < n && p[k + 1].y == bottom) ++k;  // the last vertex at the bottom, where it leaves it
     const double x_bottom = p[k].y == bottom ? p[k].x : x_at(p, k, bottom);
     return std::pair{std::min(x_top, x_bottom), std::max(x_top, x_bottom)};
   };
-  const std::uint32_t ia = first_at_or_below(pa, na, top), ib = first_at_or_below(pb, nb, top);
-  const auto [a0, a1] = x_range(pa, na, ia);
-  const auto [b0, b1] = x_range(pb, nb, ib);
+  const auto [a0, a1] = x_range(pa, ia, ka);
+  const auto [b0, b1] = x_range(pb, ib, kb);
   if (a1 + kOverlapTouchPx < b0 || b1 + kOverlapTouchPx < a0) return Meeting::Apart;
   double side = 0;  // +1: a is right of b
   Meeting m = vertices_apart(pa, ia, na, pb, ib, nb, bottom, 1, false, shared, side, work_);
