@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <random>
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/text/bidi.hpp"
@@ -52,6 +53,27 @@ TEST_CASE("bidi: levels and the base direction of a paragraph, and runs in visua
   std::vector<std::size_t> begins;
   for (const BidiRun& r : runs) begins.push_back(r.begin);
   CHECK(begins == std::vector<std::size_t>{0, 6, 4, 2, 8});
+}
+
+TEST_CASE("bidi: explicit embeddings and isolates nested past the limit are ignored, never handed to FriBiDi") {
+  // 48 RLE then 48 RLI: FriBiDi 1.0.8 indexes its isolate stack at -1 past depth 125 (#33).
+  const std::u32string deep = std::u32string(48, U'\u202B') + std::u32string(48, U'\u2067') + U"a";
+  const BidiLevels levels = bidi_levels(deep, "");
+  REQUIRE(levels.levels.size() == deep.size());
+  for (std::uint8_t l : levels.levels) CHECK(l <= 122);  // 60 nestings of at most 2, and rule I2's at most 2
+  // Shallow nesting is untouched: RLE raises alef to level 1 and Latin a to 2 (rule I2), PDF ends it.
+  const BidiLevels shallow = bidi_levels(U"x\u202B\u05D0a\u202Cy", "ltr");
+  CHECK(shallow.levels[2] == 1);
+  CHECK(shallow.levels[3] == 2);
+  CHECK(shallow.levels[5] == 0);
+  // Every mix of the nine formatting characters, 400 long, over a few seeds: levels stay within the limit.
+  const char32_t controls[] = {U'\u202A', U'\u202B', U'\u202C', U'\u202D', U'\u202E', U'\u2066', U'\u2067', U'\u2068', U'\u2069', U'a', U'\u05D0'};
+  std::mt19937 rng(33);
+  for (int round = 0; round < 50; ++round) {
+    std::u32string text;
+    for (int i = 0; i < 400; ++i) text += controls[rng() % (round % 2 ? 7 : 11)];  // openers only, or any mix
+    for (std::uint8_t l : bidi_levels(text, round % 3 ? "" : "rtl").levels) REQUIRE(l <= 122);
+  }
 }
 
 TEST_CASE("breaking on Unicode 15 (ICU): emoji sequences, flags, keycaps and modifiers stay whole") {

@@ -3,8 +3,45 @@
 #include <fribidi.h>
 
 #include <algorithm>
+#include <iterator>
 
 namespace glyphscan {
+namespace {
+
+// Explicit formatting characters nested deeper than this are ignored, as UAX #9 ignores those past its
+// max_depth of 125 (rules X5a-X5c, X6a, X7): each nesting raises the level by at most two, so the levels
+// FriBiDi is given stay below 125, and its own overflow handling is never reached. FriBiDi 1.0.8
+// (Debian 12) indexes its isolate stack at -1 there (fribidi#167, oss-fuzz 34695), so text could crash it.
+constexpr std::size_t kMaxBidiNesting = 60;
+
+// Ignores the initiators nested past kMaxBidiNesting and the terminators that close them: an embedding
+// or override (LRE, RLE, LRO, RLO and its PDF) becomes BN, which rule X9 removes; an isolate (LRI, RLI, FSI
+// and its PDI) becomes ON, the neutral an overflowing isolate initiator is treated as.
+void ignore_nesting_past_limit(std::vector<FriBidiCharType>& types) {
+  struct Opened {
+    bool isolate, ignored;
+  };
+  std::vector<Opened> open;
+  for (FriBidiCharType& t : types) {
+    const bool isolate = t == FRIBIDI_TYPE_LRI || t == FRIBIDI_TYPE_RLI || t == FRIBIDI_TYPE_FSI;
+    if (isolate || t == FRIBIDI_TYPE_LRE || t == FRIBIDI_TYPE_RLE || t == FRIBIDI_TYPE_LRO || t == FRIBIDI_TYPE_RLO) {
+      const bool ignored = open.size() >= kMaxBidiNesting;
+      open.push_back({isolate, ignored});
+      if (ignored) t = isolate ? FRIBIDI_TYPE_ON : FRIBIDI_TYPE_BN;
+    } else if (t == FRIBIDI_TYPE_PDI) {  // closes the innermost isolate and the embeddings inside it
+      const auto it = std::find_if(open.rbegin(), open.rend(), [](const Opened& o) { return o.isolate; });
+      if (it == open.rend()) continue;  // matches nothing: FriBiDi treats it as a neutral
+      if (it->ignored) t = FRIBIDI_TYPE_ON;
+      open.erase(std::next(it).base(), open.end());
+    } else if (t == FRIBIDI_TYPE_PDF) {  // closes the innermost embedding, unless an isolate is innermost
+      if (open.empty() || open.back().isolate) continue;
+      if (open.back().ignored) t = FRIBIDI_TYPE_BN;
+      open.pop_back();
+    }
+  }
+}
+
+}  // namespace
 
 BidiLevels bidi_levels(std::u32string_view paragraph, const std::string& direction) {
   const std::size_t n = paragraph.size();
@@ -17,6 +54,7 @@ BidiLevels bidi_levels(std::u32string_view paragraph, const std::string& directi
   std::vector<FriBidiLevel> levels(n);
   const FriBidiChar* chars = reinterpret_cast<const FriBidiChar*>(paragraph.data());
   fribidi_get_bidi_types(chars, static_cast<FriBidiStrIndex>(n), types.data());
+  ignore_nesting_past_limit(types);
   fribidi_get_bracket_types(chars, static_cast<FriBidiStrIndex>(n), types.data(), brackets.data());
   FriBidiParType base = direction == "rtl" ? FRIBIDI_PAR_RTL : direction == "ltr" ? FRIBIDI_PAR_LTR : FRIBIDI_PAR_ON;
   if (!fribidi_get_par_embedding_levels_ex(types.data(), brackets.data(), static_cast<FriBidiStrIndex>(n), &base, levels.data()))
