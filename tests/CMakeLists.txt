@@ -38,6 +38,14 @@ add_test(NAME install_and_find_package
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 endif()
 
+# Threads that cannot be started: fewer do the work (tests/thread_limits.sh).
+if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)
+add_test(NAME thread_limits
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/thread_limits.sh $<TARGET_FILE:glyphscan_cli> ${PROJECT_SOURCE_DIR}/fonts/Cantarell-Regular.otf
+          ${CMAKE_CURRENT_BINARY_DIR}/thread-limits.png)
+set_tests_properties(thread_limits PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+
 # The README stays true: every shell example in it runs, and every picture in it is what docs/readme-images.sh
 # makes now (byte for byte; the overlap figures need Debian's python3-pil, from the set-up).
 if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)

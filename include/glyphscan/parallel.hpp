@@ -1,8 +1,10 @@
 #pragma once
 // Work in parallel: items 0..count-1 handed out one at a time to `jobs` threads (the calling thread waits).
+// Where the system starts fewer threads (a pids or address-space limit), those it started do the work;
+// where it starts none, the calling thread does it all.
 // `work(i)` must write only to item i's own result. The first exception a worker throws stops the others
 // from taking more items and is rethrown here. `progress(done, count)`, when given, is called from the
-// calling thread now and then.
+// calling thread every 100 ms while workers run, and once at the end (the wait ends with the last worker).
 #include <cstddef>
 #include <functional>
 
