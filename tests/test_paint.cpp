@@ -166,6 +166,16 @@ TEST_CASE("COLR v1 (read by glyphscan): every paint kind against its value worke
   CHECK(std::abs(half->pixels.at(-half->left, 50).a - 128) <= 1);
 }
 
+TEST_CASE("COLR v1: 20 nested skews of 90 degrees (a map that overflows to NaN) draw nothing, with no undefined behaviour") {
+  Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1-skew.ttf", 0, FontNeeds::OutlinesOrColor);
+  for (double px : {8.0, 64.0, 300.0}) {
+    font.set_pixel_size(px);
+    const auto image = paint_color_glyph(font, font.glyph_index(U'a'), {0.25, 0.5}, PaintOptions{});
+    if (!image) continue;
+    for (const auto& p : image->pixels.pixels()) CHECK(p.a == 0);
+  }
+}
+
 TEST_CASE("COLR v1 from hostile bytes: cut tables and cycles draw nothing or a part, never crash or run away") {
   const std::vector<std::uint8_t> whole = read_file(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf", "font");
   // The COLR table's place in the file, from the table directory.

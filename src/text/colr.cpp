@@ -85,6 +85,16 @@ struct Affine {
   }
 };
 
+// A map from font units to canvas pixels that a paint may use: finite, and no coefficient beyond
+// kMaxPaintMapCoefficient. Nested transforms (20 skews of 90 degrees, tan = 1.6e16) overflow to infinity
+// and then NaN, which no clamp stops; a paint under such a map draws nothing.
+constexpr double kMaxPaintMapCoefficient = 1e9;
+bool bounded(const Affine& m) {
+  for (const double v : {m.xx, m.xy, m.dx, m.yx, m.yy, m.dy})
+    if (!(std::fabs(v) <= kMaxPaintMapCoefficient)) return false;
+  return true;
+}
+
 Affine translation(double x, double y) { return {1, 0, x, 0, 1, y}; }
 Affine about(const Affine& m, double cx, double cy) { return translation(cx, cy).then(m).then(translation(-cx, -cy)); }
 
@@ -106,7 +116,7 @@ class Graph {
   Surface paint(std::uint64_t at, const Affine& m, int depth) {
     Surface out(static_cast<std::size_t>(width_) * height_, Pixel{});
     work_ += static_cast<long>(out.size());
-    if (!at || depth > kMaxPaintDepth || ++nodes_ > kMaxPaintNodes || work_ > kMaxPaintPixels ||
+    if (!at || !bounded(m) || depth > kMaxPaintDepth || ++nodes_ > kMaxPaintNodes || work_ > kMaxPaintPixels ||
         static_cast<long>(out.size()) * (depth + 1) > kMaxPaintLivePixels)
       return out;
     auto child = [&](std::uint64_t field) { const std::uint32_t off = t_.u(field, 3); return off ? at + off : 0; };

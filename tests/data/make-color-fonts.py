@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes tests/data/colr-v0.ttf and tests/data/colr-v1.ttf, the colour test fonts of tests/test_paint.cpp,
+"""Writes tests/data/colr-v0.ttf, tests/data/colr-v1.ttf and tests/data/colr-v1-skew.ttf, the colour test fonts of tests/test_paint.cpp,
 with Debian's fontTools (python3-fonttools; run with /usr/bin/python3). The output is committed; run again
 only to change it.
 
@@ -114,5 +114,28 @@ def make_v1():
     font.save(os.path.join(HERE, "colr-v1.ttf"))
 
 
+def make_skew_tower():
+    """colr-v1-skew.ttf: "a" is 20 PaintSkew of 90 degrees (tan = 1.6e16) nested around a solid square, whose
+    composed map overflows to infinity and then NaN (#33): it must draw nothing, never undefined behaviour."""
+    glyphs = {".notdef": square(50, 0, 450, 700), "small": square(0, 0, 200, 200), "tower": square(0, 0, 10, 10)}
+    paint = on("small", solid(RED))
+    for _ in range(20):
+        paint = {"Format": F.PaintSkew, "xSkewAngle": 90, "ySkewAngle": 90, "Paint": paint}
+    fb = FontBuilder(1000, isTTF=True)
+    fb.setupGlyphOrder(list(glyphs))
+    fb.setupCharacterMap({ord("a"): "tower"})
+    fb.setupGlyf(glyphs)
+    fb.setupHorizontalMetrics({n: (1000, min((p[0] for p in g.coordinates), default=0)) for n, g in glyphs.items()})
+    fb.setupHorizontalHeader(ascent=1000, descent=0)
+    fb.setupNameTable({"familyName": "ColrSkewTower", "styleName": "Regular"})
+    fb.setupOS2()
+    fb.setupPost()
+    font = fb.font
+    font["COLR"] = buildCOLR({"tower": paint}, version=1, glyphMap=font.getReverseGlyphMap())
+    font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0), (0.5, 0.5, 0.5, 1.0), (1.0, 1.0, 0.0, 1.0)]])
+    font.save(os.path.join(HERE, "colr-v1-skew.ttf"))
+
+
 if __name__ == "__main__":
     main()
+    make_skew_tower()
