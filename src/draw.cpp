@@ -326,14 +326,17 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
   return out;
 }
 
+// Text for an SVG: well-formed XML 1.0 for any bytes. Invalid UTF-8, and the characters XML does not allow
+// (C0 controls but tab, line feed and carriage return; U+FFFE, U+FFFF), become U+FFFD.
 std::string xml_escape(const std::string& s) {
   std::string out;
-  for (char c : s) {
+  for (const char32_t c : decode_utf8(s).text) {
     if (c == '<') out += "&lt;";
     else if (c == '>') out += "&gt;";
     else if (c == '&') out += "&amp;";
     else if (c == '"') out += "&quot;";
-    else out += c;
+    else if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0xFFFE || c == 0xFFFF) out += encode_utf8(0xFFFD);
+    else out += encode_utf8(c);
   }
   return out;
 }

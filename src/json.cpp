@@ -1,16 +1,18 @@
 #include "glyphscan/json.hpp"
 
 #include <charconv>
-
 #include <cmath>
 #include <cstdio>
 
+#include "glyphscan/utf8.hpp"
+
 namespace glyphscan {
 
+// Valid UTF-8 JSON for any bytes: a font's names are raw bytes (post and CFF glyph names, name records),
+// so every invalid UTF-8 sequence becomes U+FFFD; control characters are \u escapes.
 std::string json_escape(std::string_view s) {
   std::string out = "\"";
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
+  for (const char32_t c : decode_utf8(s).text) {
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
@@ -20,10 +22,12 @@ std::string json_escape(std::string_view s) {
       default:
         if (c < 0x20) {
           char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
           out += buf;
+        } else if (c < 0x80) {
+          out += static_cast<char>(c);
         } else {
-          out += ch;
+          out += encode_utf8(c);
         }
     }
   }

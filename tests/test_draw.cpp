@@ -6,6 +6,7 @@
 
 #include "glyphscan/draw.hpp"
 #include "glyphscan/raster.hpp"
+#include "glyphscan/utf8.hpp"
 #include "reference.hpp"
 
 using namespace glyphscan;
@@ -94,4 +95,15 @@ TEST_CASE("a scene renders to PNG with our filler and writes matching SVG") {
   const std::string svg = s.svg();
   for (const char* part : {"<svg", "<polyline", "<circle", "<path", "<text", "Hi</text>", "</svg>"})
     CHECK(svg.find(part) != std::string::npos);
+}
+
+TEST_CASE("labels from hostile bytes make well-formed SVG: invalid UTF-8 and control characters become U+FFFD (#33)") {
+  Scene s(60, 40, {255, 255, 255, 255});
+  s.label({2, 38}, std::string("a\x1b[2Jb\xff\xc0\x80c\x01<&>\xef\xbf\xbe", 18), 10, {0, 0, 0, 255});
+  const std::string svg = s.svg();
+  const std::size_t at = svg.find("a\xef\xbf\xbd[2Jb");  // ESC replaced
+  REQUIRE(at != std::string::npos);
+  for (unsigned char c : svg) CHECK((c >= 0x20 || c == '\n' || c == '\t' || c == '\r'));
+  CHECK(svg.find("&lt;&amp;&gt;") != std::string::npos);
+  CHECK(decode_utf8(svg).invalid_count == 0);
 }

@@ -10,6 +10,7 @@
 #include "glyphscan/inspect.hpp"
 #include "glyphscan/json.hpp"
 #include "glyphscan/lint.hpp"
+#include "glyphscan/utf8.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;
@@ -269,4 +270,18 @@ TEST_CASE("lint's crossing tests end in bounded work: a contour folded 300 times
     return i.severity == "warning" && i.message.find("crossing tests stopped after") != std::string::npos;
   });
   CHECK(stopped);  // curves close together everywhere: the glyph's budget ends the tests, with a warning
+}
+
+TEST_CASE("json_escape: valid UTF-8 JSON for any bytes, as post and CFF glyph names are raw bytes (#33)") {
+  CHECK(json_escape("caf\xc3\xa9 \"q\" \\") == "\"caf\xc3\xa9 \\\"q\\\" \\\\\"");  // valid UTF-8 kept
+  CHECK(json_escape("a\x1b[2J") == "\"a\\u001b[2J\"");
+  CHECK(json_escape("\xff\xc0\x80z") == "\"\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbdz\"");  // each invalid byte here one U+FFFD
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string bytes(rng() % 12, '\0');
+    for (char& b : bytes) b = static_cast<char>(rng());
+    const std::string json = json_escape(bytes);
+    REQUIRE(decode_utf8(json).invalid_count == 0);
+    for (unsigned char c : json) REQUIRE(c >= 0x20);
+  }
 }
