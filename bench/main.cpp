@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "glyphscan/error.hpp"
 #include "glyphscan/file_io.hpp"
+#include "glyphscan/utf8.hpp"
 
 int main(int argc, char** argv) {
   glyphscan::remove_temporaries_on_signals();
@@ -16,13 +17,13 @@ int main(int argc, char** argv) {
   try {
     return glyphscan::cli::run_bench(args);
   } catch (const glyphscan::Error& e) {
-    std::fprintf(stderr, "glyphscan-bench: %s\n", e.what());
+    std::fprintf(stderr, "glyphscan-bench: %s\n", glyphscan::printable(e.what()).c_str());
     return 2;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "glyphscan-bench: out of memory\n");
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "glyphscan-bench: %s\n", e.what());
+    std::fprintf(stderr, "glyphscan-bench: %s\n", glyphscan::printable(e.what()).c_str());
     return 2;
   }
 }

@@ -160,8 +160,8 @@ std::string hex_color(Rgba c) {
 
 std::string inspect_text(const GlyphInfo& g) {
   std::string s;
-  s += "font: " + g.font + " (" + g.format + ")\n";
-  s += "glyph " + std::to_string(g.glyph) + (g.name.empty() ? "" : " '" + g.name + "'") + ", " + unicode_label(g.unicode);
+  s += "font: " + printable(g.font) + " (" + g.format + ")\n";
+  s += "glyph " + std::to_string(g.glyph) + (g.name.empty() ? "" : " '" + printable(g.name) + "'") + ", " + unicode_label(g.unicode);
   if (g.unicode) s += " '" + encode_utf8(*g.unicode) + "'";
   s += ", " + exact_number(g.px) + " px, " + (g.hinted ? "hinted" : "unhinted") + "\n";
   s += "metrics (font units, " + std::to_string(g.units_per_em) + " per em): advance " + exact_number(g.advance) + ", lsb " +

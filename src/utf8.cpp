@@ -1,5 +1,7 @@
 #include "glyphscan/utf8.hpp"
 
+#include <cstdio>
+
 namespace glyphscan {
 
 Utf8Result decode_utf8(std::string_view s) {
@@ -83,6 +85,25 @@ std::string encode_utf8(char32_t c) {
     out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
     out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
     out += static_cast<char>(0x80 | (c & 0x3F));
+  }
+  return out;
+}
+
+std::string printable(std::string_view bytes) {
+  std::string out;
+  out.reserve(bytes.size());
+  for (const char32_t c : decode_utf8(bytes).text) {
+    const bool control = c < 0x20 || (c >= 0x7f && c < 0xa0);
+    const bool bidi = (c >= 0x202a && c <= 0x202e) || (c >= 0x2066 && c <= 0x2069);
+    if (control || bidi) {
+      char b[12];
+      std::snprintf(b, sizeof b, c < 0x80 ? "\\x%02x" : "\\u%04x", static_cast<unsigned>(c));
+      out += b;
+    } else if (c < 0x80) {
+      out += static_cast<char>(c);
+    } else {
+      out += encode_utf8(c);
+    }
   }
   return out;
 }

@@ -22,6 +22,7 @@
 #include "glyphscan/png.hpp"
 #include "glyphscan/raster.hpp"
 #include "glyphscan/text/fonts.hpp"
+#include "glyphscan/utf8.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;
@@ -847,4 +848,22 @@ TEST_CASE("the README's library examples are tests/consumer's sources, verbatim"
   const std::string readme = text_of("README.md");
   for (const char* source : {"tests/consumer/glyph.cpp", "tests/consumer/text.cpp", "tests/consumer/CMakeLists.txt"})
     CHECK_MESSAGE(readme.find(text_of(source)) != std::string::npos, source << " is not in README.md as it is");
+}
+
+TEST_CASE("terminal escape sequences in a font's names and glyph names are shown escaped, never sent raw (#33)") {
+  const std::string font = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/names-terminal-escapes.ttf";
+  for (const char* command : {"info --chars", "lint", "inspect A", "compare --sizes 8 --truth", "bench --sizes 8 --reps 1"}) {
+    const Run r = run(std::string(command) + " --font " + font);
+    CAPTURE(command);
+    CHECK((r.status == 0 || r.status == 1));
+    CHECK(r.out.find('\x1b') == std::string::npos);
+    CHECK(r.out.find('\x07') == std::string::npos);
+    CHECK(r.out.find("\u202e") == std::string::npos);  // U+202E as UTF-8 bytes
+    CHECK(decode_utf8(r.out).invalid_count == 0);
+  }
+  CHECK(run("info --font " + font).out.find("Hostile\\x1b[2J\\x1b]0;pwned\\x07\\x1b[31m\\u202e") != std::string::npos);
+  // An error message is shown the same way (here one naming a file).
+  const Run missing = run("info --font '/nonexistent/a\x1b[2J.ttf'");
+  CHECK(missing.status == 2);
+  CHECK(missing.out.find("a\\x1b[2J.ttf") != std::string::npos);
 }

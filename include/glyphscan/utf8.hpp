@@ -18,4 +18,10 @@ struct Utf8Result {
 Utf8Result decode_utf8(std::string_view bytes);
 std::string encode_utf8(char32_t codepoint);
 
+// Text from a font (names, glyph names, versions) made safe for a terminal: C0 and C1 control characters
+// and DEL as \xNN or \uNNNN, the bidi controls that reorder what a terminal shows (U+202A-U+202E,
+// U+2066-U+2069) as \uNNNN, invalid UTF-8 as U+FFFD. An escape sequence in a font's name can otherwise
+// clear the screen, recolour it or set the window title.
+std::string printable(std::string_view bytes);
+
 }  // namespace glyphscan

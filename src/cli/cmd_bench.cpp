@@ -19,6 +19,7 @@
 #include "glyphscan/json.hpp"
 #include "glyphscan/overlap.hpp"
 #include "glyphscan/raster.hpp"
+#include "glyphscan/utf8.hpp"
 #include "peers.hpp"
 
 namespace glyphscan::cli {
@@ -160,7 +161,7 @@ int run_bench(std::span<const std::string> argv) {
   if (simd != "avx2" && simd != "baseline") throw Error("--simd: '" + simd + "' is not one of avx2, baseline");
   set_resolve_path(simd == "avx2" ? ResolvePath::Avx2 : ResolvePath::Baseline);
   using Clock = std::chrono::steady_clock;
-  std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, resolve %s, FreeType overlap %s%s%s\n", font.name().c_str(),
+  std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, resolve %s, FreeType overlap %s%s%s\n", printable(font.name()).c_str(),
               font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), simd.c_str(), name_of(ft_overlap),
               glyph_set == "all" ? "" : (", " + glyph_set + " glyphs only").c_str(), accumulate ? ", ours by accumulation alone" : "");
   std::vector<std::unique_ptr<Peer>> peers;

@@ -84,7 +84,7 @@ std::vector<unsigned> parse_glyphs(const std::string& sel, const Font& font) {
 }
 
 std::string glyph_label(const Font& font, unsigned g) {
-  const std::string name = font.glyph_name(g);
+  const std::string name = printable(font.glyph_name(g));  // shown on the terminal
   return std::to_string(g) + (name.empty() ? "" : " (" + name + ")");
 }
 
@@ -176,7 +176,7 @@ bool compare_instance(Font& font, const CompareOptions& options, const Args& arg
     report = compare_font(font, o, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
   }
 
-  std::printf("glyphscan compare: %s (%s), flatten %s, %d phase%s, hinting %s, FreeType overlap %s\n\n", font.name().c_str(),
+  std::printf("glyphscan compare: %s (%s), flatten %s, %d phase%s, hinting %s, FreeType overlap %s\n\n", printable(font.name()).c_str(),
               font.instance_label().c_str(), describe(o.flattening).c_str(), o.phases, o.phases == 1 ? "" : "s",
               args.value("--hinting").value_or("none").c_str(), name_of(o.freetype_overlap));
   std::printf("%8s %8s %12s %5s %8s %9s  %s\n", "px", "glyphs", "pixels", "max", "mean", "within2", "worst glyph");

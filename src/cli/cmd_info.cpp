@@ -7,6 +7,7 @@
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/json.hpp"
 #include "glyphscan/text/font_info.hpp"
+#include "glyphscan/utf8.hpp"
 
 namespace glyphscan::cli {
 namespace {
@@ -38,12 +39,13 @@ std::string code_point(char32_t c) {
   return buffer;
 }
 
+// Every string from the font goes through printable(): names can hold terminal escape sequences.
 void print_text(const Font& font, const FontInfo& info, bool chars) {
-  std::printf("font        %s (face %d of %d)\n", font.name().c_str(), info.face_index, info.face_count);
-  std::printf("family      %s\nstyle       %s\n", info.family.c_str(), info.style.c_str());
-  if (!info.full_name.empty()) std::printf("full name   %s\n", info.full_name.c_str());
-  if (!info.postscript_name.empty()) std::printf("PostScript  %s\n", info.postscript_name.c_str());
-  if (!info.version.empty()) std::printf("version     %s\n", info.version.c_str());
+  std::printf("font        %s (face %d of %d)\n", printable(font.name()).c_str(), info.face_index, info.face_count);
+  std::printf("family      %s\nstyle       %s\n", printable(info.family).c_str(), printable(info.style).c_str());
+  if (!info.full_name.empty()) std::printf("full name   %s\n", printable(info.full_name).c_str());
+  if (!info.postscript_name.empty()) std::printf("PostScript  %s\n", printable(info.postscript_name).c_str());
+  if (!info.version.empty()) std::printf("version     %s\n", printable(info.version).c_str());
   std::printf("format      %s, %d glyph%s\n", info.format.c_str(), info.num_glyphs, info.num_glyphs == 1 ? "" : "s");
   std::printf("metrics     %d units per em; ascender %d, descender %d, line gap %d", info.units_per_em, info.ascender, info.descender,
               info.line_gap);
@@ -54,26 +56,26 @@ void print_text(const Font& font, const FontInfo& info, bool chars) {
   for (const FontInfo::Charmap& c : info.charmaps)
     items.push_back(c.name + " (" + std::to_string(c.platform) + "/" + std::to_string(c.encoding) +
                     (c.format >= 0 ? ", format " + std::to_string(c.format) : "") + ")");
-  std::printf("charmaps    %s\n", join(items, "; ").c_str());
+  std::printf("charmaps    %s\n", printable(join(items, "; ")).c_str());
   std::printf("characters  %d mapped, in %zu Unicode block%s (mapped of the block's code points)\n", info.mapped_characters,
               info.blocks.size(), info.blocks.size() == 1 ? "" : "s");
   for (const FontInfo::Block& b : info.blocks) std::printf("            %-40s %5d of %d\n", b.name.c_str(), b.mapped, b.size);
   items.clear();
   for (const FontInfo::Script& s : info.scripts) items.push_back(s.tag + (s.languages.empty() ? "" : " (" + join(s.languages, " ") + ")"));
-  std::printf("scripts     %s\n", join(items, "; ").c_str());
-  std::printf("features    %s\n", join(info.features, " ").c_str());
+  std::printf("scripts     %s\n", printable(join(items, "; ")).c_str());
+  std::printf("features    %s\n", printable(join(info.features, " ")).c_str());
   items.clear();
   for (const Font::Axis& a : info.axes)
     items.push_back(a.tag + " " + exact_number(a.minimum) + ".." + exact_number(a.maximum) + " (default " + exact_number(a.default_value) + ")");
-  std::printf("variations  %s\n", join(items, "; ").c_str());
-  for (std::size_t i = 0; i < info.named_instances.size(); ++i) std::printf("            instance %zu: %s\n", i + 1, info.named_instances[i].c_str());
+  std::printf("variations  %s\n", printable(join(items, "; ")).c_str());
+  for (std::size_t i = 0; i < info.named_instances.size(); ++i) std::printf("            instance %zu: %s\n", i + 1, printable(info.named_instances[i]).c_str());
   items.clear();
   for (const FontInfo::Table& t : info.color_tables) items.push_back(t.tag + " (" + std::to_string(t.bytes) + " bytes)");
   if (info.colr_version >= 0) items.push_back("COLR version " + std::to_string(info.colr_version));
   if (info.palettes)
     items.push_back(std::to_string(info.palettes) + (info.palettes == 1 ? " palette of " : " palettes of ") + std::to_string(info.palette_entries) +
                     " colours");
-  std::printf("colour      %s\n", join(items, "; ").c_str());
+  std::printf("colour      %s\n", printable(join(items, "; ")).c_str());
   std::printf("hinting     %s\n", info.hinting.c_str());
   std::printf("overlaps    %d glyph%s flagged OVERLAP_SIMPLE or OVERLAP_COMPOUND\n", info.overlap_flagged_glyphs,
               info.overlap_flagged_glyphs == 1 ? "" : "s");
@@ -81,7 +83,7 @@ void print_text(const Font& font, const FontInfo& info, bool chars) {
   if (info.fs_type >= 0) std::printf("embedding   %s (fsType 0x%04x)\n", join(info.embedding, ", ").c_str(), static_cast<unsigned>(info.fs_type));
   if (chars)
     for (const MappedCharacter& c : mapped_characters(font))
-      std::printf("%-9s glyph %5u  %s\n", code_point(c.code).c_str(), c.glyph, font.glyph_name(c.glyph).c_str());
+      std::printf("%-9s glyph %5u  %s\n", code_point(c.code).c_str(), c.glyph, printable(font.glyph_name(c.glyph)).c_str());
 }
 
 std::string info_json(const Font& font, const FontInfo& info, bool chars) {
@@ -158,7 +160,7 @@ int run_info(std::span<const std::string> argv) {
     std::fputs(info_json(font, info, chars).c_str(), stdout);
   } else {
     write_text_file(*json, info_json(font, info, chars));
-    std::printf("glyphscan info: %s -> %s\n", font.name().c_str(), json->c_str());
+    std::printf("glyphscan info: %s -> %s\n", printable(font.name()).c_str(), printable(*json).c_str());
   }
   return 0;
 }

@@ -10,6 +10,7 @@
 #include "glyphscan/json.hpp"
 #include "glyphscan/lint.hpp"
 #include "glyphscan/report_html.hpp"
+#include "glyphscan/utf8.hpp"
 #include "progress.hpp"
 
 namespace glyphscan::cli {
@@ -99,7 +100,7 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
   std::vector<std::pair<int, unsigned>> per_glyph;
   for (std::size_t i = 0; i < results.size(); ++i)
     if (!results[i].issues.empty()) per_glyph.emplace_back(static_cast<int>(results[i].issues.size()), glyphs[i]);
-  std::printf("glyphscan lint: %s, %zu glyph%s, %d error%s, %d warning%s, %d info\n", font.name().c_str(), glyphs.size(),
+  std::printf("glyphscan lint: %s, %zu glyph%s, %d error%s, %d warning%s, %d info\n", printable(font.name()).c_str(), glyphs.size(),
               glyphs.size() == 1 ? "" : "s", errors, errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s", notes);
   std::printf("joins at on-curve points: %d C0 (corners), %d G1, %d C1\n", summary.joins_c0, summary.joins_g1, summary.joins_c1);
   for (const std::string& check : kLintChecks)
@@ -108,7 +109,7 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
   if (per_glyph.size() > 1) {
     std::printf("most issues:");
     for (std::size_t i = 0; i < std::min<std::size_t>(10, per_glyph.size()); ++i)
-      std::printf(" %u (%s) %d;", per_glyph[i].second, font.glyph_name(per_glyph[i].second).c_str(), per_glyph[i].first);
+      std::printf(" %u (%s) %d;", per_glyph[i].second, printable(font.glyph_name(per_glyph[i].second)).c_str(), per_glyph[i].first);
     std::printf("\n");
   }
   long listed = 0;

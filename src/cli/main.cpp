@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "glyphscan/error.hpp"
 #include "glyphscan/file_io.hpp"
+#include "glyphscan/utf8.hpp"
 
 namespace {
 
@@ -59,13 +60,13 @@ int main(int argc, char** argv) {
     try {
       return c.run(std::span<const std::string>(args).subspan(1));
     } catch (const glyphscan::Error& e) {
-      std::fprintf(stderr, "glyphscan %s: %s\n", c.name, e.what());
+      std::fprintf(stderr, "glyphscan %s: %s\n", c.name, glyphscan::printable(e.what()).c_str());
       return 2;
     } catch (const std::bad_alloc&) {
       std::fprintf(stderr, "glyphscan %s: out of memory\n", c.name);
       return 2;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "glyphscan %s: %s\n", c.name, e.what());
+      std::fprintf(stderr, "glyphscan %s: %s\n", c.name, glyphscan::printable(e.what()).c_str());
       return 2;
     }
   }

@@ -6,7 +6,7 @@ with /usr/bin/python3. The output is committed; run this again only to change or
 Each font is valid enough that FreeType opens it (or nearly so), and hostile in one way: composite loops and
 deep nesting, contour ends that decrease or run past the points, coordinates at +-32767, extreme 2.14 scales,
 CFF coordinates that accumulate far past 16 bits, CFF subroutine recursion and a huge operand stack,
-truncated tables, giant cmap format 12 and 14 ranges, and 65535 glyphs.
+truncated tables, giant cmap format 12 and 14 ranges, 65535 glyphs, and terminal escape sequences in names.
 """
 import io
 import os
@@ -218,6 +218,16 @@ def main():
     for k in range(2, 65535):
         glyphs[f"e{k}"] = empty
     save(truetype(glyphs, cmap={0x41: "A", 0x42: "e65534"}), "glyphs-65535.ttf")
+
+    # Terminal escape sequences (#33) in the names and in a glyph name: clear the screen, set the window
+    # title, recolour, and a right-to-left override.
+    escape = "\x1b[2J\x1b]0;pwned\x07\x1b[31m\u202e"
+    glyph = "A\x1b[2J\x1b]0;pwned\x07\x9b31m"  # post names are bytes: the 8-bit CSI (0x9b) instead of U+202E
+    font = truetype({".notdef": notdef, glyph: square()}, cmap={0x41: glyph})
+    font["name"].setName("Hostile" + escape, 1, 3, 1, 0x409)
+    font["name"].setName("Hostile" + escape + " Regular", 4, 3, 1, 0x409)
+    font["name"].setName("Version 1.0" + escape, 5, 3, 1, 0x409)
+    save(font, "names-terminal-escapes.ttf")
 
 
 def giant_cmap(data):
