@@ -104,6 +104,13 @@ void refuse_overwriting_inputs(const std::string& output, const std::vector<std:
   }
 }
 
+bool same_output(const std::string& a, const std::string& b) {
+  if (a == "-" || b == "-") return a == b;
+  if (std::filesystem::path(a).lexically_normal() == std::filesystem::path(b).lexically_normal()) return true;
+  struct stat sa {}, sb {};
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 static std::string parent_dir(const std::string& path) {
   const auto parent = std::filesystem::path(path).parent_path();
   return parent.empty() ? std::string(".") : parent.string();
@@ -203,7 +210,13 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   if (::stat(dir.c_str(), &dst) != 0 || !S_ISDIR(dst.st_mode))
     throw Error("cannot write '" + path + "': directory '" + dir + "' does not exist");
 
-  std::string tmp = path + ".tmp-XXXXXX";
+  // The temporary beside the target, named after it; a name near NAME_MAX (255 bytes) is shortened, so
+  // that every name the file system takes can be written.
+  constexpr std::size_t kNameMax = 255;
+  const std::string suffix = ".tmp-XXXXXX";
+  const std::string base = std::filesystem::path(path).filename().string();
+  std::string tmp = base.size() + suffix.size() <= kNameMax ? path + suffix
+                                                            : dir + "/" + base.substr(0, kNameMax - suffix.size()) + suffix;
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) throw Error("cannot write '" + path + "': cannot create a file in '" + dir + "' (" + std::strerror(errno) + ")");
   const int slot = register_temporary(tmp);

@@ -867,3 +867,21 @@ TEST_CASE("terminal escape sequences in a font's names and glyph names are shown
   CHECK(missing.status == 2);
   CHECK(missing.out.find("a\\x1b[2J.ttf") != std::string::npos);
 }
+
+TEST_CASE("outputs: two options naming one file are refused before any work; a name of 255 bytes is written (#33)") {
+  test::TempDir tmp;
+  const std::string x = tmp.path("x.json");
+  const Run twice = run("compare --sizes 8 --json " + x + " --html " + tmp.path("./x.json"));
+  CHECK(twice.status == 2);
+  CHECK(twice.out.find("both name") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(x));
+  const Run stdout_twice = run("lint --json - --html -");
+  CHECK(stdout_twice.status == 2);
+  CHECK(stdout_twice.out.find("both name '-'") != std::string::npos);
+  // The longest name a file system takes: the temporary beside it is shortened, not refused.
+  const std::string long_name = tmp.path(std::string(251, 'n') + ".png");
+  const Run r = run("render Hi -o " + long_name);
+  CHECK(r.status == 0);
+  CHECK(std::filesystem::exists(long_name));
+  CHECK(tmp.entries() == 1);  // no temporary left beside it
+}

@@ -52,6 +52,10 @@ class OutputBatch {
 // directory or its parent does.
 void check_output_path(const std::string& path, bool directory = false);
 
+// Whether two output paths name one file: the same path once normalised, the same existing file (device and
+// inode, through links), or both standard output ("-").
+bool same_output(const std::string& a, const std::string& b);
+
 // Throws Error when `output` is one of `inputs`: the same file by device and inode, so that symbolic and
 // hard links to an input count too. For commands to call before any work.
 void refuse_overwriting_inputs(const std::string& output, const std::vector<std::string>& inputs);

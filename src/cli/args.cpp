@@ -108,10 +108,16 @@ std::optional<Args> parse_command(std::span<const std::string> argv, const Comma
     for (const std::string& spec : args.values("--font")) inputs.push_back(parse_font_spec(spec).first);
     for (const std::string& family : args.values("--font-family")) inputs.push_back(find_font_family(family).first);
     for (const std::string& t : args.values("--text-file")) inputs.push_back(t);
+    std::vector<std::pair<std::string, std::string>> outputs;  // option, path
     for (const char* output : {"--output", "--json", "--html"})
       for (const std::string& path : args.values(output)) {
         check_output_path(path);
         refuse_overwriting_inputs(path, inputs);
+        // Two outputs naming one file (or both standard output): one would silently replace the other.
+        for (const auto& [other, earlier] : outputs)
+          if (same_output(path, earlier))
+            throw Error(std::string(output) + " and " + other + " both name '" + path + "': give each output its own file");
+        outputs.emplace_back(output, path);
       }
     for (const std::string& dir : args.values("--diff-dir")) check_output_path(dir, true);
     return args;
