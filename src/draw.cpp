@@ -343,12 +343,14 @@ std::string xml_escape(const std::string& s) {
 
 }  // namespace
 
-std::string Scene::svg() const {
+std::string Scene::svg(std::size_t max_bytes) const {
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width_) + "\" height=\"" +
                   std::to_string(height_) + "\" viewBox=\"0 0 " + std::to_string(width_) + " " + std::to_string(height_) + "\">\n";
   if (background_.a)
     s += "<rect width=\"100%\" height=\"100%\" fill=\"" + svg_color(background_) + "\" fill-opacity=\"" + svg_opacity(background_) + "\"/>\n";
   for (const Item& item : items_) {
+    if (s.size() > max_bytes)
+      throw Error("the SVG would be larger than " + std::to_string(max_bytes >> 20) + " MiB; draw less text or write a PNG");
     switch (item.kind) {
       case Item::Kind::Stroke: {
         s += item.closed ? "<polygon" : "<polyline";

@@ -885,3 +885,12 @@ TEST_CASE("outputs: two options naming one file are refused before any work; a n
   CHECK(std::filesystem::exists(long_name));
   CHECK(tmp.entries() == 1);  // no temporary left beside it
 }
+
+TEST_CASE("render -o x.svg paints COLR v1 with the text's palette and foreground, as the PNG does (#33)") {
+  test::TempDir tmp;
+  const std::string font = " --font " + std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf";
+  const Run png = run("render" + font + " --palette 5 a -o " + tmp.path("a.png"));
+  const Run svg = run("render" + font + " --palette 5 a -o " + tmp.path("a.svg"));
+  CHECK(png.out.find("--palette 5: font") != std::string::npos);
+  CHECK(svg.out.find("--palette 5: font") != std::string::npos);
+}

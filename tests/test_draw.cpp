@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "glyphscan/draw.hpp"
+#include "glyphscan/error.hpp"
 #include "glyphscan/raster.hpp"
 #include "glyphscan/utf8.hpp"
 #include "reference.hpp"
@@ -106,4 +107,11 @@ TEST_CASE("labels from hostile bytes make well-formed SVG: invalid UTF-8 and con
   for (unsigned char c : svg) CHECK((c >= 0x20 || c == '\n' || c == '\t' || c == '\r'));
   CHECK(svg.find("&lt;&amp;&gt;") != std::string::npos);
   CHECK(decode_utf8(svg).invalid_count == 0);
+}
+
+TEST_CASE("an SVG past its size budget is refused as it grows, not after (#33)") {
+  Scene s(60, 40, {255, 255, 255, 255});
+  for (int i = 0; i < 200; ++i) s.label({2, 38}, "Budget", 10, {0, 0, 0, 255});
+  CHECK(s.svg().size() > 4096);
+  CHECK_THROWS_WITH_AS(s.svg(4096), doctest::Contains("would be larger than"), Error);
 }

@@ -166,13 +166,37 @@ TEST_CASE("COLR v1 (read by glyphscan): every paint kind against its value worke
   CHECK(std::abs(half->pixels.at(-half->left, 50).a - 128) <= 1);
 }
 
-TEST_CASE("COLR v1: 20 nested skews of 90 degrees (a map that overflows to NaN) draw nothing, with no undefined behaviour") {
+TEST_CASE("COLR v1: 20 nested skews of 90 degrees (a map that overflows to NaN) are refused, with no undefined behaviour") {
   Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1-skew.ttf", 0, FontNeeds::OutlinesOrColor);
   for (double px : {8.0, 64.0, 300.0}) {
     font.set_pixel_size(px);
-    const auto image = paint_color_glyph(font, font.glyph_index(U'a'), {0.25, 0.5}, PaintOptions{});
-    if (!image) continue;
-    for (const auto& p : image->pixels.pixels()) CHECK(p.a == 0);
+    CHECK_THROWS_WITH_AS(paint_color_glyph(font, font.glyph_index(U'a'), {0.25, 0.5}, PaintOptions{}),
+                         doctest::Contains("passes the limits"), Error);
+  }
+}
+
+TEST_CASE("COLR v0: 65535 layers a glyph are refused with the reason, before they are painted (#33)") {
+  Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0-layers.ttf", 0, FontNeeds::OutlinesOrColor);
+  font.set_pixel_size(64);
+  CHECK_THROWS_WITH_AS(paint_color_glyph(font, font.glyph_index(U'A'), {0, 0}, PaintOptions{}), doctest::Contains("COLR layers number 65535"),
+                       Error);
+}
+
+TEST_CASE("COLR v1 at sizes past the limits is refused with the reason, never drawn blank (#33)") {
+  Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf", 0, FontNeeds::OutlinesOrColor);
+  font.set_pixel_size(16000);  // the canvas alone is past the limit: refused before any surface is made
+  CHECK_THROWS_WITH_AS(paint_color_glyph(font, font.glyph_index(U'a'), {0, 0}, PaintOptions{}), doctest::Contains("over the limit"), Error);
+  for (char32_t c = U'a'; c <= U'p'; ++c) {  // at 1200 px each glyph is drawn whole or refused, never blank
+    font.set_pixel_size(1200);
+    try {
+      const auto image = paint_color_glyph(font, font.glyph_index(c), {0, 0}, PaintOptions{});
+      REQUIRE(image);
+      bool inked = false;
+      for (const auto& p : image->pixels.pixels()) inked |= p.a > 0;
+      CHECK(inked);
+    } catch (const Error& e) {
+      CHECK(std::string(e.what()).find("passes the limits") != std::string::npos);
+    }
   }
 }
 

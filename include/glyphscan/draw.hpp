@@ -27,6 +27,9 @@ std::vector<std::vector<Vec2>> dash_polyline(const std::vector<Vec2>& points, do
 // The advance width of a label as Scene sets it (the bundled font at `size_px`), for laying labels out.
 double label_width(const std::string& text, double size_px);
 
+// The largest SVG a Scene writes (text of a megabyte, or thousands of colour layers, would pass it).
+inline constexpr std::size_t kMaxSvgBytes = std::size_t{1} << 30;  // 1 GiB, as the report pages
+
 class Scene {
  public:
   Scene(int width, int height, Rgba background);
@@ -41,7 +44,8 @@ class Scene {
   int width() const { return width_; }
   int height() const { return height_; }
   RgbaImage render() const;
-  std::string svg() const;
+  // Throws Error when the document would pass max_bytes (checked as it grows, so that it never does).
+  std::string svg(std::size_t max_bytes = kMaxSvgBytes) const;
   // SVG or PNG, atomically like every output ("-": standard output).
   void write(const std::string& path, bool svg) const;
 

@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -97,11 +98,14 @@ class PyFont {
   Font& base() { return base_; }
   std::mutex& mutex() { return mutex_; }
 
-  // A clone for one call, returned to the pool when the lease ends.
+  // A clone for one call, returned to the pool when the lease ends, unless the instance changed meanwhile
+  // (a render in flight on another thread while set_instance ran): then it is of the old instance, and
+  // dropped.
   class Lease {
    public:
     Lease(PyFont& owner) : owner_(owner) {
       std::lock_guard<std::mutex> lock(owner_.mutex_);
+      generation_ = owner_.generation_;
       if (!owner_.pool_.empty()) {
         font_ = std::move(owner_.pool_.back());
         owner_.pool_.pop_back();
@@ -111,27 +115,30 @@ class PyFont {
     }
     ~Lease() {
       std::lock_guard<std::mutex> lock(owner_.mutex_);
-      owner_.pool_.push_back(std::move(font_));
+      if (generation_ == owner_.generation_) owner_.pool_.push_back(std::move(font_));
     }
     Font& operator*() { return *font_; }
 
    private:
     PyFont& owner_;
     std::unique_ptr<Font> font_;
+    std::uint64_t generation_ = 0;
   };
 
-  // Changing the instance invalidates the clones.
+  // Changing the instance invalidates the clones, those in the pool and those leased.
   void set_instance(const std::optional<std::string>& variations, std::optional<int> named_instance) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (named_instance) base_.set_named_instance(*named_instance);
     if (variations) base_.set_variations(*variations);
     pool_.clear();
+    ++generation_;
   }
 
  private:
   Font base_;
   std::mutex mutex_;
   std::vector<std::unique_ptr<Font>> pool_;
+  std::uint64_t generation_ = 0;  // set_instance calls so far
 };
 
 GlyphOptions render_options(const std::string& engine, const std::string& flatten, double tolerance, const std::optional<std::string>& fill,

@@ -87,7 +87,7 @@ struct Affine {
 
 // A map from font units to canvas pixels that a paint may use: finite, and no coefficient beyond
 // kMaxPaintMapCoefficient. Nested transforms (20 skews of 90 degrees, tan = 1.6e16) overflow to infinity
-// and then NaN, which no clamp stops; a paint under such a map draws nothing.
+// and then NaN, which no clamp stops; a paint under such a map is left out (and the glyph refused).
 constexpr double kMaxPaintMapCoefficient = 1e9;
 bool bounded(const Affine& m) {
   for (const double v : {m.xx, m.xy, m.dx, m.yx, m.yy, m.dy})
@@ -112,13 +112,20 @@ class Graph {
   Graph(Font& font, Table& table, std::uint64_t layer_list, const PaintOptions& o, int width, int height)
       : font_(font), t_(table), layer_list_(layer_list), o_(o), width_(width), height_(height), palette_(font, o.palette) {}
 
+  // Whether a limit left a node out (kMaxPaintDepth, kMaxPaintNodes, kMaxPaintPixels, kMaxPaintLivePixels,
+  // or a map past kMaxPaintMapCoefficient): a cycle, a hostile graph, or a canvas too large at the size.
+  bool cut() const { return cut_; }
+
   // The paint at `at` under the map from font units to canvas pixels (y up, from the bottom left).
   Surface paint(std::uint64_t at, const Affine& m, int depth) {
     Surface out(static_cast<std::size_t>(width_) * height_, Pixel{});
     work_ += static_cast<long>(out.size());
-    if (!at || !bounded(m) || depth > kMaxPaintDepth || ++nodes_ > kMaxPaintNodes || work_ > kMaxPaintPixels ||
-        static_cast<long>(out.size()) * (depth + 1) > kMaxPaintLivePixels)
+    if (!at) return out;
+    if (!bounded(m) || depth > kMaxPaintDepth || ++nodes_ > kMaxPaintNodes || work_ > kMaxPaintPixels ||
+        static_cast<long>(out.size()) * (depth + 1) > kMaxPaintLivePixels) {
+      cut_ = true;  // a part left out: the glyph is refused, not drawn wrong
       return out;
+    }
     auto child = [&](std::uint64_t field) { const std::uint32_t off = t_.u(field, 3); return off ? at + off : 0; };
     const unsigned format = t_.u(at, 1);
     switch (format) {
@@ -411,6 +418,7 @@ class Graph {
   int width_, height_;
   Palette palette_;
   long nodes_ = 0, work_ = 0;
+  bool cut_ = false;  // a node was left out by a limit (or a map that overflows)
   Renderer renderer_;
 };
 
@@ -451,11 +459,21 @@ std::optional<ColorGlyph> paint_colr_v1(Font& font, unsigned glyph, Vec2 phase, 
   const int width = static_cast<int>(std::ceil(face->bbox.xMax * scale + phase.x)) - out.left + 1;
   const int height = static_cast<int>(std::ceil(-face->bbox.yMin * scale + phase.y)) - out.top + 1;
   check_canvas_size(width, height);
+  // Checked before any surface is made (each is 32 bytes a pixel): past it the glyph is refused, never
+  // drawn as nothing without a word; text draws it as .notdef and warns.
+  if (static_cast<long>(width) * height > kMaxPaintLivePixels)
+    throw Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s COLR v1 canvas (the font's box) is " + std::to_string(width) +
+                "x" + std::to_string(height) + " px at " + std::to_string(std::lround(font.pixel_size())) + " px, over the limit of " +
+                std::to_string(kMaxPaintLivePixels) + " pixels (2048x2048)");
   // Font units (y up) to canvas pixels, y up from the bottom left: the pen lies phase.x - left across and
   // top - phase.y down from the top left.
   const Affine to_canvas{scale, 0, phase.x - out.left, 0, scale, height - (phase.y - out.top)};
   Graph graph(font, table, layers, o, width, height);
   const Graph::Surface surface = graph.paint(root, to_canvas, 0);
+  if (graph.cut())
+    throw Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s COLR v1 paint graph passes the limits at " +
+                std::to_string(std::lround(font.pixel_size())) + " px (depth " + std::to_string(kMaxPaintDepth) + ", " +
+                std::to_string(kMaxPaintNodes) + " nodes, 2^27 pixels of work, 2^22 pixels held at once, a finite map): not drawn");
   out.pixels = RgbaImage(width, height);
   auto byte = [](double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
   for (int y = 0; y < height; ++y)

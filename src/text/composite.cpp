@@ -48,6 +48,15 @@ FT_Outline& text_outline(Font& font, unsigned glyph, const TextOptions& o, bool 
   return ft;
 }
 
+PaintOptions paint_options(const TextOptions& o) {
+  PaintOptions paint;
+  paint.foreground = o.fg;
+  paint.palette = o.palette;
+  paint.hinting = o.hinting;
+  paint.flattening = o.flattening;
+  return paint;
+}
+
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& o) {
   if (o.subpixel < 1 || o.subpixel > 64) throw Error("--subpixel must be 1 to 64");
   TextImage out;
@@ -68,11 +77,7 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
     std::int64_t x0, y0;
   };
   std::vector<ColorStamp> color_stamps;  // in layout order, painted over the text after it
-  PaintOptions paint;
-  paint.foreground = o.fg;
-  paint.palette = o.palette;
-  paint.hinting = o.hinting;
-  paint.flattening = o.flattening;
+  const PaintOptions paint = paint_options(o);
   constexpr int kBandRows = 64;
   std::vector<std::vector<Stamp>> bands(static_cast<std::size_t>((layout.height + kBandRows - 1) / kBandRows));
   Renderer renderer;

@@ -65,6 +65,13 @@ std::optional<ColorGlyph> paint_bitmap(Font& font, unsigned glyph, Vec2 phase) {
 std::optional<ColorGlyph> paint_layers(Font& font, unsigned glyph, Vec2 phase, const PaintOptions& o) {
   const std::vector<ColorLayer> layers = color_layers(font, glyph, o.palette);
   if (layers.empty()) return std::nullopt;
+  // The same bounds as COLR v1's: at most kMaxPaintNodes layers, each painted over the whole canvas, and
+  // kMaxPaintPixels canvas pixels in all (65,535 layers a glyph would otherwise hang a text).
+  auto refuse = [&](const std::string& why) {
+    return Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s COLR layers " + why + ": not drawn");
+  };
+  if (static_cast<long>(layers.size()) > kMaxPaintNodes)
+    throw refuse("number " + std::to_string(layers.size()) + ", over the limit of " + std::to_string(kMaxPaintNodes));
   // The canvas: the union of the layers' control boxes, whole pixels around the pen at its phase.
   FT_BBox box{};
   bool any = false;
@@ -80,6 +87,10 @@ std::optional<ColorGlyph> paint_layers(Font& font, unsigned glyph, Vec2 phase, c
   out.top = static_cast<int>(std::floor(-box.yMax / 64.0 + phase.y));
   const int width = static_cast<int>(std::ceil(box.xMax / 64.0 + phase.x)) - out.left + 1;
   const int height = static_cast<int>(std::ceil(-box.yMin / 64.0 + phase.y)) - out.top + 1;
+  check_canvas_size(width, height);
+  if (static_cast<double>(width) * height * static_cast<double>(layers.size()) > static_cast<double>(kMaxPaintPixels))
+    throw refuse("would paint " + std::to_string(layers.size()) + " x " + std::to_string(width) + "x" + std::to_string(height) +
+                 " pixels, over the limit of 2^27");
   out.pixels = RgbaImage(width, height);
   const Placement place{width, height, GlyphOrigin::from_pixels({phase.x - out.left, phase.y - out.top})};
   Renderer renderer;

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes tests/data/colr-v0.ttf, tests/data/colr-v1.ttf and tests/data/colr-v1-skew.ttf, the colour test fonts of tests/test_paint.cpp,
+"""Writes tests/data/colr-v0.ttf, colr-v1.ttf, colr-v1-skew.ttf and colr-v0-layers.ttf, the colour test fonts of tests/test_paint.cpp,
 with Debian's fontTools (python3-fonttools; run with /usr/bin/python3). The output is committed; run again
 only to change it.
 
@@ -136,6 +136,26 @@ def make_skew_tower():
     font.save(os.path.join(HERE, "colr-v1-skew.ttf"))
 
 
+def make_many_layers():
+    """colr-v0-layers.ttf: "A" has 65535 COLR v0 layers of a 900-unit square (#33), which painted each over
+    the whole canvas would hang a text; it must be refused quickly, with the reason."""
+    glyphs = {".notdef": square(50, 0, 450, 700), "A": square(0, 0, 900, 900), "big": square(0, 0, 900, 900)}
+    fb = FontBuilder(1000, isTTF=True)
+    fb.setupGlyphOrder(list(glyphs))
+    fb.setupCharacterMap({0x41: "A"})
+    fb.setupGlyf(glyphs)
+    fb.setupHorizontalMetrics({n: (1000, 0) for n in glyphs})
+    fb.setupHorizontalHeader(ascent=900, descent=-100)
+    fb.setupNameTable({"familyName": "ColrManyLayers", "styleName": "Regular"})
+    fb.setupOS2()
+    fb.setupPost()
+    font = fb.font
+    font["COLR"] = buildCOLR({"A": [("big", 0)] * 65535}, glyphMap=font.getReverseGlyphMap())
+    font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0)]])
+    font.save(os.path.join(HERE, "colr-v0-layers.ttf"))
+
+
 if __name__ == "__main__":
     main()
     make_skew_tower()
+    make_many_layers()

@@ -6,6 +6,7 @@ import json
 import os
 import re
 import subprocess
+import threading
 import time
 from pathlib import Path
 
@@ -229,6 +230,31 @@ def test_the_gil_is_released_while_glyphscan_works():
         return time.perf_counter() - start
 
     print(f"two threads: {min(run(1) for _ in range(3)) / min(run(2) for _ in range(3)):.2f}x one")
+
+
+def test_set_instance_during_a_render_on_another_thread_leaves_no_clone_of_the_old_instance():
+    # #33: a render in flight returned its clone of the old instance to the pool after set_instance had
+    # cleared it, and later renders drew the old instance while font.instance named the new one. The worker
+    # renders without a pause, so set_instance falls inside one of its calls.
+    font = glyphscan.Font(INTER, variations={"wght": 100})
+    glyphs = list(range(300))
+    stop = threading.Event()
+
+    def work():
+        calls = 0
+        while not stop.is_set():
+            font.render_many(glyphs, 64)
+            calls += 1
+        return calls
+
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        busy = pool.submit(work)
+        time.sleep(0.05)
+        font.set_instance(variations={"wght": 900})
+        time.sleep(0.05)
+        stop.set()
+        assert busy.result() >= 2
+    assert np.array_equal(font.render("A", 40), glyphscan.Font(INTER, variations={"wght": 900}).render("A", 40))
 
 
 def test_the_readme_python_examples_run(tmp_path):

@@ -11,6 +11,7 @@
 #include "glyphscan/image.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
+#include "glyphscan/text/paint.hpp"
 
 namespace glyphscan {
 
@@ -38,6 +39,9 @@ void darken_outline(FT_Outline& outline, double size_px);
 // A glyph's outline as a text draws it: loaded at the font's size with the options' hinting, darkened
 // with --darken, and turned a quarter clockwise when `rotated` (sideways in vertical text).
 FT_Outline& text_outline(Font& font, unsigned glyph, const TextOptions& options, bool rotated);
+
+// The options colour glyphs are painted with in a text: its foreground, palette, hinting and flattening.
+PaintOptions paint_options(const TextOptions& options);
 
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
 
