@@ -894,3 +894,17 @@ TEST_CASE("render -o x.svg paints COLR v1 with the text's palette and foreground
   CHECK(png.out.find("--palette 5: font") != std::string::npos);
   CHECK(svg.out.find("--palette 5: font") != std::string::npos);
 }
+
+TEST_CASE("colour glyphs that cannot be painted are said, and drawn from their outline where the font has one (#33)") {
+  test::TempDir tmp;
+  const std::string data = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/";
+  // COLR v1 at 1200 px: the paint graph passes the live-pixel limit; the glyph's own outline is drawn.
+  const Run big = run("render --font " + data + "colr-v1.ttf --size 1200 o -o " + tmp.path("o.png"));
+  CHECK(big.status == 0);
+  CHECK(big.out.find("could not be painted and was drawn from the outline") != std::string::npos);
+  CHECK(big.out.find("passes the limits at 1200 px") != std::string::npos);
+  // A 4096-square picture in a 64 ppem sbix strike is refused at once, with its size (7.5 s and 2.6 GB before).
+  const Run giant = run("glyph --font " + data + "sbix-giant.ttf --color --size 300 A -o " + tmp.path("a.png"));
+  CHECK(giant.status == 2);
+  CHECK(giant.out.find("4096x4096 px in a 64 ppem strike, over 4 ems a side") != std::string::npos);
+}

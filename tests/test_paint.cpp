@@ -175,6 +175,41 @@ TEST_CASE("COLR v1: 20 nested skews of 90 degrees (a map that overflows to NaN) 
   }
 }
 
+TEST_CASE("corrupt CBDT pictures are refused with the reason, never drawn as nothing (#33)") {
+  const std::vector<std::uint8_t> whole = read_file(kNotoEmoji, "font");
+  std::size_t cbdt = 0, cbdt_size = 0;
+  for (std::size_t i = 0; i < (std::size_t{whole[4]} << 8 | whole[5]); ++i) {
+    const std::uint8_t* rec = &whole[12 + 16 * i];
+    auto be32 = [&](int at) { return std::size_t{rec[at]} << 24 | std::size_t{rec[at + 1]} << 16 | std::size_t{rec[at + 2]} << 8 | rec[at + 3]; };
+    if (std::equal(rec, rec + 4, "CBDT")) cbdt = be32(8), cbdt_size = be32(12);
+  }
+  REQUIRE(cbdt_size > 1000);
+  std::vector<std::uint8_t> bytes = whole;
+  for (std::size_t at = cbdt + 64; at < cbdt + cbdt_size; at += 97) bytes[at] ^= 0xff;  // every PNG's data flipped here and there
+  Font good = Font::open(kNotoEmoji, 0, FontNeeds::OutlinesOrColor);
+  Font bad = Font::from_memory(std::make_shared<const std::vector<std::uint8_t>>(bytes), "corrupt-cbdt", 0, FontNeeds::OutlinesOrColor);
+  good.set_pixel_size(16);
+  bad.set_pixel_size(16);
+  int painted = 0, refused = 0;
+  for (unsigned g = 100; g < 3900; g += 37) {
+    const auto original = paint_color_glyph(good, g, {0, 0}, PaintOptions{});
+    if (!original) continue;
+    ++painted;
+    try {
+      const auto damaged = paint_color_glyph(bad, g, {0, 0}, PaintOptions{});
+      bool inked = false;
+      if (damaged)
+        for (const auto& p : damaged->pixels.pixels()) inked |= p.a > 0;
+      CHECK(inked);  // drawn (libpng let a flip pass) or refused; never blank without a word
+    } catch (const Error& e) {
+      ++refused;
+      CHECK(std::string(e.what()).find("cannot be decoded") != std::string::npos);
+    }
+  }
+  CHECK(painted > 50);
+  CHECK(refused > painted / 2);
+}
+
 TEST_CASE("COLR v0: 65535 layers a glyph are refused with the reason, before they are painted (#33)") {
   Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0-layers.ttf", 0, FontNeeds::OutlinesOrColor);
   font.set_pixel_size(64);

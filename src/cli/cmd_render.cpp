@@ -229,10 +229,14 @@ int run_render(std::span<const std::string> argv) {
   if (layout.controls)
     std::fprintf(stderr, "glyphscan render: warning: %d control character%s not drawn\n", layout.controls,
                  layout.controls == 1 ? "" : "s");
-  auto warn_failed = [](std::size_t failed, const std::string& first) {
-    if (failed)
-      std::fprintf(stderr, "glyphscan render: warning: %zu glyph%s could not be drawn and became .notdef (%s)\n", failed,
-                   failed == 1 ? "" : "s", first.c_str());
+  auto warn_failed = [](const auto& drawn) {
+    if (drawn.failed_glyphs)
+      std::fprintf(stderr, "glyphscan render: warning: %zu glyph%s could not be drawn and became .notdef (%s)\n", drawn.failed_glyphs,
+                   drawn.failed_glyphs == 1 ? "" : "s", printable(drawn.first_failure).c_str());
+    if (drawn.uncolored_glyphs)
+      std::fprintf(stderr, "glyphscan render: warning: %zu colour glyph%s could not be painted and %s drawn from the outline (%s)\n",
+                   drawn.uncolored_glyphs, drawn.uncolored_glyphs == 1 ? "" : "s", drawn.uncolored_glyphs == 1 ? "was" : "were",
+                   printable(drawn.first_uncolored).c_str());
   };
   std::size_t rasterized = 0;
   if (o.canvas) warn_ink_outside(fonts, layout, o);
@@ -241,12 +245,12 @@ int run_render(std::span<const std::string> argv) {
   if (svg) {
     const TextSvg vector = text_svg(fonts, layout, o);
     ms = elapsed();
-    warn_failed(vector.failed_glyphs, vector.first_failure);
+    warn_failed(vector);
     write_text_file(*output, vector.svg);
   } else {
     const TextImage image = render_text(fonts, layout, o);
     ms = elapsed();
-    warn_failed(image.failed_glyphs, image.first_failure);
+    warn_failed(image);
     rasterized = image.rasterized;
     rasterize_ms = image.rasterize_ms;
     if (image.color.width() > 0) {

@@ -48,6 +48,17 @@ FT_Outline& text_outline(Font& font, unsigned glyph, const TextOptions& o, bool 
   return ft;
 }
 
+std::optional<ColorGlyph> painted_or_outline(Font& font, unsigned glyph, Vec2 phase, const PaintOptions& paint, std::size_t& uncolored,
+                                             std::string& first) {
+  try {
+    return paint_color_glyph(font, glyph, phase, paint);
+  } catch (const Error& e) {
+    if (!font.has_outlines()) throw;  // nothing else to draw: the caller's .notdef
+    if (uncolored++ == 0) first = e.what();
+    return std::nullopt;
+  }
+}
+
 PaintOptions paint_options(const TextOptions& o) {
   PaintOptions paint;
   paint.foreground = o.fg;
@@ -97,7 +108,8 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
       // A glyph that cannot be loaded or drawn becomes the font's .notdef (and, failing that, nothing),
       // so that one corrupt glyph costs its own place, not the text; the caller warns.
       auto draw = [&](unsigned glyph) {
-      if (auto colored = paint_color_glyph(fonts[g.font], glyph, {double(px) / n, double(py) / n}, paint)) {
+      if (auto colored = painted_or_outline(fonts[g.font], glyph, {double(px) / n, double(py) / n}, paint, out.uncolored_glyphs,
+                                            out.first_uncolored)) {
         c.color = std::move(colored->pixels);
         c.left = colored->left;
         c.top = colored->top;

@@ -38,13 +38,27 @@ struct Weights {
   }
 };
 
+// A colour bitmap may be this many ems of its strike on a side (emoji are about 1.2); a 64-ppem sbix strike
+// can otherwise hold a 16384-square picture, scaled from there by the size.
+constexpr int kMaxBitmapEms = 4;
+
 std::optional<ColorGlyph> paint_bitmap(Font& font, unsigned glyph, Vec2 phase) {
   FT_Face face = font.face();
-  if (FT_Load_Glyph(face, glyph, FT_LOAD_COLOR) != 0) return std::nullopt;
+  auto refuse = [&](const std::string& why) {
+    return Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s colour bitmap " + why + ": not drawn");
+  };
+  // A glyph without a bitmap loads as an empty one; an error is a bitmap FreeType cannot decode (a cut or
+  // corrupt PNG), which is said, never drawn as nothing.
+  if (const FT_Error e = FT_Load_Glyph(face, glyph, FT_LOAD_COLOR))
+    throw refuse("cannot be decoded (FreeType error " + std::to_string(e) + ")");
   const FT_GlyphSlot slot = face->glyph;
   const FT_Bitmap& bitmap = slot->bitmap;
   if (slot->format != FT_GLYPH_FORMAT_BITMAP || bitmap.pixel_mode != FT_PIXEL_MODE_BGRA || bitmap.width == 0 || bitmap.rows == 0)
     return std::nullopt;
+  const unsigned most = kMaxBitmapEms * std::max<unsigned>(face->size->metrics.y_ppem, 16u);
+  if (bitmap.width > most || bitmap.rows > most)
+    throw refuse("is " + std::to_string(bitmap.width) + "x" + std::to_string(bitmap.rows) + " px in a " +
+                 std::to_string(face->size->metrics.y_ppem) + " ppem strike, over " + std::to_string(kMaxBitmapEms) + " ems a side");
   RgbaImage source(static_cast<int>(bitmap.width), static_cast<int>(bitmap.rows));
   for (int y = 0; y < source.height(); ++y) {
     const std::uint8_t* row = bitmap.buffer + static_cast<std::ptrdiff_t>(y) * bitmap.pitch;
@@ -58,6 +72,7 @@ std::optional<ColorGlyph> paint_bitmap(Font& font, unsigned glyph, Vec2 phase) {
   out.top = static_cast<int>(std::floor(y0));
   const int width = static_cast<int>(std::ceil(x0 + source.width() * scale)) - out.left;
   const int height = static_cast<int>(std::ceil(y0 + source.height() * scale)) - out.top;
+  check_canvas_size(width, height);  // before resample_area's rows of width x source height
   out.pixels = resample_area(source, scale, {x0 - out.left, y0 - out.top}, width, height);
   return out;
 }

@@ -31,7 +31,9 @@ TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextO
         return;
       }
       const double ix = std::floor(g.x), iy = std::floor(g.y);
-      if (const auto bitmap = has_color_glyph(font, glyph) ? paint_color_glyph(font, glyph, {g.x - ix, g.y - iy}, paint_options(o)) : std::nullopt) {
+      if (const auto bitmap = has_color_glyph(font, glyph) ? painted_or_outline(font, glyph, {g.x - ix, g.y - iy}, paint_options(o),
+                                                                                 out.uncolored_glyphs, out.first_uncolored)
+                                                           : std::nullopt) {
         scene.image(static_cast<int>(ix) + bitmap->left, static_cast<int>(iy) + bitmap->top, unpremultiplied(bitmap->pixels));
         return;
       }

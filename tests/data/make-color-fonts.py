@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes tests/data/colr-v0.ttf, colr-v1.ttf, colr-v1-skew.ttf and colr-v0-layers.ttf, the colour test fonts of tests/test_paint.cpp,
+"""Writes tests/data/colr-v0.ttf, colr-v1.ttf, colr-v1-skew.ttf, colr-v0-layers.ttf and sbix-giant.ttf, the colour test fonts of tests/test_paint.cpp,
 with Debian's fontTools (python3-fonttools; run with /usr/bin/python3). The output is committed; run again
 only to change it.
 
@@ -155,7 +155,36 @@ def make_many_layers():
     font.save(os.path.join(HERE, "colr-v0-layers.ttf"))
 
 
+def make_giant_sbix():
+    """sbix-giant.ttf: "A" is a 4096x4096 PNG in a 64 ppem sbix strike (#33), which scaled to 300 px took 68 s
+    and 3 GB; a picture past four ems of its strike is refused with the reason."""
+    import io as _io
+    from fontTools.ttLib import newTable
+    from fontTools.ttLib.tables import sbixGlyph, sbixStrike
+    from PIL import Image
+    glyphs = {".notdef": square(50, 0, 450, 700), "A": square(0, 0, 900, 900)}
+    fb = FontBuilder(1000, isTTF=True)
+    fb.setupGlyphOrder(list(glyphs))
+    fb.setupCharacterMap({0x41: "A"})
+    fb.setupGlyf(glyphs)
+    fb.setupHorizontalMetrics({n: (1000, 0) for n in glyphs})
+    fb.setupHorizontalHeader(ascent=900, descent=-100)
+    fb.setupNameTable({"familyName": "SbixGiant", "styleName": "Regular"})
+    fb.setupOS2()
+    fb.setupPost()
+    font = fb.font
+    png = _io.BytesIO()
+    Image.new("RGBA", (4096, 4096), (200, 30, 30, 255)).save(png, "PNG", optimize=True)
+    strike = sbixStrike.Strike(ppem=64, resolution=72)
+    strike.glyphs["A"] = sbixGlyph.Glyph(glyphName="A", graphicType="png ", imageData=png.getvalue())
+    sbix = newTable("sbix")
+    sbix.strikes = {64: strike}
+    font["sbix"] = sbix
+    font.save(os.path.join(HERE, "sbix-giant.ttf"))
+
+
 if __name__ == "__main__":
     main()
     make_skew_tower()
     make_many_layers()
+    make_giant_sbix()

@@ -25,6 +25,8 @@ struct TextImage {
   double rasterize_ms = 0;        // time the engine (ours or FreeType) took for them, glyph loading excluded
   std::size_t failed_glyphs = 0;  // glyphs that could not be loaded or drawn, drawn as .notdef instead
   std::string first_failure;      // the first one's error
+  std::size_t uncolored_glyphs = 0;  // colour glyphs that could not be painted, drawn from their outlines instead
+  std::string first_uncolored;       // the first one's error
   RgbaImage to_rgba() const;  // the whole picture, straight alpha
 };
 // Stem darkening (--darken), after FreeType's CFF engine: a stem of `stem_px` pixels is darkened by this
@@ -42,6 +44,11 @@ FT_Outline& text_outline(Font& font, unsigned glyph, const TextOptions& options,
 
 // The options colour glyphs are painted with in a text: its foreground, palette, hinting and flattening.
 PaintOptions paint_options(const TextOptions& options);
+// paint_color_glyph, except that a colour glyph that cannot be painted (a corrupt bitmap, a paint past the
+// limits) in a font with outlines gives nullopt, so that its outline is drawn, and is counted in
+// `uncolored` (`first` its error); without outlines the Error is thrown on.
+std::optional<ColorGlyph> painted_or_outline(Font& font, unsigned glyph, Vec2 phase, const PaintOptions& paint, std::size_t& uncolored,
+                                             std::string& first);
 
 TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
 

@@ -15,6 +15,8 @@ struct TextSvg {
   std::string svg;
   std::size_t failed_glyphs = 0;  // glyphs that could not be loaded, drawn as .notdef instead
   std::string first_failure;
+  std::size_t uncolored_glyphs = 0;  // colour glyphs that could not be painted, drawn from their outlines instead
+  std::string first_uncolored;
 };
 TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
 
