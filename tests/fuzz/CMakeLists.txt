@@ -1,5 +1,5 @@
 # libFuzzer targets (clang only): configure with -DGLYPHSCAN_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++.
-foreach(target fuzz_font fuzz_outline fuzz_text fuzz_curves)
+foreach(target fuzz_font fuzz_outline fuzz_text fuzz_curves fuzz_colr)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE glyphscan_text)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -9,3 +9,5 @@ target_sources(fuzz_outline PRIVATE ../reference.cpp)
 target_include_directories(fuzz_outline PRIVATE ..)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # reference.cpp's union reference
 target_link_libraries(fuzz_outline PRIVATE PkgConfig::POLYCLIPPING)
+# fuzz_colr wraps its input in tests/data/colr-v1.ttf's other tables.
+target_compile_definitions(fuzz_colr PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
