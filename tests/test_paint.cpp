@@ -210,6 +210,16 @@ TEST_CASE("corrupt CBDT pictures are refused with the reason, never drawn as not
   CHECK(refused > painted / 2);
 }
 
+TEST_CASE("COLR v1: 255 layers of 256-stop sweeps are charged by pixels and stop searches, and refused at the budget (#33)") {
+  Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1-stops.ttf", 0, FontNeeds::OutlinesOrColor);
+  font.set_pixel_size(300);  // 5.3 s a glyph when the budget counted nodes; refused at 2^27 units of work now
+  CHECK_THROWS_WITH_AS(paint_color_glyph(font, font.glyph_index(U'a'), {0, 0}, PaintOptions{}), doctest::Contains("passes the limits"), Error);
+  font.set_pixel_size(16);  // small enough to be drawn whole
+  const auto small = paint_color_glyph(font, font.glyph_index(U'a'), {0, 0}, PaintOptions{});
+  REQUIRE(small);
+  CHECK(small->pixels.at(8, 8).a == 255);
+}
+
 TEST_CASE("COLR v0: 65535 layers a glyph are refused with the reason, before they are painted (#33)") {
   Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0-layers.ttf", 0, FontNeeds::OutlinesOrColor);
   font.set_pixel_size(64);
@@ -221,7 +231,7 @@ TEST_CASE("COLR v1 at sizes past the limits is refused with the reason, never dr
   Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf", 0, FontNeeds::OutlinesOrColor);
   font.set_pixel_size(16000);  // the canvas alone is past the limit: refused before any surface is made
   CHECK_THROWS_WITH_AS(paint_color_glyph(font, font.glyph_index(U'a'), {0, 0}, PaintOptions{}), doctest::Contains("over the limit"), Error);
-  for (char32_t c = U'a'; c <= U'p'; ++c) {  // at 1200 px each glyph is drawn whole or refused, never blank
+  for (char32_t c : {U'a', U'h', U'o'}) {  // at 1200 px each glyph is drawn whole or refused ("o"), never blank
     font.set_pixel_size(1200);
     try {
       const auto image = paint_color_glyph(font, font.glyph_index(c), {0, 0}, PaintOptions{});

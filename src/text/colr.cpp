@@ -247,6 +247,14 @@ class Graph {
     std::stable_sort(stops.begin(), stops.end(), [](const Stop& a, const Stop& b) { return a.offset < b.offset; });
     const std::optional<Affine> to_font = m.inverse();
     if (!to_font) return;
+    // A gradient costs each pixel a search of its stops: charged so, the budget bounds time, not nodes.
+    int search = 1;
+    while ((std::size_t{1} << search) <= stops.size()) ++search;
+    work_ += static_cast<long>(out.size()) * search;
+    if (work_ > kMaxPaintPixels) {
+      cut_ = true;
+      return;
+    }
     const double first = stops.front().offset, span = stops.back().offset - first;
     for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x) {
@@ -263,17 +271,16 @@ class Graph {
       }
   }
 
+  // The colour at t between the first stop at or after it and the one before (stops sorted by offset).
   static Pixel at(const std::vector<Stop>& stops, double t) {
     if (t <= stops.front().offset) return stops.front().color;
-    for (std::size_t i = 1; i < stops.size(); ++i)
-      if (t <= stops[i].offset) {
-        const Stop &a = stops[i - 1], &b = stops[i];
-        const double f = b.offset > a.offset ? (t - a.offset) / (b.offset - a.offset) : 1;
-        Pixel c;
-        for (std::size_t k = 0; k < 4; ++k) c[k] = a.color[k] + (b.color[k] - a.color[k]) * f;
-        return c;
-      }
-    return stops.back().color;
+    const auto it = std::lower_bound(stops.begin() + 1, stops.end(), t, [](const Stop& s, double v) { return s.offset < v; });
+    if (it == stops.end()) return stops.back().color;
+    const Stop &a = it[-1], &b = *it;
+    const double f = b.offset > a.offset ? (t - a.offset) / (b.offset - a.offset) : 1;
+    Pixel c;
+    for (std::size_t k = 0; k < 4; ++k) c[k] = a.color[k] + (b.color[k] - a.color[k]) * f;
+    return c;
   }
 
   // The two-point conical gradient: the largest t with |q - c(t)| = r(t) and r(t) >= 0.

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes tests/data/colr-v0.ttf, colr-v1.ttf, colr-v1-skew.ttf, colr-v0-layers.ttf and sbix-giant.ttf, the colour test fonts of tests/test_paint.cpp,
+"""Writes tests/data/colr-v0.ttf, colr-v1.ttf, colr-v1-skew.ttf, colr-v0-layers.ttf, sbix-giant.ttf and colr-v1-stops.ttf, the colour test fonts of tests/test_paint.cpp,
 with Debian's fontTools (python3-fonttools; run with /usr/bin/python3). The output is committed; run again
 only to change it.
 
@@ -183,8 +183,32 @@ def make_giant_sbix():
     font.save(os.path.join(HERE, "sbix-giant.ttf"))
 
 
+def make_many_stops():
+    """colr-v1-stops.ttf: "a" is 255 layers, each a 256-stop sweep gradient clipped to the em (#33), which cost
+    about 40 s a glyph when the budget counted nodes; charged by pixels times stop searches, it is bounded."""
+    glyphs = {".notdef": square(50, 0, 450, 700), "em": square(0, 0, 1000, 1000), "stops": square(0, 0, 10, 10)}
+    stops = [{"StopOffset": i / 255, "PaletteIndex": i % 2, "Alpha": 1.0} for i in range(256)]
+    layer = on("em", {"Format": F.PaintSweepGradient, "ColorLine": {"Extend": "pad", "ColorStop": stops},
+                      "centerX": 500, "centerY": 500, "startAngle": 0, "endAngle": 360})
+    fb = FontBuilder(1000, isTTF=True)
+    fb.setupGlyphOrder(list(glyphs))
+    fb.setupCharacterMap({ord("a"): "stops"})
+    fb.setupGlyf(glyphs)
+    fb.setupHorizontalMetrics({n: (1000, 0) for n in glyphs})
+    fb.setupHorizontalHeader(ascent=1000, descent=0)
+    fb.setupNameTable({"familyName": "ColrManyStops", "styleName": "Regular"})
+    fb.setupOS2()
+    fb.setupPost()
+    font = fb.font
+    font["COLR"] = buildCOLR({"stops": {"Format": F.PaintColrLayers, "Layers": [layer] * 255}}, version=1,
+                             glyphMap=font.getReverseGlyphMap())
+    font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0)]])
+    font.save(os.path.join(HERE, "colr-v1-stops.ttf"))
+
+
 if __name__ == "__main__":
     main()
     make_skew_tower()
     make_many_layers()
     make_giant_sbix()
+    make_many_stops()
