@@ -1,9 +1,12 @@
 #include "glyphscan/lint.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <map>
 #include <cstdio>
+#include <map>
 #include <numbers>
+#include <optional>
+#include <tuple>
 
 #include FT_TRUETYPE_TABLES_H
 
@@ -83,19 +86,39 @@ BoxedCurves boxed_curves(const ContourInfo& c) {
   return b;
 }
 
-// The raw point index nearest to a position on the contour, for reporting.
-int point_at(const ContourInfo& c, Vec2 at) {
-  int best = -1;
-  double d = 1e300;
-  for (const RawPoint& p : c.points) {
-    const double e = distance(Vec2{double(p.x), double(p.y)}, at);
-    if (e < d) {
-      d = e;
-      best = p.index;
-    }
+// The raw point index nearest to a position on a contour, for reporting (the first in the contour's order
+// among equally near ones). Most reports are at a segment's end, an exact position: found by bisection of
+// the points sorted by position, so that 60,000 reports on a 30,000-point contour do not each scan it
+// (9.4 s before); any other position by a scan.
+class PointFinder {
+ public:
+  explicit PointFinder(const ContourInfo& c) : contour_(c) {
+    for (std::size_t i = 0; i < c.points.size(); ++i) sorted_.push_back({double(c.points[i].x), double(c.points[i].y), i});
+    std::sort(sorted_.begin(), sorted_.end(), [](const Key& a, const Key& b) { return std::tie(a.x, a.y, a.order) < std::tie(b.x, b.y, b.order); });
   }
-  return best;
-}
+  int operator()(Vec2 at) const {
+    const auto it = std::lower_bound(sorted_.begin(), sorted_.end(), at, [](const Key& k, Vec2 v) { return std::tie(k.x, k.y) < std::tie(v.x, v.y); });
+    if (it != sorted_.end() && it->x == at.x && it->y == at.y) return contour_.points[it->order].index;
+    int best = -1;
+    double d = 1e300;
+    for (const RawPoint& p : contour_.points) {
+      const double e = distance(Vec2{double(p.x), double(p.y)}, at);
+      if (e < d) {
+        d = e;
+        best = p.index;
+      }
+    }
+    return best;
+  }
+
+ private:
+  struct Key {
+    double x, y;
+    std::size_t order;
+  };
+  const ContourInfo& contour_;
+  std::vector<Key> sorted_;
+};
 
 // fontbakery's thresholds (fontbakery/checks/outline_settings.py).
 constexpr double kAlignmentMissUnits = 2;
@@ -155,6 +178,12 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
   if (on("self-intersection") || on("overlap"))
     for (const ContourInfo& c : contours) boxed.push_back(boxed_curves(c));
 
+  std::vector<std::optional<PointFinder>> finders(contours.size());  // made on a contour's first report
+  auto point_at = [&](std::size_t contour, Vec2 at) {
+    if (!finders[contour]) finders[contour].emplace(contours[contour]);
+    return (*finders[contour])(at);
+  };
+
   for (std::size_t ci = 0; ci < contours.size(); ++ci) {
     const ContourInfo& c = contours[ci];
     const int cn = static_cast<int>(ci);
@@ -179,7 +208,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
         if (i + 1 == c.segments.size() && s.kind == SegmentKind::Line) continue;
         bool degenerate = true;
         for (int k = 1; k <= s.degree(); ++k) degenerate &= s.p[k] == s.p[0];
-        if (degenerate) report("zero-length", "warning", cn, point_at(c, s.p[0]), s.p[0], "zero-length segment at " + coords(s.p[0]));
+        if (degenerate) report("zero-length", "warning", cn, point_at(ci, s.p[0]), s.p[0], "zero-length segment at " + coords(s.p[0]));
       }
     // Tiny: little net area and a small box too (a bow-tie nets zero but is not tiny).
     const double tiny = o.tiny_area_per_em2 * em * em;
@@ -212,7 +241,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       if (on("kink") && !lines && j.level == Continuity::C0 && j.angle_deg < o.kink_max_deg && off > kRoundingUnits) {
         char m[96];
         std::snprintf(m, sizeof m, "the tangents differ by %.2f degrees: nearly smooth", j.angle_deg);
-        report("kink", "warning", cn, point_at(c, a.end()), a.end(), m);
+        report("kink", "warning", cn, point_at(ci, a.end()), a.end(), m);
       }
     }
 
@@ -226,14 +255,14 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       const double len = segment_length(a);
       if (on("short-segment") && (len < kShortSegmentUnits || len < kShortSegmentShare * outline_length) &&
           (after_line || a.kind != SegmentKind::Line))
-        report("short-segment", fontbakery_severity, cn, point_at(c, at), at,
+        report("short-segment", fontbakery_severity, cn, point_at(ci, at), at,
                "segment of " + exact_number(std::round(len * 10) / 10) + " units, under 3 or 0.6% of the outline's " +
                    exact_number(std::round(outline_length)));
       if (on("semi-vertical") && a.kind == SegmentKind::Line) {
         const Vec2 d = a.end() - a.start();
         const double off_axis = std::atan2(std::min(std::fabs(d.x), std::fabs(d.y)), std::max(std::fabs(d.x), std::fabs(d.y))) * kDegrees;
         if (off_axis > 0 && off_axis < kSemiVerticalDeg)
-          report("semi-vertical", fontbakery_severity, cn, point_at(c, at), at,
+          report("semi-vertical", fontbakery_severity, cn, point_at(ci, at), at,
                  std::string("line ") + (std::fabs(d.x) < std::fabs(d.y) ? "almost vertical" : "almost horizontal") + ", " +
                      exact_number(std::round(off_axis * 100) / 100) + " degrees off");
       }
@@ -244,10 +273,10 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       if (length(back) == 0 || length(ahead) == 0) continue;
       const double angle = std::acos(std::clamp(dot(back, ahead) / (length(back) * length(ahead)), -1.0, 1.0));  // at the join
       if (on("colinear") && a.kind == SegmentKind::Line && b.kind == SegmentKind::Line && std::numbers::pi - angle < kColinearRad)
-        report("colinear", fontbakery_severity, cn, point_at(c, a.end()), a.end(),
+        report("colinear", fontbakery_severity, cn, point_at(ci, a.end()), a.end(),
                "lines meet at " + exact_number(std::round((std::numbers::pi - angle) * kDegrees * 100) / 100) + " degrees: a needless point");
       if (on("jaggy") && angle < kJaggyRad)
-        report("jaggy", fontbakery_severity, cn, point_at(c, a.end()), a.end(),
+        report("jaggy", fontbakery_severity, cn, point_at(ci, a.end()), a.end(),
                "segments meet at " + exact_number(std::round(angle * kDegrees * 100) / 100) + " degrees: the outline turns back");
     }
     if (on("alignment-miss"))
@@ -275,7 +304,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
             const Vec2 p = eval(b, t);
             const double v = axis ? p.y : p.x, e0 = axis ? s.start().y : s.start().x, e1 = axis ? s.end().y : s.end().x;
             if (v > std::max(e0, e1) + o.extremum_slack || v < std::min(e0, e1) - o.extremum_slack)
-              report("missing-extremum", "warning", cn, point_at(c, p), p,
+              report("missing-extremum", "warning", cn, point_at(ci, p), p,
                      std::string(axis ? "y" : "x") + " extreme at " + coords(p) + " has no on-curve point");
           }
         }
@@ -288,7 +317,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       for (std::size_t i = 0; i < n && !found; ++i) {
         if (b.curves[i].degree() == 3)
           for (const Intersection& x : self_intersections(b.curves[i])) {
-            report("self-intersection", crossing_severity, cn, point_at(c, x.point), x.point, "segment crosses itself at " + coords(x.point));
+            report("self-intersection", crossing_severity, cn, point_at(ci, x.point), x.point, "segment crosses itself at " + coords(x.point));
             found = true;
           }
         for (std::size_t k = i + 1; k < n && !found; ++k) {
@@ -302,7 +331,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
             const bool at_shared = (distance(x.point, si.end()) < near && distance(x.point, sk.start()) < near) ||
                                    (distance(x.point, si.start()) < near && distance(x.point, sk.end()) < near);
             if (neighbours && at_shared) continue;
-            report("self-intersection", crossing_severity, cn, point_at(c, x.point), x.point, "contour crosses itself at " + coords(x.point));
+            report("self-intersection", crossing_severity, cn, point_at(ci, x.point), x.point, "contour crosses itself at " + coords(x.point));
             found = true;
             break;
           }
@@ -327,7 +356,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
             if (hits.empty()) continue;
             crossing.emplace(a, b);
             if (on("overlap"))
-              report("overlap", o.variable_font ? "info" : "warning", static_cast<int>(a), point_at(contours[a], hits[0].point), hits[0].point,
+              report("overlap", o.variable_font ? "info" : "warning", static_cast<int>(a), point_at(a, hits[0].point), hits[0].point,
                      "contours " + std::to_string(a) + " and " + std::to_string(b) + " cross at " + coords(hits[0].point));
             found = true;
           }

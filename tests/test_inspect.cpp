@@ -285,3 +285,21 @@ TEST_CASE("json_escape: valid UTF-8 JSON for any bytes, as post and CFF glyph na
     for (unsigned char c : json) REQUIRE(c >= 0x20);
   }
 }
+
+TEST_CASE("lint on one contour of 30,000 points: each issue names the nearest point, found without a scan per issue (#33)") {
+  Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/contour-30000-points.ttf");
+  const LintResult r = lint_glyph(font, font.glyph_index(U'A'), {});
+  REQUIRE(r.issues.size() > 1000);  // 9 s before, for its 60,000 reports
+  std::vector<ContourInfo> contours = contours_of(font.load_unscaled(font.glyph_index(U'A')));
+  REQUIRE(contours.size() == 1);
+  // The point each issue names is the first of the nearest (the scan it replaced), on a sample.
+  for (std::size_t i = 0; i < r.issues.size(); i += 997) {
+    const LintIssue& issue = r.issues[i];
+    if (issue.point < 0 || issue.check == "duplicate-point" || issue.check == "short-contour") continue;  // these name their own point
+    int best = -1;
+    double d = 1e300;
+    for (const RawPoint& p : contours[0].points)
+      if (const double e = std::hypot(p.x - issue.at.x, p.y - issue.at.y); e < d) d = e, best = p.index;
+    CHECK(issue.point == best);
+  }
+}

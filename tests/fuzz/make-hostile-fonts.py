@@ -6,9 +6,10 @@ with /usr/bin/python3. The output is committed; run this again only to change or
 Each font is valid enough that FreeType opens it (or nearly so), and hostile in one way: composite loops and
 deep nesting, contour ends that decrease or run past the points, coordinates at +-32767, extreme 2.14 scales,
 CFF coordinates that accumulate far past 16 bits, CFF subroutine recursion and a huge operand stack,
-truncated tables, giant cmap format 12 and 14 ranges, 65535 glyphs, and terminal escape sequences in names.
+truncated tables, giant cmap format 12 and 14 ranges, 65535 glyphs, a contour of 30,000 points, and terminal escape sequences in names.
 """
 import io
+import math
 import os
 import struct
 import sys
@@ -218,6 +219,17 @@ def main():
     for k in range(2, 65535):
         glyphs[f"e{k}"] = empty
     save(truetype(glyphs, cmap={0x41: "A", 0x42: "e65534"}), "glyphs-65535.ttf")
+
+    # One contour of 30,000 points (#33): lint's 60,000 reports each looked for their point by a scan (182 s).
+    pen = TTGlyphPen(None)
+    n = 30000
+    ring = [(500 + round(400 * math.cos(2 * math.pi * i / n) * (1 + 0.05 * (i % 2))), 500 + round(400 * math.sin(2 * math.pi * i / n)))
+            for i in range(n)]
+    pen.moveTo(ring[0])
+    for p in ring[1:]:
+        pen.lineTo(p)
+    pen.closePath()
+    save(truetype({".notdef": notdef, "A": pen.glyph()}), "contour-30000-points.ttf")
 
     # Terminal escape sequences (#33) in the names and in a glyph name: clear the screen, set the window
     # title, recolour, and a right-to-left override.
