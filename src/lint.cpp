@@ -160,7 +160,12 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
                          const LintOptions& o, unsigned glyph) {
   LintResult r;
   auto on = [&](const char* check) { return o.checks.count(check) > 0; };
+  bool full = false;  // kMaxLintIssues reached: the checks stop
   auto report = [&](const char* check, const char* severity, int contour, int point, Vec2 at, std::string message) {
+    if (r.issues.size() >= kMaxLintIssues) {
+      full = true;
+      return;
+    }
     r.issues.push_back({check, severity, glyph, contour, point, at, std::move(message)});
   };
   const double em = std::max(1, units_per_em);
@@ -184,7 +189,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
     return (*finders[contour])(at);
   };
 
-  for (std::size_t ci = 0; ci < contours.size(); ++ci) {
+  for (std::size_t ci = 0; ci < contours.size() && !full; ++ci) {
     const ContourInfo& c = contours[ci];
     const int cn = static_cast<int>(ci);
     // A single point is legitimate in TrueType (an anchor, or a hinting reference): information. Two enclose nothing.
@@ -343,8 +348,8 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
   // Pairs of contours that cross: overlaps, and for the direction check, contours that cannot nest.
   std::set<std::pair<std::size_t, std::size_t>> crossing;
   if (on("overlap") || on("direction"))
-    for (std::size_t a = 0; a < contours.size(); ++a)
-      for (std::size_t b = a + 1; b < contours.size(); ++b) {
+    for (std::size_t a = 0; a < contours.size() && !full; ++a)
+      for (std::size_t b = a + 1; b < contours.size() && !full; ++b) {
         const BoxedCurves &ca = boxed[a], &cb = boxed[b];
         if (!ca.box.meets(cb.box)) continue;
         bool found = false;
@@ -372,7 +377,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
     // Depth: how many other contours enclose this one (tested at a point of it); even depth is outer. A
     // contour that crosses this one does not enclose it, whatever the test point says (overlaps).
     int outer_cw = 0, outer_ccw = 0;
-    for (std::size_t a = 0; a < contours.size(); ++a) {
+    for (std::size_t a = 0; a < contours.size() && !full; ++a) {
       if (contours[a].segments.empty() || contours[a].signed_area == 0) continue;
       const Vec2 probe = eval(bezier_of(contours[a].segments.front()), 0.5);
       int depth = 0;
@@ -392,11 +397,21 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       report("direction", "warning", -1, -1, {}, "outer contours run in both directions (" + std::to_string(outer_cw) +
                                                      " clockwise, " + std::to_string(outer_ccw) + " counter-clockwise)");
   }
+  if (full)
+    r.issues.push_back({"too-many-issues", "warning", glyph, -1, -1, {},
+                        "over " + std::to_string(kMaxLintIssues) + " issues: the rest of this glyph's checks were not run"});
   return r;
 }
 
 LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options) {
   FT_Outline& raw = font.load_unscaled(glyph);
+  if (raw.n_contours > kMaxLintContours) {
+    LintResult r;
+    r.issues.push_back({"too-large", "error", glyph, -1, -1, {},
+                        std::to_string(raw.n_contours) + " contours, over the limit of " + std::to_string(kMaxLintContours) +
+                            " (a composite that grows with its depth?): not linted"});
+    return r;
+  }
   // TrueType outlines run clockwise outside; PostScript-derived ones (CFF, Type 1) counter-clockwise.
   // FreeType marks the second kind with FT_OUTLINE_REVERSE_FILL.
   const bool outer_clockwise = !(raw.flags & FT_OUTLINE_REVERSE_FILL);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "glyphscan/error.hpp"
 #include "glyphscan/inspect.hpp"
 #include "glyphscan/json.hpp"
 #include "glyphscan/lint.hpp"
@@ -302,4 +303,18 @@ TEST_CASE("lint on one contour of 30,000 points: each issue names the nearest po
       if (const double e = std::hypot(p.x - issue.at.x, p.y - issue.at.y); e < d) d = e, best = p.index;
     CHECK(issue.point == best);
   }
+}
+
+TEST_CASE("lint on a composite that doubles at each level: past the size limits one error, and at most kMaxLintIssues (#33)") {
+  Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/composite-growth.ttf");
+  // Glyph order: .notdef, g0 .. g20, A. Level 13 is 8192 triangles, past kMaxLintContours; from level 14 on,
+  // 49152 points and more, FreeType refuses to load them (lint of the font: 16 s and 2.2 GB before).
+  const LintResult big = lint_glyph(font, 14, {});
+  REQUIRE(big.issues.size() == 1);
+  CHECK(big.issues[0].check == "too-large");
+  CHECK_THROWS_AS(lint_glyph(font, 15, {}), Error);
+  // Level 12: 4096 triangles, at the contour limit, overlapping in millions of pairs: the issues stop at the cap.
+  const LintResult level12 = lint_glyph(font, 13, {});
+  CHECK(level12.issues.size() == kMaxLintIssues + 1);
+  CHECK(level12.issues.back().check == "too-many-issues");
 }

@@ -49,6 +49,12 @@ inline const std::set<std::string> kLintChecks = {"direction",      "kink",     
 // The subdivision work (pairs of pieces examined) the crossing tests of one glyph may take; past it they stop
 // with a warning. Every glyph of DejaVu Sans, Cantarell, Inter and WenQuanYi stays below it.
 inline constexpr long kMaxLintCrossingWork = long{1} << 22;
+// A glyph of more contours than this is not linted (the overlap and direction checks compare every pair):
+// one error says so. A composite that references one glyph twice at each level doubles with its depth
+// (lint took 20 s and 2.2 GB for the 7.8 million warnings of such a font).
+inline constexpr int kMaxLintContours = 4096;
+// A glyph's issues past this many are not reported: the checks stop, and one warning says so.
+inline constexpr std::size_t kMaxLintIssues = 10000;
 
 struct LintOptions {
   std::set<std::string> checks = kLintChecks;

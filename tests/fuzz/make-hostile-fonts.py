@@ -6,7 +6,7 @@ with /usr/bin/python3. The output is committed; run this again only to change or
 Each font is valid enough that FreeType opens it (or nearly so), and hostile in one way: composite loops and
 deep nesting, contour ends that decrease or run past the points, coordinates at +-32767, extreme 2.14 scales,
 CFF coordinates that accumulate far past 16 bits, CFF subroutine recursion and a huge operand stack,
-truncated tables, giant cmap format 12 and 14 ranges, 65535 glyphs, a contour of 30,000 points, and terminal escape sequences in names.
+truncated tables, giant cmap format 12 and 14 ranges, 65535 glyphs, a contour of 30,000 points, a composite that doubles at each of 20 levels, and terminal escape sequences in names.
 """
 import io
 import math
@@ -230,6 +230,22 @@ def main():
         pen.lineTo(p)
     pen.closePath()
     save(truetype({".notdef": notdef, "A": pen.glyph()}), "contour-30000-points.ttf")
+
+    # A composite that grows with its depth (#33): each of 20 levels references the one below twice, 5 units
+    # apart, so "A" is 2^20 triangles (lint took 16 s and 2.2 GB for its millions of warnings). FreeType
+    # loads the levels up to 13 (8192 triangles, 24576 points).
+    tri = TTGlyphPen(None)
+    tri.moveTo((0, 0))
+    tri.lineTo((5, 10))
+    tri.lineTo((10, 0))
+    tri.closePath()
+    glyphs = {".notdef": notdef, "g0": tri.glyph()}
+    for k in range(1, 21):
+        g = composite(f"g{k - 1}", f"g{k - 1}")
+        g.components[1].x = 5
+        glyphs[f"g{k}"] = g
+    glyphs["A"] = composite("g20")
+    save(truetype(glyphs, cmap={0x41: "A"}), "composite-growth.ttf")
 
     # Terminal escape sequences (#33) in the names and in a glyph name: clear the screen, set the window
     # title, recolour, and a right-to-left override.
