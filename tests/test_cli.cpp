@@ -903,8 +903,10 @@ TEST_CASE("colour glyphs that cannot be painted are said, and drawn from their o
   CHECK(big.status == 0);
   CHECK(big.out.find("could not be painted and was drawn from the outline") != std::string::npos);
   CHECK(big.out.find("passes the limits at 1200 px") != std::string::npos);
-  // A 4096-square picture in a 64 ppem sbix strike is refused at once, with its size (7.5 s and 2.6 GB before).
+  // A 4096-square picture in a 64 ppem sbix strike is refused from its PNG header, before FreeType decodes
+  // it (7.5 s and 2.6 GB before).
   const Run giant = run("glyph --font " + data + "sbix-giant.ttf --color --size 300 A -o " + tmp.path("a.png"));
   CHECK(giant.status == 2);
-  CHECK(giant.out.find("4096x4096 px in a 64 ppem strike, over 4 ems a side") != std::string::npos);
+  CHECK(giant.out.find("4096x4096 px in a 64 ppem strike (its PNG header), over 4 ems a side") != std::string::npos);  // before decoding
+  CHECK(run("glyph --font " + data + "sbix-giant.ttf --color --size 300 B -o " + tmp.path("b.png")).status == 0);  // an ordinary one
 }

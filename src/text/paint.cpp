@@ -2,9 +2,12 @@
 
 #include FT_COLOR_H
 #include FT_OUTLINE_H
+#include FT_TRUETYPE_TABLES_H
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 
 #include "glyphscan/error.hpp"
@@ -42,11 +45,51 @@ struct Weights {
 // can otherwise hold a 16384-square picture, scaled from there by the size.
 constexpr int kMaxBitmapEms = 4;
 
+// The size an sbix picture of the glyph declares in its PNG header, in the strike of `ppem`, read from the
+// table without decoding it: FreeType takes an sbix picture's size from there (up to 32767 a side, 4 GiB
+// decoded), where CBDT's sizes are bytes in its own metrics. Nothing for a font without sbix, a strike or
+// glyph it lacks, or a picture that is not PNG.
+std::optional<std::pair<std::uint32_t, std::uint32_t>> sbix_png_size(FT_Face face, unsigned glyph, unsigned ppem) {
+  auto read = [&](FT_Long offset, FT_ULong size, std::uint8_t* out) {
+    FT_ULong length = size;
+    return FT_Load_Sfnt_Table(face, FT_MAKE_TAG('s', 'b', 'i', 'x'), offset, out, &length) == 0 && length == size;
+  };
+  auto be = [](const std::uint8_t* p, int n) {
+    std::uint32_t v = 0;
+    for (int k = 0; k < n; ++k) v = v << 8 | p[k];
+    return v;
+  };
+  std::uint8_t header[8];
+  if (!read(0, 8, header)) return std::nullopt;
+  const std::uint32_t strikes = std::min<std::uint32_t>(be(header + 4, 4), 256);
+  for (std::uint32_t i = 0; i < strikes; ++i) {
+    std::uint8_t at[4], strike[4], offsets[8], image[32];
+    if (!read(8 + 4 * i, 4, at)) return std::nullopt;
+    const std::uint32_t s = be(at, 4);
+    if (!read(s, 4, strike) || be(strike, 2) != ppem) continue;
+    if (!read(s + 4 + 4 * glyph, 8, offsets)) return std::nullopt;
+    const std::uint32_t begin = be(offsets, 4), end = be(offsets + 4, 4);
+    if (end < begin + 32 || !read(s + begin, 32, image)) return std::nullopt;
+    if (std::memcmp(image + 4, "png ", 4) != 0 || std::memcmp(image + 20, "IHDR", 4) != 0) return std::nullopt;
+    return std::pair{be(image + 24, 4), be(image + 28, 4)};
+  }
+  return std::nullopt;
+}
+
 std::optional<ColorGlyph> paint_bitmap(Font& font, unsigned glyph, Vec2 phase) {
   FT_Face face = font.face();
   auto refuse = [&](const std::string& why) {
     return Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s colour bitmap " + why + ": not drawn");
   };
+  const unsigned ppem = face->size ? face->size->metrics.y_ppem : 0;
+  const unsigned most = kMaxBitmapEms * std::max(ppem, 16u);
+  auto check_size = [&](std::uint32_t width, std::uint32_t height, const char* from) {
+    if (width > most || height > most)
+      throw refuse("is " + std::to_string(width) + "x" + std::to_string(height) + " px in a " + std::to_string(ppem) + " ppem strike" + from +
+                   ", over " + std::to_string(kMaxBitmapEms) + " ems a side");
+  };
+  // Before FreeType decodes it.
+  if (const auto declared = sbix_png_size(face, glyph, ppem)) check_size(declared->first, declared->second, " (its PNG header)");
   // A glyph without a bitmap loads as an empty one; an error is a bitmap FreeType cannot decode (a cut or
   // corrupt PNG), which is said, never drawn as nothing.
   if (const FT_Error e = FT_Load_Glyph(face, glyph, FT_LOAD_COLOR))
@@ -55,10 +98,7 @@ std::optional<ColorGlyph> paint_bitmap(Font& font, unsigned glyph, Vec2 phase) {
   const FT_Bitmap& bitmap = slot->bitmap;
   if (slot->format != FT_GLYPH_FORMAT_BITMAP || bitmap.pixel_mode != FT_PIXEL_MODE_BGRA || bitmap.width == 0 || bitmap.rows == 0)
     return std::nullopt;
-  const unsigned most = kMaxBitmapEms * std::max<unsigned>(face->size->metrics.y_ppem, 16u);
-  if (bitmap.width > most || bitmap.rows > most)
-    throw refuse("is " + std::to_string(bitmap.width) + "x" + std::to_string(bitmap.rows) + " px in a " +
-                 std::to_string(face->size->metrics.y_ppem) + " ppem strike, over " + std::to_string(kMaxBitmapEms) + " ems a side");
+  check_size(bitmap.width, bitmap.rows, "");
   RgbaImage source(static_cast<int>(bitmap.width), static_cast<int>(bitmap.rows));
   for (int y = 0; y < source.height(); ++y) {
     const std::uint8_t* row = bitmap.buffer + static_cast<std::ptrdiff_t>(y) * bitmap.pitch;

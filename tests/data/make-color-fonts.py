@@ -157,15 +157,15 @@ def make_many_layers():
 
 def make_giant_sbix():
     """sbix-giant.ttf: "A" is a 4096x4096 PNG in a 64 ppem sbix strike (#33), which scaled to 300 px took 68 s
-    and 3 GB; a picture past four ems of its strike is refused with the reason."""
+    and 3 GB; a picture past four ems of its strike is refused with the reason. "B" is an ordinary 64x64 one."""
     import io as _io
     from fontTools.ttLib import newTable
     from fontTools.ttLib.tables import sbixGlyph, sbixStrike
     from PIL import Image
-    glyphs = {".notdef": square(50, 0, 450, 700), "A": square(0, 0, 900, 900)}
+    glyphs = {".notdef": square(50, 0, 450, 700), "A": square(0, 0, 900, 900), "B": square(0, 0, 900, 900)}
     fb = FontBuilder(1000, isTTF=True)
     fb.setupGlyphOrder(list(glyphs))
-    fb.setupCharacterMap({0x41: "A"})
+    fb.setupCharacterMap({0x41: "A", 0x42: "B"})
     fb.setupGlyf(glyphs)
     fb.setupHorizontalMetrics({n: (1000, 0) for n in glyphs})
     fb.setupHorizontalHeader(ascent=900, descent=-100)
@@ -177,6 +177,9 @@ def make_giant_sbix():
     Image.new("RGBA", (4096, 4096), (200, 30, 30, 255)).save(png, "PNG", optimize=True)
     strike = sbixStrike.Strike(ppem=64, resolution=72)
     strike.glyphs["A"] = sbixGlyph.Glyph(glyphName="A", graphicType="png ", imageData=png.getvalue())
+    small = _io.BytesIO()  # "B": an ordinary picture of the strike's size, drawn
+    Image.new("RGBA", (64, 64), (30, 30, 200, 255)).save(small, "PNG")
+    strike.glyphs["B"] = sbixGlyph.Glyph(glyphName="B", graphicType="png ", imageData=small.getvalue())
     sbix = newTable("sbix")
     sbix.strikes = {64: strike}
     font["sbix"] = sbix
