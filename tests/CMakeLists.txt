@@ -38,12 +38,12 @@ add_test(NAME install_and_find_package
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 endif()
 
-# Threads that cannot be started: fewer do the work (tests/thread_limits.sh).
+# Under an address-space limit: threads that cannot be started, and the colour glyph cache (tests/resource_limits.sh).
 if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)
-add_test(NAME thread_limits
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/thread_limits.sh $<TARGET_FILE:glyphscan_cli> ${PROJECT_SOURCE_DIR}/fonts/Cantarell-Regular.otf
-          ${CMAKE_CURRENT_BINARY_DIR}/thread-limits.png)
-set_tests_properties(thread_limits PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME resource_limits
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resource_limits.sh $<TARGET_FILE:glyphscan_cli> ${PROJECT_SOURCE_DIR}/fonts/Cantarell-Regular.otf
+          ${CMAKE_CURRENT_BINARY_DIR}/resource-limits.png ${PROJECT_SOURCE_DIR}/tests/data/colr-v0.ttf)
+set_tests_properties(resource_limits PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
 # The README stays true: every shell example in it runs, and every picture in it is what docs/readme-images.sh

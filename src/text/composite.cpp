@@ -83,11 +83,26 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
     const GrayImage* bitmap;
     std::int64_t x0, y0;
   };
-  struct ColorStamp {
-    const RgbaImage* pixels;
-    std::int64_t x0, y0;
+  // Colour glyphs go over the text in their own layer, source-over in premultiplied values in layout order,
+  // clipped to the canvas, as each is placed. Their images are kept for reuse up to kMaxCachedColorBytes
+  // (a COLR v1 image is the font's whole box: 16 MB at 2048 px, times every phase of every glyph); past it
+  // each is painted, placed and let go.
+  std::size_t cached_color_bytes = 0;
+  auto place_color = [&](const RgbaImage& pixels, std::int64_t x0, std::int64_t y0) {
+    if (out.color.width() == 0) out.color = RgbaImage(layout.width, layout.height);
+    for (int y = 0; y < pixels.height(); ++y) {
+      const std::int64_t cy = y0 + y;
+      if (cy < 0 || cy >= layout.height) continue;
+      for (int x = 0; x < pixels.width(); ++x) {
+        const std::int64_t cx = x0 + x;
+        if (cx < 0 || cx >= layout.width) continue;
+        const Rgba src = pixels.at(x, y);
+        Rgba& dst = out.color.at(static_cast<int>(cx), static_cast<int>(cy));
+        auto over = [&](std::uint8_t sc, std::uint8_t dc) { return static_cast<std::uint8_t>(sc + (dc * (255 - src.a) + 127) / 255); };
+        dst = {over(src.r, dst.r), over(src.g, dst.g), over(src.b, dst.b), over(src.a, dst.a)};
+      }
+    }
   };
-  std::vector<ColorStamp> color_stamps;  // in layout order, painted over the text after it
   const PaintOptions paint = paint_options(o);
   constexpr int kBandRows = 64;
   std::vector<std::vector<Stamp>> bands(static_cast<std::size_t>((layout.height + kBandRows - 1) / kBandRows));
@@ -148,12 +163,18 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
           c = Cached{};
         }
       }
-      it = cache.emplace(key, std::move(c)).first;
       ++out.rasterized;
+      const std::size_t color_bytes = c.color.pixels().size() * sizeof(Rgba);
+      if (color_bytes > 0 && cached_color_bytes + color_bytes > kMaxCachedColorBytes) {  // placed once, not kept
+        place_color(c.color, ix + c.left, iy + c.top);
+        continue;
+      }
+      cached_color_bytes += color_bytes;
+      it = cache.emplace(key, std::move(c)).first;
     }
     const Cached& c = it->second;
     if (c.color.width() > 0) {
-      color_stamps.push_back({&c.color, ix + c.left, iy + c.top});
+      place_color(c.color, ix + c.left, iy + c.top);
       continue;
     }
     if (c.bitmap.width() == 0) continue;
@@ -182,22 +203,6 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
       }
     }
   });
-
-  // Colour glyphs over the text, source-over in premultiplied values, clipped to the canvas.
-  if (!color_stamps.empty()) out.color = RgbaImage(layout.width, layout.height);
-  for (const ColorStamp& s : color_stamps)
-    for (int y = 0; y < s.pixels->height(); ++y) {
-      const std::int64_t cy = s.y0 + y;
-      if (cy < 0 || cy >= layout.height) continue;
-      for (int x = 0; x < s.pixels->width(); ++x) {
-        const std::int64_t cx = s.x0 + x;
-        if (cx < 0 || cx >= layout.width) continue;
-        const Rgba src = s.pixels->at(x, y);
-        Rgba& dst = out.color.at(static_cast<int>(cx), static_cast<int>(cy));
-        auto over = [&](std::uint8_t sc, std::uint8_t dc) { return static_cast<std::uint8_t>(sc + (dc * (255 - src.a) + 127) / 255); };
-        dst = {over(src.r, dst.r), over(src.g, dst.g), over(src.b, dst.b), over(src.a, dst.a)};
-      }
-    }
 
   // Colour once per coverage level: a 256-entry table of fg over bg, blended in linear light (or sRGB).
   auto& table = out.palette;

@@ -42,6 +42,10 @@ void darken_outline(FT_Outline& outline, double size_px);
 // with --darken, and turned a quarter clockwise when `rotated` (sideways in vertical text).
 FT_Outline& text_outline(Font& font, unsigned glyph, const TextOptions& options, bool rotated);
 
+// The bytes of colour glyph images a text keeps for reuse (each distinct glyph and phase); past it they are
+// painted each time they are placed.
+inline constexpr std::size_t kMaxCachedColorBytes = std::size_t{256} << 20;
+
 // The options colour glyphs are painted with in a text: its foreground, palette, hinting and flattening.
 PaintOptions paint_options(const TextOptions& options);
 // paint_color_glyph, except that a colour glyph that cannot be painted (a corrupt bitmap, a paint past the
