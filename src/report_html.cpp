@@ -238,10 +238,34 @@ CompareHtmlData::CompareHtmlData(const CompareOptions& o, std::size_t glyphs)
       outline_size_(o.hinting == Hinting::None ? static_cast<std::size_t>(std::max_element(o.sizes.begin(), o.sizes.end()) - o.sizes.begin())
                                                : o.sizes.size()) {}
 
+namespace {
+// The bytes keep() counts for one item.
+std::size_t item_bytes(const FT_Outline& ft, const Placement& place, bool truth) {
+  const std::size_t pixels = static_cast<std::size_t>(place.width) * static_cast<std::size_t>(place.height);
+  return pixels * (truth ? 3 : 2) + 16 * static_cast<std::size_t>(ft.n_points);
+}
+}  // namespace
+
+std::size_t CompareHtmlData::estimate_bytes(Font& font, const CompareOptions& o) {
+  std::size_t total = 0;
+  const std::size_t count = o.glyphs.empty() ? static_cast<std::size_t>(font.num_glyphs()) : o.glyphs.size();
+  for (const double px : o.sizes) {
+    font.set_pixel_size(px);
+    for (std::size_t i = 0; i < count && total <= kMaxPictureBytes; ++i) {
+      try {
+        const FT_Outline& ft = font.load_outline(o.glyphs.empty() ? static_cast<unsigned>(i) : o.glyphs[i], o.hinting);
+        const Placement place = compare_placement(ft, 0, o.phases);
+        if (!too_large_to_compare(place, px)) total += item_bytes(ft, place, o.truth);
+      } catch (const Error&) {  // left out of the comparison too
+      }
+    }
+  }
+  return total;
+}
+
 void CompareHtmlData::keep(std::size_t index, const FT_Outline& ft, const Placement& place, const GlyphRender& render) {
   Item& item = items_.at(index);
-  const std::size_t pixels = static_cast<std::size_t>(place.width) * static_cast<std::size_t>(place.height);
-  if ((kept_bytes_ += pixels * (truth_ ? 3 : 2) + 16 * static_cast<std::size_t>(ft.n_points)) > kMaxPictureBytes) return;
+  if ((kept_bytes_ += item_bytes(ft, place, truth_)) > kMaxPictureBytes) return;
   item.kept = true;
   item.width = place.width;
   item.height = place.height;

@@ -18,6 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "glyphscan/compare.hpp"
 #include "glyphscan/file_io.hpp"
 #include "glyphscan/png.hpp"
 #include "glyphscan/raster.hpp"
@@ -646,19 +647,22 @@ TEST_CASE("the drawing of a CFF glyph whose coordinates accumulate past 16 bits 
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(60));
 }
 
-TEST_CASE("compare --diff-dir with a huge glyph: the contact sheet shrinks its tiles, and --json and the pictures land together") {
+TEST_CASE("compare --diff-dir with huge glyphs: the contact sheet shrinks its tiles, and --json and the pictures land together") {
   test::TempDir tmp;
+  // Glyph 1 is 34 ems across (left out, past kMaxCompareGlyphEms); .notdef at 400 px is larger than a cell.
   const std::string font = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/cff-coordinates-accumulate.otf";
-  const Run r = run("compare --font " + font + " --sizes 8,64 --worst 3 --diff-dir " + tmp.path("d") + " --json " + tmp.path("r.json"));
+  const Run r = run("compare --font " + font + " --sizes 8,400 --worst 3 --diff-dir " + tmp.path("d") + " --json " + tmp.path("r.json"));
   CHECK(r.status == 0);
+  CHECK(r.out.find("over 16 ems a side") != std::string::npos);
   CHECK(std::filesystem::exists(tmp.path("r.json")));
-  CHECK(std::filesystem::exists(tmp.path("d/contact-sheet.png")));
+  const RgbaImage sheet = read_png(tmp.path("d/contact-sheet.png"));
+  CHECK(sheet.height() <= kSheetCellHeight);  // the 400 px picture shrunk to its cell
   int pictures = 0;
   for (const auto& e : std::filesystem::directory_iterator(tmp.path("d"))) {
     CHECK(e.path().string().find(".tmp-") == std::string::npos);
     ++pictures;
   }
-  CHECK(pictures == 4);
+  CHECK(pictures == 3);  // .notdef at both sizes, and the sheet
 }
 
 TEST_CASE("an output pipe that no process reads is refused at once, not waited for") {
@@ -909,4 +913,17 @@ TEST_CASE("colour glyphs that cannot be painted are said, and drawn from their o
   CHECK(giant.status == 2);
   CHECK(giant.out.find("4096x4096 px in a 64 ppem strike (its PNG header), over 4 ems a side") != std::string::npos);  // before decoding
   CHECK(run("glyph --font " + data + "sbix-giant.ttf --color --size 300 B -o " + tmp.path("b.png")).status == 0);  // an ordinary one
+}
+
+TEST_CASE("compare leaves out glyphs past 16 ems with the reason, and refuses an --html page past its budget before any work (#33)") {
+  test::TempDir tmp;
+  const Run big = run("compare --sizes 8,24 --truth --font " + std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/units-per-em-16.ttf");
+  CHECK((big.status == 0 || big.status == 1));
+  CHECK(big.out.find("over 16 ems a side") != std::string::npos);
+  // WenQuanYi's 49,500 glyphs at 128 and 256 px with the truth: past 2 GiB of pictures, refused from the
+  // glyphs' boxes (the whole comparison ran first before).
+  const Run page = run("compare --sizes 128,256 --truth --font /usr/share/fonts/truetype/wqy/wqy-microhei.ttc --html " + tmp.path("w.html"));
+  CHECK(page.status == 2);
+  CHECK(page.out.find("--html: the page's pictures would pass") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(tmp.path("w.html")));
 }

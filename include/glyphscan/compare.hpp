@@ -94,9 +94,16 @@ struct SizeSummary {
 struct CompareReport {
   std::vector<GlyphComparison> glyphs;  // size-major, in the order of options.sizes then glyph index
   std::vector<SizeSummary> sizes;
-  int failed_glyphs = 0;  // glyphs FreeType could not load
+  int failed_glyphs = 0;  // glyph renders left out: FreeType could not load them, or past kMaxCompareGlyphEms
   int color_glyphs = 0;   // glyphs with a colour form (COLR layers), compared by their outlines
 };
+
+// A glyph wider or taller than this many ems (plus the margins) is left out of a comparison, with the reason
+// as its error: fonts draw within a few ems (deep Tibetan stacks about 3), and a hostile head (unitsPerEm
+// 16) makes ordinary glyphs 128 ems tall, which took compare --sizes 8,24 --truth minutes.
+inline constexpr int kMaxCompareGlyphEms = 16;
+// Whether a glyph's compare placement at `px` is past kMaxCompareGlyphEms.
+bool too_large_to_compare(const Placement& place, double px);
 
 // The placement compare uses for a glyph at a phase: its pixel box with a 2 px margin, the origin moved
 // by (phase / phases) px in x and y.

@@ -36,6 +36,9 @@ class CompareHtmlData {
   // ours), then the outlines. src/report/report.js reads it.
   std::vector<std::uint8_t> chunk(std::size_t c) const;
   bool over_budget() const { return kept_bytes_ > kMaxPictureBytes; }
+  // What keep() would count for a whole comparison, from each glyph's box at each size (its phase-0
+  // placement), without rendering; it stops counting past kMaxPictureBytes. Sets the font's size.
+  static std::size_t estimate_bytes(Font& font, const CompareOptions& options);
   static constexpr std::size_t kMaxPictureBytes = std::size_t{2} << 30;  // the bundled font: 240 MB
 
  private:

@@ -168,6 +168,12 @@ bool compare_instance(Font& font, const CompareOptions& options, const Args& arg
   const std::size_t glyph_count = o.glyphs.empty() ? static_cast<std::size_t>(font.num_glyphs()) : o.glyphs.size();
   std::optional<CompareHtmlData> pictures;  // for --html: every glyph's pictures, kept as they are made
   if (html) {
+    // The page's pictures are counted from the glyphs' boxes before any work (a glyph load each), so that
+    // a page past the budget is refused at once, not after the whole comparison.
+    const std::size_t bytes = CompareHtmlData::estimate_bytes(font, o);
+    if (bytes > CompareHtmlData::kMaxPictureBytes)
+      throw Error("--html: the page's pictures would pass the " + std::to_string(CompareHtmlData::kMaxPictureBytes >> 20) +
+                  " MiB a page holds (counted from the glyphs' boxes, before any work); select fewer glyphs (--glyphs) or sizes");
     pictures.emplace(o, glyph_count);
     o.on_glyph = pictures->keeper();
   }
@@ -225,8 +231,11 @@ bool compare_instance(Font& font, const CompareOptions& options, const Args& arg
                   g->stats.max_diff, g->stats.mean_diff, g->stats.psnr, static_cast<long long>(g->stats.over2),
                   static_cast<long long>(g->stats.over8), static_cast<long long>(g->stats.over32));
   }
-  if (report.failed_glyphs)
-    std::printf("\n%d glyph renders could not be loaded by FreeType and were left out (see the JSON).\n", report.failed_glyphs);
+  if (report.failed_glyphs) {
+    const auto first = std::find_if(report.glyphs.begin(), report.glyphs.end(), [](const GlyphComparison& g) { return !g.error.empty(); });
+    std::printf("\n%d glyph renders could not be compared and were left out (the first: %s; each in the JSON).\n", report.failed_glyphs,
+                printable(first->error).c_str());
+  }
   if (report.color_glyphs)
     std::printf("\n%d glyph%s a colour form (COLR layers): compared by %s outlines; render and glyph --color draw %s in colour.\n",
                 report.color_glyphs, report.color_glyphs == 1 ? " has" : "s have", report.color_glyphs == 1 ? "its" : "their",

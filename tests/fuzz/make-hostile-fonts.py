@@ -247,6 +247,10 @@ def main():
     glyphs["A"] = composite("g20")
     save(truetype(glyphs, cmap={0x41: "A"}), "composite-growth.ttf")
 
+    # unitsPerEm 16 (#33): a 600-unit square is 37 ems, 900 px at "24 px"; compare --sizes 8,24 --truth of
+    # a whole font so made took minutes. Glyphs past 16 ems are left out with the reason.
+    save(truetype({".notdef": notdef, "A": square()}, upem=16), "units-per-em-16.ttf")
+
     # Terminal escape sequences (#33) in the names and in a glyph name: clear the screen, set the window
     # title, recolour, and a right-to-left override.
     escape = "\x1b[2J\x1b]0;pwned\x07\x1b[31m\u202e"
