@@ -19,6 +19,16 @@ namespace {
 const std::string kColr = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0.ttf";
 const std::string kNotoEmoji = "/usr/share/fonts/truetype/noto/NotoColorEmoji.ttf";
 
+// A table's offset and length in a font file, from its table directory (zeros when it has none).
+std::pair<std::size_t, std::size_t> table_in(const std::vector<std::uint8_t>& font, const char* tag) {
+  for (std::size_t i = 0; i < (std::size_t{font[4]} << 8 | font[5]); ++i) {
+    const std::uint8_t* rec = &font[12 + 16 * i];
+    auto be32 = [&](int at) { return std::size_t{rec[at]} << 24 | std::size_t{rec[at + 1]} << 16 | std::size_t{rec[at + 2]} << 8 | rec[at + 3]; };
+    if (std::equal(rec, rec + 4, tag)) return {be32(8), be32(12)};
+  }
+  return {0, 0};
+}
+
 // The pixel of a painted glyph at a point in font units of a 1000-unit em at 100 px (y up from the baseline).
 Rgba at_units(const ColorGlyph& g, double ux, double uy) {
   const int x = static_cast<int>(std::floor(ux / 10)) - g.left, y = static_cast<int>(std::floor(-uy / 10)) - g.top;
@@ -177,12 +187,7 @@ TEST_CASE("COLR v1: 20 nested skews of 90 degrees (a map that overflows to NaN) 
 
 TEST_CASE("corrupt CBDT pictures are refused with the reason, never drawn as nothing (#33)") {
   const std::vector<std::uint8_t> whole = read_file(kNotoEmoji, "font");
-  std::size_t cbdt = 0, cbdt_size = 0;
-  for (std::size_t i = 0; i < (std::size_t{whole[4]} << 8 | whole[5]); ++i) {
-    const std::uint8_t* rec = &whole[12 + 16 * i];
-    auto be32 = [&](int at) { return std::size_t{rec[at]} << 24 | std::size_t{rec[at + 1]} << 16 | std::size_t{rec[at + 2]} << 8 | rec[at + 3]; };
-    if (std::equal(rec, rec + 4, "CBDT")) cbdt = be32(8), cbdt_size = be32(12);
-  }
+  const auto [cbdt, cbdt_size] = table_in(whole, "CBDT");
   REQUIRE(cbdt_size > 1000);
   std::vector<std::uint8_t> bytes = whole;
   for (std::size_t at = cbdt + 64; at < cbdt + cbdt_size; at += 97) bytes[at] ^= 0xff;  // every PNG's data flipped here and there
@@ -247,13 +252,7 @@ TEST_CASE("COLR v1 at sizes past the limits is refused with the reason, never dr
 
 TEST_CASE("COLR v1 from hostile bytes: cut tables and cycles draw nothing or a part, never crash or run away") {
   const std::vector<std::uint8_t> whole = read_file(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf", "font");
-  // The COLR table's place in the file, from the table directory.
-  std::size_t colr = 0, colr_size = 0;
-  for (std::size_t i = 0; i < (std::size_t{whole[4]} << 8 | whole[5]); ++i) {
-    const std::uint8_t* rec = &whole[12 + 16 * i];
-    auto be32 = [&](int at) { return std::size_t{rec[at]} << 24 | std::size_t{rec[at + 1]} << 16 | std::size_t{rec[at + 2]} << 8 | rec[at + 3]; };
-    if (std::equal(rec, rec + 4, "COLR")) colr = be32(8), colr_size = be32(12);
-  }
+  const auto [colr, colr_size] = table_in(whole, "COLR");
   REQUIRE(colr_size > 34);
   std::mt19937 rng(11);
   for (int trial = 0; trial < 120; ++trial) {

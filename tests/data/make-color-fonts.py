@@ -72,21 +72,25 @@ def square(x0, y0, x1, y1):
     return pen.glyph()
 
 
+def outline_font(glyphs, cmap, family, ascent, descent):
+    """A TrueType font of {name: glyph}, left side bearings at each glyph's xMin, 1000 units a side."""
+    fb = FontBuilder(1000, isTTF=True)
+    fb.setupGlyphOrder(list(glyphs))
+    fb.setupCharacterMap(cmap)
+    fb.setupGlyf(glyphs)
+    fb.setupHorizontalMetrics({n: (1000, min((p[0] for p in g.coordinates), default=0)) for n, g in glyphs.items()})
+    fb.setupHorizontalHeader(ascent=ascent, descent=descent)
+    fb.setupNameTable({"familyName": family, "styleName": "Regular"})
+    fb.setupOS2()
+    fb.setupPost()
+    return fb.font
+
+
 def main():
     os.environ.setdefault("SOURCE_DATE_EPOCH", "0")  # the same bytes on every run
     glyphs = {".notdef": square(50, 0, 450, 700), "A": square(0, 0, 900, 900), "B": square(100, 100, 500, 500),
               "red": square(0, 0, 600, 600), "blue": square(300, 300, 900, 900), "fg": square(700, 700, 800, 800)}
-    order = list(glyphs)
-    fb = FontBuilder(1000, isTTF=True)
-    fb.setupGlyphOrder(order)
-    fb.setupCharacterMap({0x41: "A", 0x42: "B"})
-    fb.setupGlyf(glyphs)
-    fb.setupHorizontalMetrics({n: (1000, min((p[0] for p in g.coordinates), default=0)) for n, g in glyphs.items()})  # lsb = xMin
-    fb.setupHorizontalHeader(ascent=900, descent=-100)
-    fb.setupNameTable({"familyName": "ColrTest", "styleName": "Regular"})
-    fb.setupOS2()
-    fb.setupPost()
-    font = fb.font
+    font = outline_font(glyphs, {0x41: "A", 0x42: "B"}, "ColrTest", 900, -100)
     font["COLR"] = buildCOLR({"A": [("red", 0), ("blue", 1), ("fg", 0xFFFF)]}, glyphMap=font.getReverseGlyphMap())
     font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0)], [(0.0, 1.0, 0.0, 1.0), (1.0, 1.0, 0.0, 1.0)]])
     font.save(OUT)
@@ -98,17 +102,7 @@ def make_v1():
               "left": square(0, 0, 500, 1000), "bar": square(0, 400, 1000, 600)}
     for name in V1_GLYPHS:
         glyphs[name] = square(0, 0, 10, 10)  # the base glyph's own outline, unused by the paints
-    order = list(glyphs)
-    fb = FontBuilder(1000, isTTF=True)
-    fb.setupGlyphOrder(order)
-    fb.setupCharacterMap({ord("a") + i: name for i, name in enumerate(V1_GLYPHS)})
-    fb.setupGlyf(glyphs)
-    fb.setupHorizontalMetrics({n: (1000, min((p[0] for p in g.coordinates), default=0)) for n, g in glyphs.items()})
-    fb.setupHorizontalHeader(ascent=1000, descent=0)
-    fb.setupNameTable({"familyName": "ColrV1Test", "styleName": "Regular"})
-    fb.setupOS2()
-    fb.setupPost()
-    font = fb.font
+    font = outline_font(glyphs, {ord("a") + i: name for i, name in enumerate(V1_GLYPHS)}, "ColrV1Test", 1000, 0)
     font["COLR"] = buildCOLR(V1_GLYPHS, version=1, glyphMap=font.getReverseGlyphMap())  # records sorted by glyph id
     font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0), (0.5, 0.5, 0.5, 1.0), (1.0, 1.0, 0.0, 1.0)]])
     font.save(os.path.join(HERE, "colr-v1.ttf"))
@@ -121,16 +115,7 @@ def make_skew_tower():
     paint = on("small", solid(RED))
     for _ in range(20):
         paint = {"Format": F.PaintSkew, "xSkewAngle": 90, "ySkewAngle": 90, "Paint": paint}
-    fb = FontBuilder(1000, isTTF=True)
-    fb.setupGlyphOrder(list(glyphs))
-    fb.setupCharacterMap({ord("a"): "tower"})
-    fb.setupGlyf(glyphs)
-    fb.setupHorizontalMetrics({n: (1000, min((p[0] for p in g.coordinates), default=0)) for n, g in glyphs.items()})
-    fb.setupHorizontalHeader(ascent=1000, descent=0)
-    fb.setupNameTable({"familyName": "ColrSkewTower", "styleName": "Regular"})
-    fb.setupOS2()
-    fb.setupPost()
-    font = fb.font
+    font = outline_font(glyphs, {ord("a"): "tower"}, "ColrSkewTower", 1000, 0)
     font["COLR"] = buildCOLR({"tower": paint}, version=1, glyphMap=font.getReverseGlyphMap())
     font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0), (0.5, 0.5, 0.5, 1.0), (1.0, 1.0, 0.0, 1.0)]])
     font.save(os.path.join(HERE, "colr-v1-skew.ttf"))
@@ -140,16 +125,7 @@ def make_many_layers():
     """colr-v0-layers.ttf: "A" has 65535 COLR v0 layers of a 900-unit square (#33), which painted each over
     the whole canvas would hang a text; it must be refused quickly, with the reason."""
     glyphs = {".notdef": square(50, 0, 450, 700), "A": square(0, 0, 900, 900), "big": square(0, 0, 900, 900)}
-    fb = FontBuilder(1000, isTTF=True)
-    fb.setupGlyphOrder(list(glyphs))
-    fb.setupCharacterMap({0x41: "A"})
-    fb.setupGlyf(glyphs)
-    fb.setupHorizontalMetrics({n: (1000, 0) for n in glyphs})
-    fb.setupHorizontalHeader(ascent=900, descent=-100)
-    fb.setupNameTable({"familyName": "ColrManyLayers", "styleName": "Regular"})
-    fb.setupOS2()
-    fb.setupPost()
-    font = fb.font
+    font = outline_font(glyphs, {0x41: "A"}, "ColrManyLayers", 900, -100)
     font["COLR"] = buildCOLR({"A": [("big", 0)] * 65535}, glyphMap=font.getReverseGlyphMap())
     font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0)]])
     font.save(os.path.join(HERE, "colr-v0-layers.ttf"))
@@ -163,16 +139,7 @@ def make_giant_sbix():
     from fontTools.ttLib.tables import sbixGlyph, sbixStrike
     from PIL import Image
     glyphs = {".notdef": square(50, 0, 450, 700), "A": square(0, 0, 900, 900), "B": square(0, 0, 900, 900)}
-    fb = FontBuilder(1000, isTTF=True)
-    fb.setupGlyphOrder(list(glyphs))
-    fb.setupCharacterMap({0x41: "A", 0x42: "B"})
-    fb.setupGlyf(glyphs)
-    fb.setupHorizontalMetrics({n: (1000, 0) for n in glyphs})
-    fb.setupHorizontalHeader(ascent=900, descent=-100)
-    fb.setupNameTable({"familyName": "SbixGiant", "styleName": "Regular"})
-    fb.setupOS2()
-    fb.setupPost()
-    font = fb.font
+    font = outline_font(glyphs, {0x41: "A", 0x42: "B"}, "SbixGiant", 900, -100)
     png = _io.BytesIO()
     Image.new("RGBA", (4096, 4096), (200, 30, 30, 255)).save(png, "PNG", optimize=True)
     strike = sbixStrike.Strike(ppem=64, resolution=72)
@@ -193,16 +160,7 @@ def make_many_stops():
     stops = [{"StopOffset": i / 255, "PaletteIndex": i % 2, "Alpha": 1.0} for i in range(256)]
     layer = on("em", {"Format": F.PaintSweepGradient, "ColorLine": {"Extend": "pad", "ColorStop": stops},
                       "centerX": 500, "centerY": 500, "startAngle": 0, "endAngle": 360})
-    fb = FontBuilder(1000, isTTF=True)
-    fb.setupGlyphOrder(list(glyphs))
-    fb.setupCharacterMap({ord("a"): "stops"})
-    fb.setupGlyf(glyphs)
-    fb.setupHorizontalMetrics({n: (1000, 0) for n in glyphs})
-    fb.setupHorizontalHeader(ascent=1000, descent=0)
-    fb.setupNameTable({"familyName": "ColrManyStops", "styleName": "Regular"})
-    fb.setupOS2()
-    fb.setupPost()
-    font = fb.font
+    font = outline_font(glyphs, {ord("a"): "stops"}, "ColrManyStops", 1000, 0)
     font["COLR"] = buildCOLR({"stops": {"Format": F.PaintColrLayers, "Layers": [layer] * 255}}, version=1,
                              glyphMap=font.getReverseGlyphMap())
     font["CPAL"] = buildCPAL([[(1.0, 0.0, 0.0, 1.0), (0.0, 0.0, 1.0, 1.0)]])
