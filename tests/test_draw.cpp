@@ -100,7 +100,9 @@ TEST_CASE("a scene renders to PNG with our filler and writes matching SVG") {
 
 TEST_CASE("labels from hostile bytes make well-formed SVG: invalid UTF-8 and control characters become U+FFFD (#33)") {
   Scene s(60, 40, {255, 255, 255, 255});
-  s.label({2, 38}, std::string("a\x1b[2Jb\xff\xc0\x80c\x01<&>\xef\xbf\xbe", 18), 10, {0, 0, 0, 255});
+  // (The literal is split where a hex escape would swallow the letter after it.)
+  const char hostile[] = "a\x1b[2Jb\xff\xc0\x80" "c\x01<&>\xef\xbf\xbe";
+  s.label({2, 38}, std::string(hostile, sizeof hostile - 1), 10, {0, 0, 0, 255});
   const std::string svg = s.svg();
   const std::size_t at = svg.find("a\xef\xbf\xbd[2Jb");  // ESC replaced
   REQUIRE(at != std::string::npos);
