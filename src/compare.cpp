@@ -124,16 +124,13 @@ void compare_one(Font& font, std::size_t item, const CompareOptions& options, Gl
   thread_local GlyphRender r;
   int worst = -1;
   FT_Outline& ft = font.load_outline(result.glyph, options.hinting);
-  {
-    // A glyph many ems across (a head of unitsPerEm 16 makes an ordinary font's glyphs 128 ems tall, 3000
-    // px at "24 px") is left out with the reason, not rendered through three engines.
-    const Placement place = compare_placement(ft, 0, options.phases);
-    if (too_large_to_compare(place, result.px))
-      throw Error("glyph " + std::to_string(result.glyph) + " is " + std::to_string(place.width) + "x" + std::to_string(place.height) + " px at " +
-                  exact_number(result.px) + " px, over " + std::to_string(kMaxCompareGlyphEms) + " ems a side");
-  }
   for (int phase = 0; phase < options.phases; ++phase) {
     const Placement place = compare_placement(ft, phase, options.phases);
+    // A glyph many ems across (a head of unitsPerEm 16 makes an ordinary font's glyphs 128 ems tall, 3000
+    // px at "24 px") is left out with the reason, not rendered through three engines.
+    if (phase == 0 && too_large_to_compare(place, result.px))
+      throw Error("glyph " + std::to_string(result.glyph) + " is " + std::to_string(place.width) + "x" + std::to_string(place.height) + " px at " +
+                  exact_number(result.px) + " px, over " + std::to_string(kMaxCompareGlyphEms) + " ems a side");
     render_glyph_both(font, ft, place, options, r);
     const DiffStats s = diff_stats(r.ours, r.freetype);
     if (s.max_diff > worst) {

@@ -446,6 +446,10 @@ std::optional<Rgba> Palette::at(unsigned entry) const {
   return Rgba{p.red, p.green, p.blue, p.alpha};
 }
 
+Error colour_glyph_refused(const Font& font, unsigned glyph, const std::string& what) {
+  return Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s " + what + ": not drawn");
+}
+
 bool has_colr_v1(const Font& font, unsigned glyph) {
   Table t(font.face());
   std::uint64_t layers = 0;
@@ -469,18 +473,18 @@ std::optional<ColorGlyph> paint_colr_v1(Font& font, unsigned glyph, Vec2 phase, 
   // Checked before any surface is made (each is 32 bytes a pixel): past it the glyph is refused, never
   // drawn as nothing without a word; text draws it as .notdef and warns.
   if (static_cast<long>(width) * height > kMaxPaintLivePixels)
-    throw Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s COLR v1 canvas (the font's box) is " + std::to_string(width) +
-                "x" + std::to_string(height) + " px at " + std::to_string(std::lround(font.pixel_size())) + " px, over the limit of " +
-                std::to_string(kMaxPaintLivePixels) + " pixels (2048x2048)");
+    throw colour_glyph_refused(font, glyph, "COLR v1 canvas (the font's box) is " + std::to_string(width) + "x" + std::to_string(height) +
+                                                " px at " + std::to_string(std::lround(font.pixel_size())) + " px, over the limit of " +
+                                                std::to_string(kMaxPaintLivePixels) + " pixels (2048x2048)");
   // Font units (y up) to canvas pixels, y up from the bottom left: the pen lies phase.x - left across and
   // top - phase.y down from the top left.
   const Affine to_canvas{scale, 0, phase.x - out.left, 0, scale, height - (phase.y - out.top)};
   Graph graph(font, table, layers, o, width, height);
   const Graph::Surface surface = graph.paint(root, to_canvas, 0);
   if (graph.cut())
-    throw Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s COLR v1 paint graph passes the limits at " +
-                std::to_string(std::lround(font.pixel_size())) + " px (depth " + std::to_string(kMaxPaintDepth) + ", " +
-                std::to_string(kMaxPaintNodes) + " nodes, 2^27 pixels of work, 2^22 pixels held at once, a finite map): not drawn");
+    throw colour_glyph_refused(font, glyph, "COLR v1 paint graph passes the limits at " + std::to_string(std::lround(font.pixel_size())) +
+                                                " px (depth " + std::to_string(kMaxPaintDepth) + ", " + std::to_string(kMaxPaintNodes) +
+                                                " nodes, 2^27 pixels of work, 2^22 pixels held at once, a finite map)");
   out.pixels = RgbaImage(width, height);
   auto byte = [](double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
   for (int y = 0; y < height; ++y)

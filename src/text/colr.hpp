@@ -11,7 +11,9 @@
 #include FT_COLOR_H
 
 #include <optional>
+#include <string>
 
+#include "glyphscan/error.hpp"
 #include "glyphscan/font.hpp"
 #include "glyphscan/geometry.hpp"
 #include "glyphscan/text/paint.hpp"
@@ -22,6 +24,9 @@ inline constexpr int kMaxPaintDepth = 64;
 inline constexpr long kMaxPaintNodes = 4096;
 inline constexpr long kMaxPaintPixels = long{1} << 27;      // canvas pixels over all the nodes of one glyph
 inline constexpr long kMaxPaintLivePixels = long{1} << 22;  // canvas pixels times depth: the surfaces held at once (256 MB at most)
+
+// The error of a colour glyph refused by a limit or a fault: "font 'F': glyph N's <what>: not drawn".
+Error colour_glyph_refused(const Font& font, unsigned glyph, const std::string& what);
 
 // The font's CPAL palette `index` (COLR v0 and v1 both colour from it): the entry's colour, or nullopt for
 // an index past the palette (and for 0xFFFF, the foreground). Throws Error for a palette the font lacks.

@@ -78,9 +78,7 @@ std::optional<std::pair<std::uint32_t, std::uint32_t>> sbix_png_size(FT_Face fac
 
 std::optional<ColorGlyph> paint_bitmap(Font& font, unsigned glyph, Vec2 phase) {
   FT_Face face = font.face();
-  auto refuse = [&](const std::string& why) {
-    return Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s colour bitmap " + why + ": not drawn");
-  };
+  auto refuse = [&](const std::string& why) { return colour_glyph_refused(font, glyph, "colour bitmap " + why); };
   const unsigned ppem = face->size ? face->size->metrics.y_ppem : 0;
   const unsigned most = kMaxBitmapEms * std::max(ppem, 16u);
   auto check_size = [&](std::uint32_t width, std::uint32_t height, const char* from) {
@@ -122,9 +120,7 @@ std::optional<ColorGlyph> paint_layers(Font& font, unsigned glyph, Vec2 phase, c
   if (layers.empty()) return std::nullopt;
   // The same bounds as COLR v1's: at most kMaxPaintNodes layers, each painted over the whole canvas, and
   // kMaxPaintPixels canvas pixels in all (65,535 layers a glyph would otherwise hang a text).
-  auto refuse = [&](const std::string& why) {
-    return Error("font '" + font.name() + "': glyph " + std::to_string(glyph) + "'s COLR layers " + why + ": not drawn");
-  };
+  auto refuse = [&](const std::string& why) { return colour_glyph_refused(font, glyph, "COLR layers " + why); };
   if (static_cast<long>(layers.size()) > kMaxPaintNodes)
     throw refuse("number " + std::to_string(layers.size()) + ", over the limit of " + std::to_string(kMaxPaintNodes));
   // The canvas: the union of the layers' control boxes, whole pixels around the pen at its phase.

@@ -13,6 +13,7 @@ TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextO
   TextSvg out;
   Scene scene(layout.width, layout.height, o.bg);
   for (Font& f : fonts) f.set_pixel_size(o.size_px);
+  const PaintOptions paint = paint_options(o);
   for (const PlacedGlyph& g : layout.glyphs) {
     Font& font = fonts[g.font];
     const Placement place{layout.width, layout.height, GlyphOrigin::from_pixels({g.x, g.y})};
@@ -31,7 +32,7 @@ TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextO
         return;
       }
       const double ix = std::floor(g.x), iy = std::floor(g.y);
-      if (const auto bitmap = has_color_glyph(font, glyph) ? painted_or_outline(font, glyph, {g.x - ix, g.y - iy}, paint_options(o),
+      if (const auto bitmap = has_color_glyph(font, glyph) ? painted_or_outline(font, glyph, {g.x - ix, g.y - iy}, paint,
                                                                                  out.uncolored_glyphs, out.first_uncolored)
                                                            : std::nullopt) {
         scene.image(static_cast<int>(ix) + bitmap->left, static_cast<int>(iy) + bitmap->top, unpremultiplied(bitmap->pixels));
