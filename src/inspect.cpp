@@ -1,5 +1,6 @@
 #include "glyphscan/inspect.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -63,9 +64,16 @@ std::string fmt(const char* f, double v) {
 
 std::vector<ContourInfo> contours_of(FT_Outline& raw) {
   std::vector<ContourInfo> contours;
+  // The converter's implied on-curve points are integer halves (FreeType's, in 26.6); in font units that
+  // would truncate 847.5 to 847. Converted at twice the coordinates, every midpoint is exact, and halving
+  // it back is too. Font units are far below the range where doubling could overflow.
+  std::vector<FT_Vector> doubled(raw.points, raw.points + std::max<short>(raw.n_points, 0));
+  for (FT_Vector& p : doubled) p = {p.x * 2, p.y * 2};
+  FT_Outline twice = raw;
+  twice.points = doubled.data();
   Outline converted;
-  convert_outline(raw, Placement{}, converted);  // x / 64, -y / 64 in a frame with no offset: undone below
-  auto up = [](Vec2 p) { return Vec2{p.x * 64, -p.y * 64}; };
+  convert_outline(twice, Placement{}, converted);  // x / 64, -y / 64 in a frame with no offset: undone below
+  auto up = [](Vec2 p) { return Vec2{p.x * 32, -p.y * 32}; };
   int start = 0;
   for (int c = 0; c < raw.n_contours; ++c) {
     ContourInfo ci;
