@@ -1,6 +1,7 @@
 #include "glyphscan/lint.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -8,6 +9,8 @@
 #include <optional>
 #include <tuple>
 
+#include FT_SFNT_NAMES_H
+#include FT_TRUETYPE_IDS_H
 #include FT_TRUETYPE_TABLES_H
 
 #include "glyphscan/bezier.hpp"
@@ -34,7 +37,17 @@ Bezier bezier_of(const Segment& s) {
   return b;
 }
 
-std::string coords(Vec2 p) { return "(" + exact_number(p.x) + ", " + exact_number(p.y) + ")"; }
+// Positions as the font stores them: its points are integers (or exact halves, implied points) and print
+// as they are; a computed position (a crossing) to the hundredth of a unit, not to 17 digits.
+Vec2 reported(Vec2 p) { return {std::round(p.x * 100) / 100, std::round(p.y * 100) / 100}; }
+std::string coords(Vec2 p) {
+  p = reported(p);
+  return "(" + exact_number(p.x) + ", " + exact_number(p.y) + ")";
+}
+std::string units(double v) {
+  const std::string n = exact_number(std::round(v * 10) / 10);
+  return n + (n == "1" ? " unit" : " units");
+}
 
 // Winding number of p around a contour (flattened finely in font units).
 int winding(const std::vector<Segment>& contour, Vec2 p) {
@@ -120,25 +133,36 @@ class PointFinder {
   std::vector<Key> sorted_;
 };
 
-// fontbakery's thresholds (fontbakery/checks/outline_settings.py).
+// fontbakery's thresholds (Lib/fontbakery/checks/outline.py: ALIGNMENT_MISS_EPSILON, SHORT_PATH_EPSILON,
+// SHORT_PATH_ABSOLUTE_EPSILON, COLINEAR_EPSILON, JAG_ANGLE, and outline_semi_vertical's 0.5 degrees).
 constexpr double kAlignmentMissUnits = 2;
 constexpr double kShortSegmentShare = 0.006;
 constexpr double kShortSegmentUnits = 3;
 constexpr double kColinearRad = 0.1;
 constexpr double kJaggyRad = 0.25;
-constexpr double kSemiVerticalDeg = 2;
+constexpr double kSemiVerticalDeg = 0.5;
 constexpr double kDegrees = 180 / std::numbers::pi;
 constexpr int kFalsePositiveCutoff = 100;
-const std::set<std::string> kFontbakeryChecks = {"alignment-miss", "short-segment", "colinear", "jaggy", "semi-vertical"};
+// The checks fontbakery passes when they fire more than kFalsePositiveCutoff times (FALSE_POSITIVE_CUTOFF).
+const std::set<std::string> kCutoffChecks = {"alignment-miss", "short-segment", "colinear"};
 
-// A segment's length: a line's exactly, a curve's as the mean of its chord and its control polygon (within a
-// few percent for font curves, which is all a share of the outline's length needs).
+// A segment's arc length: a line's exactly, a curve's by 5-point Gauss-Legendre on each quarter of its
+// parameter range (the speed |B'(t)| of a font curve is smooth: far within a hundredth of a unit).
 double segment_length(const Segment& s) {
-  const double chord = length(s.end() - s.start());
-  if (s.kind == SegmentKind::Line) return chord;
-  double polygon = 0;
-  for (int k = 0; k < s.degree(); ++k) polygon += length(s.p[k + 1] - s.p[k]);
-  return (chord + polygon) / 2;
+  if (s.kind == SegmentKind::Line) return length(s.end() - s.start());
+  static constexpr double kNodes[5] = {0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640, 0.9061798459386640};
+  static constexpr double kWeights[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891, 0.2369268850561891};
+  Bezier b;
+  for (int k = 0; k <= s.degree(); ++k) b.points.push_back(s.p[k]);
+  const Bezier speed = derivative(b);
+  constexpr int kPieces = 4;
+  double total = 0;
+  for (int piece = 0; piece < kPieces; ++piece)
+    for (int k = 0; k < 5; ++k) {
+      const double t = (piece + 0.5 + kNodes[k] / 2) / kPieces;
+      total += kWeights[k] / 2 / kPieces * length(eval(speed, t));
+    }
+  return total;
 }
 
 // The directions leaving a join: back along the segment that ends there, ahead along the one that starts
@@ -154,7 +178,69 @@ Vec2 leaving_start(const Segment& s) {
   return {};
 }
 
+// How a contour passes through a point where two of its curves (or two contours) meet: the directions it
+// leaves the point in, back the way it came and ahead. At a join these are the two segments'; inside a
+// curve, its tangent both ways. `near`: how close to a segment's end the point counts as the join.
+struct Pass {
+  Vec2 back, ahead;
+};
+Pass pass_at(const BoxedCurves& b, std::size_t i, double t, Vec2 at, double near) {
+  const std::size_t n = b.curves.size();
+  const Segment& s = *b.segments[i];
+  if (distance(at, s.end()) < near) return {leaving_end(s), leaving_start(*b.segments[(i + 1) % n])};
+  if (distance(at, s.start()) < near) return {leaving_end(*b.segments[(i + n - 1) % n]), leaving_start(s)};
+  const Vec2 d = eval(derivative(b.curves[i]), t);
+  return {-d, d};
+}
+
+// Whether two passes through one point cross: the second enters on one side of the first and leaves on the
+// other, i.e. exactly one of its directions lies strictly inside the angle the first turns through
+// (counter-clockwise from back to ahead). Where they run along each other the same way (coincident edges,
+// curves tangent and turning the same way) one side is covered twice: that counts as crossing too. Passes
+// that only meet there (a checkerboard's corners, edges shared the opposite way round) touch: no region is
+// covered twice.
+bool passes_cross(const Pass& a, const Pass& b) {
+  constexpr double kTurn = 2 * std::numbers::pi;
+  constexpr double kSameDirectionRad = 1e-6;
+  auto turn_from = [&](Vec2 from, Vec2 to) {
+    double d = std::atan2(to.y, to.x) - std::atan2(from.y, from.x);
+    if (d < 0) d += kTurn;
+    return d;
+  };
+  const double span = turn_from(a.back, a.ahead);
+  auto side = [&](Vec2 v) {
+    const double d = turn_from(a.back, v);
+    if (d < kSameDirectionRad || kTurn - d < kSameDirectionRad || std::fabs(d - span) < kSameDirectionRad) return 0;
+    return d < span ? 1 : -1;
+  };
+  auto same = [&](Vec2 u, Vec2 v) {
+    const double d = turn_from(u, v);
+    return d < kSameDirectionRad || kTurn - d < kSameDirectionRad;
+  };
+  if (same(a.ahead, b.ahead) || same(a.back, b.back)) return true;
+  const int back = side(b.back), ahead = side(b.ahead);
+  return back != 0 && ahead != 0 && back != ahead;
+}
+
 }  // namespace
+
+// fontbakery's is_italic: the OS/2 or head italic bit, "italic" in the full name, or a slanted post table.
+bool is_italic_font(FT_Face face) {
+  const auto* os2 = static_cast<const TT_OS2*>(FT_Get_Sfnt_Table(face, FT_SFNT_OS2));
+  const auto* head = static_cast<const TT_Header*>(FT_Get_Sfnt_Table(face, FT_SFNT_HEAD));
+  const auto* post = static_cast<const TT_Postscript*>(FT_Get_Sfnt_Table(face, FT_SFNT_POST));
+  if ((os2 && os2->version != 0xFFFF && (os2->fsSelection & 1)) || (head && (head->Mac_Style & 2)) || (post && post->italicAngle != 0))
+    return true;
+  for (FT_UInt i = 0, n = FT_Get_Sfnt_Name_Count(face); i < n; ++i) {
+    FT_SfntName name;
+    if (FT_Get_Sfnt_Name(face, i, &name) != 0 || name.name_id != TT_NAME_ID_FULL_NAME) continue;
+    std::string ascii;  // UTF-16 or single-byte: its ASCII letters, lower-cased, are enough to find a word
+    for (FT_UInt k = 0; k < name.string_len; ++k)
+      if (name.string[k] >= 0x20 && name.string[k] < 0x7f) ascii += static_cast<char>(std::tolower(name.string[k]));
+    if (ascii.find("italic") != std::string::npos) return true;
+  }
+  return false;
+}
 
 LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_clockwise, int units_per_em,
                          const LintOptions& o, unsigned glyph) {
@@ -166,21 +252,21 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       full = true;
       return;
     }
-    r.issues.push_back({check, severity, glyph, contour, point, at, std::move(message)});
+    r.issues.push_back({check, severity, glyph, contour, point, reported(at), std::move(message)});
   };
   const double em = std::max(1, units_per_em);
   // Variable fonts overlap contours, and let contours cross themselves, by design (their instances are
   // interpolated from one outline): there, crossings are information.
   const char* crossing_severity = o.variable_font ? "info" : "error";
+  const char* touch_severity = o.variable_font ? "info" : "warning";
   // The crossing tests' subdivision work for the whole glyph: a hostile glyph of hundreds of coincident
   // curves would otherwise cost the per-pair budget for each of its pairs (minutes).
   long crossing_budget = kMaxLintCrossingWork;
-  const char* fontbakery_severity = o.variable_font ? "info" : "warning";  // fontbakery skips them on variable fonts
-  double outline_length = 0;
-  for (const ContourInfo& c : contours)
-    for (const Segment& s : c.segments) outline_length += segment_length(s);
+  // fontbakery runs short-segment, colinear, jaggy and semi-vertical on static fonts only (and
+  // semi-vertical on upright ones only): in a variable font they are information here.
+  const char* fontbakery_severity = o.variable_font ? "info" : "warning";
   std::vector<BoxedCurves> boxed;
-  if (on("self-intersection") || on("overlap"))
+  if (on("self-intersection") || on("overlap") || on("touching"))
     for (const ContourInfo& c : contours) boxed.push_back(boxed_curves(c));
 
   std::vector<std::optional<PointFinder>> finders(contours.size());  // made on a contour's first report
@@ -197,23 +283,33 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       report("short-contour", c.points.size() == 1 ? "info" : "warning", cn, c.points.empty() ? -1 : c.points[0].index,
              c.points.empty() ? Vec2{} : Vec2{double(c.points[0].x), double(c.points[0].y)},
              "contour has " + std::to_string(c.points.size()) + " point" + (c.points.size() == 1 ? "" : "s"));
-    if (on("duplicate-point") && c.points.size() > 1)
+    // Coinciding neighbours, one finding each: two on-curve points make a zero-length segment (zero-length);
+    // an off-curve point on its on-curve neighbour is a retracted handle, harmless (retracted-handle, info);
+    // two off-curve points at one place are duplicate-point. Points of a zero-length curve are its finding.
+    std::set<std::pair<double, double>> zero_at;
+    if (on("zero-length") && c.points.size() >= 3)  // shorter ones are short-contour's
+      for (const Segment& s : c.segments) {
+        bool degenerate = true;
+        for (int k = 1; k <= s.degree(); ++k) degenerate &= s.p[k] == s.p[0];
+        if (!degenerate) continue;
+        zero_at.insert({s.p[0].x, s.p[0].y});
+        report("zero-length", "warning", cn, point_at(ci, s.p[0]), s.p[0],
+               std::string(s.kind == SegmentKind::Line ? "line" : "curve") + " of zero length at " + coords(s.p[0]));
+      }
+    if ((on("duplicate-point") || on("retracted-handle")) && c.points.size() > 1)
       for (std::size_t i = 0; i < c.points.size(); ++i) {
         const RawPoint& a = c.points[i];
         const RawPoint& b = c.points[(i + 1) % c.points.size()];
-        if (a.x == b.x && a.y == b.y)
-          report("duplicate-point", "warning", cn, b.index, {double(b.x), double(b.y)},
-                 "points " + std::to_string(a.index) + " and " + std::to_string(b.index) + " coincide at " + coords({double(b.x), double(b.y)}));
-      }
-    if (on("zero-length"))
-      for (std::size_t i = 0; i < c.segments.size(); ++i) {
-        const Segment& s = c.segments[i];
-        // FreeType closes every contour with a line back to its start: zero-length when the last point
-        // repeats the first, which duplicate-point reports already.
-        if (i + 1 == c.segments.size() && s.kind == SegmentKind::Line) continue;
-        bool degenerate = true;
-        for (int k = 1; k <= s.degree(); ++k) degenerate &= s.p[k] == s.p[0];
-        if (degenerate) report("zero-length", "warning", cn, point_at(ci, s.p[0]), s.p[0], "zero-length segment at " + coords(s.p[0]));
+        const bool a_on = a.tag == "on", b_on = b.tag == "on";
+        if (a.x != b.x || a.y != b.y || (a_on && b_on) || zero_at.count({double(b.x), double(b.y)})) continue;
+        const Vec2 at{double(b.x), double(b.y)};
+        if (a_on != b_on && on("retracted-handle"))
+          report("retracted-handle", "info", cn, a_on ? b.index : a.index, at,
+                 "off-curve point " + std::to_string(a_on ? b.index : a.index) + " lies on its on-curve neighbour " +
+                     std::to_string(a_on ? a.index : b.index) + " at " + coords(at));
+        if (!a_on && !b_on && on("duplicate-point"))
+          report("duplicate-point", "warning", cn, b.index, at,
+                 "off-curve points " + std::to_string(a.index) + " and " + std::to_string(b.index) + " coincide at " + coords(at));
       }
     // Tiny: little net area and a small box too (a bow-tie nets zero but is not tiny).
     const double tiny = o.tiny_area_per_em2 * em * em;
@@ -250,7 +346,11 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       }
     }
 
-    // fontbakery's checks on this contour's segments and joins.
+    // fontbakery's checks on this contour's segments and joins; short-segment measures against the contour's
+    // own length, as fontbakery's does (its path is one contour).
+    double contour_length = 0;
+    for (const Segment& s : c.segments) contour_length += segment_length(s);
+    const double short_under = std::max(kShortSegmentUnits, kShortSegmentShare * contour_length);
     for (std::size_t i = 0; i < n; ++i) {
       const Segment& a = c.segments[i];
       if (a.start() == a.end()) continue;
@@ -258,18 +358,17 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       // A short line after a curve ends it on purpose (fontbakery's rule): only curves and lines after lines.
       const bool after_line = c.segments[(i + n - 1) % n].kind == SegmentKind::Line;
       const double len = segment_length(a);
-      if (on("short-segment") && (len < kShortSegmentUnits || len < kShortSegmentShare * outline_length) &&
-          (after_line || a.kind != SegmentKind::Line))
+      if (on("short-segment") && len < short_under && (after_line || a.kind != SegmentKind::Line))
         report("short-segment", fontbakery_severity, cn, point_at(ci, at), at,
-               "segment of " + exact_number(std::round(len * 10) / 10) + " units, under 3 or 0.6% of the outline's " +
-                   exact_number(std::round(outline_length)));
-      if (on("semi-vertical") && a.kind == SegmentKind::Line) {
+               std::string(a.kind == SegmentKind::Line ? "line" : "curve") + " of " + units(len) + ", under " + units(short_under) +
+                   " (3 units, or 0.6% of its contour's " + units(contour_length) + ")");
+      if (on("semi-vertical") && !o.italic_font && a.kind == SegmentKind::Line) {
         const Vec2 d = a.end() - a.start();
         const double off_axis = std::atan2(std::min(std::fabs(d.x), std::fabs(d.y)), std::max(std::fabs(d.x), std::fabs(d.y))) * kDegrees;
-        if (off_axis > 0 && off_axis < kSemiVerticalDeg)
+        if (off_axis > 0 && off_axis <= kSemiVerticalDeg)
           report("semi-vertical", fontbakery_severity, cn, point_at(ci, at), at,
                  std::string("line ") + (std::fabs(d.x) < std::fabs(d.y) ? "almost vertical" : "almost horizontal") + ", " +
-                     exact_number(std::round(off_axis * 100) / 100) + " degrees off");
+                     exact_number(std::round(off_axis * 100) / 100) + " degrees off, within " + exact_number(kSemiVerticalDeg));
       }
       if (n < 2) continue;
       const Segment& b = c.segments[(i + 1) % n];
@@ -279,18 +378,21 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
       const double angle = std::acos(std::clamp(dot(back, ahead) / (length(back) * length(ahead)), -1.0, 1.0));  // at the join
       if (on("colinear") && a.kind == SegmentKind::Line && b.kind == SegmentKind::Line && std::numbers::pi - angle < kColinearRad)
         report("colinear", fontbakery_severity, cn, point_at(ci, a.end()), a.end(),
-               "lines meet at " + exact_number(std::round((std::numbers::pi - angle) * kDegrees * 100) / 100) + " degrees: a needless point");
-      if (on("jaggy") && angle < kJaggyRad)
+               "lines turn by " + exact_number(std::round((std::numbers::pi - angle) * kDegrees * 100) / 100) + " degrees, under " +
+                   exact_number(std::round(kColinearRad * kDegrees * 100) / 100) + ": a needless point");
+      if (on("jaggy") && angle > 0 && angle <= kJaggyRad)
         report("jaggy", fontbakery_severity, cn, point_at(ci, a.end()), a.end(),
-               "segments meet at " + exact_number(std::round(angle * kDegrees * 100) / 100) + " degrees: the outline turns back");
+               "segments meet at " + exact_number(std::round(angle * kDegrees * 100) / 100) + " degrees, under " +
+                   exact_number(std::round(kJaggyRad * kDegrees * 100) / 100) + ": the outline turns back");
     }
     if (on("alignment-miss"))
       for (const RawPoint& p : c.points) {
         if (p.tag != "on") continue;
-        for (double zone : o.alignment_zones)
-          if (const double miss = std::fabs(p.y - zone); miss > 0 && miss <= kAlignmentMissUnits) {
-            report("alignment-miss", fontbakery_severity, cn, p.index, {double(p.x), double(p.y)},
-                   "y " + std::to_string(p.y) + " is " + exact_number(miss) + " from " + exact_number(zone) + " (a vertical metric)");
+        for (const AlignmentZone& zone : o.alignment_zones)
+          if (const double miss = std::fabs(p.y - zone.y); miss > 0 && miss <= kAlignmentMissUnits) {
+            report("alignment-miss", "warning", cn, p.index, {double(p.x), double(p.y)},
+                   "y " + std::to_string(p.y) + " is " + units(miss) + " off the " + zone.name + " at " + exact_number(zone.y) +
+                       " (within " + units(kAlignmentMissUnits) + ")");
             break;
           }
       }
@@ -315,60 +417,74 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
         }
       }
 
-    if (on("self-intersection") && c.points.size() >= 3) {  // shorter ones are short-contour issues
+    // Crossings of the contour with itself (error), and places where it only touches itself (warning): a
+    // vertex visited twice, as a checkerboard's corners are, or a curve tangent to another part.
+    if ((on("self-intersection") || on("touching")) && c.points.size() >= 3) {  // shorter ones are short-contour issues
       const BoxedCurves& b = boxed[ci];
       const std::size_t n = b.curves.size();
-      bool found = false;
-      for (std::size_t i = 0; i < n && !found; ++i) {
+      const double near = 1e-3 * em;
+      bool crossed = !on("self-intersection"), touched = !on("touching");
+      auto found = [&](Vec2 at, bool crossing) {
+        if (crossing && !crossed) report("self-intersection", crossing_severity, cn, point_at(ci, at), at, "contour crosses itself at " + coords(at));
+        if (!crossing && !touched)
+          report("touching", touch_severity, cn, point_at(ci, at), at, "contour touches itself at " + coords(at) + " without crossing");
+        (crossing ? crossed : touched) = true;
+      };
+      for (std::size_t i = 0; i < n && !(crossed && touched); ++i) {
         if (b.curves[i].degree() == 3)
-          for (const Intersection& x : self_intersections(b.curves[i])) {
-            report("self-intersection", crossing_severity, cn, point_at(ci, x.point), x.point, "segment crosses itself at " + coords(x.point));
-            found = true;
-          }
-        for (std::size_t k = i + 1; k < n && !found; ++k) {
+          for (const Intersection& x : self_intersections(b.curves[i])) found(x.point, true);  // a loop
+        for (std::size_t k = i + 1; k < n && !(crossed && touched); ++k) {
           if (!b.boxes[i].meets(b.boxes[k])) continue;
           const bool neighbours = k == i + 1 || (i == 0 && k == n - 1);
           for (const Intersection& x : intersect(b.curves[i], b.curves[k], 1e-7, crossing_budget)) {
-            // Neighbours meet at their shared end points; only a crossing elsewhere counts.
-            const double near = 1e-3 * em;
+            // Neighbours meet at their shared end points; only a meeting elsewhere counts.
             const Segment& si = *b.segments[i];
             const Segment& sk = *b.segments[k];
             const bool at_shared = (distance(x.point, si.end()) < near && distance(x.point, sk.start()) < near) ||
                                    (distance(x.point, si.start()) < near && distance(x.point, sk.end()) < near);
             if (neighbours && at_shared) continue;
-            report("self-intersection", crossing_severity, cn, point_at(ci, x.point), x.point, "contour crosses itself at " + coords(x.point));
-            found = true;
-            break;
+            found(x.point, passes_cross(pass_at(b, i, x.t, x.point, near), pass_at(b, k, x.u, x.point, near)));
           }
         }
       }
     }
   }
 
-  // Pairs of contours that cross: overlaps, and for the direction check, contours that cannot nest.
+  // Pairs of contours that cross: overlaps, and for the direction check, contours that cannot nest. Pairs
+  // that only touch (a shared vertex, curves tangent) are touching's.
   std::set<std::pair<std::size_t, std::size_t>> crossing;
-  if (on("overlap") || on("direction"))
+  if (on("overlap") || on("direction") || on("touching"))
     for (std::size_t a = 0; a < contours.size() && !full; ++a)
       for (std::size_t b = a + 1; b < contours.size() && !full; ++b) {
         const BoxedCurves &ca = boxed[a], &cb = boxed[b];
         if (!ca.box.meets(cb.box)) continue;
-        bool found = false;
-        for (std::size_t i = 0; i < ca.curves.size() && !found; ++i) {
+        const double near = 1e-3 * em;
+        std::optional<Vec2> touch;
+        bool crossed = false;
+        for (std::size_t i = 0; i < ca.curves.size() && !crossed; ++i) {
           if (!ca.boxes[i].meets(cb.box)) continue;
-          for (std::size_t k = 0; k < cb.curves.size() && !found; ++k) {
+          for (std::size_t k = 0; k < cb.curves.size() && !crossed; ++k) {
             if (!ca.boxes[i].meets(cb.boxes[k])) continue;
-            const auto hits = intersect(ca.curves[i], cb.curves[k], 1e-7, crossing_budget);
-            if (hits.empty()) continue;
-            crossing.emplace(a, b);
-            if (on("overlap"))
-              report("overlap", o.variable_font ? "info" : "warning", static_cast<int>(a), point_at(a, hits[0].point), hits[0].point,
-                     "contours " + std::to_string(a) + " and " + std::to_string(b) + " cross at " + coords(hits[0].point));
-            found = true;
+            for (const Intersection& x : intersect(ca.curves[i], cb.curves[k], 1e-7, crossing_budget)) {
+              if (!passes_cross(pass_at(ca, i, x.t, x.point, near), pass_at(cb, k, x.u, x.point, near))) {
+                if (!touch) touch = x.point;
+                continue;
+              }
+              crossing.emplace(a, b);
+              if (on("overlap"))
+                report("overlap", o.variable_font ? "info" : "warning", static_cast<int>(a), point_at(a, x.point), x.point,
+                       "contours " + std::to_string(a) + " and " + std::to_string(b) + " cross at " + coords(x.point));
+              crossed = true;
+              break;
+            }
           }
         }
+        if (!crossed && touch && on("touching"))
+          report("touching", touch_severity, static_cast<int>(a), point_at(a, *touch), *touch,
+                 "contours " + std::to_string(a) + " and " + std::to_string(b) + " touch at " + coords(*touch) + " without crossing");
       }
 
-  if (crossing_budget <= 0 && (on("self-intersection") || on("overlap")))
+  if (crossing_budget <= 0 && (on("self-intersection") || on("overlap") || on("touching")))
     report(on("self-intersection") ? "self-intersection" : "overlap", "warning", -1, -1, Vec2{},
            "crossing tests stopped after " + std::to_string(kMaxLintCrossingWork) +
                " subdivision steps (curves running close together over long stretches): later crossings are not reported");
@@ -417,14 +533,18 @@ LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options) {
   const bool outer_clockwise = !(raw.flags & FT_OUTLINE_REVERSE_FILL);
   LintOptions o = options;
   o.variable_font |= FT_HAS_MULTIPLE_MASTERS(font.face());
-  // The font's vertical metrics, for alignment-miss: x-height and cap height (OS/2 version 2 on),
-  // ascender and descender.
+  o.italic_font |= is_italic_font(font.face());
+  // fontbakery's alignment zones: the baseline, the typographic ascender and descender, and from OS/2
+  // version 2 on the cap height, and the x-height for glyphs named by one lower-case letter ("a", not "A"
+  // or "a.sc").
   if (const auto* os2 = static_cast<const TT_OS2*>(FT_Get_Sfnt_Table(font.face(), FT_SFNT_OS2)); os2 && os2->version != 0xFFFF) {
-    if (os2->version >= 2)
-      for (double h : {double(os2->sxHeight), double(os2->sCapHeight)})
-        if (h > 0) o.alignment_zones.push_back(h);
-    o.alignment_zones.push_back(os2->sTypoAscender);
-    o.alignment_zones.push_back(os2->sTypoDescender);
+    o.alignment_zones.push_back({"ascender", double(os2->sTypoAscender)});
+    o.alignment_zones.push_back({"descender", double(os2->sTypoDescender)});
+    if (os2->version >= 2) {
+      const std::string name = font.glyph_name(glyph);
+      if (name.size() == 1 && !std::isupper(static_cast<unsigned char>(name[0]))) o.alignment_zones.push_back({"x-height", double(os2->sxHeight)});
+      o.alignment_zones.push_back({"cap height", double(os2->sCapHeight)});
+    }
   }
   return lint_contours(contours_of(raw), outer_clockwise, font.metrics().units_per_em, o, glyph);
 }
@@ -442,14 +562,14 @@ std::vector<LintResult> lint_font(const Font& font, const std::vector<unsigned>&
         }
       },
       progress);
-  // fontbakery passes a font where one of its outline checks fires more than kFalsePositiveCutoff times:
+  // fontbakery passes a font where alignment-miss, short-segment or colinear fires more than kFalsePositiveCutoff times:
   // so many are the font's style, not its mistakes. They stay listed, as information.
   std::map<std::string, int> fired;
   for (const LintResult& r : results)
     for (const LintIssue& i : r.issues) ++fired[i.check];
   for (LintResult& r : results)
     for (LintIssue& i : r.issues)
-      if (kFontbakeryChecks.count(i.check) && fired[i.check] > kFalsePositiveCutoff) i.severity = "info";
+      if (kCutoffChecks.count(i.check) && fired[i.check] > kFalsePositiveCutoff) i.severity = "info";
   return results;
 }
 

@@ -16,9 +16,21 @@
 
 using namespace glyphscan;
 
+namespace doctest {
+template <>
+struct StringMaker<std::vector<std::string>> {  // the checks that fired, in failure messages
+  static String convert(const std::vector<std::string>& names) {
+    std::string out = "{";
+    for (const std::string& n : names) out += (out.size() > 1 ? ", " : "") + n;
+    return (out + "}").c_str();
+  }
+};
+}  // namespace doctest
+
 namespace {
 
 using test::kConic;
+using test::kCubic;
 using test::kOn;
 using Hand = test::HandOutline;
 
@@ -57,6 +69,26 @@ TEST_CASE("signed areas of Bezier contours are exact") {
   cubic.move_to({0, 0});
   cubic.cubic_to({0, 100}, {100, 100}, {100, 0});  // 3/5 of width times control height, by the Bernstein integral
   CHECK(std::fabs(signed_area(cubic.segments())) == doctest::Approx(0.6 * 100 * 100));
+}
+
+TEST_CASE("inspect's segments are made of the raw points and the exact implied points, on every glyph") {
+  // An implied on-curve point is the midpoint of two conic points: 847.5 when their sum is odd, never 847.
+  Font font = Font::open(test::font_path(test::kDejaVu));
+  int odd_midpoints = 0;
+  for (int g = 0; g < font.num_glyphs(); ++g) {
+    const std::vector<ContourInfo> contours = contours_of(font.load_unscaled(static_cast<unsigned>(g)));
+    for (const ContourInfo& c : contours) {
+      std::vector<Vec2> known(c.implied);
+      for (const RawPoint& p : c.points) known.push_back({double(p.x), double(p.y)});
+      for (const Vec2& q : c.implied) odd_midpoints += q.x != std::floor(q.x) || q.y != std::floor(q.y);
+      for (const Segment& s : c.segments)
+        for (int k = 0; k <= s.degree(); ++k)
+          if (std::find(known.begin(), known.end(), s.p[k]) == known.end()) {
+            FAIL_CHECK("glyph " << g << ": segment point (" << s.p[k].x << ", " << s.p[k].y << ") is neither a raw nor an implied point");
+          }
+    }
+  }
+  CHECK(odd_midpoints > 100);  // the font has plenty, so the test would see a truncation
 }
 
 TEST_CASE("inspect lists points with tags, implied points, segments and metrics") {
@@ -152,14 +184,58 @@ TEST_CASE("each bad outline triggers exactly its check") {
   Hand two({{{0, 0, kOn}, {10, 10, kOn}}});
   CHECK(checks_fired(two) == Names{"short-contour"});
   Hand dup({{{0, 0, kOn}, {0, 100, kOn}, {0, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});
-  CHECK(checks_fired(dup) == Names{"duplicate-point", "zero-length"});  // a repeated point is a zero-length segment
+  CHECK(checks_fired(dup) == Names{"zero-length"});  // a repeated on-curve point: one finding, the zero-length line
   LintOptions only;
   only.checks = {"zero-length"};
   CHECK(checks_fired(dup, only) == Names{"zero-length"});
+  LintOptions all_checks;
+  // An off-curve point on its on-curve neighbour is a retracted handle (information); two off-curve points
+  // at one place are a duplicate; a curve whose points all coincide is one zero-length finding.
+  Hand retracted({{{0, 0, kOn}, {0, 100, kOn}, {0, 100, kCubic}, {50, 100, kCubic}, {100, 100, kOn}, {100, 0, kOn}}});
+  CHECK(checks_fired(retracted, all_checks) == Names{"retracted-handle"});
+  CHECK(lint_contours(contours_of(retracted.ft), true, 1000, {}, 0).issues.at(0).severity == "info");
+  Hand twin({{{0, 0, kOn}, {0, 100, kOn}, {50, 100, kCubic}, {50, 100, kCubic}, {100, 100, kOn}, {100, 0, kOn}}});
+  CHECK(checks_fired(twin, all_checks) == Names{"duplicate-point"});
+  Hand collapsed({{{0, 0, kOn}, {0, 100, kOn}, {0, 100, kCubic}, {0, 100, kCubic}, {0, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});
+  CHECK(checks_fired(collapsed, all_checks) == Names{"zero-length"});
   const LintResult severe = lint_contours(contours_of(bowtie.ft), true, 1000, {}, 0);
   CHECK(severe.has_error());
   CHECK(severe.issues[0].severity == "error");
   CHECK(!lint_contours(contours_of(kink.ft), true, 1000, {}, 0).has_error());
+}
+
+TEST_CASE("lint tells touching from crossing: a vertex visited twice, contours sharing a corner, a figure eight") {
+  LintOptions crossings;
+  crossings.checks = {"self-intersection", "overlap", "touching"};
+  // Two squares of one contour meeting at the corner (50, 50): the contour touches itself there.
+  Hand corners({{{0, 0, kOn}, {0, 50, kOn}, {50, 50, kOn}, {50, 100, kOn}, {100, 100, kOn}, {100, 50, kOn}, {50, 50, kOn}, {50, 0, kOn}}});
+  CHECK(checks_fired(corners, crossings) == Names{"touching"});
+  const LintResult touch = lint_contours(contours_of(corners.ft), true, 1000, crossings, 0);
+  CHECK(!touch.has_error());
+  CHECK(touch.issues.at(0).at == Vec2{50, 50});
+  // Through the same vertex, crossing over: a figure eight.
+  Hand eight({{{0, 0, kOn}, {50, 50, kOn}, {100, 100, kOn}, {100, 0, kOn}, {50, 50, kOn}, {0, 100, kOn}}});
+  CHECK(checks_fired(eight, crossings) == Names{"self-intersection"});
+  // Crossing inside two lines (a bow tie): a crossing, not a touch.
+  Hand bowtie({{{0, 0, kOn}, {100, 100, kOn}, {100, 0, kOn}, {0, 100, kOn}}});
+  CHECK(checks_fired(bowtie, crossings) == Names{"self-intersection"});
+  // Two contours sharing a corner touch; two sharing part of an edge touch; two crossing overlap.
+  Hand shared({{{0, 0, kOn}, {0, 50, kOn}, {50, 50, kOn}, {50, 0, kOn}}, {{50, 50, kOn}, {50, 100, kOn}, {100, 100, kOn}, {100, 50, kOn}}});
+  CHECK(checks_fired(shared, crossings) == Names{"touching"});
+  Hand abutting({{{0, 0, kOn}, {0, 50, kOn}, {50, 50, kOn}, {50, 0, kOn}}, {{50, 10, kOn}, {50, 40, kOn}, {90, 40, kOn}, {90, 10, kOn}}});
+  CHECK(checks_fired(abutting, crossings) == Names{"touching"});
+  Hand crossing({{{0, 0, kOn}, {0, 60, kOn}, {60, 60, kOn}, {60, 0, kOn}}, {{30, 20, kOn}, {30, 80, kOn}, {90, 80, kOn}, {90, 20, kOn}}});
+  CHECK(checks_fired(crossing, crossings) == Names{"overlap"});
+}
+
+TEST_CASE("lint of the shade glyph of URW's Nimbus Sans, a checkerboard of one contour touching itself: no error") {
+  const char* path = "/usr/share/fonts/opentype/urw-base35/NimbusSans-Regular.otf";  // Debian's fonts-urw-base35
+  Font font = Font::open(path);
+  const LintResult r = lint_glyph(font, font.glyph_index(U'\u2592'), {});
+  CHECK(!r.has_error());
+  bool touching = false;
+  for (const LintIssue& i : r.issues) touching |= i.check == "touching" && i.at == Vec2{164, 583};
+  CHECK(touching);
 }
 
 TEST_CASE("lint's severities: single points are information, crossings are information in variable fonts, small kinks are smooth") {
@@ -211,12 +287,27 @@ TEST_CASE("fontbakery's outline checks: each fires on its own outline with fontb
   CHECK(fires(bend, "colinear"));
   Hand spike({{{0, 0, kOn}, {100, 0, kOn}, {0, 10, kOn}}});  // 5.7 degrees at (100, 0)
   CHECK(fires(spike, "jaggy"));
-  Hand lean({{{0, 0, kOn}, {1, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});  // 0.57 degrees off vertical
+  Hand lean({{{0, 0, kOn}, {1, 200, kOn}, {100, 200, kOn}, {100, 0, kOn}}});  // 0.29 degrees off vertical
   CHECK(fires(lean, "semi-vertical"));
+  Hand slant({{{0, 0, kOn}, {1, 100, kOn}, {100, 100, kOn}, {100, 0, kOn}}});  // 0.57 degrees: past fontbakery's 0.5
+  CHECK(!fires(slant, "semi-vertical"));
   LintOptions variable;
   variable.checks = {"semi-vertical"};
   variable.variable_font = true;
   CHECK(lint_contours(contours_of(lean.ft), true, 1000, variable, 0).issues.at(0).severity == "info");
+  LintOptions italic;
+  italic.checks = {"semi-vertical"};
+  italic.italic_font = true;  // fontbakery does not run it on italic fonts
+  CHECK(lint_contours(contours_of(lean.ft), true, 1000, italic, 0).issues.empty());
+  // short-segment measures against the segment's own contour: a 20-unit line is short beside a contour of
+  // 4000 units (0.6% = 24), not because another contour of the glyph is long.
+  Hand notch({{{0, 0, kOn}, {0, 1000, kOn}, {990, 1000, kOn}, {1000, 980, kOn}, {1000, 0, kOn}}, {{2000, 0, kOn}, {2000, 100, kOn}, {2100, 100, kOn}, {2100, 0, kOn}}});
+  LintOptions short_only;
+  short_only.checks = {"short-segment"};
+  const LintResult shorts = lint_contours(contours_of(notch.ft), true, 1000, short_only, 0);
+  REQUIRE(shorts.issues.size() == 1);  // the 22.4-unit line; the square's 100-unit sides are over its 3 units
+  CHECK(shorts.issues[0].contour == 0);
+  CHECK(shorts.issues[0].message == "line of 22.4 units, under 24 units (3 units, or 0.6% of its contour's 3992.4 units)");
 }
 
 TEST_CASE("lint over both bundled fonts") {
@@ -296,7 +387,8 @@ TEST_CASE("lint on one contour of 30,000 points: each issue names the nearest po
   // The point each issue names is the first of the nearest (the scan it replaced), on a sample.
   for (std::size_t i = 0; i < r.issues.size(); i += 997) {
     const LintIssue& issue = r.issues[i];
-    if (issue.point < 0 || issue.check == "duplicate-point" || issue.check == "short-contour") continue;  // these name their own point
+    if (issue.point < 0 || issue.check == "duplicate-point" || issue.check == "retracted-handle" || issue.check == "short-contour")
+      continue;  // these name their own point
     int best = -1;
     double d = 1e300;
     for (const RawPoint& p : contours[0].points)

@@ -31,13 +31,14 @@ constexpr OptionSpec kOptions[] = {
 
 constexpr CommandSpec kSpec = {
     "lint",
-    "Checks outlines and reports each issue with its check, severity and place. Checks: direction, kink,\n"
-    "self-intersection, overlap, missing-extremum, zero-length, duplicate-point, tiny-contour, short-contour,\n"
-    "and fontbakery's outline checks with its thresholds: alignment-miss, short-segment, colinear, jaggy,\n"
-    "semi-vertical (information in a variable font, or past 100 in a font, as fontbakery passes those).\n"
-    "Severities: error (self-intersection), warning, info (single-point contours, which TrueType anchors are;\n"
-    "in a variable font, overlaps and self-intersections, which it has by design). Exit status 1 when an\n"
-    "error is found.",
+    "Checks outlines and reports each issue with its check, severity, glyph and place (font units). Checks:\n"
+    "direction, kink, self-intersection, overlap, touching, missing-extremum, zero-length, duplicate-point,\n"
+    "retracted-handle, tiny-contour, short-contour, and fontbakery's outline checks with its rules and\n"
+    "thresholds: alignment-miss, short-segment, colinear, jaggy, semi-vertical (the last four are information\n"
+    "in a variable font, semi-vertical is not run on an italic one, and the first three are information past\n"
+    "100 in a font, as fontbakery passes those). Severities: error (self-intersection), warning, info\n"
+    "(retracted handles, single-point contours, which TrueType anchors are; in a variable font, crossings,\n"
+    "which it has by design). docs/lint.md gives each rule and its source. Exit status 1 when an error is found.",
     "glyphscan lint [CHAR | --index N] [--font F] [--checks LIST] [--json FILE] [--html FILE]",
     kOptions,
 };
@@ -116,8 +117,10 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
   for (const LintResult& r : results)
     for (const LintIssue& i : r.issues) {
       if (listed++ >= max_listed) continue;
-      std::printf("%-7s %-18s glyph %u contour %d point %d at (%s, %s): %s\n", i.severity.c_str(), i.check.c_str(), i.glyph,
-                  i.contour, i.point, exact_number(i.at.x).c_str(), exact_number(i.at.y).c_str(), i.message.c_str());
+      const std::string name = font.glyph_name(i.glyph);
+      std::printf("%-7s %-18s glyph %u%s contour %d point %d at (%s, %s): %s\n", i.severity.c_str(), i.check.c_str(), i.glyph,
+                  name.empty() ? "" : (" (" + printable(name) + ")").c_str(), i.contour, i.point, exact_number(i.at.x).c_str(),
+                  exact_number(i.at.y).c_str(), i.message.c_str());
     }
   if (listed > max_listed) std::printf("... %ld more (see --json)\n", listed - max_listed);
 
