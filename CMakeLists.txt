@@ -93,6 +93,7 @@ add_library(glyphscan_text
   src/text/breaking.cpp
   src/text/composite.cpp
   src/text/font_info.cpp
+  src/text/sfnt_tables.cpp
   src/text/fonts.cpp
   src/text/layout.cpp
   src/text/shaping.cpp

@@ -293,6 +293,7 @@ void Font::set_named_instance(int instance) {
 
 std::string Font::instance_label() const { return impl_->instance_label; }
 
+std::span<const std::uint8_t> Font::bytes() const { return impl_->bytes; }
 const std::string& Font::name() const { return impl_->name; }
 int Font::face_index() const { return impl_->face_index; }
 int Font::face_count() const { return impl_->face_count; }

@@ -57,6 +57,13 @@ add_test(NAME readme_images
           ${CMAKE_CURRENT_BINARY_DIR}/readme-images)
 endif()
 
+# info's tables against fontTools' reading of every font the tests use (Debian's python3-fonttools).
+if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)
+find_program(GLYPHSCAN_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME info_fonttools
+  COMMAND ${GLYPHSCAN_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/info_fonttools.py $<TARGET_FILE:glyphscan_cli> ${PROJECT_SOURCE_DIR})
+endif()
+
 # The report pages in a real browser (tests/browser): Debian's chromium driven by playwright-core, both
 # from the set-up (.ci/install-deps). Alone, since it prints the page's load time.
 if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)

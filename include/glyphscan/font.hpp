@@ -78,6 +78,8 @@ class Font {
   ~Font();
 
   const std::string& name() const;
+  // The font file's bytes as loaded (shared between clones), for readers of its tables.
+  std::span<const std::uint8_t> bytes() const;
   int face_index() const;
   int face_count() const;
   int num_glyphs() const;

@@ -1,4 +1,5 @@
 // glyphscan info: what a font holds, as text or JSON.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -15,15 +16,19 @@ namespace {
 constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     {"--chars", nullptr, "also list every mapped character with its glyph index and name"},
+    {"--names", nullptr, "also list every name table record (platform, encoding, language, name ID, text)"},
     {"--json", "FILE", "write the report as JSON ('-' for standard output)"},
 };
 
 constexpr CommandSpec kSpec = {
     "info",
-    "Reports what a font holds: names, format, metrics, character maps and the Unicode blocks they cover,\n"
-    "OpenType scripts, languages and features, variation axes and named instances, colour tables and\n"
-    "palettes, hinting, TrueType overlap flags and the embedding licence bits (OS/2 fsType).",
-    "glyphscan info [--font F] [--chars] [--json FILE]",
+    "Reports what a font holds: names, format, metrics, the head, hhea, OS/2 and post tables apart, the\n"
+    "table directory with checksums, bitmap strikes, character maps and the Unicode blocks they cover,\n"
+    "OpenType scripts, languages and features, variation axes, named instances with their coordinates and\n"
+    "the STAT axis values, a Type 1 font's FontInfo, colour tables and palettes, hinting, TrueType overlap\n"
+    "flags and the embedding licence bits (OS/2 fsType). --names lists every name record; --json gives all\n"
+    "of it (the schema: docs/info.md).",
+    "glyphscan info [--font F] [--chars] [--names] [--json FILE]",
     kOptions,
 };
 
@@ -40,7 +45,76 @@ std::string code_point(char32_t c) {
 }
 
 // Every string from the font goes through printable(): names can hold terminal escape sequences.
-void print_text(const Font& font, const FontInfo& info, bool chars) {
+std::string hex32(std::uint32_t v) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "0x%08x", static_cast<unsigned>(v));
+  return buffer;
+}
+
+// What the name IDs below 26 stand for (OpenType's name table).
+const char* name_id_label(int id) {
+  static const char* const kNames[] = {"copyright",          "family",           "subfamily",          "unique ID",
+                                       "full name",          "version",          "PostScript name",    "trademark",
+                                       "manufacturer",       "designer",         "description",        "vendor URL",
+                                       "designer URL",       "licence",          "licence URL",        "reserved",
+                                       "typographic family", "typographic subfamily", "Mac full name", "sample text",
+                                       "PostScript CID name", "WWS family",      "WWS subfamily",      "light background palette",
+                                       "dark background palette", "variations PostScript prefix"};
+  return id >= 0 && id < static_cast<int>(std::size(kNames)) ? kNames[id] : "font-specific";
+}
+
+void print_tables(const FontInfo& info) {
+  if (info.head)
+    std::printf("head        revision %s, flags 0x%04x, macStyle 0x%04x, lowest size %d px, loca format %d\n",
+                exact_number(std::round(info.head->font_revision * 1000) / 1000).c_str(), info.head->flags, info.head->mac_style, info.head->lowest_rec_ppem,
+                info.head->index_to_loc_format);
+  if (info.hhea)
+    std::printf("hhea        ascender %d, descender %d, line gap %d; widest advance %d, caret slope %d/%d, %d metrics\n",
+                info.hhea->ascender, info.hhea->descender, info.hhea->line_gap, info.hhea->advance_width_max, info.hhea->caret_slope_rise,
+                info.hhea->caret_slope_run, info.hhea->number_of_hmetrics);
+  if (info.os2) {
+    const FontInfo::Os2& o = *info.os2;
+    std::string panose;
+    for (int v : o.panose) panose += (panose.empty() ? "" : " ") + std::to_string(v);
+    std::printf("OS/2        version %d, weight %d, width %d, vendor '%s', fsSelection 0x%04x (%s), PANOSE %s\n", o.version,
+                o.weight_class, o.width_class, printable(o.vendor_id).c_str(), o.fs_selection, join(o.fs_selection_words, ", ").c_str(),
+                panose.c_str());
+    std::printf("            typo ascender %d, descender %d, line gap %d; win ascent %u, descent %u; average width %d\n",
+                o.typo_ascender, o.typo_descender, o.typo_line_gap, o.win_ascent, o.win_descent, o.x_avg_char_width);
+  }
+  if (info.post)
+    std::printf("post        format %s, italic angle %s, underline at %d, %d thick, %s\n", exact_number(info.post->format).c_str(),
+                exact_number(info.post->italic_angle).c_str(), info.post->underline_position, info.post->underline_thickness,
+                info.post->fixed_pitch ? "fixed pitch" : "proportional");
+  if (info.type1) {
+    const FontInfo::Type1& t = *info.type1;
+    std::printf("FontInfo    %s, family %s, weight %s, version %s, italic angle %s, %s\n", printable(t.full_name).c_str(),
+                printable(t.family_name).c_str(), printable(t.weight).c_str(), printable(t.version).c_str(),
+                exact_number(t.italic_angle).c_str(), t.fixed_pitch ? "fixed pitch" : "proportional");
+    if (!t.notice.empty()) std::printf("            notice: %s\n", printable(t.notice).c_str());
+  }
+  std::printf("monospace   %s\n", info.monospace ? "yes" : "no");
+  const std::pair<int, const char*> kNamed[] = {{0, "copyright"}, {13, "licence"}, {14, "licence URL"}, {9, "designer"}, {8, "made by"}};
+  for (const auto& [id, label] : kNamed) {
+    for (const FontInfo::NameRecord& n : info.names)
+      if (n.name_id == id && n.text) {
+        std::printf("%-11s %s\n", label, printable(*n.text).c_str());
+        break;
+      }
+  }
+  if (!info.strikes.empty()) {
+    std::vector<std::string> items;
+    for (const FontInfo::Strike& k : info.strikes) items.push_back(exact_number(k.y_ppem) + " ppem");
+    std::printf("strikes     %s\n", join(items, ", ").c_str());
+  }
+  if (!info.tables.empty()) {
+    std::printf("tables      %zu:", info.tables.size());
+    for (const FontInfo::TableEntry& t : info.tables) std::printf(" %s%s", printable(t.tag).c_str(), t.checksum_ok ? "" : " (bad checksum)");
+    std::printf("\n");
+  }
+}
+
+void print_text(const Font& font, const FontInfo& info, bool chars, bool names) {
   std::printf("font        %s (face %d of %d)\n", printable(font.name()).c_str(), info.face_index, info.face_count);
   std::printf("family      %s\nstyle       %s\n", printable(info.family).c_str(), printable(info.style).c_str());
   if (!info.full_name.empty()) std::printf("full name   %s\n", printable(info.full_name).c_str());
@@ -68,7 +142,23 @@ void print_text(const Font& font, const FontInfo& info, bool chars) {
   for (const Font::Axis& a : info.axes)
     items.push_back(a.tag + " " + exact_number(a.minimum) + ".." + exact_number(a.maximum) + " (default " + exact_number(a.default_value) + ")");
   std::printf("variations  %s\n", printable(join(items, "; ")).c_str());
-  for (std::size_t i = 0; i < info.named_instances.size(); ++i) std::printf("            instance %zu: %s\n", i + 1, printable(info.named_instances[i]).c_str());
+  for (std::size_t i = 0; i < info.named_instances.size(); ++i) {
+    std::string at;
+    for (std::size_t a = 0; a < info.named_instances[i].coordinates.size() && a < info.axes.size(); ++a)
+      at += (at.empty() ? "" : ",") + info.axes[a].tag + "=" + exact_number(info.named_instances[i].coordinates[a]);
+    std::printf("            instance %zu: %s (%s)\n", i + 1, printable(info.named_instances[i].name).c_str(), at.c_str());
+  }
+  if (info.stat) {
+    std::printf("STAT        version %d.%d, %zu axes, %zu values\n", info.stat->major, info.stat->minor, info.stat->axes.size(),
+                info.stat->values.size());
+    for (const FontInfo::StatValue& v : info.stat->values) {
+      std::string at;
+      for (const auto& [axis, value] : v.values)
+        at += (at.empty() ? "" : ",") + (axis >= 0 && axis < static_cast<int>(info.stat->axes.size()) ? info.stat->axes[axis].tag : "axis " + std::to_string(axis)) +
+              "=" + exact_number(value);
+      std::printf("            %s %s%s\n", at.c_str(), printable(v.name).c_str(), v.flags & 2 ? " (elidable)" : "");
+    }
+  }
   items.clear();
   for (const FontInfo::Table& t : info.color_tables) items.push_back(t.tag + " (" + std::to_string(t.bytes) + " bytes)");
   if (info.colr_version >= 0) items.push_back("COLR version " + std::to_string(info.colr_version));
@@ -81,9 +171,112 @@ void print_text(const Font& font, const FontInfo& info, bool chars) {
               info.overlap_flagged_glyphs == 1 ? "" : "s");
   if (info.unloadable_glyphs) std::printf("broken      %d glyph%s FreeType cannot load\n", info.unloadable_glyphs, info.unloadable_glyphs == 1 ? "" : "s");
   if (info.fs_type >= 0) std::printf("embedding   %s (fsType 0x%04x)\n", join(info.embedding, ", ").c_str(), static_cast<unsigned>(info.fs_type));
+  print_tables(info);
+  if (names)
+    for (const FontInfo::NameRecord& n : info.names)
+      std::printf("name %3d %-22s platform %d encoding %d language 0x%04x: %s\n", n.name_id, name_id_label(n.name_id), n.platform, n.encoding,
+                  static_cast<unsigned>(n.language), n.text ? printable(*n.text).c_str() : "(an encoding info does not decode)");
   if (chars)
     for (const MappedCharacter& c : mapped_characters(font))
       std::printf("%-9s glyph %5u  %s\n", code_point(c.code).c_str(), c.glyph, printable(font.glyph_name(c.glyph)).c_str());
+}
+
+template <class T>
+void optional_field(JsonWriter& j, const char* name, const std::optional<T>& v) {
+  if (v)
+    j.field(name, *v);
+  else
+    j.key(name).null();
+}
+
+// The tables as stored, each absent (null) when the font has none.
+void tables_json(JsonWriter& j, const FontInfo& info) {
+  j.key("head");
+  if (const auto& h = info.head) {
+    j.begin_object().field("font_revision", h->font_revision).field("flags", h->flags).field("mac_style", h->mac_style);
+    j.field("units_per_em", h->units_per_em).field("x_min", h->x_min).field("y_min", h->y_min).field("x_max", h->x_max).field("y_max", h->y_max);
+    j.field("lowest_rec_ppem", h->lowest_rec_ppem).field("index_to_loc_format", h->index_to_loc_format).end_object();
+  } else {
+    j.null();
+  }
+  j.key("hhea");
+  if (const auto& h = info.hhea) {
+    j.begin_object().field("ascender", h->ascender).field("descender", h->descender).field("line_gap", h->line_gap);
+    j.field("advance_width_max", h->advance_width_max).field("caret_slope_rise", h->caret_slope_rise).field("caret_slope_run", h->caret_slope_run);
+    j.field("number_of_hmetrics", h->number_of_hmetrics).end_object();
+  } else {
+    j.null();
+  }
+  j.key("os2");
+  if (const auto& o = info.os2) {
+    j.begin_object().field("version", o->version).field("x_avg_char_width", o->x_avg_char_width).field("weight_class", o->weight_class);
+    j.field("width_class", o->width_class).field("fs_selection", o->fs_selection).key("fs_selection_flags").begin_array();
+    for (const std::string& w : o->fs_selection_words) j.value(w);
+    j.end_array().field("vendor_id", o->vendor_id).key("panose").begin_array();
+    for (int v : o->panose) j.value(v);
+    j.end_array().field("typo_ascender", o->typo_ascender).field("typo_descender", o->typo_descender).field("typo_line_gap", o->typo_line_gap);
+    j.field("win_ascent", o->win_ascent).field("win_descent", o->win_descent);
+    optional_field(j, "x_height", o->x_height);
+    optional_field(j, "cap_height", o->cap_height);
+    j.end_object();
+  } else {
+    j.null();
+  }
+  j.key("post");
+  if (const auto& p = info.post) {
+    j.begin_object().field("format", p->format).field("italic_angle", p->italic_angle).field("underline_position", p->underline_position);
+    j.field("underline_thickness", p->underline_thickness).field("is_fixed_pitch", p->fixed_pitch).end_object();
+  } else {
+    j.null();
+  }
+  j.field("monospace", info.monospace);
+  j.key("names").begin_array();
+  for (const FontInfo::NameRecord& n : info.names) {
+    j.begin_object().field("name_id", n.name_id).field("platform", n.platform).field("encoding", n.encoding).field("language", n.language);
+    optional_field(j, "text", n.text);
+    j.end_object();
+  }
+  j.end_array().key("tables").begin_array();
+  for (const FontInfo::TableEntry& t : info.tables) {
+    j.begin_object().field("tag", t.tag).field("checksum", static_cast<std::int64_t>(t.checksum));
+    optional_field(j, "offset", t.offset ? std::optional<std::int64_t>(*t.offset) : std::nullopt);
+    j.field("length", static_cast<std::int64_t>(t.length)).field("checksum_ok", t.checksum_ok).end_object();
+  }
+  j.end_array().key("strikes").begin_array();
+  for (const FontInfo::Strike& k : info.strikes)
+    j.begin_object().field("x_ppem", k.x_ppem).field("y_ppem", k.y_ppem).field("width", k.width).field("height", k.height).end_object();
+  j.end_array().key("stat");
+  if (const auto& st = info.stat) {
+    j.begin_object().field("major_version", st->major).field("minor_version", st->minor);
+    optional_field(j, "elided_fallback_name_id", st->elided_fallback_name_id);
+    j.key("axes").begin_array();
+    for (const FontInfo::StatAxis& a : st->axes)
+      j.begin_object().field("tag", a.tag).field("name_id", a.name_id).field("name", a.name).field("ordering", a.ordering).end_object();
+    j.end_array().key("values").begin_array();
+    for (const FontInfo::StatValue& v : st->values) {
+      j.begin_object().field("format", v.format).field("flags", v.flags).field("name_id", v.name_id).field("name", v.name);
+      j.key("values").begin_array();
+      for (const auto& [axis, value] : v.values) j.begin_object().field("axis_index", axis).field("value", value).end_object();
+      j.end_array();
+      optional_field(j, "nominal", v.nominal);
+      optional_field(j, "range_min", v.range_min);
+      optional_field(j, "range_max", v.range_max);
+      optional_field(j, "linked", v.linked);
+      j.end_object();
+    }
+    j.end_array().end_object();
+  } else {
+    j.null();
+  }
+  j.key("type1");
+  if (const auto& t = info.type1) {
+    j.begin_object().field("version", t->version).field("notice", t->notice).field("full_name", t->full_name);
+    j.field("family_name", t->family_name).field("weight", t->weight).field("italic_angle", t->italic_angle);
+    j.field("is_fixed_pitch", t->fixed_pitch).field("underline_position", t->underline_position);
+    j.field("underline_thickness", t->underline_thickness).end_object();
+  } else {
+    j.null();
+  }
 }
 
 std::string info_json(const Font& font, const FontInfo& info, bool chars) {
@@ -116,8 +309,14 @@ std::string info_json(const Font& font, const FontInfo& info, bool chars) {
   for (const Font::Axis& a : info.axes)
     j.begin_object().field("tag", a.tag).field("min", a.minimum).field("default", a.default_value).field("max", a.maximum).end_object();
   j.end_array().key("named_instances").begin_array();
-  for (const std::string& n : info.named_instances) j.value(n);
-  j.end_array().key("color_tables").begin_array();
+  for (const FontInfo::Instance& n : info.named_instances) {
+    j.begin_object().field("name", n.name).field("postscript_name", n.postscript_name).key("coordinates").begin_object();
+    for (std::size_t a = 0; a < n.coordinates.size() && a < info.axes.size(); ++a) j.field(info.axes[a].tag, n.coordinates[a]);
+    j.end_object().end_object();
+  }
+  j.end_array();
+  tables_json(j, info);
+  j.key("color_tables").begin_array();
   for (const FontInfo::Table& t : info.color_tables) j.begin_object().field("tag", t.tag).field("bytes", static_cast<std::int64_t>(t.bytes)).end_object();
   j.end_array();
   if (info.colr_version >= 0)
@@ -155,7 +354,7 @@ int run_info(std::span<const std::string> argv) {
   const FontInfo info = font_info(font);
   const bool chars = args.flag("--chars");
   if (!json) {
-    print_text(font, info, chars);
+    print_text(font, info, chars, args.flag("--names"));
   } else if (*json == "-") {
     std::fputs(info_json(font, info, chars).c_str(), stdout);
   } else {

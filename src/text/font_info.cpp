@@ -5,17 +5,25 @@
 #include <unicode/uchar.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string_view>
 #include <map>
 #include <memory>
 #include <set>
 
 #include FT_COLOR_H
+#include FT_MULTIPLE_MASTERS_H
+#include FT_TYPE1_TABLES_H
 #include FT_SFNT_NAMES_H
 #include FT_TRUETYPE_IDS_H
 #include FT_TRUETYPE_TABLES_H
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/utf8.hpp"
+#include "sfnt_tables.hpp"
 
 namespace glyphscan {
 namespace {
@@ -35,41 +43,49 @@ std::size_t table_bytes(FT_Face face, std::uint32_t tag) {
   return FT_Load_Sfnt_Table(face, tag, 0, nullptr, &length) == 0 ? length : 0;
 }
 
-// A name table string (UTF-16BE for Windows and Unicode platforms, Mac Roman read as Latin-1), or "".
-std::string sfnt_name(FT_Face face, unsigned id) {
+// A name table string, or "": Windows US English first, then any Windows or Unicode name, then a Mac one.
+std::string sfnt_name(const std::vector<FontInfo::NameRecord>& names, unsigned id) {
   int best = -1;
   std::string best_text;
-  for (FT_UInt i = 0, n = FT_Get_Sfnt_Name_Count(face); i < n; ++i) {
-    FT_SfntName name;
-    if (FT_Get_Sfnt_Name(face, i, &name) != 0 || name.name_id != id) continue;
-    std::u32string text;
-    const bool utf16 = name.platform_id == TT_PLATFORM_MICROSOFT || name.platform_id == TT_PLATFORM_APPLE_UNICODE;
-    if (utf16) {
-      for (FT_UInt k = 0; k + 1 < name.string_len; k += 2) {
-        char32_t u = static_cast<char32_t>(name.string[k] << 8 | name.string[k + 1]);
-        if (u >= 0xD800 && u < 0xDC00 && k + 3 < name.string_len) {  // a surrogate pair
-          const char32_t low = static_cast<char32_t>(name.string[k + 2] << 8 | name.string[k + 3]);
-          if (low >= 0xDC00 && low < 0xE000) {
-            u = 0x10000 + ((u - 0xD800) << 10) + (low - 0xDC00);
-            k += 2;
-          }
-        }
-        text += (u >= 0xD800 && u < 0xE000) ? U'\uFFFD' : u;
-      }
-    } else if (name.platform_id == TT_PLATFORM_MACINTOSH) {
-      for (FT_UInt k = 0; k < name.string_len; ++k) text += static_cast<char32_t>(name.string[k]);
-    } else {
-      continue;
-    }
-    // Windows US English first, then any Windows or Unicode name, then a Mac one.
-    const int rank = name.platform_id == TT_PLATFORM_MICROSOFT && name.language_id == 0x409 ? 3 : utf16 ? 2 : 1;
+  for (const FontInfo::NameRecord& n : names) {
+    if (n.name_id != static_cast<int>(id) || !n.text) continue;
+    const int rank = n.platform == TT_PLATFORM_MICROSOFT && n.language == 0x409 ? 3 : n.platform == TT_PLATFORM_MACINTOSH ? 1 : 2;
     if (rank > best) {
       best = rank;
-      best_text.clear();
-      for (char32_t u : text) best_text += encode_utf8(u);
+      best_text = *n.text;
     }
   }
   return best_text;
+}
+
+// OS/2 fsSelection's bits in words (OpenType 1.9).
+std::vector<std::string> fs_selection_words(unsigned bits) {
+  static const char* const kBits[] = {"italic", "underscore", "negative", "outlined", "strikeout", "bold",
+                                      "regular", "use typo metrics", "WWS", "oblique"};
+  std::vector<std::string> out;
+  for (unsigned b = 0; b < std::size(kBits); ++b)
+    if (bits & (1u << b)) out.push_back(kBits[b]);
+  return out;
+}
+
+// A Type 1 font's ItalicAngle as written in its clear-text FontInfo (before the eexec section): FreeType
+// reads it as an integer, and -9.5 would become -9.
+std::optional<double> type1_italic_angle(std::span<const std::uint8_t> bytes) {
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  const std::string_view clear = text.substr(0, text.find("eexec"));
+  const std::size_t at = clear.find("/ItalicAngle");
+  if (at == std::string_view::npos) return std::nullopt;
+  std::string number;
+  for (std::size_t i = at + std::strlen("/ItalicAngle"); i < clear.size() && number.size() < 32; ++i) {
+    const char c = clear[i];
+    if (std::isspace(static_cast<unsigned char>(c)) && number.empty()) continue;
+    if (!std::isdigit(static_cast<unsigned char>(c)) && c != '-' && c != '+' && c != '.' && c != 'e' && c != 'E') break;
+    number += c;
+  }
+  char* end = nullptr;
+  const double v = std::strtod(number.c_str(), &end);
+  if (number.empty() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 std::string charmap_name(const FT_CharMapRec& cm) {
@@ -137,15 +153,17 @@ std::vector<MappedCharacter> mapped_characters(const Font& font) {
 FontInfo font_info(Font& font) {
   FT_Face face = font.face();
   FontInfo info;
+  info.names = sfnt::name_records(face);
+  auto sfnt_name = [&](unsigned id) { return glyphscan::sfnt_name(info.names, id); };
   info.format = font.format();
-  info.family = sfnt_name(face, TT_NAME_ID_TYPOGRAPHIC_FAMILY);
-  if (info.family.empty()) info.family = sfnt_name(face, TT_NAME_ID_FONT_FAMILY);
+  info.family = sfnt_name(TT_NAME_ID_TYPOGRAPHIC_FAMILY);
+  if (info.family.empty()) info.family = sfnt_name(TT_NAME_ID_FONT_FAMILY);
   if (info.family.empty() && face->family_name) info.family = face->family_name;
-  info.style = sfnt_name(face, TT_NAME_ID_TYPOGRAPHIC_SUBFAMILY);
-  if (info.style.empty()) info.style = sfnt_name(face, TT_NAME_ID_FONT_SUBFAMILY);
+  info.style = sfnt_name(TT_NAME_ID_TYPOGRAPHIC_SUBFAMILY);
+  if (info.style.empty()) info.style = sfnt_name(TT_NAME_ID_FONT_SUBFAMILY);
   if (info.style.empty() && face->style_name) info.style = face->style_name;
-  info.full_name = sfnt_name(face, TT_NAME_ID_FULL_NAME);
-  info.version = sfnt_name(face, TT_NAME_ID_VERSION_STRING);
+  info.full_name = sfnt_name(TT_NAME_ID_FULL_NAME);
+  info.version = sfnt_name(TT_NAME_ID_VERSION_STRING);
   if (const char* ps = FT_Get_Postscript_Name(face)) info.postscript_name = ps;
   info.face_index = font.face_index();
   info.face_count = font.face_count();
@@ -169,6 +187,70 @@ FontInfo font_info(Font& font) {
     }
     info.fs_type = os2->fsType;
     info.embedding = embedding_words(os2->fsType);
+    FontInfo::Os2 o;
+    o.version = os2->version;
+    o.x_avg_char_width = os2->xAvgCharWidth;
+    o.weight_class = os2->usWeightClass;
+    o.width_class = os2->usWidthClass;
+    o.fs_selection = os2->fsSelection;
+    o.fs_selection_words = fs_selection_words(os2->fsSelection);
+    for (FT_Char c : os2->achVendID) o.vendor_id += static_cast<char>(c);
+    for (int k = 0; k < 10; ++k) o.panose[k] = os2->panose[k];
+    o.typo_ascender = os2->sTypoAscender;
+    o.typo_descender = os2->sTypoDescender;
+    o.typo_line_gap = os2->sTypoLineGap;
+    o.win_ascent = os2->usWinAscent;
+    o.win_descent = os2->usWinDescent;
+    if (os2->version >= 2) {
+      o.x_height = os2->sxHeight;
+      o.cap_height = os2->sCapHeight;
+    }
+    info.os2 = o;
+  }
+  if (const auto* head = static_cast<const TT_Header*>(FT_Get_Sfnt_Table(face, FT_SFNT_HEAD))) {
+    info.head = FontInfo::Head{head->Font_Revision / 65536.0, head->Flags, head->Mac_Style, head->Units_Per_EM,
+                               static_cast<int>(head->xMin), static_cast<int>(head->yMin), static_cast<int>(head->xMax),
+                               static_cast<int>(head->yMax), head->Lowest_Rec_PPEM, head->Index_To_Loc_Format};
+  }
+  if (const auto* hhea = static_cast<const TT_HoriHeader*>(FT_Get_Sfnt_Table(face, FT_SFNT_HHEA))) {
+    info.hhea = FontInfo::Hhea{hhea->Ascender, hhea->Descender, hhea->Line_Gap, hhea->advance_Width_Max,
+                               hhea->caret_Slope_Rise, hhea->caret_Slope_Run, hhea->number_Of_HMetrics};
+  }
+  if (const auto* post = static_cast<const TT_Postscript*>(FT_Get_Sfnt_Table(face, FT_SFNT_POST))) {
+    info.post = FontInfo::Post{post->FormatType / 65536.0, post->italicAngle / 65536.0, post->underlinePosition,
+                               post->underlineThickness, post->isFixedPitch != 0};
+  }
+  // The underline as post stores it: FreeType's face record moves it down by half its thickness.
+  if (info.post) {
+    info.underline_position = info.post->underline_position;
+    info.underline_thickness = info.post->underline_thickness;
+  }
+  // A bitmap-only face has no scalable metrics in FreeType's face record (all zero): its tables have them.
+  if (info.units_per_em == 0 && info.head) {
+    info.units_per_em = info.head->units_per_em;
+    info.bbox_x0 = info.head->x_min;
+    info.bbox_y0 = info.head->y_min;
+    info.bbox_x1 = info.head->x_max;
+    info.bbox_y1 = info.head->y_max;
+    if (info.hhea) {
+      info.ascender = info.hhea->ascender;
+      info.descender = info.hhea->descender;
+      info.line_gap = info.hhea->line_gap;
+    }
+  }
+  info.monospace = FT_IS_FIXED_WIDTH(face);
+  if (FT_IS_SFNT(face)) info.tables = sfnt::table_directory(font.bytes(), font.face_index(), face);
+  for (int i = 0; i < face->num_fixed_sizes; ++i) {
+    const FT_Bitmap_Size& b = face->available_sizes[i];
+    info.strikes.push_back({b.x_ppem / 64.0, b.y_ppem / 64.0, b.width, b.height});
+  }
+  if (PS_FontInfoRec ps; FT_Get_PS_Font_Info(face, &ps) == 0 && !FT_IS_SFNT(face)) {
+    auto text = [](const FT_String* s) { return s ? std::string(s) : std::string(); };
+    info.type1 = FontInfo::Type1{text(ps.version), text(ps.notice), text(ps.full_name), text(ps.family_name), text(ps.weight),
+                                 static_cast<double>(ps.italic_angle), ps.is_fixed_pitch != 0, ps.underline_position,
+                                 ps.underline_thickness};
+    // The angle as written, when it reads back as what FreeType made of it.
+    if (const auto angle = type1_italic_angle(font.bytes()); angle && static_cast<FT_Long>(*angle) == ps.italic_angle) info.type1->italic_angle = *angle;
   }
 
   for (int i = 0; i < face->num_charmaps; ++i) {
@@ -232,7 +314,24 @@ FontInfo font_info(Font& font) {
   info.features.assign(features.begin(), features.end());
 
   info.axes = font.axes();
-  info.named_instances = font.named_instances();
+  const std::vector<std::string> instance_names = font.named_instances();
+  if (FT_MM_Var* mm = nullptr; FT_HAS_MULTIPLE_MASTERS(face) && FT_Get_MM_Var(face, &mm) == 0) {
+    for (FT_UInt i = 0; i < mm->num_namedstyles && i < instance_names.size(); ++i) {
+      FontInfo::Instance instance{instance_names[i], {}, {}};
+      const FT_Var_Named_Style& style = mm->namedstyle[i];
+      if (style.psid != 0xFFFF) instance.postscript_name = sfnt_name(style.psid);
+      // 16.16 numbers that FreeType 2.12 hands out as unsigned 32-bit values (-10 reads 4294311936): the low
+      // 32 bits, signed, are the Fixed number fvar stores.
+      for (FT_UInt a = 0; a < mm->num_axis; ++a)
+        instance.coordinates.push_back(static_cast<std::int32_t>(static_cast<std::uint32_t>(style.coords[a])) / 65536.0);
+      info.named_instances.push_back(std::move(instance));
+    }
+    FT_Done_MM_Var(font.library(), mm);
+  }
+  if ((info.stat = sfnt::read_stat(face))) {
+    for (FontInfo::StatAxis& a : info.stat->axes) a.name = sfnt_name(static_cast<unsigned>(a.name_id));
+    for (FontInfo::StatValue& v : info.stat->values) v.name = sfnt_name(static_cast<unsigned>(v.name_id));
+  }
   for (std::uint32_t tag : {table_tag("COLR"), table_tag("CPAL"), table_tag("CBDT"), table_tag("CBLC"), table_tag("sbix"), table_tag("SVG ")})
     if (const std::size_t bytes = table_bytes(face, tag)) info.color_tables.push_back({tag_text(tag), bytes});
   if (table_bytes(face, table_tag("COLR")) >= 2) {

@@ -4,6 +4,8 @@ foreach(target fuzz_font fuzz_outline fuzz_text fuzz_curves fuzz_colr)
   target_link_libraries(${target} PRIVATE glyphscan_text)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# fuzz_font reads info's SFNT tables through their internal header (src/text/sfnt_tables.hpp).
+target_include_directories(fuzz_font PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # fuzz_outline checks convert_outline against FreeType's own decomposition (the tests' oracle).
 target_sources(fuzz_outline PRIVATE ../reference.cpp)
 target_include_directories(fuzz_outline PRIVATE ..)

@@ -1,5 +1,5 @@
 // Fuzz target (a): font bytes -> open, the first glyphs through both engines at two sizes, their colour forms
-// (COLR v0 and v1, colour bitmaps), inspect, lint.
+// (COLR v0 and v1, colour bitmaps), inspect, lint, and info's own table readers (name, directory, STAT).
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -10,6 +10,7 @@
 #include "glyphscan/inspect.hpp"
 #include "glyphscan/lint.hpp"
 #include "glyphscan/text/paint.hpp"
+#include "text/sfnt_tables.hpp"
 
 using namespace glyphscan;
 
@@ -22,6 +23,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto bytes = std::make_shared<const std::vector<std::uint8_t>>(data, data + size);
   try {
     Font font = Font::from_memory(bytes, "fuzz");
+    (void)sfnt::name_records(font.face());
+    (void)sfnt::table_directory(font.bytes(), font.face_index(), font.face());
+    (void)sfnt::read_stat(font.face());
     CompareOptions options;
     GlyphRender render;
     const int glyphs = std::min(font.num_glyphs(), kMaxGlyphs);
