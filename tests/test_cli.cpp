@@ -370,6 +370,15 @@ TEST_CASE("glyphscan lint: one glyph, a whole font, JSON, exit status") {
   CHECK(points.out.find("0 errors, 0 warnings, 95 info") != std::string::npos);
   CHECK(run("lint --kink-min 50").status == 2);  // beyond its range (0 to 45)
   CHECK(run("lint --checks nonsense").status == 2);
+  // The shade checkerboard of URW's Nimbus Sans touches itself at its squares' corners: a warning, exit 0;
+  // each line names the glyph, the threshold-free message says where.
+  const Run shade = run("lint --font /usr/share/fonts/opentype/urw-base35/NimbusSans-Regular.otf --index 475");
+  CHECK(shade.status == 0);
+  CHECK(shade.out.find("warning touching           glyph 475 (shade) contour 0 point 1 at (164, 583): contour touches itself at (164, 583) without crossing") !=
+        std::string::npos);
+  // Messages say the threshold they tested against.
+  const Run shorts = run("lint --checks short-segment --max-issues 1");
+  CHECK(shorts.out.find("(3 units, or 0.6% of its contour's") != std::string::npos);
 }
 
 TEST_CASE("glyphscan info: text, JSON, --chars, a colour font, a collection's faces, and errors") {
@@ -389,6 +398,12 @@ TEST_CASE("glyphscan info: text, JSON, --chars, a colour font, a collection's fa
   const Run colour = run("info --font " + std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf --json -");
   CHECK(colour.status == 0);
   CHECK(colour.out.find("\"colr_version\": 1") != std::string::npos);
+  // A colour-bitmap font: FreeType's face record has no scalable metrics; the tables have them.
+  const Run emoji = run("info --font /usr/share/fonts/truetype/noto/NotoColorEmoji.ttf");
+  CHECK(emoji.out.find("metrics     2048 units per em; ascender 1900, descender -500") != std::string::npos);
+  CHECK(emoji.out.find("strikes     109 ppem") != std::string::npos);
+  const Run names = run("info --names");
+  CHECK(names.out.find("name  13 licence") != std::string::npos);
   const Run flagged = run("info --font " + std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/overlap-flag.ttf");
   CHECK(flagged.out.find("overlaps    1 glyph flagged") != std::string::npos);
   const std::string wqy = "/usr/share/fonts/truetype/wqy/wqy-microhei.ttc";
