@@ -152,7 +152,7 @@ OutputBatch::~OutputBatch() {
   }
 }
 
-void OutputBatch::commit() {
+std::vector<std::string> OutputBatch::commit() {
   t_batch = outer_;
   std::vector<std::string> written;
   for (std::size_t i = 0; i < pending_.size(); ++i) {
@@ -167,6 +167,7 @@ void OutputBatch::commit() {
     written.push_back(p.target);
   }
   pending_.clear();
+  return written;
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::FILE*)>& write) {

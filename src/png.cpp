@@ -45,22 +45,36 @@ constexpr int kCompressionLevel = 1;
 struct Rows {
   const std::uint8_t* pixels;
   std::size_t stride;     // bytes from one row to the next
-  std::size_t row_bytes;  // bytes of pixels per row
+  std::size_t row_bytes;  // bytes of pixels per row, as written
   int height;
-  int bytes_per_pixel;
-  bool sub_filter;  // PNG filter Sub (coverage: neighbours are alike) or None (palette indices are labels)
+  int bytes_per_pixel;    // as written
+  // When set, each source byte is a level whose written bytes are levels[v] (text's colour per coverage
+  // level): expanded band by band as the rows are filtered, in the compressing threads, with no copy of the
+  // whole picture.
+  const std::uint8_t (*levels)[4] = nullptr;
 };
 
-// Appends rows [y0, y1) as the PNG stream has them: filter type, then the filtered bytes.
+// Appends rows [y0, y1) as the PNG stream has them: the filter type, then the filtered bytes. Pictures take
+// Sub (neighbours are alike); text's levels take None, 3% smaller on a paragraph at the same speed (its
+// pixels are mostly runs of the background, which deflate finds either way).
 void filter_rows(const Rows& r, int y0, int y1, std::vector<std::uint8_t>& out) {
   for (int y = y0; y < y1; ++y) {
     const std::uint8_t* row = r.pixels + static_cast<std::size_t>(y) * r.stride;
-    out.push_back(r.sub_filter ? 1 : 0);
+    out.push_back(r.levels ? 0 : 1);  // filter type None for text levels, Sub for pictures
     const std::size_t at = out.size();
-    out.insert(out.end(), row, row + r.row_bytes);
-    if (r.sub_filter)
-      for (std::size_t i = static_cast<std::size_t>(r.bytes_per_pixel); i < r.row_bytes; ++i)
-        out[at + i] = static_cast<std::uint8_t>(row[i] - row[i - r.bytes_per_pixel]);
+    if (r.levels) {
+      const std::size_t n = static_cast<std::size_t>(r.bytes_per_pixel);
+      out.resize(at + r.row_bytes);
+      std::uint8_t* to = out.data() + at;
+      for (std::size_t x = 0; x < r.row_bytes / n; ++x, to += n) std::memcpy(to, r.levels[row[x]], n);
+    } else {
+      out.insert(out.end(), row, row + r.row_bytes);
+    }
+    if (r.levels) continue;
+    // Sub in place, from the right: each byte minus its left neighbour, which is not yet changed.
+    std::uint8_t* written = out.data() + at;
+    for (std::size_t i = r.row_bytes; i-- > static_cast<std::size_t>(r.bytes_per_pixel);)
+      written[i] = static_cast<std::uint8_t>(written[i] - written[i - r.bytes_per_pixel]);
   }
 }
 
@@ -139,8 +153,7 @@ std::vector<Band> compress_rows(const Rows& r, int jobs) {
 }
 
 // Writes one PNG to f around its compressed rows; returns false when libpng failed (its message is in `why`).
-bool write_png_stream(std::FILE* f, int width, int height, int color_type, const std::vector<Band>& compressed, char* why,
-                      const std::array<Rgba, 256>* palette) {
+bool write_png_stream(std::FILE* f, int width, int height, int color_type, const std::vector<Band>& compressed, char* why) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, why, png_error_to_buffer, png_warning_ignored);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -155,16 +168,6 @@ bool write_png_stream(std::FILE* f, int width, int height, int color_type, const
   png_init_io(png, f);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, color_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  if (palette) {
-    png_color colours[256];
-    png_byte alpha[256];
-    for (int i = 0; i < 256; ++i) {
-      colours[i] = {(*palette)[i].r, (*palette)[i].g, (*palette)[i].b};
-      alpha[i] = (*palette)[i].a;
-    }
-    png_set_PLTE(png, info, colours, 256);
-    png_set_tRNS(png, info, alpha, 256, nullptr);
-  }
   png_write_info(png, info);
   // The rows are already compressed: libpng writes them as IDAT chunks (with their CRCs), then IEND.
   for (const Band& b : compressed) png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), b.deflated.data(), b.deflated.size());
@@ -173,12 +176,19 @@ bool write_png_stream(std::FILE* f, int width, int height, int color_type, const
   return !std::ferror(f);
 }
 
+int channels_of(int color_type) {
+  switch (color_type) {
+    case PNG_COLOR_TYPE_GRAY_ALPHA: return 2;
+    case PNG_COLOR_TYPE_RGB: return 3;
+    case PNG_COLOR_TYPE_RGBA: return 4;
+    default: return 1;
+  }
+}
+
 void write_png_file(const std::string& path, int width, int height, int color_type, const std::uint8_t* pixels, std::size_t stride,
-                    int jobs, const std::array<Rgba, 256>* palette = nullptr) {
-  const int channels = color_type == PNG_COLOR_TYPE_RGBA ? 4 : 1;
-  // Palette indices are labels, not intensities: no filter (as the PNG spec advises) compresses them 8%
-  // smaller than Sub, at the same speed (100 KB of text at 16 px: 3.66 MB against 3.96 MB).
-  const Rows rows{pixels, stride, static_cast<std::size_t>(width) * channels, height, channels, palette == nullptr};
+                    int jobs, const std::uint8_t (*levels)[4] = nullptr) {
+  const int channels = channels_of(color_type);
+  const Rows rows{pixels, stride, static_cast<std::size_t>(width) * channels, height, channels, levels};
   std::vector<Band> compressed;
   try {
     compressed = compress_rows(rows, jobs);
@@ -188,10 +198,29 @@ void write_png_file(const std::string& path, int width, int height, int color_ty
   if (path == "-" && ::isatty(STDOUT_FILENO)) throw Error("refusing to write a PNG to a terminal: redirect standard output, or name a file");
   write_file_atomically(path, [&](std::FILE* f) {
     char why[kMessageSize] = "write error";
-    if (!write_png_stream(f, width, height, color_type, compressed, why, palette))
+    if (!write_png_stream(f, width, height, color_type, compressed, why))
       throw Error("cannot write '" + path + "': " + (std::ferror(f) ? std::strerror(errno) : why));
   });
 }
+
+// The fewest channels that hold every colour exactly: gray when each is gray, alpha only when one is not
+// opaque. People load these files into numpy and Pillow, where gray text should read as gray levels.
+int color_type_for(bool all_gray, bool all_opaque) {
+  if (all_gray) return all_opaque ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_GRAY_ALPHA;
+  return all_opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA;
+}
+
+// One pixel's bytes in the colour type's channel order.
+int pack(Rgba c, int color_type, std::uint8_t* out) {
+  switch (color_type) {
+    case PNG_COLOR_TYPE_GRAY: out[0] = c.r; return 1;
+    case PNG_COLOR_TYPE_GRAY_ALPHA: out[0] = c.r, out[1] = c.a; return 2;
+    case PNG_COLOR_TYPE_RGB: out[0] = c.r, out[1] = c.g, out[2] = c.b; return 3;
+    default: out[0] = c.r, out[1] = c.g, out[2] = c.b, out[3] = c.a; return 4;
+  }
+}
+
+bool is_gray(Rgba c) { return c.r == c.g && c.g == c.b; }
 
 }  // namespace
 
@@ -201,23 +230,36 @@ void write_png(const std::string& path, const GrayImage& image, int jobs) {
 }
 
 void write_png(const std::string& path, const RgbaImage& image, int jobs) {
-  write_png_file(path, image.width(), image.height(), PNG_COLOR_TYPE_RGBA,
-                 reinterpret_cast<const std::uint8_t*>(image.pixels().data()),
-                 static_cast<std::size_t>(image.width()) * 4, jobs);
+  bool all_gray = true, all_opaque = true;
+  for (const Rgba& c : image.pixels()) {
+    all_gray &= is_gray(c);
+    all_opaque &= c.a == 255;
+  }
+  const int type = color_type_for(all_gray, all_opaque);
+  if (type == PNG_COLOR_TYPE_RGBA) {
+    write_png_file(path, image.width(), image.height(), type, reinterpret_cast<const std::uint8_t*>(image.pixels().data()),
+                   static_cast<std::size_t>(image.width()) * 4, jobs);
+    return;
+  }
+  const int channels = channels_of(type);
+  std::vector<std::uint8_t> packed(image.pixels().size() * static_cast<std::size_t>(channels));
+  std::uint8_t* out = packed.data();
+  for (const Rgba& c : image.pixels()) out += pack(c, type, out);
+  write_png_file(path, image.width(), image.height(), type, packed.data(), static_cast<std::size_t>(image.width()) * channels, jobs);
 }
 
 namespace {
 
 std::vector<std::uint8_t> encode_png_memory(int width, int height, int color_type, const std::uint8_t* pixels) {
-  const int channels = color_type == PNG_COLOR_TYPE_RGBA ? 4 : 1;
+  const int channels = channels_of(color_type);
   const std::size_t stride = static_cast<std::size_t>(width) * channels;
-  const std::vector<Band> compressed = compress_rows(Rows{pixels, stride, stride, height, channels, true}, 1);
+  const std::vector<Band> compressed = compress_rows(Rows{pixels, stride, stride, height, channels, nullptr}, 1);
   char* buffer = nullptr;
   std::size_t size = 0;
   std::FILE* f = ::open_memstream(&buffer, &size);
   if (!f) throw Error(std::string("cannot encode a PNG in memory: ") + std::strerror(errno));
   char why[kMessageSize] = "write error";
-  const bool ok = write_png_stream(f, width, height, color_type, compressed, why, nullptr);
+  const bool ok = write_png_stream(f, width, height, color_type, compressed, why);
   std::fclose(f);
   std::vector<std::uint8_t> out(buffer, buffer + size);
   std::free(buffer);
@@ -236,8 +278,16 @@ std::vector<std::uint8_t> encode_png(const GrayImage& image) {
 }
 
 void write_png(const std::string& path, const GrayImage& indices, const std::array<Rgba, 256>& palette, int jobs) {
-  write_png_file(path, indices.width(), indices.height(), PNG_COLOR_TYPE_PALETTE, indices.pixels().data(),
-                 static_cast<std::size_t>(indices.width()), jobs, &palette);
+  bool all_gray = true, all_opaque = true;
+  for (const Rgba& c : palette) {
+    all_gray &= is_gray(c);
+    all_opaque &= c.a == 255;
+  }
+  const int type = color_type_for(all_gray, all_opaque);
+  std::uint8_t levels[256][4];  // each level's pixel bytes
+  for (int i = 0; i < 256; ++i) pack(palette[i], type, levels[i]);
+  write_png_file(path, indices.width(), indices.height(), type, indices.pixels().data(), static_cast<std::size_t>(indices.width()), jobs,
+                 levels);
 }
 
 RgbaImage read_png(const std::string& path) {

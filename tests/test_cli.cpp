@@ -688,6 +688,31 @@ TEST_CASE("an output pipe that no process reads is refused at once, not waited f
   CHECK(r.out.find("no process is reading the pipe") != std::string::npos);
 }
 
+TEST_CASE("render's PNGs load as gray levels on an opaque background, with alpha over --bg none, and --gray keeps the alpha") {
+  test::TempDir tmp;
+  auto color_type = [&](const std::string& name) { return int(read_file(tmp.path(name), "PNG").at(25)); };
+  CHECK(run("render hello -o " + tmp.path("plain.png")).status == 0);
+  CHECK(color_type("plain.png") == 0);  // gray: numpy.asarray gives the levels, not palette indices
+  CHECK(run("render hello --fg '#c00' -o " + tmp.path("red.png")).status == 0);
+  CHECK(color_type("red.png") == 2);
+  CHECK(run("render hello --bg none -o " + tmp.path("clear.png")).status == 0);
+  CHECK(color_type("clear.png") == 4);
+  CHECK(run("render hello --bg none --fg '#c00' -o " + tmp.path("clear-red.png")).status == 0);
+  CHECK(color_type("clear-red.png") == 6);
+  // --gray over no background: the text's luma as gray, its coverage as alpha (a uniform picture before).
+  CHECK(run("render hello --gray --bg none --fg '#808080' -o " + tmp.path("gray-clear.png")).status == 0);
+  CHECK(color_type("gray-clear.png") == 4);
+  const RgbaImage g = read_png(tmp.path("gray-clear.png"));
+  int transparent = 0, opaque = 0;
+  for (const Rgba& c : g.pixels()) {
+    transparent += c.a == 0;
+    opaque += c.a == 255;
+    if (c.a > 0) CHECK(c.r == 128);
+  }
+  CHECK(transparent > 0);
+  CHECK(opaque > 0);
+}
+
 TEST_CASE("outputs by extension: .png and .svg (any case), - for PNG on standard output, any other refused before any work") {
   test::TempDir tmp;
   // render -o x.svg: real SVG, one path per glyph with ink, from our own outline segments.
@@ -738,7 +763,7 @@ TEST_CASE("fonts as users name them: PATH:INDEX, --face-index with one font, gen
   CHECK(none.out.find("1 character in no font, drawn as .notdef: U+6F22") != std::string::npos);
 }
 
-TEST_CASE("colour glyphs at the CLI: render and glyph --color in RGBA, inspect lists the layers, compare counts them") {
+TEST_CASE("colour glyphs at the CLI: render and glyph --color in colour, inspect lists the layers, compare counts them") {
   test::TempDir tmp;
   const std::string colr = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0.ttf";
   const std::string emoji = "/usr/share/fonts/truetype/noto/NotoColorEmoji.ttf";
@@ -748,7 +773,9 @@ TEST_CASE("colour glyphs at the CLI: render and glyph --color in RGBA, inspect l
   CHECK(run("glyph --color --font " + colr + " A --palette 5 -o " + tmp.path("y.png")).out.find("has palettes 0..1") != std::string::npos);
   const Run text = run("render \"smile \xF0\x9F\x98\x80\" --font " + emoji + " --font-family sans-serif -o " + tmp.path("r.png"));
   CHECK(text.status == 0);
-  CHECK(read_file(tmp.path("r.png"), "png")[25] == 6);  // colour type 6: RGBA, since a palette cannot hold the emoji
+  CHECK(read_file(tmp.path("r.png"), "png")[25] == 2);  // colour type 2: RGB, the emoji's colours on the opaque white
+  CHECK(run("render \"smile \xF0\x9F\x98\x80\" --bg none --font " + emoji + " --font-family sans-serif -o " + tmp.path("t.png")).status == 0);
+  CHECK(read_file(tmp.path("t.png"), "png")[25] == 6);  // and RGBA over no background
   CHECK(run("inspect A --font " + colr).out.find("colour layer 2: glyph 5, the foreground (0xFFFF)") != std::string::npos);
   const std::string v1 = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v1.ttf";
   CHECK(run("inspect b --font " + v1).out.find("colour form: a COLR v1 paint graph") != std::string::npos);

@@ -33,6 +33,38 @@ TEST_CASE("gray and RGBA PNGs round-trip through libpng") {
   CHECK(tmp.entries() == 2);  // no temporaries left
 }
 
+TEST_CASE("PNGs take the fewest channels that hold their colours: gray, gray+alpha, RGB or RGBA, and read back exactly") {
+  test::TempDir tmp;
+  // The IHDR's colour type, byte 25 of the file: 0 gray, 4 gray+alpha, 2 RGB, 6 RGBA.
+  auto color_type = [&](const std::string& name) { return int(read_file(tmp.path(name), "PNG").at(25)); };
+  struct Case {
+    const char* name;
+    Rgba a, b;
+    int type;
+  } cases[] = {{"gray", {0, 0, 0, 255}, {200, 200, 200, 255}, 0},
+               {"gray-alpha", {0, 0, 0, 0}, {90, 90, 90, 128}, 4},
+               {"rgb", {200, 30, 10, 255}, {255, 255, 255, 255}, 2},
+               {"rgba", {200, 30, 10, 7}, {255, 255, 255, 255}, 6}};
+  for (const Case& c : cases) {
+    RgbaImage image(5, 3, c.a);
+    image.at(4, 2) = c.b;
+    write_png(tmp.path(std::string(c.name) + ".png"), image);
+    CHECK_MESSAGE(color_type(std::string(c.name) + ".png") == c.type, c.name);
+    const RgbaImage back = read_png(tmp.path(std::string(c.name) + ".png"));
+    CHECK(back.at(0, 0) == c.a);
+    CHECK(back.at(4, 2) == c.b);
+    // Text's palette of levels: the same choice from its 256 colours.
+    std::array<Rgba, 256> palette;
+    for (int i = 0; i < 256; ++i) palette[i] = i % 2 ? c.b : c.a;
+    GrayImage levels(6, 2);
+    for (int i = 0; i < 12; ++i) levels.pixels()[i] = static_cast<std::uint8_t>(i * 21);
+    write_png(tmp.path(std::string(c.name) + "-levels.png"), levels, palette);
+    CHECK(color_type(std::string(c.name) + "-levels.png") == c.type);
+    const RgbaImage lb = read_png(tmp.path(std::string(c.name) + "-levels.png"));
+    for (int i = 0; i < 12; ++i) CHECK(lb.pixels()[i] == palette[levels.pixels()[i]]);
+  }
+}
+
 TEST_CASE("large PNGs are compressed in parallel bands: the same file for any number of jobs, and it decodes exactly") {
   test::TempDir tmp;
   // 700 x 2100 is three bands of 512 KiB as gray and twelve as RGBA; noise and smooth parts, so that both

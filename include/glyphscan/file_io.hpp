@@ -35,7 +35,8 @@ class OutputBatch {
   ~OutputBatch();
   OutputBatch(const OutputBatch&) = delete;
   OutputBatch& operator=(const OutputBatch&) = delete;
-  void commit();
+  // Renames every output into place; returns their paths, in the order they were made.
+  std::vector<std::string> commit();
 
  private:
   friend void write_file_atomically(const std::string&, const std::function<void(std::FILE*)>&);

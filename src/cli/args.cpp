@@ -82,6 +82,16 @@ Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
       }
     if (!found) {
       const bool takes_text = std::any_of(spec.options.begin(), spec.options.end(), [](const OptionSpec& o) { return std::string(o.name) == "--text"; });
+      // The spellings of hb-view, pango-view and ImageMagick, for people who come from them.
+      static const std::pair<const char*, const char*> kPeers[] = {
+          {"--font-size", "--size"}, {"--foreground", "--fg"}, {"--background", "--bg"}, {"--font-file", "--font"},
+          {"--output-file", "-o"},   {"--pointsize", "--pt"},  {"--fill", "--fg"}};
+      for (const auto& [peer, ours] : kPeers)
+        if (arg == peer && std::any_of(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) {
+              std::string name;
+              return matches(o, ours, name);
+            }))
+          throw Error("unknown option '" + arg + "': glyphscan " + spec.name + " spells it " + ours + " (see glyphscan " + spec.name + " --help)");
       throw Error("unknown option '" + arg + "' (see glyphscan " + spec.name + " --help" +
                   (takes_text ? "; text that starts with '-' goes after -- or in --text)" : ")"));
     }
@@ -336,6 +346,15 @@ std::string command_line(const char* command, std::span<const std::string> argv)
     out += '\'';
   }
   return out;
+}
+
+void report_written(const char* command, const Args& args, const std::vector<std::string>& files) {
+  if (files.empty()) return;
+  constexpr std::size_t kListed = 4;
+  std::string list;
+  for (std::size_t i = 0; i < files.size() && i < kListed; ++i) list += (i ? ", " : "") + printable(files[i]);
+  if (files.size() > kListed) list += " and " + std::to_string(files.size() - kListed) + " more";
+  std::fprintf(args.value("--json") == "-" ? stderr : stdout, "glyphscan %s: wrote %s\n", command, list.c_str());
 }
 
 std::string instance_path(const std::string& path, std::size_t index, bool several) {

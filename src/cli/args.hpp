@@ -113,6 +113,9 @@ std::string command_line(const char* command, std::span<const std::string> argv)
 std::string instance_path(const std::string& path, std::size_t index, bool several);
 // Where a command's one-line report goes: standard error when the output itself goes to standard output.
 std::FILE* status_stream(const std::string& output);
+// "glyphscan COMMAND: wrote F, G" for the files an OutputBatch committed (the first few, and how many more),
+// on standard error when the JSON went to standard output.
+void report_written(const char* command, const Args& args, const std::vector<std::string>& files);
 
 // Options shared by the font-reading commands, for their option tables.
 #define GLYPHSCAN_FONT_OPTIONS                                                                 \

@@ -155,7 +155,7 @@ int run_compare(std::span<const std::string> argv) {
     if (html) html = instance_path(*html, k, several);
     return compare_instance(font, o, args, json, diff_dir, html, run, worst_n);
   });
-  outputs.commit();
+  report_written("compare", args, outputs.commit());
   return failed ? 1 : 0;
 }
 

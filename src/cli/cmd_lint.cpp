@@ -82,7 +82,7 @@ int run_lint(std::span<const std::string> argv) {
     if (html) html = instance_path(*html, k, several);
     return lint_instance(font, glyphs, options, jobs, max_listed, args, json, html, run);
   });
-  outputs.commit();
+  report_written("lint", args, outputs.commit());
   return failed ? 1 : 0;
 }
 

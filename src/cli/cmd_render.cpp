@@ -7,6 +7,9 @@
 #include <sstream>
 #include <tuple>
 
+#include <ft2build.h>
+#include FT_BBOX_H
+
 #include "args.hpp"
 #include "commands.hpp"
 #include "glyphscan/file_io.hpp"
@@ -75,8 +78,9 @@ std::string read_stdin() {
   return s;
 }
 
-// The box of the ink with --canvas (every glyph's outline as the text draws it, at its pen), against the
-// canvas.
+// The box of the ink (every glyph's outline as the text draws it, at its pen: FreeType's exact box of the
+// curves, not their control points), against the canvas: a --canvas too small, or a --margin too thin for
+// an accent above the ascender, cuts ink off.
 void warn_ink_outside(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& o) {
   std::map<std::tuple<int, unsigned, bool>, Rect> boxes;  // each distinct glyph's box, relative to its pen
   Rect ink;
@@ -84,7 +88,11 @@ void warn_ink_outside(std::vector<Font>& fonts, const TextLayout& layout, const 
     auto [at, fresh] = boxes.try_emplace({p.font, p.glyph, p.rotated});
     if (fresh) try {
         const FT_Outline& ft = text_outline(fonts[static_cast<std::size_t>(p.font)], p.glyph, o, p.rotated);
-        if (ft.n_points > 0) at->second = outline_box_px(ft);
+        if (ft.n_points > 0) {
+          FT_BBox b;
+          FT_Outline_Get_BBox(const_cast<FT_Outline*>(&ft), &b);  // reads the outline only
+          at->second = Rect{b.xMin / 64.0, -b.yMax / 64.0, b.xMax / 64.0, -b.yMin / 64.0};  // pixels, y down
+        }
       } catch (const Error&) {
         // a colour bitmap or a broken glyph: no outline box (render reports the broken ones)
       }
@@ -239,7 +247,7 @@ int run_render(std::span<const std::string> argv) {
                    printable(drawn.first_uncolored).c_str());
   };
   std::size_t rasterized = 0;
-  if (o.canvas) warn_ink_outside(fonts, layout, o);
+  warn_ink_outside(fonts, layout, o);
   double rasterize_ms = 0, ms = 0;  // ms: layout and drawing, the writing not included
   auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
   if (svg) {
@@ -253,40 +261,29 @@ int run_render(std::span<const std::string> argv) {
     warn_failed(image);
     rasterized = image.rasterized;
     rasterize_ms = image.rasterize_ms;
-    if (image.color.width() > 0) {
-      // Colour glyphs: the whole picture in RGBA (a palette cannot hold their colours), or its luma.
-      const RgbaImage rgba = image.to_rgba();
-      if (args.flag("--gray")) {
-        GrayImage gray(rgba.width(), rgba.height());
-        for (std::size_t i = 0; i < rgba.pixels().size(); ++i) {
-          const Rgba c = rgba.pixels()[i];
-          gray.pixels()[i] = static_cast<std::uint8_t>(std::lround(255 * linear_to_srgb(0.2126 * srgb_to_linear(c.r / 255.0) +
-                                                                                         0.7152 * srgb_to_linear(c.g / 255.0) +
-                                                                                         0.0722 * srgb_to_linear(c.b / 255.0))));
-        }
-        write_png(*output, gray, o.jobs);
-      } else {
-        write_png(*output, rgba, o.jobs);
-      }
-    } else if (args.flag("--gray")) {
-      // Rec. 709 luma of each level's blended colour, in linear light; then one table look-up per pixel.
-      std::uint8_t luma[256];
-      for (int i = 0; i < 256; ++i) {
-        const Rgba c = image.palette[i];
-        luma[i] = static_cast<std::uint8_t>(std::lround(255 * linear_to_srgb(0.2126 * srgb_to_linear(c.r / 255.0) +
-                                                                             0.7152 * srgb_to_linear(c.g / 255.0) +
-                                                                             0.0722 * srgb_to_linear(c.b / 255.0))));
-      }
-      GrayImage gray = image.coverage;
-      for (std::uint8_t& v : gray.pixels()) v = luma[v];
-      write_png(*output, gray, o.jobs);
-    } else {
-      write_png(*output, image.coverage, image.palette, o.jobs);  // a palette PNG: exact colours, 1 byte per pixel
+    // --gray: each colour's Rec. 709 luma in linear light, its alpha kept (over --bg none: gray + alpha).
+    auto gray = [](Rgba c) {
+      const auto l = static_cast<std::uint8_t>(std::lround(255 * linear_to_srgb(0.2126 * srgb_to_linear(c.r / 255.0) +
+                                                                                0.7152 * srgb_to_linear(c.g / 255.0) +
+                                                                                0.0722 * srgb_to_linear(c.b / 255.0))));
+      return Rgba{l, l, l, c.a};
+    };
+    // The PNG takes the fewest channels that hold the colours: gray, gray+alpha, RGB or RGBA.
+    if (image.color.width() > 0) {  // colour glyphs: the whole picture's pixels
+      RgbaImage rgba = image.to_rgba();
+      if (args.flag("--gray"))
+        for (Rgba& c : rgba.pixels()) c = gray(c);
+      write_png(*output, rgba, o.jobs);
+    } else {  // one colour per coverage level: a look-up per pixel
+      std::array<Rgba, 256> palette = image.palette;
+      if (args.flag("--gray"))
+        for (Rgba& c : palette) c = gray(c);
+      write_png(*output, image.coverage, palette, o.jobs);
     }
   }
-  std::fprintf(status_stream(*output), "%s: %dx%d, %zu line%s, %zu glyphs (%zu rasterized in %.3f ms), %.1f ms%s\n", output->c_str(),
+  std::fprintf(status_stream(*output), "%s: %dx%d, %zu line%s, %zu glyph%s (%zu rasterized in %.3f ms), %.1f ms%s\n", output->c_str(),
                layout.width, layout.height, layout.line_widths.size(), layout.line_widths.size() == 1 ? "" : "s", layout.glyphs.size(),
-               rasterized, rasterize_ms, ms, chars.empty() ? " (empty text: a blank canvas)" : "");
+               layout.glyphs.size() == 1 ? "" : "s", rasterized, rasterize_ms, ms, chars.empty() ? " (empty text: a blank canvas)" : "");
   return 0;
 }
 

@@ -88,8 +88,17 @@ std::pair<std::string, int> find_font_family(const std::string& family) {
   static const std::set<std::string> kGeneric = {"sans-serif", "sans", "serif", "monospace", "mono", "cursive",
                                                   "fantasy", "system-ui", "emoji", "math"};
   const std::string wanted = lower(family.substr(0, family.find(':')));
-  if (!kGeneric.count(wanted) && lower(substitute).find(wanted) == std::string::npos)
-    throw Error("--font-family: no font of family '" + family + "' (fontconfig would substitute '" + substitute + "')");
+  if (!kGeneric.count(wanted) && lower(substitute).find(wanted) == std::string::npos) {
+    // Pango and CSS put the style in the name ("DejaVu Sans Bold"); fontconfig after a colon.
+    static const std::set<std::string> kStyles = {"bold",      "italic", "oblique", "light", "medium", "black", "thin",
+                                                  "semibold",  "heavy",  "regular", "book",  "condensed", "extralight",
+                                                  "extrabold", "semi-bold", "ultralight", "demibold"};
+    std::string hint;
+    if (const std::size_t space = family.rfind(' '); family.find(':') == std::string::npos && space != std::string::npos &&
+                                                    kStyles.count(lower(family.substr(space + 1))))
+      hint = "; a style goes after a colon here: \"" + family.substr(0, space) + ":" + lower(family.substr(space + 1)) + "\"";
+    throw Error("--font-family: no font of family '" + family + "' (fontconfig would substitute '" + substitute + "')" + hint);
+  }
   return out;
 }
 
