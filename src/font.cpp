@@ -1,5 +1,7 @@
 #include "glyphscan/font.hpp"
 
+#include <filesystem>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -78,6 +80,8 @@ struct Font::Impl {
   // The instance, kept here so that clone() sets it on its own face without reading the shared one
   // (FreeType allocates a face's blend data lazily, so even FT_Get_MM_Var on it races another thread).
   std::vector<FT_Fixed> coords;  // design coordinates set by set_variations; empty: none set
+  // A Type 1 font's metrics file (AFM or PFM) found beside it, attached to the face for its kerning; null: none.
+  std::shared_ptr<const std::vector<std::uint8_t>> metrics;
   int named_instance = 0;        // set by set_named_instance; 0: none
   std::string instance_label = "default";
   FT_Library library = nullptr;
@@ -130,9 +134,49 @@ std::unique_ptr<Font::Impl> Font::open_face(std::shared_ptr<const std::vector<st
   return impl;
 }
 
+namespace {
+
+// The face's kerning from an AFM or PFM file's bytes (FT_Attach_Stream reads them whole). FreeType also
+// takes the file's Ascender and Descender, which URW's AFMs give as 0: then the font's own are kept, or
+// every line would sit at the canvas's top.
+void attach_metrics(FT_Face face, const std::vector<std::uint8_t>& metrics) {
+  const FT_Short ascender = face->ascender, descender = face->descender, height = face->height;
+  FT_Open_Args args{};
+  args.flags = FT_OPEN_MEMORY;
+  args.memory_base = const_cast<FT_Byte*>(metrics.data());
+  args.memory_size = static_cast<FT_Long>(metrics.size());
+  FT_Attach_Stream(face, &args);  // a file FreeType cannot read leaves the face as it was
+  if (face->ascender <= face->descender) {
+    face->ascender = ascender;
+    face->descender = descender;
+    face->height = height;
+  }
+}
+
+}  // namespace
+
 Font Font::open(const std::string& path, int face_index, FontNeeds needs) {
   auto bytes = std::make_shared<const std::vector<std::uint8_t>>(read_file(path, "font"));
-  return from_memory(std::move(bytes), path, face_index, needs);
+  Font font = from_memory(std::move(bytes), path, face_index, needs);
+  // A Type 1 font keeps its kerning in a metrics file beside it (NimbusSans-Regular.t1 and .afm), which
+  // ftview and Ghostscript attach: "AVATAR To" is as wide as the OpenType twin's then.
+  if (font.format() == "Type 1") {
+    const std::filesystem::path p(path);
+    for (const char* extension : {".afm", ".pfm", ".AFM", ".PFM"}) {
+      std::filesystem::path beside = p;
+      beside.replace_extension(extension);
+      std::error_code error;
+      if (beside == p || !std::filesystem::is_regular_file(beside, error)) continue;
+      try {
+        font.impl_->metrics = std::make_shared<const std::vector<std::uint8_t>>(read_file(beside.string(), "font metrics"));
+      } catch (const Error&) {
+        continue;  // unreadable: the font without its kerning, as FreeType would have it
+      }
+      attach_metrics(font.impl_->face, *font.impl_->metrics);
+      break;
+    }
+  }
+  return font;
 }
 
 Font Font::from_memory(std::shared_ptr<const std::vector<std::uint8_t>> bytes, const std::string& name,
@@ -146,6 +190,10 @@ Font Font::open_default() { return Font(open_face(nullptr, default_font_bytes(),
 
 Font Font::clone() const {
   Font copy(open_face(impl_->owned, impl_->bytes, impl_->name, impl_->face_index, impl_->needs));
+  if (impl_->metrics) {
+    copy.impl_->metrics = impl_->metrics;
+    attach_metrics(copy.impl_->face, *impl_->metrics);
+  }
   if (impl_->pixel_size > 0) copy.set_pixel_size(impl_->pixel_size);
   if (impl_->named_instance) copy.set_named_instance(impl_->named_instance);
   if (!impl_->coords.empty() &&

@@ -688,6 +688,20 @@ TEST_CASE("an output pipe that no process reads is refused at once, not waited f
   CHECK(r.out.find("no process is reading the pipe") != std::string::npos);
 }
 
+TEST_CASE("a Type 1 font kerns with the AFM beside it, as its OpenType twin does, and keeps its own ascender") {
+  const std::string urw = "/usr/share/fonts/";
+  auto width = [](const Run& r) { return r.out.substr(r.out.find(": ") + 2, r.out.find('x', r.out.find(": ")) - r.out.find(": ") - 2); };
+  test::TempDir tmp;
+  const Run t1 = run("render 'AVATAR To' --size 100 --margin 0 --font " + urw + "type1/urw-base35/NimbusSans-Regular.t1 -o " + tmp.path("t1.png"));
+  const Run otf = run("render 'AVATAR To' --size 100 --margin 0 --font " + urw + "opentype/urw-base35/NimbusSans-Regular.otf -o " + tmp.path("otf.png"));
+  CHECK(width(t1) == width(otf));  // 503 px: the AFM's kerning pairs (545 px without them)
+  std::filesystem::copy_file(urw + "type1/urw-base35/NimbusSans-Regular.t1", tmp.path("alone.t1"));
+  const Run alone = run("render 'AVATAR To' --size 100 --margin 0 --font " + tmp.path("alone.t1") + " -o " + tmp.path("alone.png"));
+  CHECK(std::stoi(width(alone)) > std::stoi(width(t1)));
+  // URW's AFMs say Ascender 0, which FreeType would take: the text would sit above the canvas.
+  CHECK(t1.out.find("outside") == std::string::npos);
+}
+
 TEST_CASE("render's PNGs load as gray levels on an opaque background, with alpha over --bg none, and --gray keeps the alpha") {
   test::TempDir tmp;
   auto color_type = [&](const std::string& name) { return int(read_file(tmp.path(name), "PNG").at(25)); };
