@@ -16,7 +16,7 @@ GlyphImage GlyphRenderer::render(Font& font, unsigned glyph, double size_px, con
     place.height = options.canvas->second;
     place.origin = GlyphOrigin::from_pixels(options.origin);
   }
-  GlyphImage out{GrayImage(), place.origin.pixels(), {}};
+  GlyphImage out{GrayImage(), place.origin.pixels(), {}, font.loaded_metrics().advance_px};
   out.image.resize(place.width, place.height);  // every engine below writes every pixel: no clearing first
   if (ft.n_points > 0) {
     out.ink_box = Rect{out.origin.x + box.x0, out.origin.y + box.y0, out.origin.x + box.x1, out.origin.y + box.y1};

@@ -41,6 +41,7 @@ struct GlyphImage {
   GrayImage image;  // the coverage, 0 = no ink
   Vec2 origin;      // where the pen sits on the image: pixels, y down (the baseline is at origin.y)
   Rect ink_box;     // the outline's control box on the image (pixels, y down); empty for an empty glyph
+  double advance = 0;  // the pen's horizontal advance, pixels (unrounded unless hinted)
 };
 
 // The glyph at `size_px` (pixels per em). Sets the font's pixel size. Throws Error for a glyph index the

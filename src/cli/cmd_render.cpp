@@ -213,21 +213,7 @@ int run_render(std::span<const std::string> argv) {
   apply_instance_options(args, fonts[0]);
   // Characters no font given has: the system's fonts that have them join the chain (fontconfig's choice),
   // unless --no-fallback.
-  // Emoji that no font has in colour look for a colour font first, as pango does.
-  std::vector<char32_t> without = characters_without_font(fonts, chars);
-  if (!args.flag("--no-fallback"))
-    for (const bool color : {true, false}) {
-      const std::vector<char32_t> wanted = characters_without_font(fonts, chars, color);
-      if (wanted.empty()) continue;
-      for (const auto& [path, index] : fallback_fonts(wanted, color).fonts) {
-        if (fonts.size() >= kMaxFonts) break;
-        try {
-          fonts.push_back(Font::open(path, index, FontNeeds::OutlinesOrColor));
-        } catch (const Error&) {  // a font fontconfig lists that FreeType cannot use is passed over
-        }
-      }
-      without = characters_without_font(fonts, chars);
-    }
+  const std::vector<char32_t> without = args.flag("--no-fallback") ? characters_without_font(fonts, chars) : add_fallback_fonts(fonts, chars);
 
   const auto t0 = std::chrono::steady_clock::now();
   const TextLayout layout = layout_text(fonts, chars, o);

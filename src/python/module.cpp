@@ -10,6 +10,7 @@
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -168,28 +169,77 @@ GlyphOptions render_options(const std::string& engine, const std::string& flatte
 struct ImagePlace {
   double origin[2];
   double box[4];
+  double advance;
   bool has_origin, has_box;  // false in an array viewed as a GlyphImage from a plain one: None
+  // The layout they were made for: numpy changes a transpose's shape after __array_finalize__, so the
+  // getters answer None once the array's rows and columns are no longer these.
+  Py_intptr_t rows, columns, row_stride, column_stride;
 };
 PyTypeObject* glyph_image_type;  // owned by the module, which holds it as GlyphImage
 Py_ssize_t place_offset;         // where ImagePlace sits in a GlyphImage: after ndarray's fields
 
 ImagePlace& place_of(PyObject* image) { return *reinterpret_cast<ImagePlace*>(reinterpret_cast<char*>(image) + place_offset); }
 
+void remember_layout(PyObject* image, ImagePlace& p) {
+  const auto* a = py::detail::array_proxy(image);
+  if (a->nd != 2) {
+    p.has_origin = p.has_box = false;
+    return;
+  }
+  p.rows = a->dimensions[0], p.columns = a->dimensions[1], p.row_stride = a->strides[0], p.column_stride = a->strides[1];
+}
+
+bool layout_kept(PyObject* image, const ImagePlace& p) {
+  const auto* a = py::detail::array_proxy(image);
+  return a->nd == 2 && a->dimensions[0] == p.rows && a->dimensions[1] == p.columns && a->strides[0] == p.row_stride &&
+         a->strides[1] == p.column_stride;
+}
+
 PyObject* image_origin(PyObject* self, void*) {
   const ImagePlace& p = place_of(self);
-  if (!p.has_origin) Py_RETURN_NONE;
+  if (!p.has_origin || !layout_kept(self, p)) Py_RETURN_NONE;
   return Py_BuildValue("(dd)", p.origin[0], p.origin[1]);
 }
 
 PyObject* image_box(PyObject* self, void*) {
   const ImagePlace& p = place_of(self);
-  if (!p.has_box) Py_RETURN_NONE;
+  if (!p.has_box || !layout_kept(self, p)) Py_RETURN_NONE;
   return Py_BuildValue("(dddd)", p.box[0], p.box[1], p.box[2], p.box[3]);
 }
 
-// Views, slices, copies and ufunc results of a GlyphImage keep its origin and box.
+PyObject* image_advance(PyObject* self, void*) {
+  const ImagePlace& p = place_of(self);
+  if (!p.has_origin || !layout_kept(self, p)) Py_RETURN_NONE;
+  return PyFloat_FromDouble(p.advance);
+}
+
+// Copies, whole views and ufunc results of a GlyphImage keep its origin and box; a slice that keeps rows
+// and columns as they are (image[y0:y1, x0:x1]) has them moved by its corner, so that they stay where
+// the pen and the ink are on it; any other array made from one (a transpose, a strided view, a reshape)
+// has none.
 PyObject* image_array_finalize(PyObject* self, PyObject* from) {
-  place_of(self) = PyObject_TypeCheck(from, glyph_image_type) ? place_of(from) : ImagePlace{};
+  if (!PyObject_TypeCheck(from, glyph_image_type)) {
+    place_of(self) = ImagePlace{};
+    Py_RETURN_NONE;
+  }
+  ImagePlace p = place_of(from);
+  const auto* a = py::detail::array_proxy(self);
+  const auto* b = py::detail::array_proxy(from);
+  const bool same_shape = a->nd == 2 && b->nd == 2 && a->dimensions[0] == b->dimensions[0] && a->dimensions[1] == b->dimensions[1];
+  if (!same_shape) {
+    const bool slice = a->nd == 2 && b->nd == 2 && a->strides[0] == b->strides[0] && a->strides[1] == b->strides[1] && b->strides[1] == 1 &&
+                       a->data >= b->data && a->data < b->data + b->dimensions[0] * b->strides[0];
+    if (slice) {
+      const std::ptrdiff_t offset = a->data - b->data;
+      const double dy = static_cast<double>(offset / b->strides[0]), dx = static_cast<double>(offset % b->strides[0]);
+      p.origin[0] -= dx, p.origin[1] -= dy;
+      p.box[0] -= dx, p.box[2] -= dx, p.box[1] -= dy, p.box[3] -= dy;
+    } else {
+      p = ImagePlace{};
+    }
+  }
+  remember_layout(self, p);
+  place_of(self) = p;
   Py_RETURN_NONE;
 }
 
@@ -203,6 +253,7 @@ void image_dealloc(PyObject* self) {
 PyGetSetDef image_getset[] = {
     {"origin", image_origin, nullptr, "(x, y): the pen's position on the image, pixels, y down", nullptr},
     {"box", image_box, nullptr, "(x0, y0, x1, y1): the outline's control box on the image; None for an empty glyph", nullptr},
+    {"advance", image_advance, nullptr, "the pen's horizontal advance, pixels (unrounded unless hinted)", nullptr},
     {nullptr, nullptr, nullptr, nullptr, nullptr}};
 PyMethodDef image_methods[] = {{"__array_finalize__", image_array_finalize, METH_O, nullptr}, {nullptr, nullptr, 0, nullptr}};
 
@@ -235,7 +286,9 @@ py::object glyph_image(GlyphImage&& g) {
   if (!image) throw py::error_already_set();
   api.PyArray_SetBaseObject_(image.ptr(), free_it.release().ptr());  // the array owns the buffer now
   const Rect& b = g.ink_box;
-  place_of(image.ptr()) = {{g.origin.x, g.origin.y}, {b.x0, b.y0, b.x1, b.y1}, true, !b.empty()};
+  ImagePlace& p = place_of(image.ptr());
+  p = {{g.origin.x, g.origin.y}, {b.x0, b.y0, b.x1, b.y1}, g.advance, true, !b.empty(), 0, 0, 0, 0};
+  remember_layout(image.ptr(), p);
   return image;
 }
 
@@ -244,7 +297,15 @@ unsigned glyph_of(PyFont& f, py::handle glyph) {
   if (PyUnicode_Check(glyph.ptr())) {
     if (PyUnicode_GetLength(glyph.ptr()) != 1)
       throw Error("glyph: " + py::repr(glyph).cast<std::string>() + " is not one character (give a glyph index as an int)");
-    return f.base().glyph_index(static_cast<char32_t>(PyUnicode_ReadChar(glyph.ptr(), 0)));
+    const auto c = static_cast<char32_t>(PyUnicode_ReadChar(glyph.ptr(), 0));
+    const unsigned index = f.base().glyph_index(c);
+    if (index == 0) {  // the CLI refuses it too: .notdef drawn for a character is a silent wrong answer
+      char code[16];
+      std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned>(c));
+      throw Error("glyph: " + py::repr(glyph).cast<std::string>() + " (" + code + ") is not in '" + f.base().name() +
+                  "' (give glyph index 0 for its .notdef)");
+    }
+    return index;
   }
   if (!PyIndex_Check(glyph.ptr()))
     throw py::type_error("glyph: " + py::repr(glyph).cast<std::string>() + " is neither one character nor a glyph index");
@@ -416,6 +477,65 @@ PYBIND11_MODULE(_glyphscan, m) {
              lint_report_json(j, f.base(), all, o, results);
              return j.str();
            })
+      .def("_metrics",
+           [](PyFont& f, py::handle glyph_name, double size, const std::string& hinting) {
+             const unsigned glyph = glyph_of(f, glyph_name);
+             check_size(size);
+             const Hinting h = hinting_of(hinting);
+             GlyphMetrics m;
+             {
+               py::gil_scoped_release release;
+               PyFont::Lease font(f);
+               (*font).set_pixel_size(size);
+               (*font).load_outline(glyph, h);
+               m = (*font).loaded_metrics();
+             }
+             py::dict d;
+             d["advance"] = m.advance_px;
+             const Rect& b = m.bbox_px;
+             d["bearing_x"] = b.empty() ? 0.0 : b.x0;
+             d["bearing_y"] = b.empty() ? 0.0 : -b.y0;
+             d["width"] = b.empty() ? 0.0 : b.width();
+             d["height"] = b.empty() ? 0.0 : b.height();
+             d["box"] = b.empty() ? py::object(py::none()) : py::object(py::make_tuple(b.x0, b.y0, b.x1, b.y1));
+             return d;
+           })
+      .def("_info_json",
+           [](PyFont& f, bool chars) {
+             py::gil_scoped_release release;
+             PyFont::Lease font(f);
+             return font_info_json(*font, font_info(*font), chars);
+           })
+      .def("_shape",
+           [](PyFont& f, const std::u32string& text, double size, const std::string& features, const std::string& direction,
+              const std::string& script, const std::string& language, const std::string& hinting) {
+             check_size(size);
+             TextOptions o;
+             o.size_px = size;
+             o.features = features;
+             o.direction = direction;
+             o.script = script;
+             o.language = language;
+             o.hinting = hinting_of(hinting);
+             std::vector<GlyphPosition> glyphs;
+             {
+               py::gil_scoped_release release;
+               PyFont::Lease font(f);
+               glyphs = shape_text(*font, text, o);
+             }
+             py::list out;
+             for (const GlyphPosition& g : glyphs) {
+               py::dict d;
+               d["glyph_id"] = g.glyph;
+               d["cluster"] = g.cluster;
+               d["x_advance"] = g.x_advance;
+               d["y_advance"] = g.y_advance;
+               d["x_offset"] = g.x_offset;
+               d["y_offset"] = g.y_offset;
+               out.append(d);
+             }
+             return out;
+           })
       .def("_compare_json", [](PyFont& f, std::vector<double> sizes, int phases, bool truth, std::optional<std::vector<unsigned>> glyphs,
                                const std::string& flatten, double tolerance, std::optional<std::string> fill, const std::string& hinting,
                                const std::string& freetype_overlap, int jobs) {
@@ -443,25 +563,70 @@ PYBIND11_MODULE(_glyphscan, m) {
       });
 
   m.def("_render_text",
-        [](const std::string& utf8, std::vector<PyFont*> fonts, double size, std::optional<double> width, const std::string& align,
-           double line_height, const std::string& fg, const std::string& bg, const std::string& features, int jobs) {
+        [](const std::u32string& text, std::vector<PyFont*> fonts, const py::dict& options) {
           TextOptions o;
-          check_size(size);
-          o.size_px = size;
-          o.width = width;
-          o.features = features;
-          o.line_height = line_height;
-          o.jobs = jobs;
-          o.align = align_of(align);
-          o.fg = parse_color(fg);
-          o.bg = parse_color(bg);
+          auto get = [&](const char* key) { return options[key]; };
+          o.size_px = get("size").cast<double>();
+          check_size(o.size_px);
+          if (!get("width").is_none()) o.width = get("width").cast<double>();
+          if (!get("height").is_none()) o.height = get("height").cast<double>();
+          o.align = align_of(get("align").cast<std::string>());
+          o.line_height = get("line_height").cast<double>();
+          o.features = get("features").cast<std::string>();
+          o.direction = get("direction").cast<std::string>();
+          o.script = get("script").cast<std::string>();
+          o.language = get("language").cast<std::string>();
+          o.hinting = hinting_of(get("hinting").cast<std::string>());
+          o.tab_width = get("tab_width").cast<double>();
+          const std::vector<double> margin = get("margin").cast<std::vector<double>>();
+          if (margin.empty() || margin.size() > 4) throw Error("margin: 1 to 4 numbers are needed (CSS order: top right bottom left)");
+          const double top = margin[0], right = margin.size() > 1 ? margin[1] : top, bottom = margin.size() > 2 ? margin[2] : top,
+                       left = margin.size() > 3 ? margin[3] : right;
+          o.margin[0] = top, o.margin[1] = right, o.margin[2] = bottom, o.margin[3] = left;
+          if (!get("canvas").is_none()) o.canvas = get("canvas").cast<std::pair<int, int>>();
+          o.fg = parse_color(get("fg").cast<std::string>());
+          o.bg = parse_color(get("bg").cast<std::string>());
+          const std::string blend = get("blend").cast<std::string>();
+          if (blend == "linear") o.blend = Blend::Linear;
+          else if (blend != "srgb") throw Error("blend: '" + blend + "' is not one of srgb, linear");
+          o.darken = get("darken").cast<bool>();
+          o.palette = get("palette").cast<int>();
+          o.jobs = get("jobs").cast<int>();
+          const bool fallback = get("fallback").cast<bool>();
           RgbaImage image;
+          TextLayout layout;
+          std::vector<char32_t> without;
           {
             py::gil_scoped_release release;
             std::vector<Font> chain = text_fonts(fonts);
-            image = render_text(utf8, chain, o).to_rgba();
+            if (chain.empty()) chain.push_back(Font::open_default());
+            // Characters the fonts given do not have: the system's fonts join the chain, as render does.
+            without = fallback ? add_fallback_fonts(chain, text) : characters_without_font(chain, text);
+            layout = layout_text(chain, text, o);
+            image = render_text(chain, layout, o).to_rgba();
           }
-          return rgba_array(std::move(image));
+          py::list glyphs;
+          for (const PlacedGlyph& g : layout.glyphs) {
+            py::dict d;
+            d["font"] = g.font;
+            d["glyph_id"] = g.glyph;
+            d["x"] = g.x;
+            d["y"] = g.y;
+            d["cluster"] = g.cluster;
+            d["rotated"] = g.rotated;
+            glyphs.append(d);
+          }
+          py::dict info;
+          info["glyphs"] = glyphs;
+          info["line_widths"] = layout.line_widths;
+          info["line_x"] = layout.line_x;
+          info["line_spacing"] = layout.line_spacing;
+          info["width"] = layout.width;
+          info["height"] = layout.height;
+          info["missing"] = layout.missing;
+          info["controls"] = layout.controls;
+          info["missing_characters"] = without.empty() ? std::string() : describe_characters(without);
+          return py::make_tuple(rgba_array(std::move(image)), info);
         });
 
   py::module_ curves = m.def_submodule("curves", "The lecture's curve toolkit on numpy arrays of points (shape (n, 2)).");

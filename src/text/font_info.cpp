@@ -22,6 +22,7 @@
 #include FT_TRUETYPE_TABLES_H
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/json.hpp"
 #include "glyphscan/utf8.hpp"
 #include "sfnt_tables.hpp"
 
@@ -353,6 +354,171 @@ FontInfo font_info(Font& font) {
       }
     }
   return info;
+}
+
+namespace {
+
+template <class T>
+void optional_field(JsonWriter& j, const char* name, const std::optional<T>& v) {
+  if (v)
+    j.field(name, *v);
+  else
+    j.key(name).null();
+}
+
+// The tables as stored, each absent (null) when the font has none.
+void tables_json(JsonWriter& j, const FontInfo& info) {
+  j.key("head");
+  if (const auto& h = info.head) {
+    j.begin_object().field("font_revision", h->font_revision).field("flags", h->flags).field("mac_style", h->mac_style);
+    j.field("units_per_em", h->units_per_em).field("x_min", h->x_min).field("y_min", h->y_min).field("x_max", h->x_max).field("y_max", h->y_max);
+    j.field("lowest_rec_ppem", h->lowest_rec_ppem).field("index_to_loc_format", h->index_to_loc_format).end_object();
+  } else {
+    j.null();
+  }
+  j.key("hhea");
+  if (const auto& h = info.hhea) {
+    j.begin_object().field("ascender", h->ascender).field("descender", h->descender).field("line_gap", h->line_gap);
+    j.field("advance_width_max", h->advance_width_max).field("caret_slope_rise", h->caret_slope_rise).field("caret_slope_run", h->caret_slope_run);
+    j.field("number_of_hmetrics", h->number_of_hmetrics).end_object();
+  } else {
+    j.null();
+  }
+  j.key("os2");
+  if (const auto& o = info.os2) {
+    j.begin_object().field("version", o->version).field("x_avg_char_width", o->x_avg_char_width).field("weight_class", o->weight_class);
+    j.field("width_class", o->width_class).field("fs_selection", o->fs_selection).key("fs_selection_flags").begin_array();
+    for (const std::string& w : o->fs_selection_words) j.value(w);
+    j.end_array().field("vendor_id", o->vendor_id).key("panose").begin_array();
+    for (int v : o->panose) j.value(v);
+    j.end_array().field("typo_ascender", o->typo_ascender).field("typo_descender", o->typo_descender).field("typo_line_gap", o->typo_line_gap);
+    j.field("win_ascent", o->win_ascent).field("win_descent", o->win_descent);
+    optional_field(j, "x_height", o->x_height);
+    optional_field(j, "cap_height", o->cap_height);
+    j.end_object();
+  } else {
+    j.null();
+  }
+  j.key("post");
+  if (const auto& p = info.post) {
+    j.begin_object().field("format", p->format).field("italic_angle", p->italic_angle).field("underline_position", p->underline_position);
+    j.field("underline_thickness", p->underline_thickness).field("is_fixed_pitch", p->fixed_pitch).end_object();
+  } else {
+    j.null();
+  }
+  j.field("monospace", info.monospace);
+  j.key("names").begin_array();
+  for (const FontInfo::NameRecord& n : info.names) {
+    j.begin_object().field("name_id", n.name_id).field("platform", n.platform).field("encoding", n.encoding).field("language", n.language);
+    optional_field(j, "text", n.text);
+    j.end_object();
+  }
+  j.end_array().key("tables").begin_array();
+  for (const FontInfo::TableEntry& t : info.tables) {
+    j.begin_object().field("tag", t.tag).field("checksum", static_cast<std::int64_t>(t.checksum));
+    optional_field(j, "offset", t.offset ? std::optional<std::int64_t>(*t.offset) : std::nullopt);
+    j.field("length", static_cast<std::int64_t>(t.length)).field("checksum_ok", t.checksum_ok).end_object();
+  }
+  j.end_array().key("strikes").begin_array();
+  for (const FontInfo::Strike& k : info.strikes)
+    j.begin_object().field("x_ppem", k.x_ppem).field("y_ppem", k.y_ppem).field("width", k.width).field("height", k.height).end_object();
+  j.end_array().key("stat");
+  if (const auto& st = info.stat) {
+    j.begin_object().field("major_version", st->major).field("minor_version", st->minor);
+    optional_field(j, "elided_fallback_name_id", st->elided_fallback_name_id);
+    j.key("axes").begin_array();
+    for (const FontInfo::StatAxis& a : st->axes)
+      j.begin_object().field("tag", a.tag).field("name_id", a.name_id).field("name", a.name).field("ordering", a.ordering).end_object();
+    j.end_array().key("values").begin_array();
+    for (const FontInfo::StatValue& v : st->values) {
+      j.begin_object().field("format", v.format).field("flags", v.flags).field("name_id", v.name_id).field("name", v.name);
+      j.key("values").begin_array();
+      for (const auto& [axis, value] : v.values) j.begin_object().field("axis_index", axis).field("value", value).end_object();
+      j.end_array();
+      optional_field(j, "nominal", v.nominal);
+      optional_field(j, "range_min", v.range_min);
+      optional_field(j, "range_max", v.range_max);
+      optional_field(j, "linked", v.linked);
+      j.end_object();
+    }
+    j.end_array().end_object();
+  } else {
+    j.null();
+  }
+  j.key("type1");
+  if (const auto& t = info.type1) {
+    j.begin_object().field("version", t->version).field("notice", t->notice).field("full_name", t->full_name);
+    j.field("family_name", t->family_name).field("weight", t->weight).field("italic_angle", t->italic_angle);
+    j.field("is_fixed_pitch", t->fixed_pitch).field("underline_position", t->underline_position);
+    j.field("underline_thickness", t->underline_thickness).end_object();
+  } else {
+    j.null();
+  }
+}
+
+}  // namespace
+
+std::string font_info_json(const Font& font, const FontInfo& info, bool chars) {
+  JsonWriter j;
+  j.begin_object().field("font", font.name()).field("face_index", info.face_index).field("face_count", info.face_count);
+  j.field("family", info.family).field("style", info.style).field("full_name", info.full_name);
+  j.field("postscript_name", info.postscript_name).field("version", info.version).field("format", info.format);
+  j.field("num_glyphs", info.num_glyphs);
+  j.key("metrics").begin_object().field("units_per_em", info.units_per_em).field("ascender", info.ascender);
+  j.field("descender", info.descender).field("line_gap", info.line_gap).field("x_height", info.x_height).field("cap_height", info.cap_height);
+  j.field("underline_position", info.underline_position).field("underline_thickness", info.underline_thickness);
+  j.key("bbox").begin_array().value(info.bbox_x0).value(info.bbox_y0).value(info.bbox_x1).value(info.bbox_y1).end_array();
+  j.end_object();
+  j.key("charmaps").begin_array();
+  for (const FontInfo::Charmap& c : info.charmaps)
+    j.begin_object().field("name", c.name).field("platform", c.platform).field("encoding", c.encoding).field("format", static_cast<std::int64_t>(c.format)).end_object();
+  j.end_array().field("mapped_characters", info.mapped_characters);
+  j.key("blocks").begin_array();
+  for (const FontInfo::Block& b : info.blocks) j.begin_object().field("name", b.name).field("mapped", b.mapped).field("size", b.size).end_object();
+  j.end_array();
+  j.key("scripts").begin_array();
+  for (const FontInfo::Script& s : info.scripts) {
+    j.begin_object().field("tag", s.tag).key("languages").begin_array();
+    for (const std::string& l : s.languages) j.value(l);
+    j.end_array().end_object();
+  }
+  j.end_array().key("features").begin_array();
+  for (const std::string& f : info.features) j.value(f);
+  j.end_array().key("axes").begin_array();
+  for (const Font::Axis& a : info.axes)
+    j.begin_object().field("tag", a.tag).field("min", a.minimum).field("default", a.default_value).field("max", a.maximum).end_object();
+  j.end_array().key("named_instances").begin_array();
+  for (const FontInfo::Instance& n : info.named_instances) {
+    j.begin_object().field("name", n.name).field("postscript_name", n.postscript_name).key("coordinates").begin_object();
+    for (std::size_t a = 0; a < n.coordinates.size() && a < info.axes.size(); ++a) j.field(info.axes[a].tag, n.coordinates[a]);
+    j.end_object().end_object();
+  }
+  j.end_array();
+  tables_json(j, info);
+  j.key("color_tables").begin_array();
+  for (const FontInfo::Table& t : info.color_tables) j.begin_object().field("tag", t.tag).field("bytes", static_cast<std::int64_t>(t.bytes)).end_object();
+  j.end_array();
+  if (info.colr_version >= 0)
+    j.field("colr_version", info.colr_version);
+  else
+    j.key("colr_version").null();
+  j.field("palettes", info.palettes).field("palette_entries", info.palette_entries).field("hinting", info.hinting);
+  j.field("overlap_flagged_glyphs", info.overlap_flagged_glyphs).field("unloadable_glyphs", info.unloadable_glyphs);
+  if (info.fs_type >= 0)
+    j.field("fs_type", info.fs_type);
+  else
+    j.key("fs_type").null();
+  j.key("embedding").begin_array();
+  for (const std::string& e : info.embedding) j.value(e);
+  j.end_array();
+  if (chars) {
+    j.key("characters").begin_array();
+    for (const MappedCharacter& c : mapped_characters(font))
+      j.begin_object().field("code", static_cast<std::int64_t>(c.code)).field("glyph", c.glyph).field("name", font.glyph_name(c.glyph)).end_object();
+    j.end_array();
+  }
+  j.end_object();
+  return j.str() + "\n";
 }
 
 }  // namespace glyphscan

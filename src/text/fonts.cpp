@@ -175,4 +175,19 @@ std::string describe_characters(const std::vector<char32_t>& characters) {
   return out;
 }
 
+std::vector<char32_t> add_fallback_fonts(std::vector<Font>& fonts, const std::u32string& text) {
+  for (const bool color : {true, false}) {
+    const std::vector<char32_t> wanted = characters_without_font(fonts, text, color);
+    if (wanted.empty()) continue;
+    for (const auto& [path, index] : fallback_fonts(wanted, color).fonts) {
+      if (fonts.size() >= kMaxFonts) break;
+      try {
+        fonts.push_back(Font::open(path, index, FontNeeds::OutlinesOrColor));
+      } catch (const Error&) {  // a font fontconfig lists that FreeType cannot use is passed over
+      }
+    }
+  }
+  return characters_without_font(fonts, text);
+}
+
 }  // namespace glyphscan

@@ -78,6 +78,36 @@ Shaper::Shaper(std::vector<Font>& fonts, const TextOptions& o) : fonts_(fonts), 
     throw Error("--script: '" + o.script + "' is not an ISO 15924 script tag (like Latn, Arab, Hebr)");
 }
 
+std::vector<GlyphPosition> Shaper::shape_in_first_font(const std::u32string& text) {
+  std::unique_ptr<hb_buffer_t, decltype(&hb_buffer_destroy)> buffer(hb_buffer_create(), hb_buffer_destroy);
+  hb_buffer_t* b = buffer.get();
+  const int n = static_cast<int>(text.size());
+  hb_buffer_add_utf32(b, reinterpret_cast<const std::uint32_t*>(text.data()), n, 0, n);
+  if (!options_.direction.empty()) hb_buffer_set_direction(b, hb_direction_from_string(options_.direction.c_str(), -1));
+  if (!options_.script.empty()) hb_buffer_set_script(b, hb_script_from_string(options_.script.c_str(), -1));
+  if (!options_.language.empty()) hb_buffer_set_language(b, hb_language_from_string(options_.language.c_str(), -1));
+  hb_buffer_guess_segment_properties(b);
+  hb_shape(hb_[0]->font, b, features_.data(), static_cast<unsigned>(features_.size()));
+  unsigned count = 0;
+  const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(b, &count);
+  const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(b, &count);
+  std::vector<GlyphPosition> out(count);
+  for (unsigned i = 0; i < count; ++i)
+    out[i] = {info[i].codepoint, info[i].cluster, pos[i].x_advance / 64.0, pos[i].y_advance / 64.0, pos[i].x_offset / 64.0,
+              pos[i].y_offset / 64.0};
+  return out;
+}
+
+std::vector<GlyphPosition> shape_text(Font& font, const std::u32string& text, const TextOptions& options) {
+  if (text.size() > kMaxParagraphChars)
+    throw Error("text of " + std::to_string(text.size()) + " characters is past the " + std::to_string(kMaxParagraphChars) +
+                " HarfBuzz shapes as one buffer");
+  std::vector<Font> one;
+  one.push_back(font.clone());
+  Shaper shaper(one, options);
+  return shaper.shape_in_first_font(text);
+}
+
 // The first tab stop after x: every options.tab_width advances of the first font's space.
 double Shaper::next_tab_stop(double x) {
   if (tab_px_ < 0) {

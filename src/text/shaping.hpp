@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "glyphscan/font.hpp"
+#include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
 
 namespace glyphscan {
@@ -43,6 +44,8 @@ class Shaper {
   // start; other control characters take no room; both draw nothing. With count_missing, the characters
   // no font has and the controls are counted in missing and controls.
   std::vector<ShapedGlyph> shape(const std::u32string& text, std::size_t begin, std::size_t end, bool count_missing);
+  // The whole text in the first font, as hb-shape shapes it (shape_text in layout.hpp).
+  std::vector<GlyphPosition> shape_in_first_font(const std::u32string& text);
 
   int missing = 0;
   int controls = 0;

@@ -72,8 +72,9 @@ def test_the_array_owns_glyphscans_buffer_and_knows_its_origin_and_box():
     assert x0 >= 0 and y0 >= 0 and x1 <= image.shape[1] and y1 <= image.shape[0]
     assert y0 < y < y1  # a g has a descender
     assert glyphscan.Font.default().render(" ", 24).box is None  # the space: no outline
-    # Views, slices, copies and arithmetic keep them; a plain array viewed as a GlyphImage has neither.
-    for derived in (image[1:, 2:], image.copy(), image + 1, image.view(glyphscan.GlyphImage)):
+    # Views, copies and arithmetic keep them (a slice has them moved by its corner: see below); a plain
+    # array viewed as a GlyphImage has neither.
+    for derived in (image.copy(), image + 1, image.view(glyphscan.GlyphImage)):
         assert isinstance(derived, glyphscan.GlyphImage) and derived.origin == image.origin and derived.box == image.box
     plain = np.zeros((2, 3), np.uint8).view(glyphscan.GlyphImage)
     assert plain.origin is None and plain.box is None
@@ -268,3 +269,105 @@ def test_the_readme_python_examples_run(tmp_path):
             exec(compile(block, "README.md", "exec"), {})
     finally:
         os.chdir(cwd)
+
+
+WQY = "/usr/share/fonts/truetype/wqy/wqy-microhei.ttc"
+
+
+@pytest.mark.parametrize(
+    "font_path, text, options, hb_args",
+    [
+        (None, "office AVATAR To", {}, []),
+        (INTER, "office AVATAR To", {}, []),
+        (INTER, "office", {"features": {"liga": False}}, ["--features=liga=0"]),
+        (None, "office", {"features": "-liga,+smcp"}, ["--features=-liga,+smcp"]),
+        (None, "e\u0301 a\u0308 \u1ea5", {}, []),  # marks positioned by GPOS: offsets
+        (None, "\u0633\u0644\u0627\u0645 123", {}, []),  # Arabic: right to left, guessed
+        (None, "abc", {"direction": "rtl"}, ["--direction=rtl"]),
+        (None, "\u0633\u0644\u0627\u0645", {"language": "fa", "script": "Arab"}, ["--language=fa", "--script=Arab"]),
+        (WQY, "\u6f22\u5b57\u3002", {"direction": "ttb"}, ["--direction=ttb"]),
+    ],
+)
+def test_shape_equals_harfbuzzs_own_hb_shape(font_path, text, options, hb_args):
+    # hb-shape with FreeType's font functions at the same size: a scale of size * 64 (26.6), our load flags
+    # (no hinting, no bitmaps); its positions are then ours times 64.
+    path = font_path or str(SOURCE / "fonts" / "DejaVuSans.ttf")
+    font = glyphscan.Font(path)
+    size = 32
+    ours = glyphscan.shape(text, font=font, size=size, **options)
+    out = subprocess.run(["hb-shape", "--font-funcs=ft", f"--font-size={size * 64}", "--ft-load-flags=10", "--no-glyph-names",
+                          "-O", "json", *hb_args, path, text], capture_output=True, text=True, check=True).stdout
+    theirs = json.loads(out)
+    assert [(g["glyph_id"], g["cluster"]) for g in ours] == [(g["g"], g["cl"]) for g in theirs]
+    assert [(g["x_advance"] * 64, g["y_advance"] * 64, g["x_offset"] * 64, g["y_offset"] * 64) for g in ours] == \
+        [(g["ax"], g["ay"], g["dx"], g["dy"]) for g in theirs]
+
+
+def test_metrics_are_freetypes_and_glyph_images_carry_their_advance():
+    import freetype  # Debian's python3-freetype
+
+    font = glyphscan.Font(INTER)
+    face = freetype.Face(INTER)
+    face.set_pixel_sizes(0, 40)
+    for char in "gAé.":
+        face.load_char(char, freetype.FT_LOAD_NO_HINTING | freetype.FT_LOAD_NO_BITMAP)
+        m = font.metrics(char, 40)
+        cbox = face.glyph.outline.get_cbox()
+        assert m["advance"] == face.glyph.linearHoriAdvance / 65536
+        assert m["bearing_x"] == cbox.xMin / 64 and m["bearing_y"] == cbox.yMax / 64
+        assert m["width"] == (cbox.xMax - cbox.xMin) / 64 and m["height"] == (cbox.yMax - cbox.yMin) / 64
+        image = font.render(char, 40)
+        assert image.advance == m["advance"]
+        # The box on the image is the metrics' box moved to the pen.
+        assert image.box == (image.origin[0] + m["box"][0], image.origin[1] + m["box"][1],
+                             image.origin[0] + m["box"][2], image.origin[1] + m["box"][3])
+    assert font.metrics(" ", 40)["box"] is None
+
+
+def test_a_slice_of_a_glyph_image_keeps_the_pen_and_the_box_where_they_are_on_it():
+    image = glyphscan.Font.default().render("g", 32)
+    part = image[3:, 2:]
+    assert part.origin == (image.origin[0] - 2, image.origin[1] - 3)
+    assert part.box == (image.box[0] - 2, image.box[1] - 3, image.box[2] - 2, image.box[3] - 3)
+    assert part.copy().origin == part.origin and (image * 1).origin == image.origin
+    assert image.T.origin is None and image[::2].origin is None and image.reshape(-1).origin is None
+
+
+def test_info_is_the_cli_reports_json():
+    font = glyphscan.Font(INTER)
+    assert font.info() == json.loads(cli("info", "--font", INTER, "--json", "-").stdout)
+    assert font.info(chars=True)["characters"][0]["code"] == 0x20
+
+
+def test_a_character_the_font_lacks_is_refused_and_errors_name_python_arguments():
+    font = glyphscan.Font.default()
+    with pytest.raises(glyphscan.Error, match=r"'漢' \(U\+6F22\) is not in"):
+        font.render("漢", 12)
+    with pytest.raises(glyphscan.Error, match=r"is not in"):
+        font.outline("漢")
+    assert font.render(0, 12).shape[0] > 0  # .notdef by its index
+    with pytest.raises(TypeError, match="size: '12' is not a number"):
+        font.render("g", "12")
+    with pytest.raises(glyphscan.Error, match=r"^features: 'x@' is not a HarfBuzz feature"):
+        glyphscan.shape("a", features="x@")
+    with pytest.raises(glyphscan.Error, match=r"^direction: 'up'"):
+        glyphscan.render_text("a", direction="up")
+
+
+def test_render_text_has_renders_options_fallback_warnings_and_layout(tmp_path):
+    out = tmp_path / "r.png"
+    cli("render", "--size", "20", "--margin", "4 8", "--fg", "#204080", "--bg", "none", "Hello \u6f22\u5b57", "-o", str(out))
+    page, layout = glyphscan.render_text("Hello \u6f22\u5b57", size=20, margin=[4, 8], fg="#204080", bg="none", layout=True)
+    assert np.array_equal(page, np.asarray(Image.open(out).convert("RGBA")))  # the system's CJK font, as render finds it
+    assert len(layout["glyphs"]) == 8 and {g["font"] for g in layout["glyphs"]} == {0, 1}
+    assert layout["width"] == page.shape[1] and layout["line_widths"][0] > 0
+    with pytest.warns(UserWarning, match="1 character in no font"):
+        glyphscan.render_text("a\U0010FFFD", fallback=False)
+    with pytest.warns(UserWarning, match="in no font"):
+        glyphscan.render_text("\u6f22", fallback=False)
+
+
+def test_import_glyphscan_curves():
+    import glyphscan.curves as curves
+
+    assert curves.bezier(np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]), [0.5]).tolist() == [[1.0, 1.0]]

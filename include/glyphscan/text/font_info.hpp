@@ -144,6 +144,9 @@ struct FontInfo {
 
 // The report for the font's face and instance. Loads every glyph once (unscaled) for the overlap flags.
 FontInfo font_info(Font& font);
+// The report as the JSON `glyphscan info --json` writes (docs/info.md), with every mapped character when
+// `chars` is set.
+std::string font_info_json(const Font& font, const FontInfo& info, bool chars);
 
 struct MappedCharacter {
   char32_t code;

@@ -46,6 +46,11 @@ struct Fallback {
 };
 Fallback fallback_fonts(const std::vector<char32_t>& characters, bool color = false);
 
+// Completes a text's chain of fonts: for the characters no font of `fonts` has, the system's fonts that
+// have them join it (fontconfig's choice, up to kMaxFonts), colour fonts first for the emoji that want
+// colour, as pango does. Returns the characters still without a font.
+std::vector<char32_t> add_fallback_fonts(std::vector<Font>& fonts, const std::u32string& text);
+
 // "U+1F600 '😀', U+0378" and so on: the first few characters, for a warning; "and N more" past them.
 std::string describe_characters(const std::vector<char32_t>& characters);
 

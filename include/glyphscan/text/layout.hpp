@@ -47,4 +47,17 @@ inline constexpr std::size_t kMaxTextBytes = 4 * kMaxTextChars;          // UTF-
 // combining marks cannot make HarfBuzz's shaping of one cluster take quadratic time.
 TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& text, const TextOptions& options);
 
+// One glyph as HarfBuzz positions it: pixels at the options' size, y up, as hb-shape and uharfbuzz give them
+// (their 26.6 numbers over 64).
+struct GlyphPosition {
+  unsigned glyph = 0;
+  std::uint32_t cluster = 0;  // the index of the glyph's first character in the text (code points)
+  double x_advance = 0, y_advance = 0, x_offset = 0, y_offset = 0;
+};
+// HarfBuzz's shaping of the whole text in this one font, as hb-shape does it: no fallback, no bidi, no line
+// breaking; direction, script and language from the options or guessed from the text (HarfBuzz's
+// hb_buffer_guess_segment_properties), the options' features, size and hinting. Throws Error for bad
+// options, as layout_text does.
+std::vector<GlyphPosition> shape_text(Font& font, const std::u32string& text, const TextOptions& options);
+
 }  // namespace glyphscan

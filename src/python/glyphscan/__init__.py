@@ -8,17 +8,53 @@
     report = glyphscan.compare(font, sizes=[8, 16, 32], truth=True)   # what `compare --json` writes
     issues = glyphscan.lint(font)               # the issues `lint --json` lists
     page = glyphscan.render_text("Hello, world", fonts=[font], size=32, width=600)  # uint8 (H, W, 4)
+    glyphs = glyphscan.shape("office", font=font, size=32)   # HarfBuzz's glyph ids, clusters, advances, offsets
+    font.metrics("g", size=32), font.info()                 # a glyph's advance and bearings; what `info --json` gives
 
-Errors are glyphscan.Error (a ValueError) with glyphscan's messages; a missing file is FileNotFoundError.
-The work runs without the GIL, so threads over glyphs use every core.
+Errors are glyphscan.Error (a ValueError) with glyphscan's messages, naming the Python arguments; a
+wrong type is TypeError; a missing file is FileNotFoundError. The work runs without the GIL, so threads
+over glyphs use every core.
 """
 import json as _json
+import numbers as _numbers
 import os as _os
+import warnings as _warnings
 
-from . import _glyphscan
-from ._glyphscan import Error, curves
+from . import _glyphscan, curves
+from ._glyphscan import Error
 
-__all__ = ["Font", "GlyphImage", "Error", "compare", "lint", "render_text", "curves"]
+__all__ = ["Font", "GlyphImage", "Error", "compare", "lint", "render_text", "shape", "curves"]
+
+
+def _number(name, value):
+    if isinstance(value, bool) or not isinstance(value, _numbers.Real):
+        raise TypeError(f"{name}: {value!r} is not a number")
+    return float(value)
+
+
+def _text(name, value):
+    if not isinstance(value, str):
+        raise TypeError(f"{name}: {value!r} is not a str")
+    return value
+
+
+def _python_errors(call, *args):
+    """Runs a call into the core; its errors name the Python arguments, not the command line's options."""
+    try:
+        return call(*args)
+    except Error as e:
+        message = str(e)
+        if message.startswith("--"):
+            option, sep, rest = message[2:].partition(":")
+            message = option.replace("-", "_") + sep + rest
+        raise Error(message) from None
+
+
+def _features_text(features):
+    """HarfBuzz's feature syntax from a str ("-liga,kern") or a dict ({"liga": False, "ss01": 1}), as uharfbuzz takes."""
+    if isinstance(features, str):
+        return features
+    return ",".join(f"{tag}={int(value)}" for tag, value in (features or {}).items())
 
 
 GlyphImage = _glyphscan.GlyphImage  # defined in C++ (no Python call per image); see its docstring
@@ -90,20 +126,33 @@ class Font:
         "auto" oversamples flagged glyphs 4x4 as FT_Render_Glyph does, "off" never, "force" always) or "truth".
         canvas=(width, height) with origin=(x, y), the pen in pixels (y down), instead of the glyph's box
         and a 2 px margin. flatten: "exact", "chords" or "freetype"; fill: None (the outline's rule),
-        "nonzero" or "evenodd"."""
-        return self._font._render(glyph, size, engine, flatten, tolerance, fill, hinting or self.hinting,
-                                  freetype_overlap, canvas, origin)
+        "nonzero" or "evenodd". A character the font does not have is an Error (give glyph index 0 for
+        .notdef). The image's origin, box and advance place it: see GlyphImage."""
+        return _python_errors(self._font._render, glyph, _number("size", size), engine, flatten, _number("tolerance", tolerance), fill,
+                              hinting or self.hinting, freetype_overlap, canvas, origin)
 
     def render_many(self, glyphs, size, *, engine="ours", flatten="exact", tolerance=0.1, fill=None, hinting=None,
                     freetype_overlap="auto"):
         """render() for many glyphs in one call (the Python overhead paid once): a list of GlyphImage."""
-        return self._font._render_many(glyphs, size, engine, flatten, tolerance, fill, hinting or self.hinting,
-                                       freetype_overlap)
+        return _python_errors(self._font._render_many, glyphs, _number("size", size), engine, flatten, _number("tolerance", tolerance),
+                              fill, hinting or self.hinting, freetype_overlap)
 
     def outline(self, glyph, size=64, *, hinting=None, tolerance=0.1):
         """The glyph's outline data as `glyphscan inspect --format json` gives it: contours with their points
         (font units, y up; on-curve, conic or cubic), implied points, segments, metrics and pixel data at `size`."""
-        return _json.loads(self._font._outline_json(glyph, size, hinting or self.hinting, tolerance))
+        return _json.loads(_python_errors(self._font._outline_json, glyph, _number("size", size), hinting or self.hinting,
+                                          _number("tolerance", tolerance)))
+
+    def metrics(self, glyph, size, *, hinting=None):
+        """The glyph's metrics at `size` px, as freetype-py's glyph.metrics gives them but in pixels: advance,
+        bearing_x (pen to the left of the box), bearing_y (baseline to the top), width, height, and box
+        (x0, y0, x1, y1) relative to the pen, y down (None for an empty glyph). The box is the outline's
+        control box, as FreeType's metrics are."""
+        return _python_errors(self._font._metrics, glyph, _number("size", size), hinting or self.hinting)
+
+    def info(self, chars=False):
+        """What `glyphscan info --json` reports of the font, as a dict (docs/info.md has the schema)."""
+        return _json.loads(_python_errors(self._font._info_json, bool(chars)))
 
 
 def _glyph_list(font, glyphs):
@@ -130,9 +179,43 @@ def lint(font, glyphs=None, *, checks=None, kink_angle=10.0, kink_min=2.0, jobs=
     return result if report else result["issues"]
 
 
-def render_text(text, fonts=None, *, size=32, width=None, align="start", line_height=1.0, fg="#000000", bg="#ffffff", features="",
-                jobs=1):
-    """Text shaped (HarfBuzz), laid out and rendered through glyphscan's filler, as `glyphscan render`
-    does: a numpy uint8 array (H, W, 4), RGBA with straight alpha. fonts: a list of Font, each character from
-    the first that has it (default: the bundled font); width wraps lines (pixels)."""
-    return _glyphscan._render_text(text, [f._font for f in (fonts or [])], size, width, align, line_height, fg, bg, features, jobs)
+def render_text(text, fonts=None, *, size=32, width=None, height=None, align="start", line_height=1.0, fg="#000000", bg="#ffffff",
+                features="", direction="", script="", language="", hinting="none", margin=16, canvas=None, tab_width=8,
+                blend="srgb", darken=False, palette=0, fallback=True, layout=False, jobs=1):
+    """Text shaped (HarfBuzz), laid out and rendered through glyphscan's filler, as `glyphscan render` does,
+    with its options and defaults: a numpy uint8 array (H, W, 4), RGBA with straight alpha.
+
+    fonts: a list of Font, each character from the first that has it (default: the bundled font); with
+    fallback (the default), the system's fonts join for characters none has, as render's do, and what no
+    font has is drawn as .notdef with a warning (warnings.warn). width wraps lines (pixels); height wraps
+    the columns of vertical text (direction="ttb"). margin: 1 to 4 numbers (CSS order). features: HarfBuzz
+    syntax or a dict. layout=True returns (image, layout): the layout a dict with each glyph's font (its
+    index in the chain), glyph_id, pen x and y (pixels, y down) and cluster, and the lines' widths and starts."""
+    if isinstance(margin, _numbers.Real):
+        margin = [margin]
+    options = {"size": _number("size", size), "width": None if width is None else _number("width", width),
+               "height": None if height is None else _number("height", height), "align": _text("align", align),
+               "line_height": _number("line_height", line_height), "fg": _text("fg", fg), "bg": _text("bg", bg),
+               "features": _features_text(features), "direction": _text("direction", direction), "script": _text("script", script),
+               "language": _text("language", language), "hinting": _text("hinting", hinting),
+               "margin": [_number("margin", m) for m in margin], "canvas": canvas, "tab_width": _number("tab_width", tab_width),
+               "blend": _text("blend", blend), "darken": bool(darken), "palette": int(palette), "fallback": bool(fallback),
+               "jobs": int(jobs)}
+    image, info = _python_errors(_glyphscan._render_text, _text("text", text), [f._font for f in (fonts or [])], options)
+    if info["missing"]:
+        _warnings.warn(f"{info['missing']} character{'s' if info['missing'] != 1 else ''} in no font, drawn as .notdef: "
+                       f"{info['missing_characters']}", stacklevel=2)
+    if info["controls"]:
+        _warnings.warn(f"{info['controls']} control character{'s' if info['controls'] != 1 else ''} not drawn", stacklevel=2)
+    return (image, info) if layout else image
+
+
+def shape(text, font=None, *, size=32, features="", direction="", script="", language="", hinting="none"):
+    """HarfBuzz's shaping of `text` in one font at `size` px, as uharfbuzz and hb-shape give it: a list of
+    {glyph_id, cluster, x_advance, y_advance, x_offset, y_offset}, positions in pixels (y up), cluster the
+    index in `text` of the glyph's first character. No fallback, bidi or line breaking (render_text does
+    those); direction ("ltr", "rtl", "ttb"), script (ISO 15924) and language (BCP 47) are guessed from the
+    text when not given. features: HarfBuzz syntax ("-liga,kern") or a dict ({"liga": False})."""
+    font = font or Font.default()
+    return _python_errors(font._font._shape, _text("text", text), _number("size", size), _features_text(features),
+                          _text("direction", direction), _text("script", script), _text("language", language), _text("hinting", hinting))

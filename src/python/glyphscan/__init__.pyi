@@ -1,5 +1,5 @@
 from os import PathLike
-from typing import Any, Iterable, Literal, Sequence
+from typing import Any, Iterable, Literal, Sequence, TypedDict, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -20,6 +20,8 @@ class GlyphImage(np.ndarray[Any, np.dtype[np.uint8]]):
     def origin(self) -> tuple[float, float] | None: ...  # None only in a plain array viewed as a GlyphImage
     @property
     def box(self) -> tuple[float, float, float, float] | None: ...
+    @property
+    def advance(self) -> float | None: ...  # the pen's horizontal advance, pixels
 
 class Font:
     hinting: HintingMode
@@ -62,6 +64,26 @@ class Font:
                     freetype_overlap: OverlapMode = "auto") -> list[GlyphImage]: ...
     def outline(self, glyph: Glyph, size: float = 64, *, hinting: HintingMode | None = None,
                 tolerance: float = 0.1) -> dict[str, Any]: ...
+    def metrics(self, glyph: Glyph, size: float, *, hinting: HintingMode | None = None) -> GlyphMetrics: ...
+    def info(self, chars: bool = False) -> dict[str, Any]: ...
+
+class GlyphMetrics(TypedDict):
+    advance: float
+    bearing_x: float
+    bearing_y: float
+    width: float
+    height: float
+    box: tuple[float, float, float, float] | None
+
+class GlyphPosition(TypedDict):
+    glyph_id: int
+    cluster: int
+    x_advance: float
+    y_advance: float
+    x_offset: float
+    y_offset: float
+
+Features = str | dict[str, int | bool]
 
 def compare(font: Font, sizes: Sequence[float] | None = None, *, truth: bool = False, phases: int = 1,
             glyphs: str | Iterable[Glyph] | None = None, flatten: FlattenMode = "exact", tolerance: float = 0.1,
@@ -69,6 +91,22 @@ def compare(font: Font, sizes: Sequence[float] | None = None, *, truth: bool = F
             jobs: int = 0) -> dict[str, Any]: ...
 def lint(font: Font, glyphs: str | Iterable[Glyph] | None = None, *, checks: Sequence[str] | None = None,
          kink_angle: float = 10.0, kink_min: float = 2.0, jobs: int = 0, report: bool = False) -> Any: ...
+@overload
 def render_text(text: str, fonts: Sequence[Font] | None = None, *, size: float = 32, width: float | None = None,
-                align: Literal["start", "end", "left", "center", "right"] = "start", line_height: float = 1.0,
-                fg: str = "#000000", bg: str = "#ffffff", features: str = "", jobs: int = 1) -> npt.NDArray[np.uint8]: ...
+                height: float | None = None, align: Literal["start", "end", "left", "center", "right"] = "start",
+                line_height: float = 1.0, fg: str = "#000000", bg: str = "#ffffff", features: Features = "",
+                direction: Literal["", "ltr", "rtl", "ttb"] = "", script: str = "", language: str = "",
+                hinting: HintingMode = "none", margin: float | Sequence[float] = 16, canvas: tuple[int, int] | None = None,
+                tab_width: float = 8, blend: Literal["srgb", "linear"] = "srgb", darken: bool = False, palette: int = 0,
+                fallback: bool = True, layout: Literal[False] = False, jobs: int = 1) -> npt.NDArray[np.uint8]: ...
+@overload
+def render_text(text: str, fonts: Sequence[Font] | None = None, *, size: float = 32, width: float | None = None,
+                height: float | None = None, align: Literal["start", "end", "left", "center", "right"] = "start",
+                line_height: float = 1.0, fg: str = "#000000", bg: str = "#ffffff", features: Features = "",
+                direction: Literal["", "ltr", "rtl", "ttb"] = "", script: str = "", language: str = "",
+                hinting: HintingMode = "none", margin: float | Sequence[float] = 16, canvas: tuple[int, int] | None = None,
+                tab_width: float = 8, blend: Literal["srgb", "linear"] = "srgb", darken: bool = False, palette: int = 0,
+                fallback: bool = True, layout: Literal[True], jobs: int = 1) -> tuple[npt.NDArray[np.uint8], dict[str, Any]]: ...
+def shape(text: str, font: Font | None = None, *, size: float = 32, features: Features = "",
+          direction: Literal["", "ltr", "rtl", "ttb"] = "", script: str = "", language: str = "",
+          hinting: HintingMode = "none") -> list[GlyphPosition]: ...
