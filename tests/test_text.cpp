@@ -126,6 +126,60 @@ TEST_CASE("the fallback chain draws missing characters from the next font, and c
   CHECK(layout_text(one, u("\xe4\xb8\xad"), o).missing == 1);                          // a Han character: no font has it
 }
 
+TEST_CASE("emoji sequences stay whole in the font that has them in colour, text-default bases and keycaps too") {
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open(test::font_path(test::kDejaVu)));  // has ✌, ✍, 1, # and ❤ in black and white
+  fonts.push_back(Font::open("/usr/share/fonts/truetype/noto/NotoColorEmoji.ttf", 0, FontNeeds::OutlinesOrColor));
+  TextOptions o;
+  struct Case {
+    const char* text;
+    std::size_t glyphs;
+  } cases[] = {
+      {"\xe2\x9c\x8c\xf0\x9f\x8f\xbf", 1},              // ✌🏿 a modifier sequence on a text-default base
+      {"\xe2\x9c\x8d\xf0\x9f\x8f\xbb", 1},              // ✍🏻
+      {"1\xe2\x83\xa3", 1},                             // 1⃣ a keycap without VS16
+      {"#\xe2\x83\xa3", 1},                             // #⃣
+      {"\xe2\x9d\xa4\xe2\x80\x8d\xf0\x9f\x94\xa5", 1},  // ❤‍🔥 a ZWJ sequence without VS16
+      {"\xf0\x9f\x91\xa9\xe2\x80\x8d\xf0\x9f\x92\xbb", 1},  // 👩‍💻
+  };
+  for (const Case& c : cases) {
+    const TextLayout l = layout_text(fonts, u(c.text), o);
+    CHECK_MESSAGE(l.glyphs.size() == c.glyphs, c.text);
+    for (const PlacedGlyph& g : l.glyphs) CHECK_MESSAGE(g.font == 1, c.text);
+  }
+  // Text presentation stays with the text font: a plain ✌, a 1, and ✌ with VS15.
+  for (const char* plain : {"\xe2\x9c\x8c", "1", "\xe2\x9c\x8c\xef\xb8\x8e"}) {
+    const TextLayout l = layout_text(fonts, u(plain), o);
+    REQUIRE(!l.glyphs.empty());
+    for (const PlacedGlyph& g : l.glyphs) CHECK_MESSAGE(g.font == 0, plain);  // VS15 an invisible glyph of its own
+  }
+  // The emoji sequences that no font has in colour bring a colour font into the chain: ✌🏿 and 1⃣ ask for
+  // one, the plain ✌ does not.
+  auto text_font = bundled();
+  CHECK(characters_without_font(text_font, u("1\xe2\x83\xa3"), true) == std::vector<char32_t>{U'1', 0x20E3});
+  CHECK(characters_without_font(text_font, u("\xe2\x9c\x8c"), true).empty());
+}
+
+TEST_CASE("spaces and punctuation in a fallback run come from the run's font, as pango's do") {
+  std::vector<Font> fonts;
+  fonts.push_back(Font::open(test::font_path(test::kDejaVu)));
+  fonts.push_back(Font::open("/usr/share/fonts/truetype/wqy/wqy-microhei.ttc"));
+  TextOptions o;
+  o.size_px = 100;
+  const TextLayout l = layout_text(fonts, u("\xe6\xbc\xa2 \xe5\xad\x97, ok"), o);  // 漢 字, ok
+  REQUIRE(l.glyphs.size() == 7);
+  for (std::size_t i = 0; i < 4; ++i) CHECK(l.glyphs[i].font == 1);  // 漢, the space, 字, the comma: WenQuanYi's
+  CHECK(l.glyphs[4].font == 1);                                      // the space after the comma stays too
+  CHECK(l.glyphs[5].font == 0);                                      // "ok": Latin, the first font
+  // The first font's space at the text's start, before any run: DejaVu's.
+  const TextLayout lead = layout_text(fonts, u(" \xe6\xbc\xa2"), o);
+  CHECK(lead.glyphs[0].font == 0);
+  // So the run is as wide as in WenQuanYi alone.
+  std::vector<Font> alone;
+  alone.push_back(Font::open("/usr/share/fonts/truetype/wqy/wqy-microhei.ttc"));
+  CHECK(layout_text(fonts, u("\xe6\xbc\xa2 \xe5\xad\x97"), o).line_widths[0] == layout_text(alone, u("\xe6\xbc\xa2 \xe5\xad\x97"), o).line_widths[0]);
+}
+
 TEST_CASE("rendered text matches the same layout rasterized by FreeType") {
   auto fonts = bundled();
   TextOptions o;

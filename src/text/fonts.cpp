@@ -11,6 +11,7 @@
 #include <set>
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/text/breaking.hpp"
 #include "glyphscan/text/paint.hpp"
 #include "glyphscan/utf8.hpp"
 
@@ -107,9 +108,25 @@ bool needs_no_glyph(char32_t c) {
          u_hasBinaryProperty(static_cast<UChar32>(c), UCHAR_DEFAULT_IGNORABLE_CODE_POINT);
 }
 
-bool wants_color(const std::u32string& text, std::size_t i) {
-  const auto c = static_cast<UChar32>(text[i]);
-  return u_hasBinaryProperty(c, UCHAR_EMOJI_PRESENTATION) || (i + 1 < text.size() && text[i + 1] == 0xFE0F);
+std::vector<bool> emoji_presentation(const std::u32string& text) { return emoji_presentation(text, grapheme_starts(text)); }
+
+std::vector<bool> emoji_presentation(const std::u32string& text, const std::vector<bool>& starts) {
+  std::vector<bool> out(text.size(), false);
+  for (std::size_t begin = 0; begin < text.size();) {
+    std::size_t end = begin + 1;
+    while (end < text.size() && !starts[end]) ++end;
+    bool emoji = u_hasBinaryProperty(static_cast<UChar32>(text[begin]), UCHAR_EMOJI_PRESENTATION);
+    for (std::size_t i = begin + 1; i < end; ++i) {
+      const char32_t c = text[i];
+      if (c == 0xFE0E) emoji = false;  // VS15: text presentation asked for
+      if (c == 0xFE0F || c == 0x20E3 || (c >= 0xE0020 && c <= 0xE007F) || u_hasBinaryProperty(static_cast<UChar32>(c), UCHAR_EMOJI_MODIFIER) ||
+          (c == 0x200D && i + 1 < end && u_hasBinaryProperty(static_cast<UChar32>(text[i + 1]), UCHAR_EXTENDED_PICTOGRAPHIC)))
+        emoji = true;
+    }
+    for (std::size_t i = begin; i < end; ++i) out[i] = emoji;
+    begin = end;
+  }
+  return out;
 }
 
 bool continues_cluster(char32_t c) {
@@ -122,9 +139,10 @@ bool continues_cluster(char32_t c) {
 std::vector<char32_t> characters_without_font(std::vector<Font>& fonts, const std::u32string& text, bool color) {
   std::vector<char32_t> out;
   std::set<char32_t> seen;
+  const std::vector<bool> emoji = color ? emoji_presentation(text) : std::vector<bool>();
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char32_t c = text[i];
-    if (needs_no_glyph(c) || (color && !wants_color(text, i)) || !seen.insert(c).second) continue;
+    if (needs_no_glyph(c) || (color && !emoji[i]) || !seen.insert(c).second) continue;
     const bool found = std::any_of(fonts.begin(), fonts.end(), [&](Font& f) {
       const unsigned g = f.glyph_index(c);
       return g != 0 && (!color || has_color_glyph(f, g));

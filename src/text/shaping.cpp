@@ -2,6 +2,7 @@
 
 #include <hb-ft.h>
 #include <unicode/uchar.h>
+#include <unicode/uscript.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/text/bidi.hpp"
+#include "glyphscan/text/breaking.hpp"
 #include "glyphscan/text/fonts.hpp"
 #include "glyphscan/text/paint.hpp"
 
@@ -118,6 +120,30 @@ double Shaper::next_tab_stop(double x) {
   return tab_px_ * (std::floor(x / tab_px_ + 1e-9) + 1);
 }
 
+namespace {
+
+bool common_script(char32_t c) {
+  UErrorCode status = U_ZERO_ERROR;
+  const UScriptCode script = uscript_getScript(static_cast<UChar32>(c), &status);
+  return script == USCRIPT_COMMON || script == USCRIPT_INHERITED;
+}
+
+}  // namespace
+
+// The font of the letters before text[at] in its paragraph: the first font that has the nearest character
+// of a script of its own (within kRunLookback characters); -1 when there is none.
+int Shaper::run_font(const std::u32string& text, std::size_t at) {
+  constexpr std::size_t kRunLookback = 64;
+  for (std::size_t k = at, steps = 0; k-- > 0 && steps < kRunLookback; ++steps) {
+    if (text[k] == U'\n' || text[k] == U'\r') break;
+    if (common_script(text[k])) continue;
+    for (std::size_t f = 0; f < fonts_.size(); ++f)
+      if (fonts_[f].glyph_index(text[k]) != 0) return static_cast<int>(f);
+    return -1;
+  }
+  return -1;
+}
+
 std::vector<ShapedGlyph> Shaper::shape(const std::u32string& text, std::size_t begin, std::size_t end, bool count_missing) {
   const std::size_t n = end - begin;
   std::vector<ShapedGlyph> out;
@@ -125,26 +151,59 @@ std::vector<ShapedGlyph> Shaper::shape(const std::u32string& text, std::size_t b
   if (n == 0) return out;
   const BidiLevels bidi = bidi_levels(std::u32string_view(text).substr(begin, n), options_.direction);
   right_to_left = bidi.right_to_left;
-  std::vector<int> font_of(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const char32_t c = text[begin + i];
-    int chosen = -1;
-    // A cluster or an emoji sequence stays in its first character's font when that font has the rest (or
-    // the rest draws nothing: HarfBuzz hides default-ignorables itself).
-    if (i && continues_cluster(c) && (needs_no_glyph(c) || fonts_[static_cast<std::size_t>(font_of[i - 1])].glyph_index(c) != 0))
-      chosen = font_of[i - 1];
-    // An emoji comes from the first font that has it in colour, when one does.
-    if (chosen < 0 && wants_color(text, begin + i))
-      for (std::size_t f = 0; f < fonts_.size() && chosen < 0; ++f)
-        if (const unsigned g = fonts_[f].glyph_index(c); g != 0 && has_color_glyph(fonts_[f], g)) chosen = static_cast<int>(f);
-    for (std::size_t f = 0; f < fonts_.size() && chosen < 0; ++f)
-      if (fonts_[f].glyph_index(c) != 0) chosen = static_cast<int>(f);
-    // Controls and marks that no font has stay with the previous character's font.
-    if (chosen < 0) {
-      if (!needs_no_glyph(c) && count_missing) ++missing;
-      chosen = i ? font_of[i - 1] : 0;
+  // Fonts by whole grapheme cluster (UAX #29), so that an emoji sequence (✌🏿, 1⃣, ❤‍🔥) or a letter with
+  // its marks comes from one font, as pango and Chrome choose: an emoji from the first font that has the
+  // whole cluster in colour, else the first font that has the whole cluster; spaces and punctuation
+  // (Unicode's Common and Inherited scripts) from the font of the letters before them in the paragraph
+  // when it has them, as pango's runs take them (Hindi's spaces are the Devanagari font's, not the first
+  // font's); else character by character, the first font that has it.
+  const std::u32string piece(text, begin, n);
+  // Below U+0300 (no combining marks, no keycap or emoji sequence) every character is a cluster of its own
+  // and none is an emoji: most Latin text, spared ICU's grapheme breaking.
+  const bool plain = std::all_of(piece.begin(), piece.end(), [](char32_t c) { return c < 0x300; });
+  const std::vector<bool> starts = plain ? std::vector<bool>(n, true) : grapheme_starts(piece);
+  const std::vector<bool> emoji = plain ? std::vector<bool>(n, false) : emoji_presentation(piece, starts);
+  auto covers = [&](std::size_t f, std::size_t from, std::size_t to, bool color) {
+    for (std::size_t k = from; k < to; ++k) {
+      const char32_t c = piece[k];
+      if (needs_no_glyph(c)) continue;
+      const unsigned g = fonts_[f].glyph_index(c);
+      if (g == 0 || (color && k == from && !has_color_glyph(fonts_[f], g))) return false;
     }
-    font_of[i] = chosen;
+    return true;
+  };
+  std::vector<int> font_of(n, 0);
+  for (std::size_t i = 0; i < n;) {
+    std::size_t end = i + 1;
+    while (end < n && !starts[end]) ++end;
+    int chosen = -1;
+    if (emoji[i])
+      for (std::size_t f = 0; f < fonts_.size() && chosen < 0; ++f)
+        if (covers(f, i, end, true)) chosen = static_cast<int>(f);
+    if (chosen < 0 && !emoji[i] && common_script(piece[i]))
+      if (const int run = run_font(text, begin + i); run >= 0 && covers(static_cast<std::size_t>(run), i, end, false)) chosen = run;
+    for (std::size_t f = 0; f < fonts_.size() && chosen < 0; ++f)
+      if (covers(f, i, end, false)) chosen = static_cast<int>(f);
+    if (chosen >= 0) {
+      for (std::size_t k = i; k < end; ++k) font_of[k] = chosen;
+    } else {
+      // No font has the whole cluster: each character from the first font that has it; marks and
+      // controls that no font has stay with the character before them.
+      for (std::size_t k = i; k < end; ++k) {
+        const char32_t c = piece[k];
+        int one = -1;
+        if (k > i && continues_cluster(c) && (needs_no_glyph(c) || fonts_[static_cast<std::size_t>(font_of[k - 1])].glyph_index(c) != 0))
+          one = font_of[k - 1];
+        for (std::size_t f = 0; f < fonts_.size() && one < 0; ++f)
+          if (fonts_[f].glyph_index(c) != 0) one = static_cast<int>(f);
+        if (one < 0) {
+          if (!needs_no_glyph(c) && count_missing) ++missing;
+          one = k ? font_of[k - 1] : 0;
+        }
+        font_of[k] = one;
+      }
+    }
+    i = end;
   }
   // In vertical text, UAX #50: characters of orientation R (Latin, Arabic) are set sideways, the others
   // (CJK; the transformed Tu and Tr through the fonts' vert forms) upright.

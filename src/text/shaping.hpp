@@ -53,6 +53,7 @@ class Shaper {
 
  private:
   double next_tab_stop(double x);
+  int run_font(const std::u32string& text, std::size_t at);
 
   std::vector<Font>& fonts_;
   std::vector<std::unique_ptr<HbFont>> hb_;

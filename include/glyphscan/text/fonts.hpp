@@ -25,16 +25,20 @@ std::pair<std::string, int> find_font_family(const std::string& family);
 // (joiners, variation selectors, tags, bidi controls: Unicode's Default_Ignorable_Code_Point).
 bool needs_no_glyph(char32_t c);
 
-// Whether text[i] is drawn as an emoji, in colour where a font has it so: characters of emoji presentation
-// (Unicode's Emoji_Presentation: 😀, the regional indicators of flags, skin-tone modifiers) and any that a
-// VS16 (U+FE0F) follows.
-bool wants_color(const std::u32string& text, std::size_t i);
+// Which characters of `text` are drawn as emoji, in colour where a font has them so, by whole emoji
+// sequence (UTS #51): a grapheme cluster (UAX #29, which keeps an emoji sequence whole) is an emoji when its
+// first character has Emoji_Presentation (😀, the regional indicators of flags) and no VS15 (U+FE0E) asks
+// for text, or when it holds a VS16 (U+FE0F), a keycap (U+20E3: 1⃣), a skin-tone modifier (✌🏿), a ZWJ
+// joining pictographs (❤‍🔥 without its VS16), or emoji tags (the flags of England, Scotland, Wales).
+std::vector<bool> emoji_presentation(const std::u32string& text);
+// The same with the text's grapheme cluster starts (grapheme_starts) already found.
+std::vector<bool> emoji_presentation(const std::u32string& text, const std::vector<bool>& grapheme_starts);
 // Whether text[i] belongs with the character before it in one font (marks, joiners, variation selectors,
 // tags, skin-tone modifiers), so that a cluster or an emoji sequence is shaped by one font.
 bool continues_cluster(char32_t c);
 
 // The distinct characters of `text` that none of `fonts` has, in order of first appearance; with
-// `color`, those that want colour and that no font has in colour.
+// `color`, those of emoji presentation that no font has in colour.
 std::vector<char32_t> characters_without_font(std::vector<Font>& fonts, const std::u32string& text, bool color = false);
 
 // Fonts fontconfig has for the characters (each file and face once, at most kMaxFallbackFonts; with
