@@ -32,7 +32,7 @@ printf 'Name\tRole\tCity\nAlice\tEngineer\tOslo\n' | g render --size 20 --tab-wi
 g render --size 40 "Emoji 😀 👍🏽 🇨🇭 ❤️ 1️⃣ 👨‍👩‍👧" -o "$out/render-emoji.png"
 g render --font tests/data/colr-v0.ttf --size 96 "AB" -o "$out/render-colr.png"
 g render --font tests/data/colr-v1.ttf --size 48 "abcdefghijklmnop" -o "$out/render-colrv1-kinds.png"
-g render --font-family "WenQuanYi Micro Hei" --direction ttb --height 260 "縦書きの文章、Latin は横に寝かせる。" -o "$out/render-vertical.png"
+g render --font-family "IPAGothic" --direction ttb --height 300 "「縦書き」の文章、Latin は横に寝かせる。ー〜…" -o "$out/render-vertical.png"
 for blend in linear srgb; do
   g render --size 16 --fg "#ffffff" --bg "#333333" --blend $blend "Hamburgefonstiv: white on dark grey" -o "$out/render-blend-$blend.png"
 done

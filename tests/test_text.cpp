@@ -180,6 +180,29 @@ TEST_CASE("spaces and punctuation in a fallback run come from the run's font, as
   CHECK(layout_text(fonts, u("\xe6\xbc\xa2 \xe5\xad\x97"), o).line_widths[0] == layout_text(alone, u("\xe6\xbc\xa2 \xe5\xad\x97"), o).line_widths[0]);
 }
 
+TEST_CASE("vertical text: UAX #50's Tr characters take the font's vert form, or are set sideways when it has none") {
+  TextOptions o;
+  o.direction = "ttb";
+  const std::u32string text = u("\xe3\x80\x8c\xe7\xb8\xa6\xe3\x83\xbc\xe3\x80\x8d");  // 「縦ー」: Tr, U, Tr, Tr
+  // WenQuanYi Micro Hei has no vert feature, but it maps the brackets' vertical presentation forms
+  // (U+FE41, U+FE42), which HarfBuzz then uses; the long vowel mark has none: it is set sideways.
+  std::vector<Font> without_vert;
+  without_vert.push_back(Font::open("/usr/share/fonts/truetype/wqy/wqy-microhei.ttc"));
+  const TextLayout a = layout_text(without_vert, text, o);
+  REQUIRE(a.glyphs.size() == 4);
+  CHECK(!a.glyphs[0].rotated);
+  CHECK(a.glyphs[0].glyph == without_vert[0].glyph_index(0xFE41));
+  CHECK(!a.glyphs[1].rotated);
+  CHECK(a.glyphs[2].rotated);
+  CHECK(!a.glyphs[3].rotated);
+  std::vector<Font> with_vert;  // IPA Gothic has vertical forms for all three
+  with_vert.push_back(Font::open("/usr/share/fonts/opentype/ipafont-gothic/ipag.ttf"));
+  const TextLayout b = layout_text(with_vert, text, o);
+  REQUIRE(b.glyphs.size() == 4);
+  for (const PlacedGlyph& g : b.glyphs) CHECK(!g.rotated);
+  CHECK(b.glyphs[0].glyph != with_vert[0].glyph_index(0x300C));  // the vert form, not the horizontal bracket
+}
+
 TEST_CASE("rendered text matches the same layout rasterized by FreeType") {
   auto fonts = bundled();
   TextOptions o;

@@ -130,6 +130,25 @@ bool common_script(char32_t c) {
 
 }  // namespace
 
+// Whether font f's vert feature turns the character into a vertical form: shaped alone top to bottom, its
+// glyph is another than the one its character map gives. Remembered per font and character.
+bool Shaper::has_vertical_form(int f, char32_t c) {
+  const auto [at, fresh] = vertical_forms_.try_emplace({f, c}, false);
+  if (!fresh) return at->second;
+  const unsigned nominal = fonts_[static_cast<std::size_t>(f)].glyph_index(c);
+  if (nominal == 0) return false;
+  std::unique_ptr<hb_buffer_t, decltype(&hb_buffer_destroy)> buffer(hb_buffer_create(), hb_buffer_destroy);
+  const std::uint32_t one = static_cast<std::uint32_t>(c);
+  hb_buffer_add_utf32(buffer.get(), &one, 1, 0, 1);
+  hb_buffer_set_direction(buffer.get(), HB_DIRECTION_TTB);
+  hb_buffer_guess_segment_properties(buffer.get());
+  hb_shape(hb_[static_cast<std::size_t>(f)]->font, buffer.get(), features_.data(), static_cast<unsigned>(features_.size()));
+  unsigned count = 0;
+  const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buffer.get(), &count);
+  at->second = count == 1 && info[0].codepoint != nominal;
+  return at->second;
+}
+
 // The font of the letters before text[at] in its paragraph: the first font that has the nearest character
 // of a script of its own (within kRunLookback characters); -1 when there is none.
 int Shaper::run_font(const std::u32string& text, std::size_t at) {
@@ -205,14 +224,19 @@ std::vector<ShapedGlyph> Shaper::shape(const std::u32string& text, std::size_t b
     }
     i = end;
   }
-  // In vertical text, UAX #50: characters of orientation R (Latin, Arabic) are set sideways, the others
-  // (CJK; the transformed Tu and Tr through the fonts' vert forms) upright.
+  // In vertical text, UAX #50: characters of orientation R (Latin, Arabic) are set sideways, U and Tu
+  // (CJK; the transformed ones through the fonts' vert forms) upright, and Tr (brackets, the long vowel
+  // mark, dashes, ellipses: 「」ー〜…) upright in the font's vert form when it has one, else sideways, as
+  // pango sets them.
   const bool vertical = options_.direction == "ttb";
   std::vector<bool> sideways(n, false);
   if (vertical)
-    for (std::size_t i = 0; i < n; ++i)
-      sideways[i] = u_getIntPropertyValue(static_cast<UChar32>(text[begin + i]), UCHAR_VERTICAL_ORIENTATION) == U_VO_ROTATED &&
-                    !(i && continues_cluster(text[begin + i]) && !sideways[i - 1]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const char32_t c = text[begin + i];
+      const auto orientation = u_getIntPropertyValue(static_cast<UChar32>(c), UCHAR_VERTICAL_ORIENTATION);
+      sideways[i] = (orientation == U_VO_ROTATED || (orientation == U_VO_TRANSFORMED_ROTATED && !has_vertical_form(font_of[i], c))) &&
+                    !(i && continues_cluster(c) && !sideways[i - 1]);
+    }
   std::vector<BidiRun> runs;
   for (std::size_t i = 0; i < n;) {
     std::size_t j = i + 1;

@@ -5,6 +5,7 @@
 #include <hb.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,12 +55,14 @@ class Shaper {
  private:
   double next_tab_stop(double x);
   int run_font(const std::u32string& text, std::size_t at);
+  bool has_vertical_form(int font, char32_t c);
 
   std::vector<Font>& fonts_;
   std::vector<std::unique_ptr<HbFont>> hb_;
   const TextOptions& options_;
   std::vector<hb_feature_t> features_;
   double tab_px_ = -1;  // the tab stops' spacing, found at the first tab
+  std::map<std::pair<int, char32_t>, bool> vertical_forms_;  // has_vertical_form's answers
 };
 
 }  // namespace glyphscan
