@@ -134,7 +134,9 @@ set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)
 find_package(Threads REQUIRED)
 target_link_libraries(glyphscan_cli PRIVATE glyphscan_text)
-target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}"
+  # Where --font finds the bundled fonts by name: installed, then in this source tree (for the build tree).
+  GLYPHSCAN_FONT_DIRS="${CMAKE_INSTALL_FULL_DATADIR}/glyphscan/fonts:${PROJECT_SOURCE_DIR}/fonts")
 
 # ---- glyphscan-bench: bench with the peers and the allocation counter; never installed -----------------
 # The installed glyphscan links no other rasterizer and keeps the runtime's operator new (its bench has
@@ -144,6 +146,7 @@ add_executable(glyphscan_bench bench/main.cpp bench/peers.cpp bench/alloc_count.
 set_target_properties(glyphscan_bench PROPERTIES OUTPUT_NAME glyphscan-bench)
 target_include_directories(glyphscan_bench PRIVATE src/cli)
 target_link_libraries(glyphscan_bench PRIVATE glyphscan_text)
+target_compile_definitions(glyphscan_bench PRIVATE GLYPHSCAN_FONT_DIRS="${CMAKE_INSTALL_FULL_DATADIR}/glyphscan/fonts:${PROJECT_SOURCE_DIR}/fonts")
 
 # The peers of `bench --peers` (bench/peers.cpp), each built in when found; the set-up installs them all.
 # ab_glyph_rasterizer is Rust: a static library of bench/ab_glyph built by cargo, offline, from Debian's
@@ -230,6 +233,7 @@ install(TARGETS glyphscan_text EXPORT glyphscanTextTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS glyphscan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY fonts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glyphscan/fonts)  # the bundled fonts and their licences
 install(DIRECTORY include/glyphscan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT glyphscanTargets NAMESPACE glyphscan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
 install(EXPORT glyphscanTextTargets NAMESPACE glyphscan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)

@@ -688,6 +688,16 @@ TEST_CASE("an output pipe that no process reads is refused at once, not waited f
   CHECK(r.out.find("no process is reading the pipe") != std::string::npos);
 }
 
+TEST_CASE("--font takes a bundled font by its bare name from any folder, and names a missing file") {
+  test::TempDir tmp;
+  const Run bundled = run("render Hi --font Cantarell-Regular.otf -o " + tmp.path("c.png"));
+  CHECK(bundled.status == 0);
+  CHECK(run("inspect A --font Cantarell-Regular.otf").out.find("Cantarell-Regular.otf") != std::string::npos);
+  const Run missing = run("render Hi --font Nowhere-Regular.otf -o " + tmp.path("n.png"));
+  CHECK(missing.status == 2);
+  CHECK(missing.out.find("font file 'Nowhere-Regular.otf' does not exist") != std::string::npos);
+}
+
 TEST_CASE("a Type 1 font kerns with the AFM beside it, as its OpenType twin does, and keeps its own ascender") {
   const std::string urw = "/usr/share/fonts/";
   auto width = [](const Run& r) { return r.out.substr(r.out.find(": ") + 2, r.out.find('x', r.out.find(": ")) - r.out.find(": ") - 2); };

@@ -258,13 +258,25 @@ void apply_instance_options(const Args& args, Font& font) {
   if (const auto v = args.value("--variations")) font.set_variations(*v);
 }
 
+// A bare file name that is not a file here may name a bundled font ("Cantarell-Regular.otf"): the folders
+// of GLYPHSCAN_FONT_DIRS are searched, so that the README's examples run from anywhere.
+std::string bundled_or_given(const std::string& path) {
+  std::error_code error;
+  if (path.find('/') != std::string::npos || std::filesystem::exists(path, error)) return path;
+  std::stringstream dirs(GLYPHSCAN_FONT_DIRS);
+  for (std::string dir; std::getline(dirs, dir, ':');)
+    if (const std::filesystem::path candidate = std::filesystem::path(dir) / path; std::filesystem::is_regular_file(candidate, error))
+      return candidate.string();
+  return path;
+}
+
 Font open_font_spec(const Args& args, const std::string& spec, FontNeeds needs) {
   auto [path, face] = parse_font_spec(spec);
   if (const auto index = args.value("--face-index")) {
     if (path != spec) throw Error("font '" + spec + "' names its face: --face-index is not needed with it");
     face = static_cast<int>(parse_integer("--face-index", *index, 0, 65535));
   }
-  return Font::open(path, face, needs);
+  return Font::open(bundled_or_given(path), face, needs);
 }
 
 Font open_font_option(const Args& args, FontNeeds needs) {
@@ -348,8 +360,15 @@ std::string command_line(const char* command, std::span<const std::string> argv)
   return out;
 }
 
-void report_written(const char* command, const Args& args, const std::vector<std::string>& files) {
-  if (files.empty()) return;
+void report_written(const char* command, const Args& args, const std::vector<std::string>& written) {
+  if (written.empty()) return;
+  // The reports (JSON, the page) first, by name; then the pictures, which may be hundreds.
+  std::vector<std::string> files = written;
+  auto report = [](const std::string& f) {
+    const std::string e = std::filesystem::path(f).extension().string();
+    return e == ".json" || e == ".html";
+  };
+  std::stable_partition(files.begin(), files.end(), report);
   constexpr std::size_t kListed = 4;
   std::string list;
   for (std::size_t i = 0; i < files.size() && i < kListed; ++i) list += (i ? ", " : "") + printable(files[i]);

@@ -115,7 +115,7 @@ std::string instance_path(const std::string& path, std::size_t index, bool sever
 std::FILE* status_stream(const std::string& output);
 // "glyphscan COMMAND: wrote F, G" for the files an OutputBatch committed (the first few, and how many more),
 // on standard error when the JSON went to standard output.
-void report_written(const char* command, const Args& args, const std::vector<std::string>& files);
+void report_written(const char* command, const Args& args, const std::vector<std::string>& written);
 
 // Options shared by the font-reading commands, for their option tables.
 #define GLYPHSCAN_FONT_OPTIONS                                                                 \
