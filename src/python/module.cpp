@@ -207,6 +207,12 @@ PyObject* image_box(PyObject* self, void*) {
   return Py_BuildValue("(dddd)", p.box[0], p.box[1], p.box[2], p.box[3]);
 }
 
+PyObject* image_bearings(PyObject* self, void*) {
+  const ImagePlace& p = place_of(self);
+  if (!p.has_box || !layout_kept(self, p)) Py_RETURN_NONE;
+  return Py_BuildValue("(dd)", p.box[0] - p.origin[0], p.origin[1] - p.box[1]);
+}
+
 PyObject* image_advance(PyObject* self, void*) {
   const ImagePlace& p = place_of(self);
   if (!p.has_origin || !layout_kept(self, p)) Py_RETURN_NONE;
@@ -254,6 +260,8 @@ PyGetSetDef image_getset[] = {
     {"origin", image_origin, nullptr, "(x, y): the pen's position on the image, pixels, y down", nullptr},
     {"box", image_box, nullptr, "(x0, y0, x1, y1): the outline's control box on the image; None for an empty glyph", nullptr},
     {"advance", image_advance, nullptr, "the pen's horizontal advance, pixels (unrounded unless hinted)", nullptr},
+    {"bearings", image_bearings, nullptr, "(x, y): the box's left edge right of the pen, its top above the baseline, pixels; None for an empty glyph",
+     nullptr},
     {nullptr, nullptr, nullptr, nullptr, nullptr}};
 PyMethodDef image_methods[] = {{"__array_finalize__", image_array_finalize, METH_O, nullptr}, {nullptr, nullptr, 0, nullptr}};
 

@@ -318,6 +318,7 @@ def test_metrics_are_freetypes_and_glyph_images_carry_their_advance():
         assert m["width"] == (cbox.xMax - cbox.xMin) / 64 and m["height"] == (cbox.yMax - cbox.yMin) / 64
         image = font.render(char, 40)
         assert image.advance == m["advance"]
+        assert image.bearings == (m["bearing_x"], m["bearing_y"])
         # The box on the image is the metrics' box moved to the pen.
         assert image.box == (image.origin[0] + m["box"][0], image.origin[1] + m["box"][1],
                              image.origin[0] + m["box"][2], image.origin[1] + m["box"][3])
@@ -348,6 +349,14 @@ def test_a_character_the_font_lacks_is_refused_and_errors_name_python_arguments(
     assert font.render(0, 12).shape[0] > 0  # .notdef by its index
     with pytest.raises(TypeError, match="size: '12' is not a number"):
         font.render("g", "12")
+    with pytest.raises(TypeError, match="engine: 5 is not a str"):
+        font.render("g", 12, engine=5)
+    with pytest.raises(TypeError, match="canvas: 'x' is not a pair of numbers"):
+        font.render("g", 12, canvas="x")
+    with pytest.raises(TypeError, match="sizes: '8' is not a list of numbers"):
+        glyphscan.compare(font, sizes="8")
+    with pytest.raises(TypeError, match="an argument of the wrong type"):  # never pybind11's listing
+        glyphscan.lint(font, checks=[3])
     with pytest.raises(glyphscan.Error, match=r"^features: 'x@' is not a HarfBuzz feature"):
         glyphscan.shape("a", features="x@")
     with pytest.raises(glyphscan.Error, match=r"^direction: 'up'"):

@@ -38,8 +38,23 @@ def _text(name, value):
     return value
 
 
+def _optional_text(name, value):
+    return None if value is None else _text(name, value)
+
+
+def _pair(name, value, kind):
+    if value is None:
+        return None
+    try:
+        a, b = value
+        return (kind(_number(name, a)), kind(_number(name, b)))
+    except (TypeError, ValueError):
+        raise TypeError(f"{name}: {value!r} is not a pair of numbers") from None
+
+
 def _python_errors(call, *args):
-    """Runs a call into the core; its errors name the Python arguments, not the command line's options."""
+    """Runs a call into the core; its errors name the Python arguments, not the command line's options, and
+    a type the core cannot take is a TypeError in words, not pybind11's signature listing."""
     try:
         return call(*args)
     except Error as e:
@@ -48,6 +63,11 @@ def _python_errors(call, *args):
             option, sep, rest = message[2:].partition(":")
             message = option.replace("-", "_") + sep + rest
         raise Error(message) from None
+    except TypeError as e:
+        if "incompatible function arguments" not in str(e):
+            raise
+        name = getattr(call, "__name__", "the call").lstrip("_")
+        raise TypeError(f"{name}: an argument of the wrong type (see help(glyphscan.{name.split('_')[0]}))") from None
 
 
 def _features_text(features):
@@ -128,14 +148,16 @@ class Font:
         and a 2 px margin. flatten: "exact", "chords" or "freetype"; fill: None (the outline's rule),
         "nonzero" or "evenodd". A character the font does not have is an Error (give glyph index 0 for
         .notdef). The image's origin, box and advance place it: see GlyphImage."""
-        return _python_errors(self._font._render, glyph, _number("size", size), engine, flatten, _number("tolerance", tolerance), fill,
-                              hinting or self.hinting, freetype_overlap, canvas, origin)
+        return _python_errors(self._font._render, glyph, _number("size", size), _text("engine", engine), _text("flatten", flatten),
+                              _number("tolerance", tolerance), _optional_text("fill", fill), _text("hinting", hinting or self.hinting),
+                              _text("freetype_overlap", freetype_overlap), _pair("canvas", canvas, int), _pair("origin", origin, float))
 
     def render_many(self, glyphs, size, *, engine="ours", flatten="exact", tolerance=0.1, fill=None, hinting=None,
                     freetype_overlap="auto"):
         """render() for many glyphs in one call (the Python overhead paid once): a list of GlyphImage."""
-        return _python_errors(self._font._render_many, glyphs, _number("size", size), engine, flatten, _number("tolerance", tolerance),
-                              fill, hinting or self.hinting, freetype_overlap)
+        return _python_errors(self._font._render_many, glyphs, _number("size", size), _text("engine", engine), _text("flatten", flatten),
+                              _number("tolerance", tolerance), _optional_text("fill", fill), _text("hinting", hinting or self.hinting),
+                              _text("freetype_overlap", freetype_overlap))
 
     def outline(self, glyph, size=64, *, hinting=None, tolerance=0.1):
         """The glyph's outline data as `glyphscan inspect --format json` gives it: contours with their points
@@ -168,14 +190,21 @@ def compare(font, sizes=None, *, truth=False, phases=1, glyphs=None, flatten="ex
     """Our rasterization against FreeType's over the font (or `glyphs`: indices, characters or a str) at
     `sizes` (default 8, 12, 16, 24, 32, 48, 64, 128), as the dict `glyphscan compare --json` writes for one
     instance. truth=True also measures both engines against the exact coverage. jobs=0: every core."""
-    return _json.loads(font._font._compare_json(list(sizes or []), phases, truth, _glyph_list(font, glyphs), flatten, tolerance, fill,
-                                                hinting or font.hinting, freetype_overlap, jobs or (_os.cpu_count() or 1)))
+    if isinstance(sizes, (str, bytes)):
+        raise TypeError(f"sizes: {sizes!r} is not a list of numbers")
+    return _json.loads(_python_errors(font._font._compare_json, [_number("sizes", s) for s in (sizes or [])], int(phases), bool(truth),
+                                      _glyph_list(font, glyphs), _text("flatten", flatten), _number("tolerance", tolerance),
+                                      _optional_text("fill", fill), _text("hinting", hinting or font.hinting),
+                                      _text("freetype_overlap", freetype_overlap), int(jobs) or (_os.cpu_count() or 1)))
 
 
 def lint(font, glyphs=None, *, checks=None, kink_angle=10.0, kink_min=2.0, jobs=0, report=False):
     """Outline checks over the font (or `glyphs`): the list of issues `glyphscan lint --json` writes, each a
     dict {glyph, name, check, severity, contour, point, x, y, message}; report=True gives the whole report."""
-    result = _json.loads(font._font._lint_json(_glyph_list(font, glyphs), checks, kink_angle, kink_min, jobs or (_os.cpu_count() or 1)))
+    if isinstance(checks, str):
+        checks = [checks]
+    result = _json.loads(_python_errors(font._font._lint_json, _glyph_list(font, glyphs), checks, _number("kink_angle", kink_angle),
+                                        _number("kink_min", kink_min), int(jobs) or (_os.cpu_count() or 1)))
     return result if report else result["issues"]
 
 

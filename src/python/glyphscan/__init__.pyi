@@ -22,6 +22,8 @@ class GlyphImage(np.ndarray[Any, np.dtype[np.uint8]]):
     def box(self) -> tuple[float, float, float, float] | None: ...
     @property
     def advance(self) -> float | None: ...  # the pen's horizontal advance, pixels
+    @property
+    def bearings(self) -> tuple[float, float] | None: ...  # (box left - pen x, baseline - box top), pixels
 
 class Font:
     hinting: HintingMode
