@@ -628,6 +628,9 @@ PYBIND11_MODULE(_glyphscan, m) {
           info["glyphs"] = glyphs;
           info["line_widths"] = layout.line_widths;
           info["line_x"] = layout.line_x;
+          py::list boxes;
+          for (const Rect& b : layout.line_boxes) boxes.append(py::make_tuple(b.x0, b.y0, b.x1, b.y1));
+          info["line_boxes"] = boxes;
           info["line_spacing"] = layout.line_spacing;
           info["width"] = layout.width;
           info["height"] = layout.height;

@@ -186,6 +186,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
       const double centre = layout.width - o.margin[1] - (l + 0.5) * spacing;
       const double y0 = top + (o.align == Align::Start || o.align == Align::Left ? 0 : o.align == Align::Center ? slack / 2 : slack);
       layout.line_x.push_back(y0);
+      layout.line_boxes.push_back(Rect{centre - spacing / 2, y0, centre + spacing / 2, y0 + layout.line_widths[l]});
       double y = y0;
       for (const ShapedGlyph& g : shaped[l]) {
         if (g.rotated)  // turned a quarter clockwise: along the line is down, the glyph's up is right
@@ -205,6 +206,7 @@ TextLayout layout_text(std::vector<Font>& fonts, const std::u32string& input, co
     layout.line_x.push_back(x0);
     double x = x0;
     const double baseline = top + ascender + l * spacing;
+    layout.line_boxes.push_back(Rect{x0, baseline - ascender, x0 + layout.line_widths[l], baseline - descender});
     for (const ShapedGlyph& g : shaped[l]) {
       layout.glyphs.push_back({g.font, g.glyph, x + g.x_offset, baseline - g.y_offset, g.cluster});
       x += g.advance;

@@ -370,6 +370,9 @@ def test_render_text_has_renders_options_fallback_warnings_and_layout(tmp_path):
     assert np.array_equal(page, np.asarray(Image.open(out).convert("RGBA")))  # the system's CJK font, as render finds it
     assert len(layout["glyphs"]) == 8 and {g["font"] for g in layout["glyphs"]} == {0, 1}
     assert layout["width"] == page.shape[1] and layout["line_widths"][0] > 0
+    x0, y0, x1, y1 = layout["line_boxes"][0]
+    assert (x0, x1 - x0) == (layout["line_x"][0], layout["line_widths"][0]) and x0 == 8 and y0 == 4
+    assert all(y0 < g["y"] < y1 for g in layout["glyphs"])  # the pens on the baseline, inside the box
     with pytest.warns(UserWarning, match="1 character in no font"):
         glyphscan.render_text("a\U0010FFFD", fallback=False)
     with pytest.warns(UserWarning, match="in no font"):

@@ -23,6 +23,9 @@ struct TextLayout {
   std::vector<PlacedGlyph> glyphs;  // in visual order, line by line
   std::vector<double> line_widths;  // advance sum of each line (of each column, in vertical text)
   std::vector<double> line_x;       // where each line starts (after alignment; its top, in vertical text)
+  // Each line's box on the canvas (pixels, y down): its advance along the line, across it the first
+  // font's ascender to descender (a column's width, in vertical text).
+  std::vector<Rect> line_boxes;
   int width = 0, height = 0;        // canvas
   int missing = 0;                  // characters no font has (drawn as .notdef)
   int controls = 0;                 // control characters (other than tabs and line ends), not drawn

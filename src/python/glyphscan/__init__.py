@@ -219,7 +219,8 @@ def render_text(text, fonts=None, *, size=32, width=None, height=None, align="st
     font has is drawn as .notdef with a warning (warnings.warn). width wraps lines (pixels); height wraps
     the columns of vertical text (direction="ttb"). margin: 1 to 4 numbers (CSS order). features: HarfBuzz
     syntax or a dict. layout=True returns (image, layout): the layout a dict with each glyph's font (its
-    index in the chain), glyph_id, pen x and y (pixels, y down) and cluster, and the lines' widths and starts."""
+    index in the chain), glyph_id, pen x and y (pixels, y down) and cluster, and each line's width, start and
+    box (x0, y0, x1, y1: its advance along the line, the first font's ascender to descender across it)."""
     if isinstance(margin, _numbers.Real):
         margin = [margin]
     options = {"size": _number("size", size), "width": None if width is None else _number("width", width),
