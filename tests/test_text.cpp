@@ -178,6 +178,17 @@ TEST_CASE("spaces and punctuation in a fallback run come from the run's font, as
   std::vector<Font> alone;
   alone.push_back(Font::open("/usr/share/fonts/truetype/wqy/wqy-microhei.ttc"));
   CHECK(layout_text(fonts, u("\xe6\xbc\xa2 \xe5\xad\x97"), o).line_widths[0] == layout_text(alone, u("\xe6\xbc\xa2 \xe5\xad\x97"), o).line_widths[0]);
+  // Hindi after the default font: FreeSans's 0.25 em spaces between its words, not DejaVu's 0.318 em
+  // (क ख ग घ at 100 px: 339 px wide, as pango-view sets it, where it was 360).
+  std::vector<Font> hindi;
+  hindi.push_back(Font::open(test::font_path(test::kDejaVu)));
+  hindi.push_back(Font::open("/usr/share/fonts/truetype/freefont/FreeSans.ttf"));  // Debian's fonts-freefont-ttf
+  std::vector<Font> free_sans;
+  free_sans.push_back(Font::open("/usr/share/fonts/truetype/freefont/FreeSans.ttf"));
+  const std::u32string ka = u("\xe0\xa4\x95 \xe0\xa4\x96 \xe0\xa4\x97 \xe0\xa4\x98");
+  const double width = layout_text(hindi, ka, o).line_widths[0];
+  CHECK(width == layout_text(free_sans, ka, o).line_widths[0]);
+  CHECK(width == doctest::Approx(339).epsilon(0.003));
 }
 
 TEST_CASE("vertical text: UAX #50's Tr characters take the font's vert form, or are set sideways when it has none") {
