@@ -2,6 +2,7 @@
 (build/python/glyphscan as CMake assembles it) into the wheel. No download: CMake finds pybind11, NumPy and
 the libraries installed by .ci/install-deps."""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -11,6 +12,8 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 HERE = Path(__file__).resolve().parent
+# The one version, in CMakeLists.txt's project().
+VERSION = re.search(r"project\(glyphscan VERSION ([0-9.]+)", (HERE / "CMakeLists.txt").read_text()).group(1)
 
 
 class CMakeBuild(build_ext):
@@ -25,4 +28,4 @@ class CMakeBuild(build_ext):
             shutil.copy2(item, package / item.name)
 
 
-setup(packages=[], ext_modules=[Extension("glyphscan._glyphscan", sources=[])], cmdclass={"build_ext": CMakeBuild}, zip_safe=False)
+setup(version=VERSION, packages=[], ext_modules=[Extension("glyphscan._glyphscan", sources=[])], cmdclass={"build_ext": CMakeBuild}, zip_safe=False)

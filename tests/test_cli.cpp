@@ -688,6 +688,22 @@ TEST_CASE("an output pipe that no process reads is refused at once, not waited f
   CHECK(r.out.find("no process is reading the pipe") != std::string::npos);
 }
 
+TEST_CASE("every option with a fixed set of values refuses any other with exit 2, on every command that takes it") {
+  const char* cases[] = {"info --hinting bogus",      "lint --hinting bogus",        "inspect g --hinting bogus",
+                         "compare --hinting bogus",   "glyph A --hinting bogus",     "render x --hinting bogus",
+                         "bench --hinting bogus",     "compare --fill odd",          "glyph A --fill odd",
+                         "glyph A --engine nope",     "render x --engine nope",      "bench --engine nope",
+                         "compare --flatten wobbly",  "glyph A --flatten wobbly",    "render x --flatten wobbly",
+                         "compare --freetype-overlap sometimes", "glyph A --engine freetype --freetype-overlap sometimes",
+                         "inspect g --format yaml",   "render x --align middle",     "render x --direction btt",
+                         "render x --blend hsl",      "bench --glyph-set some",      "bench --simd avx512"};
+  for (const char* c : cases) {
+    const Run r = run(c);
+    CHECK_MESSAGE(r.status == 2, c);
+    CHECK_MESSAGE(r.out.find("is not one of") != std::string::npos, c);
+  }
+}
+
 TEST_CASE("--font takes a bundled font by its bare name from any folder, and names a missing file") {
   test::TempDir tmp;
   const Run bundled = run("render Hi --font Cantarell-Regular.otf -o " + tmp.path("c.png"));

@@ -104,6 +104,16 @@ Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
       if (i + 1 >= argv.size()) throw Error("option " + canonical + " needs a value (" + found->value_name + ")");
       inline_value = argv[++i];
     }
+    if (found->choices) {
+      std::stringstream choices(found->choices);
+      bool known = false;
+      for (std::string choice; std::getline(choices, choice, ',');) known |= choice == *inline_value;
+      if (!known) {
+        std::string list = found->choices;
+        for (std::size_t at = list.find(','); at != std::string::npos; at = list.find(',', at + 2)) list.replace(at, 1, ", ");
+        throw Error(canonical + ": '" + printable(*inline_value) + "' is not one of " + list);
+      }
+    }
     args.given_.emplace_back(canonical, *inline_value);
   }
   return args;

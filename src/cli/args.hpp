@@ -25,6 +25,9 @@ struct OptionSpec {
   const char* name;        // "--size"; a short alias may follow after a comma: "--output,-o"
   const char* value_name;  // nullptr for a flag
   const char* help;
+  // For an option with a fixed set of values, those values ("none,light,normal"): any other is refused
+  // with exit status 2 when the command line is read, on every command that takes the option.
+  const char* choices = nullptr;
 };
 
 struct CommandSpec {
@@ -124,7 +127,7 @@ void report_written(const char* command, const Args& args, const std::vector<std
       OptionSpec{"--face-index", "N", "face in a collection (default 0)"},                     \
       OptionSpec{"--variations", "AXES", "a variable font's instance by axes: \"wght=700,wdth=80\""},          \
       OptionSpec{"--named-instance", "N", "a variable font's named instance (1-based)"},       \
-      OptionSpec{"--hinting", "MODE", "none (default), light or normal: FreeType's hinted outline"}
+      OptionSpec{"--hinting", "MODE", "none (default), light or normal: FreeType's hinted outline", "none,light,normal"}
 
 #define GLYPHSCAN_INSTANCES_OPTION                                                                        \
   OptionSpec {                                                                                           \
@@ -136,11 +139,11 @@ void report_written(const char* command, const Args& args, const std::vector<std
   OptionSpec {                                                                                                    \
     "--freetype-overlap", "MODE",                                                                                 \
         "FreeType where contours overlap: auto (default: 4x4 oversampling for glyphs flagged as overlapping, as " \
-        "FT_Render_Glyph does), off (FT_Outline_Render, never) or force (always)"                                 \
+        "FT_Render_Glyph does), off (FT_Outline_Render, never) or force (always)", "auto,off,force"               \
   }
 
 #define GLYPHSCAN_FLATTEN_OPTIONS                                                                       \
-  OptionSpec{"--flatten", "MODE", "exact (default: area-balanced polygon), chords (vertices on the curve) or freetype"}, \
+  OptionSpec{"--flatten", "MODE", "exact (default: area-balanced polygon), chords (vertices on the curve) or freetype", "exact,chords,freetype"}, \
       OptionSpec{"--tolerance", "PX", "largest distance between curve and polygon, exact and chords (default 0.1)"}
 
 }  // namespace glyphscan::cli

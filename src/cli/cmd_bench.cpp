@@ -31,11 +31,11 @@ constexpr OptionSpec kOptions[] = {
     {"--reps", "N", "interleaved repetitions per size; medians are reported, the ratio as the median of each repetition's (default 5)"},
     GLYPHSCAN_FLATTEN_OPTIONS,
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
-    {"--glyph-set", "SET", "all (default), plain (contours that do not overlap) or overlapping (our exact path; FreeType's 4x4 one with --freetype-overlap force)"},
+    {"--glyph-set", "SET", "all (default), plain (contours that do not overlap) or overlapping (our exact path; FreeType's 4x4 one with --freetype-overlap force)", "all,plain,overlapping"},
     {"--accumulate", nullptr, "the hoisted columns fill by accumulation alone, overlaps counted twice as FreeType does: the exact sweep's baseline"},
-    {"--simd", "WIDTH", "the resolve's vector width: avx2 (the default where the CPU has it) or baseline (SSE2), its twin"},
+    {"--simd", "WIDTH", "the resolve's vector width: avx2 (the default where the CPU has it) or baseline (SSE2), its twin", "avx2,baseline"},
     {"--json", "FILE", "also write the figures as JSON"},
-    {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)"},
+    {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)", "both,ours,freetype"},
     {"--peers", nullptr, "also time the other rasterizers built in (ab_glyph_rasterizer, stb_truetype, AGG, cairo) on the same outlines, "
                          "each with its error against the exact coverage and its ink"},
 };
@@ -149,16 +149,12 @@ int run_bench(std::span<const std::string> argv) {
   Font font = open_font_option(args);
 
   const std::string which = args.value("--engine").value_or("both");
-  if (which != "both" && which != "ours" && which != "freetype") throw Error("--engine: '" + which + "' is not one of both, ours, freetype");
   const bool run_ours = which != "freetype", run_ft = which != "ours";
   const FreeTypeOverlap ft_overlap = freetype_overlap_option(args);
   const std::string glyph_set = args.value("--glyph-set").value_or("all");
-  if (glyph_set != "all" && glyph_set != "plain" && glyph_set != "overlapping")
-    throw Error("--glyph-set: '" + glyph_set + "' is not one of all, plain, overlapping");
   const bool accumulate = args.flag("--accumulate");
   const std::string simd = args.value("--simd").value_or(widest_resolve_path() == ResolvePath::Avx2 ? "avx2" : "baseline");
   if (simd == "avx2" && widest_resolve_path() != ResolvePath::Avx2) throw Error("--simd: avx2 is not available on this CPU or in this build");
-  if (simd != "avx2" && simd != "baseline") throw Error("--simd: '" + simd + "' is not one of avx2, baseline");
   set_resolve_path(simd == "avx2" ? ResolvePath::Avx2 : ResolvePath::Baseline);
   using Clock = std::chrono::steady_clock;
   std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, resolve %s, FreeType overlap %s%s%s\n", printable(font.name()).c_str(),

@@ -24,7 +24,7 @@ constexpr OptionSpec kOptions[] = {
     {"--sizes", "LIST", "pixel sizes, comma-separated (default 8,12,16,24,32,48,64,128)"},
     {"--phases", "N", "also shift the origin by k/N px in x and y, k = 0..N-1 (default 1)"},
     {"--glyphs", "SEL", "all (default), index ranges like 0-99,200, or TEXT (its characters; text:TEXT forces)"},
-    {"--fill", "RULE", "auto (default), nonzero or evenodd, in both engines"},
+    {"--fill", "RULE", "auto (default), nonzero or evenodd, in both engines", "auto,nonzero,evenodd"},
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--truth", nullptr, "also measure both engines against the exact coverage"},
     {"--jobs", "N", "threads (default: all cores)"},

@@ -25,9 +25,9 @@ constexpr OptionSpec kOptions[] = {
     {"--index", "N", "glyph index instead of a character"},
     GLYPHSCAN_FONT_OPTIONS,
     {"--size", "PX", "pixel size (em height), default 64"},
-    {"--engine", "NAME", "ours (default), freetype (FreeType's smooth rasterizer on the same outline) or truth (the exact coverage compare --truth uses)"},
+    {"--engine", "NAME", "ours (default), freetype (FreeType's smooth rasterizer on the same outline) or truth (the exact coverage compare --truth uses)", "ours,freetype,truth"},
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
-    {"--fill", "RULE", "auto (the outline's own, default), nonzero or evenodd"},
+    {"--fill", "RULE", "auto (the outline's own, default), nonzero or evenodd", "auto,nonzero,evenodd"},
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--canvas", "WxH", "canvas size; default: the glyph's pixel box plus a 2 px margin"},
     {"--origin", "X,Y", "pen position on the canvas in pixels, y down (with --canvas; fractions allowed)"},
@@ -87,7 +87,6 @@ int run_glyph(std::span<const std::string> argv) {
   if (!output) throw Error("an output file is required: -o FILE.png, or -o - for PNG on standard output");
   output_format(*output, {OutputFormat::Png});
   const std::string engine = args.value("--engine").value_or("ours");
-  if (engine != "ours" && engine != "freetype" && engine != "truth") throw Error("--engine: '" + engine + "' is not one of ours, freetype, truth");
   if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
   for (const char* ours_only : {"--flatten", "--tolerance"})
     if (engine == "freetype" && args.value(ours_only))

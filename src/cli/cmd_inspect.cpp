@@ -15,7 +15,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     {"--size", "PX", "pixel size for pixel coordinates, the polyline and the grid (default 64)"},
     {"--tolerance", "PX", "flattening tolerance for the polyline vertex counts (default 0.1)"},
-    {"--format", "FMT", "text (default) or json, for the listing"},
+    {"--format", "FMT", "text (default) or json, for the listing", "text,json"},
     {"--show", "LAYERS", "drawing layers, comma-separated: fill,outline,points,handles,numbers,start,grid,metrics,polyline,hull,legend (or all)"},
     {"--zoom", "Z", "drawing pixels per glyph pixel (default: about 600 px tall)"},
     {"--output,-o", "FILE", ".svg or .png (- for PNG on standard output): a drawing; .json or .txt: the listing; default: the listing on stdout"},
@@ -41,7 +41,6 @@ int run_inspect(std::span<const std::string> argv) {
   const double tolerance = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
   const std::string format = args.value("--format").value_or("text");
-  if (format != "text" && format != "json") throw Error("--format: '" + format + "' is not one of text, json");
   std::set<std::string> layers = kDefaultInspectLayers;
   if (const auto show = args.value("--show")) {
     layers.clear();

@@ -34,23 +34,23 @@ constexpr OptionSpec kOptions[] = {
     {"--dpi", "D", "resolution for --pt (default 96)"},
     {"--features", "LIST", "OpenType features in HarfBuzz's syntax: \"-liga,kern,+smcp\""},
     {"--script", "TAG", "ISO 15924 script (default: guessed)"},
-    {"--direction", "DIR", "ltr, rtl (default: from the text) or ttb: vertical, columns from the right, CJK upright and Latin sideways"},
+    {"--direction", "DIR", "ltr, rtl (default: from the text) or ttb: vertical, columns from the right, CJK upright and Latin sideways", "ltr,rtl,ttb"},
     {"--height", "PX", "with --direction ttb: wrap the columns to this many pixels"},
     {"--language", "LANG", "BCP 47 language (default: HarfBuzz's)"},
     {"--width", "PX", "wrap lines to this width"},
-    {"--align", "WHERE", "start (default: left, or right for a right-to-left paragraph), end, left, center or right"},
+    {"--align", "WHERE", "start (default: left, or right for a right-to-left paragraph), end, left, center or right", "start,end,left,center,right"},
     {"--line-height", "K", "line spacing as a factor of the font's (default 1)"},
     {"--tab-width", "N", "tab stops every N spaces' width (default 8)"},
     {"--margin", "M", "1 to 4 numbers, CSS order (top right bottom left), default 16"},
     {"--canvas", "WxH", "canvas size (default: the text's logical box plus the margins)"},
     {"--subpixel", "N", "sub-pixel phases per pixel for glyph origins (default 4; 1: whole pixels)"},
-    {"--hinting", "MODE", "none (default), light or normal"},
-    {"--engine", "NAME", "ours (default) or freetype: the same layout rasterized by FreeType"},
+    {"--hinting", "MODE", "none (default), light or normal", "none,light,normal"},
+    {"--engine", "NAME", "ours (default) or freetype: the same layout rasterized by FreeType", "ours,freetype"},
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--fg", "COLOR", "text colour: #rgb, #rrggbb, #rrggbbaa (default #000000)"},
     {"--bg", "COLOR", "background colour or none (default #ffffff)"},
-    {"--blend", "MODE", "srgb (default: text as heavy as hb-view, pango-view and browsers draw it) or linear (linear light; lighter dark-on-light text, see --darken)"},
+    {"--blend", "MODE", "srgb (default: text as heavy as hb-view, pango-view and browsers draw it) or linear (linear light; lighter dark-on-light text, see --darken)", "srgb,linear"},
     {"--palette", "N", "the CPAL palette of colour (COLR) glyphs (default 0)"},
     {"--darken", nullptr, "stem darkening (FreeType's CFF curve): thin stems grown by up to 0.4 px, for linear light"},
     {"--gray", nullptr, "write an 8-bit gray PNG instead of RGBA"},
@@ -135,7 +135,6 @@ int run_render(std::span<const std::string> argv) {
   else if (align == "right") o.align = Align::Right;
   else if (align == "left") o.align = Align::Left;
   else if (align == "end") o.align = Align::End;
-  else if (align != "start") throw Error("--align: '" + align + "' is not one of start, end, left, center, right");
   o.line_height = number_option(args, "--line-height", 1, 0.01, 100);
   o.tab_width = number_option(args, "--tab-width", 8, 0, 1000);
   if (const auto m = args.value("--margin")) {
@@ -155,7 +154,6 @@ int run_render(std::span<const std::string> argv) {
   o.hinting = parse_hinting(args.value("--hinting").value_or("none"));
   const std::string engine = args.value("--engine").value_or("ours");
   if (engine == "freetype") o.engine = Engine::FreeType;
-  else if (engine != "ours") throw Error("--engine: '" + engine + "' is not one of ours, freetype");
   if (svg && engine == "freetype") throw Error("--engine freetype rasterizes: it goes with a PNG output, not SVG");
   o.freetype_overlap = freetype_overlap_option(args);
   if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
@@ -168,7 +166,6 @@ int run_render(std::span<const std::string> argv) {
   o.bg = parse_color(args.value("--bg").value_or("#ffffff"));
   const std::string blend = args.value("--blend").value_or("srgb");
   if (blend == "linear") o.blend = Blend::Linear;
-  else if (blend != "srgb") throw Error("--blend: '" + blend + "' is not one of srgb, linear");
   o.darken = args.flag("--darken");
   o.palette = static_cast<int>(integer_option(args, "--palette", 0, 0, 65535));
 
