@@ -5,22 +5,42 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# A project that embeds glyphscan (add_subdirectory, FetchContent) keeps its own build type; built on its
+# own, glyphscan is Release unless told otherwise.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(GLYPHSCAN_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow" OFF)
 option(GLYPHSCAN_TSAN "Build with -fsanitize=thread (for the parallel paths)" OFF)
 option(GLYPHSCAN_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-option(GLYPHSCAN_TESTS "Build the doctest test suite" ON)
+# What an embedding project does not get unless it asks: the tests, the Python module, the benchmark's
+# peers, and the install rules.
+option(GLYPHSCAN_TESTS "Build the doctest test suite" ${PROJECT_IS_TOP_LEVEL})
+option(GLYPHSCAN_INSTALL "Make the install rules" ${PROJECT_IS_TOP_LEVEL})
+option(GLYPHSCAN_TEXT "Build glyphscan::text (HarfBuzz, FriBiDi, ICU, fontconfig) and the glyphscan command when they are found" ON)
 
 include(GNUInstallDirs)
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)  # PNG compression in parallel bands (png.cpp)
 find_package(PkgConfig REQUIRED)
-# Text: HarfBuzz shaping, FriBiDi bidi, ICU line breaks and grapheme clusters, fontconfig family look-up (Debian packages).
-pkg_check_modules(TEXT_DEPS REQUIRED IMPORTED_TARGET harfbuzz fribidi icu-uc fontconfig)
+# Text: HarfBuzz shaping, FriBiDi bidi, ICU line breaks and grapheme clusters, fontconfig family look-up
+# (Debian packages). The rasterizer (glyphscan::glyphscan) needs none of them; the text library, the
+# command, the Python module and the tests do.
+if(GLYPHSCAN_TEXT)
+  pkg_check_modules(TEXT_DEPS IMPORTED_TARGET harfbuzz fribidi icu-uc fontconfig)
+  if(NOT TEXT_DEPS_FOUND)
+    if(PROJECT_IS_TOP_LEVEL AND GLYPHSCAN_TESTS)
+      message(FATAL_ERROR "glyphscan: the tests need HarfBuzz, FriBiDi, ICU and fontconfig (bash .ci/install-deps), or -DGLYPHSCAN_TEXT=OFF -DGLYPHSCAN_TESTS=OFF for the rasterizer alone")
+    endif()
+    message(STATUS "glyphscan: the rasterizer only (no HarfBuzz, FriBiDi, ICU or fontconfig: no glyphscan::text, no glyphscan command)")
+    set(GLYPHSCAN_TEXT OFF)
+  endif()
+endif()
+if(NOT GLYPHSCAN_TEXT AND GLYPHSCAN_TESTS)
+  message(FATAL_ERROR "glyphscan: the tests need glyphscan::text (-DGLYPHSCAN_TEXT=ON)")
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports -Wrestrict for `"literal" + std::string` (a false positive, GCC bug 105329).
@@ -86,8 +106,10 @@ target_include_directories(glyphscan PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
 target_link_libraries(glyphscan PUBLIC Freetype::Freetype Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB)
+target_compile_features(glyphscan PUBLIC cxx_std_20)  # the headers are C++20: a C++17 host compiles what links them as C++20
 set_target_properties(glyphscan PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
+if(GLYPHSCAN_TEXT)
 add_library(glyphscan_text
   src/text/bidi.cpp
   src/text/breaking.cpp
@@ -101,6 +123,7 @@ add_library(glyphscan_text
 add_library(glyphscan::text ALIAS glyphscan_text)
 target_link_libraries(glyphscan_text PUBLIC glyphscan PRIVATE PkgConfig::TEXT_DEPS)
 set_target_properties(glyphscan_text PROPERTIES EXPORT_NAME text VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
 set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
 set_source_files_properties(src/default_font.cpp PROPERTIES
@@ -116,6 +139,7 @@ set_source_files_properties(src/report_html.cpp PROPERTIES
   COMPILE_DEFINITIONS "GLYPHSCAN_REPORT_DIR=\"${GLYPHSCAN_REPORT_DIR}\""
   OBJECT_DEPENDS "${GLYPHSCAN_REPORT_SOURCES}")
 
+if(GLYPHSCAN_TEXT)
 # ---- the command-line tool ---------------------------------------------------
 add_executable(glyphscan_cli
   src/cli/main.cpp
@@ -152,7 +176,7 @@ target_compile_definitions(glyphscan_bench PRIVATE GLYPHSCAN_FONT_DIRS="${CMAKE_
 # ab_glyph_rasterizer is Rust: a static library of bench/ab_glyph built by cargo, offline, from Debian's
 # crate registry (librust-ab-glyph-rasterizer-dev), Debian's own cargo first. Not in sanitizer or fuzzer
 # builds: they are other projects' code, which those builds do not test.
-option(GLYPHSCAN_PEERS "Build the other rasterizers into bench --peers when they are found" ON)
+option(GLYPHSCAN_PEERS "Build the other rasterizers into bench --peers when they are found" ${PROJECT_IS_TOP_LEVEL})
 set(peer_agg 0)
 set(peer_cairo 0)
 set(peer_stb 0)
@@ -196,7 +220,7 @@ math(EXPR GLYPHSCAN_PEERS_BUILT "${peer_agg} + ${peer_cairo} + ${peer_stb} + ${p
 # python3-dev, python3-numpy, pybind11-dev), for Debian's interpreter unless -DPython3_EXECUTABLE names
 # another: this machine's first python3 on PATH may lack NumPy. Not in sanitizer or fuzzer builds (the
 # interpreter is not instrumented). The package is assembled in build/python/glyphscan (PYTHONPATH=build/python).
-option(GLYPHSCAN_PYTHON "Build the Python module when its dependencies are found" ON)
+option(GLYPHSCAN_PYTHON "Build the Python module when its dependencies are found" ${PROJECT_IS_TOP_LEVEL})
 if(GLYPHSCAN_PYTHON AND NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN AND NOT GLYPHSCAN_FUZZ)
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3)
@@ -214,29 +238,36 @@ if(GLYPHSCAN_PYTHON AND NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN AND NOT GL
     endforeach()
     set(GLYPHSCAN_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages" CACHE STRING
         "where cmake --install puts the Python package, under the prefix (Debian's site directory for /usr/local)")
-    install(TARGETS glyphscan_python LIBRARY DESTINATION ${GLYPHSCAN_PYTHON_INSTALL_DIR}/glyphscan)
-    list(TRANSFORM GLYPHSCAN_PYTHON_FILES PREPEND src/python/glyphscan/ OUTPUT_VARIABLE python_sources)
-    install(FILES ${python_sources} DESTINATION ${GLYPHSCAN_PYTHON_INSTALL_DIR}/glyphscan)
+    if(GLYPHSCAN_INSTALL)
+      install(TARGETS glyphscan_python LIBRARY DESTINATION ${GLYPHSCAN_PYTHON_INSTALL_DIR}/glyphscan)
+      list(TRANSFORM GLYPHSCAN_PYTHON_FILES PREPEND src/python/glyphscan/ OUTPUT_VARIABLE python_sources)
+      install(FILES ${python_sources} DESTINATION ${GLYPHSCAN_PYTHON_INSTALL_DIR}/glyphscan)
+    endif()
     message(STATUS "glyphscan: the Python module, for ${Python3_EXECUTABLE}")
   else()
     message(STATUS "glyphscan: no Python module (needs python3-dev, python3-numpy and pybind11-dev)")
   endif()
 endif()
+endif()  # GLYPHSCAN_TEXT
 
+if(GLYPHSCAN_INSTALL)
 # ---- install and package config ----------------------------------------------
 # find_package(glyphscan) gives glyphscan::glyphscan; find_package(glyphscan COMPONENTS text) also
 # glyphscan::text. pkg-config: glyphscan and glyphscan-text.
 install(TARGETS glyphscan EXPORT glyphscanTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS glyphscan_text EXPORT glyphscanTextTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS glyphscan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(GLYPHSCAN_TEXT)
+  install(TARGETS glyphscan_text EXPORT glyphscanTextTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS glyphscan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT glyphscanTextTargets NAMESPACE glyphscan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
+endif()
 install(DIRECTORY fonts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/glyphscan/fonts)  # the bundled fonts and their licences
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/glyphscan)
 install(DIRECTORY include/glyphscan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT glyphscanTargets NAMESPACE glyphscan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
-install(EXPORT glyphscanTextTargets NAMESPACE glyphscan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
 include(CMakePackageConfigHelpers)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake.in [=[
 @PACKAGE_INIT@
@@ -265,8 +296,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glyphscan)
-# pkg-config files, relative to where they are installed (so that cmake --install --prefix P works); the
-# private requirements matter for the static libraries only.
+# pkg-config files, relative to where they are installed (so that cmake --install --prefix P works). The
+# libraries are static by default: then what they link is a plain requirement, so that plain
+# `pkg-config --libs glyphscan` (no --static) links; shared, it is private.
 file(RELATIVE_PATH pc_to_prefix /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 foreach(pc glyphscan glyphscan-text)
   if(pc STREQUAL "glyphscan")
@@ -279,6 +311,13 @@ foreach(pc glyphscan glyphscan-text)
     set(pc_requires "glyphscan")
     set(pc_requires_private "harfbuzz fribidi icu-uc fontconfig")
     set(pc_lib "glyphscan_text")
+  endif()
+  if(pc STREQUAL "glyphscan-text" AND NOT GLYPHSCAN_TEXT)
+    continue()
+  endif()
+  if(NOT BUILD_SHARED_LIBS)
+    string(APPEND pc_requires " ${pc_requires_private}")
+    set(pc_requires_private "")
   endif()
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc "prefix=\${pcfiledir}/${pc_to_prefix}
 libdir=\${prefix}/${CMAKE_INSTALL_LIBDIR}
@@ -295,6 +334,7 @@ Cflags: -I\${includedir}
 ")
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()
+endif()  # GLYPHSCAN_INSTALL
 
 # ---- tests ---------------------------------------------------------------------
 if(GLYPHSCAN_TESTS)

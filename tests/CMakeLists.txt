@@ -57,6 +57,13 @@ add_test(NAME readme_images
           ${CMAKE_CURRENT_BINARY_DIR}/readme-images)
 endif()
 
+# Embedded in a C++17 host with no build type, by add_subdirectory and by FetchContent (tests/embed.sh).
+if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)
+foreach(mode subdirectory fetch)
+  add_test(NAME embed_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/embed.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/embed-${mode} ${mode})
+endforeach()
+endif()
+
 # info's tables against fontTools' reading of every font the tests use (Debian's python3-fonttools).
 if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)
 find_program(GLYPHSCAN_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -1,0 +1,25 @@
+# A host project that embeds glyphscan, as another project would: by add_subdirectory or by FetchContent
+# (-DGLYPHSCAN_HOST_FETCH=ON), in C++17, with no build type of its own. tests/embed.sh builds and runs it.
+cmake_minimum_required(VERSION 3.25)
+project(glyphscan_host LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)  # the host's own; glyphscan's headers bring C++20 to the targets that link them
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+option(GLYPHSCAN_HOST_FETCH "Take glyphscan by FetchContent instead of add_subdirectory" OFF)
+if(GLYPHSCAN_HOST_FETCH)
+  include(FetchContent)
+  FetchContent_Declare(glyphscan SOURCE_DIR ${GLYPHSCAN_SOURCE})
+  FetchContent_MakeAvailable(glyphscan)
+else()
+  add_subdirectory(${GLYPHSCAN_SOURCE} glyphscan)
+endif()
+# Embedded, glyphscan leaves the host's build alone and brings none of its own machinery.
+if(CMAKE_BUILD_TYPE)
+  message(FATAL_ERROR "glyphscan set the host's build type to '${CMAKE_BUILD_TYPE}'")
+endif()
+foreach(target glyphscan_tests glyphscan_python glyphscan_bench glyphscan_ab_glyph)
+  if(TARGET ${target})
+    message(FATAL_ERROR "glyphscan configured ${target} inside its host")
+  endif()
+endforeach()
+add_executable(host host.cpp)
+target_link_libraries(host PRIVATE glyphscan::glyphscan)
