@@ -28,6 +28,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-cli");
+
 namespace {
 
 struct Run {
@@ -216,7 +218,7 @@ TEST_CASE("an empty glyph renders a blank canvas") {
   for (const Rgba& p : s.pixels()) CHECK(p.r == 0);
 }
 
-TEST_CASE("glyphscan compare: table, JSON, pictures and thresholds") {
+TEST_CASE("glyphscan compare: table, JSON, pictures and thresholds" * doctest::test_suite("fast-threads")) {
   test::TempDir tmp;
   const Run ok = run("compare --sizes 8,16 --glyphs 'Hello' --phases 2 --truth --json " + tmp.path("r.json") +
                      " --diff-dir " + tmp.path("diffs") + " --worst 3");
@@ -247,7 +249,7 @@ TEST_CASE("glyphscan compare: table, JSON, pictures and thresholds") {
   CHECK(run("compare --flatten wobbly").status == 2);
 }
 
-TEST_CASE("compare --html and lint --html: a page per instance, written whole or not at all") {
+TEST_CASE("compare --html and lint --html: a page per instance, written whole or not at all" * doctest::test_suite("fast-threads")) {
   test::TempDir tmp;
   const auto read = [](const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -357,7 +359,7 @@ TEST_CASE("glyphscan inspect lists, writes JSON and draws") {
   CHECK(run("inspect --index 99999").status == 2);
 }
 
-TEST_CASE("glyphscan lint: one glyph, a whole font, JSON, exit status") {
+TEST_CASE("glyphscan lint: one glyph, a whole font, JSON, exit status" * doctest::test_suite("fast-threads")) {
   test::TempDir tmp;
   CHECK(run("lint o").status == 0);
   const Run font = run("lint --font " + test::font_path(test::kCantarell) + " --json " + tmp.path("lint.json"));
@@ -662,7 +664,7 @@ TEST_CASE("the drawing of a CFF glyph whose coordinates accumulate past 16 bits 
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(60));
 }
 
-TEST_CASE("compare --diff-dir with huge glyphs: the contact sheet shrinks its tiles, and --json and the pictures land together") {
+TEST_CASE("compare --diff-dir with huge glyphs: the contact sheet shrinks its tiles, and --json and the pictures land together" * doctest::test_suite("fast-threads")) {
   test::TempDir tmp;
   // Glyph 1 is 34 ems across (left out, past kMaxCompareGlyphEms); .notdef at 400 px is larger than a cell.
   const std::string font = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/cff-coordinates-accumulate.otf";
@@ -803,7 +805,7 @@ TEST_CASE("fonts as users name them: PATH:INDEX, --face-index with one font, gen
   CHECK(none.out.find("1 character in no font, drawn as .notdef: U+6F22") != std::string::npos);
 }
 
-TEST_CASE("colour glyphs at the CLI: render and glyph --color in colour, inspect lists the layers, compare counts them") {
+TEST_CASE("colour glyphs at the CLI: render and glyph --color in colour, inspect lists the layers, compare counts them" * doctest::test_suite("fast-threads")) {
   test::TempDir tmp;
   const std::string colr = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0.ttf";
   const std::string emoji = "/usr/share/fonts/truetype/noto/NotoColorEmoji.ttf";
@@ -997,7 +999,7 @@ TEST_CASE("colour glyphs that cannot be painted are said, and drawn from their o
   CHECK(run("glyph --font " + data + "sbix-giant.ttf --color --size 300 B -o " + tmp.path("b.png")).status == 0);  // an ordinary one
 }
 
-TEST_CASE("compare leaves out glyphs past 16 ems with the reason, and refuses an --html page past its budget before any work (#33)") {
+TEST_CASE("compare leaves out glyphs past 16 ems with the reason, and refuses an --html page past its budget before any work (#33)" * doctest::test_suite("fast-threads")) {
   test::TempDir tmp;
   const Run big = run("compare --sizes 8,24 --truth --font " + std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/units-per-em-16.ttf");
   CHECK((big.status == 0 || big.status == 1));
@@ -1009,3 +1011,5 @@ TEST_CASE("compare leaves out glyphs past 16 ems with the reason, and refuses an
   CHECK(page.out.find("--html: the page's pictures would pass") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(tmp.path("w.html")));
 }
+
+TEST_SUITE_END();

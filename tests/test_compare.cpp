@@ -23,6 +23,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-compare");
+
 TEST_CASE("difference statistics on tiny images, by hand") {
   GrayImage a(3, 2), b(3, 2);
   // a: 0 10 255 / 0 0 100 ; b: 0 13 200 / 0 0 100
@@ -96,7 +98,7 @@ TEST_CASE("the comparison notices a wrong fill rule") {
   CHECK(diff_stats(ours, theirs).max_diff <= 1);
 }
 
-TEST_CASE("compare_font sweeps both bundled fonts at 8-128 px within the measured thresholds") {
+TEST_CASE("compare_font sweeps both bundled fonts at 8-128 px within the measured thresholds" * doctest::test_suite("fast-threads")) {
   struct Case {
     const char* file;
     int max_diff;
@@ -142,7 +144,7 @@ TEST_CASE("compare_font sweeps both bundled fonts at 8-128 px within the measure
   }
 }
 
-TEST_CASE("compare_font with FreeType-matching flattening and phases stays within 2 levels") {
+TEST_CASE("compare_font with FreeType-matching flattening and phases stays within 2 levels" * doctest::test_suite("fast-threads")) {
   Font font = Font::open(test::font_path(test::kCantarell));
   CompareOptions o;
   o.sizes = {9, 20};
@@ -171,7 +173,7 @@ TEST_CASE("the picture helpers draw three panels and a sheet") {
   CHECK(sheet.height() > 2 * t.height());
 }
 
-TEST_CASE("parallel_for runs every item once, gives each thread its own state, and rethrows a worker's error") {
+TEST_CASE("parallel_for runs every item once, gives each thread its own state, and rethrows a worker's error" * doctest::test_suite("fast-threads")) {
   for (int jobs : {1, 2, 5}) {
     std::vector<int> hits(1000, 0);
     parallel_for(hits.size(), jobs, [&](std::size_t i) { hits[i] += static_cast<int>(i % 7) + 1; });
@@ -205,7 +207,7 @@ TEST_CASE("parallel_for runs every item once, gives each thread its own state, a
   parallel_for(0, 4, [](std::size_t) { FAIL("no items, no calls"); });
 }
 
-TEST_CASE("threads: compare, lint and text of a variable font at a non-default instance, a collection and a CFF font") {
+TEST_CASE("threads: compare, lint and text of a variable font at a non-default instance, a collection and a CFF font" * doctest::test_suite("fast-threads")) {
   // FreeType allocates a variable face's blend data lazily, so reading the shared face from workers
   // raced (a SIGSEGV in Font::clone); clone() now sets the instance from the Font's own record.
   // ThreadSanitizer runs this test in CI (.ci/sanitize).
@@ -255,7 +257,7 @@ TEST_CASE("threads: compare, lint and text of a variable font at a non-default i
   }
 }
 
-TEST_CASE("compare's progress counts work, not glyphs: a glyph weighs 16 + px + px^2 / 32, and it ends at the total") {
+TEST_CASE("compare's progress counts work, not glyphs: a glyph weighs 16 + px + px^2 / 32, and it ends at the total" * doctest::test_suite("fast-threads")) {
   Font font = Font::open_default();
   CompareOptions o;
   o.sizes = {8, 128};
@@ -274,3 +276,5 @@ TEST_CASE("compare's progress counts work, not glyphs: a glyph weighs 16 + px + 
   CHECK(last_total == 3 * (16 + 8 + 2) + 3 * (16 + 128 + 512));
   CHECK(last_done == last_total);
 }
+
+TEST_SUITE_END();

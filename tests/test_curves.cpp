@@ -10,6 +10,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-curves");
+
 namespace {
 
 std::mt19937 rng(20261214);
@@ -387,3 +389,5 @@ TEST_CASE("line x curve") {
   }
   CHECK(intersect_line({0, 80}, {100, 80}, arc).empty());
 }
+
+TEST_SUITE_END();

@@ -12,6 +12,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-draw");
+
 namespace {
 
 double ink(const GrayImage& g) {
@@ -117,3 +119,5 @@ TEST_CASE("an SVG past its size budget is refused as it grows, not after (#33)")
   CHECK(s.svg().size() > 4096);
   CHECK_THROWS_WITH_AS(s.svg(4096), doctest::Contains("would be larger than"), Error);
 }
+
+TEST_SUITE_END();

@@ -16,6 +16,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-flatten");
+
 namespace {
 
 // The parameter of vertex i of n pieces: i / n for chords; end pieces of h / sqrt(2) for the balanced polygon.
@@ -283,3 +285,5 @@ TEST_CASE("the default tolerance is converged: flattening 8x finer changes no pi
     }
   }
 }
+
+TEST_SUITE_END();

@@ -13,6 +13,8 @@
 #include "test_support.hpp"
 
 using namespace glyphscan;
+
+TEST_SUITE_BEGIN("fast-font");
 using glyphscan::test::font_path;
 
 namespace {
@@ -199,3 +201,5 @@ TEST_CASE("convert_outline agrees with FreeType on random tag soups, refusals in
   MESSAGE(refused << " of 20000 refused by both");
   CHECK(refused > 1000);
 }
+
+TEST_SUITE_END();

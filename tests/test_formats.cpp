@@ -21,6 +21,8 @@
 #include "test_support.hpp"
 
 using namespace glyphscan;
+
+TEST_SUITE_BEGIN("fast-font");
 using Bytes = std::vector<std::uint8_t>;
 
 namespace {
@@ -243,3 +245,5 @@ TEST_CASE("WOFF fonts give exactly the outlines of the font they wrap") {
     CHECK(render_both(woff, c, 20).stats.ink_a == doctest::Approx(render_both(plain, c, 20).stats.ink_a));
   }
 }
+
+TEST_SUITE_END();

@@ -22,6 +22,8 @@
 #include "test_support.hpp"
 
 using namespace glyphscan;
+
+TEST_SUITE_BEGIN("fast-hostile");
 using Bytes = std::vector<std::uint8_t>;
 
 namespace {
@@ -95,7 +97,7 @@ TEST_CASE("truncated and random-byte font files give errors, not crashes") {
   }
 }
 
-TEST_CASE("every hostile seed font (tests/fuzz/make-hostile-fonts.py) opens or is refused, and its glyphs render, inspect and lint") {
+TEST_CASE("every hostile seed font (tests/fuzz/make-hostile-fonts.py) opens or is refused, and its glyphs render, inspect and lint" * doctest::test_suite("fast-threads")) {
   int fonts = 0, opened = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font")) {
     const std::string path = entry.path().string();
@@ -350,3 +352,5 @@ TEST_CASE("an OutputBatch writes all of its files or none, and says what was kep
   }
   CHECK(read_file(tmp.path("d.json"), "json") == Bytes{'d'});
 }
+
+TEST_SUITE_END();

@@ -12,6 +12,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-image");
+
 TEST_CASE("gray and RGBA PNGs round-trip through libpng") {
   test::TempDir tmp;
   GrayImage g(7, 5);
@@ -65,7 +67,7 @@ TEST_CASE("PNGs take the fewest channels that hold their colours: gray, gray+alp
   }
 }
 
-TEST_CASE("large PNGs are compressed in parallel bands: the same file for any number of jobs, and it decodes exactly") {
+TEST_CASE("large PNGs are compressed in parallel bands: the same file for any number of jobs, and it decodes exactly" * doctest::test_suite("fast-threads")) {
   test::TempDir tmp;
   // 700 x 2100 is three bands of 512 KiB as gray and twelve as RGBA; noise and smooth parts, so that both
   // literals and matches reaching back across band seams (through the primed dictionary) occur.
@@ -141,3 +143,5 @@ TEST_CASE("reading a non-PNG names the file") {
   write_text_file(tmp.path("fake.png"), "not a png");
   CHECK_THROWS_WITH_AS(read_png(tmp.path("fake.png")), doctest::Contains("fake.png' is not a readable PNG"), Error);
 }
+
+TEST_SUITE_END();

@@ -16,6 +16,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-inspect");
+
 namespace doctest {
 template <>
 struct StringMaker<std::vector<std::string>> {  // the checks that fired, in failure messages
@@ -204,7 +206,7 @@ TEST_CASE("each bad outline triggers exactly its check") {
   CHECK(!lint_contours(contours_of(kink.ft), true, 1000, {}, 0).has_error());
 }
 
-TEST_CASE("lint tells touching from crossing: a vertex visited twice, contours sharing a corner, a figure eight") {
+TEST_CASE("lint tells touching from crossing: a vertex visited twice, contours sharing a corner, a figure eight" * doctest::test_suite("fast-threads")) {
   LintOptions crossings;
   crossings.checks = {"self-intersection", "overlap", "touching"};
   // Two squares of one contour meeting at the corner (50, 50): the contour touches itself there.
@@ -228,7 +230,7 @@ TEST_CASE("lint tells touching from crossing: a vertex visited twice, contours s
   CHECK(checks_fired(crossing, crossings) == Names{"overlap"});
 }
 
-TEST_CASE("lint of the shade glyph of URW's Nimbus Sans, a checkerboard of one contour touching itself: no error") {
+TEST_CASE("lint of the shade glyph of URW's Nimbus Sans, a checkerboard of one contour touching itself: no error" * doctest::test_suite("fast-threads")) {
   const char* path = "/usr/share/fonts/opentype/urw-base35/NimbusSans-Regular.otf";  // Debian's fonts-urw-base35
   Font font = Font::open(path);
   const LintResult r = lint_glyph(font, font.glyph_index(U'\u2592'), {});
@@ -238,7 +240,7 @@ TEST_CASE("lint of the shade glyph of URW's Nimbus Sans, a checkerboard of one c
   CHECK(touching);
 }
 
-TEST_CASE("lint's severities: single points are information, crossings are information in variable fonts, small kinks are smooth") {
+TEST_CASE("lint's severities: single points are information, crossings are information in variable fonts, small kinks are smooth" * doctest::test_suite("fast-threads")) {
   auto severity_of = [](Hand& h, const LintOptions& o = classic()) {
     const LintResult r = lint_contours(contours_of(h.ft), true, 1000, o, 0);
     REQUIRE(r.issues.size() == 1);
@@ -310,7 +312,7 @@ TEST_CASE("fontbakery's outline checks: each fires on its own outline with fontb
   CHECK(shorts.issues[0].message == "line of 22.4 units, under 24 units (3 units, or 0.6% of its contour's 3992.4 units)");
 }
 
-TEST_CASE("lint over both bundled fonts") {
+TEST_CASE("lint over both bundled fonts" * doctest::test_suite("fast-threads")) {
   for (const char* file : {test::kDejaVu, test::kCantarell}) {
     Font font = Font::open(test::font_path(file));
     std::vector<unsigned> glyphs;
@@ -351,7 +353,7 @@ TEST_CASE("numbers in JSON and listings are exact: the shortest text that reads 
   CHECK(j.str().find("-0") == std::string::npos);
 }
 
-TEST_CASE("lint's crossing tests end in bounded work: a contour folded 300 times along one line, 200 nested lenses") {
+TEST_CASE("lint's crossing tests end in bounded work: a contour folded 300 times along one line, 200 nested lenses" * doctest::test_suite("fast-threads")) {
   const std::string corpus = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/";
   Font folded = Font::open(corpus + "cff-folded-along-one-line.otf");
   const LintResult f = lint_glyph(folded, folded.glyph_index('A'), {});
@@ -378,7 +380,7 @@ TEST_CASE("json_escape: valid UTF-8 JSON for any bytes, as post and CFF glyph na
   }
 }
 
-TEST_CASE("lint on one contour of 30,000 points: each issue names the nearest point, found without a scan per issue (#33)") {
+TEST_CASE("lint on one contour of 30,000 points: each issue names the nearest point, found without a scan per issue (#33)" * doctest::test_suite("fast-threads")) {
   Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/contour-30000-points.ttf");
   const LintResult r = lint_glyph(font, font.glyph_index(U'A'), {});
   REQUIRE(r.issues.size() > 1000);  // 9 s before, for its 60,000 reports
@@ -397,7 +399,7 @@ TEST_CASE("lint on one contour of 30,000 points: each issue names the nearest po
   }
 }
 
-TEST_CASE("lint on a composite that doubles at each level: past the size limits one error, and at most kMaxLintIssues (#33)") {
+TEST_CASE("lint on a composite that doubles at each level: past the size limits one error, and at most kMaxLintIssues (#33)" * doctest::test_suite("fast-threads")) {
   Font font = Font::open(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font/composite-growth.ttf");
   // Glyph order: .notdef, g0 .. g20, A. Level 13 is 8192 triangles, past kMaxLintContours; from level 14 on,
   // 49152 points and more, FreeType refuses to load them (lint of the font: 16 s and 2.2 GB before).
@@ -410,3 +412,5 @@ TEST_CASE("lint on a composite that doubles at each level: past the size limits 
   CHECK(level12.issues.size() == kMaxLintIssues + 1);
   CHECK(level12.issues.back().check == "too-many-issues");
 }
+
+TEST_SUITE_END();

@@ -18,6 +18,8 @@
 #include "test_support.hpp"
 
 using namespace glyphscan;
+
+TEST_SUITE_BEGIN("fast-raster");
 using namespace glyphscan::test;  // the filler tests' helpers: box, polygons, filled, ink, level
 
 namespace {
@@ -388,3 +390,5 @@ TEST_CASE("FreeType's auto mode oversamples the glyph flagged OVERLAP_SIMPLE onl
   CHECK(diff_stats(ours_a, a_auto).max_diff < diff_stats(ours_a, a_off).max_diff);
   CHECK(diff_stats(ours_a, a_off).max_diff >= 25);
 }
+
+TEST_SUITE_END();

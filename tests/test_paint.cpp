@@ -14,6 +14,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-paint");
+
 namespace {
 
 const std::string kColr = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/colr-v0.ttf";
@@ -267,3 +269,5 @@ TEST_CASE("COLR v1 from hostile bytes: cut tables and cycles draw nothing or a p
     }
   }
 }
+
+TEST_SUITE_END();

@@ -16,6 +16,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-pipeline");
+
 namespace {
 
 struct FontAgreement {
@@ -168,3 +170,5 @@ TEST_CASE("render_glyphs (one set of scratch for a whole font) gives what render
   const std::vector<unsigned> with_a_bad_index = {36, 99999, 37};
   CHECK_THROWS_AS(render_glyphs(font, with_a_bad_index, 16), Error);
 }
+
+TEST_SUITE_END();

@@ -15,6 +15,8 @@
 #include "test_support.hpp"
 
 using namespace glyphscan;
+
+TEST_SUITE_BEGIN("fast-raster");
 using namespace glyphscan::test;  // the filler tests' helpers: box, polygons, filled, ink, level
 
 namespace {
@@ -377,3 +379,5 @@ TEST_CASE("differential: the AVX2 resolve gives the SSE2 resolve's levels, cells
     }
   }
 }
+
+TEST_SUITE_END();

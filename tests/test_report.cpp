@@ -17,6 +17,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-report");
+
 namespace {
 
 // The page's chunk scripts, as bytes: '=' escapes the next byte, moved up by 64.
@@ -78,7 +80,7 @@ std::string without_chunks(const std::string& page) {
 
 }  // namespace
 
-TEST_CASE("compare --html: every chunk decodes to the images compare_font compared, at each glyph's worst phase") {
+TEST_CASE("compare --html: every chunk decodes to the images compare_font compared, at each glyph's worst phase" * doctest::test_suite("fast-threads")) {
   Font font = Font::open_default();
   CompareOptions o;
   o.sizes = {8, 24, 13.5};
@@ -193,3 +195,5 @@ TEST_CASE("report pages: a font's names cannot end a script element or leave ASC
   const std::size_t end = page.find("</script>", data);
   CHECK(page.find('<', data + 1) == end);  // nothing in the data opens a tag
 }
+
+TEST_SUITE_END();

@@ -13,6 +13,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-text");
+
 namespace {
 
 std::vector<Font> bundled() {
@@ -236,7 +238,7 @@ TEST_CASE("rendered text matches the same layout rasterized by FreeType") {
   CHECK(diff_stats(render_text(fonts, l, ftflat).coverage, theirs.coverage).max_diff <= 2);
 }
 
-TEST_CASE("long text is shaped and composited the same with any number of threads") {
+TEST_CASE("long text is shaped and composited the same with any number of threads" * doctest::test_suite("fast-threads")) {
   auto fonts = bundled();
   TextOptions o;
   o.size_px = 13;
@@ -549,3 +551,5 @@ TEST_CASE("vertical text: columns from the right, CJK upright and Latin sideways
   o.height = 80;
   CHECK_THROWS_WITH_AS(layout_text(fonts, U"x", o), doctest::Contains("give --direction ttb"), Error);
 }
+
+TEST_SUITE_END();

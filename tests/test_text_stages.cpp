@@ -14,6 +14,8 @@
 
 using namespace glyphscan;
 
+TEST_SUITE_BEGIN("fast-text");
+
 namespace {
 
 // The break opportunities as the text with a '|' where a line may end.
@@ -173,3 +175,5 @@ TEST_CASE("font_info: names, metrics, coverage, layout, axes, colour, hinting, o
     CHECK(i.x_height > 0);
   }
 }
+
+TEST_SUITE_END();
