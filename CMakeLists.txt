@@ -251,6 +251,28 @@ endif()
 endif()  # GLYPHSCAN_TEXT
 
 if(GLYPHSCAN_INSTALL)
+# ---- man pages -------------------------------------------------------------------
+# glyphscan(1) and glyphscan-COMMAND(1), made from the README and docs/COMMAND.md by docs/man.py (the
+# manual's pages are their source: each fact is written once); with Debian's python3, else none.
+find_program(GLYPHSCAN_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GLYPHSCAN_TEXT AND GLYPHSCAN_DEBIAN_PYTHON)
+  set(GLYPHSCAN_MAN_PAGES glyphscan glyphscan-render glyphscan-glyph glyphscan-compare glyphscan-info glyphscan-inspect
+      glyphscan-lint glyphscan-curve glyphscan-bench)
+  set(man_outputs)
+  foreach(page ${GLYPHSCAN_MAN_PAGES})
+    list(APPEND man_outputs ${CMAKE_CURRENT_BINARY_DIR}/man/${page}.1)
+  endforeach()
+  file(GLOB man_sources ${CMAKE_CURRENT_SOURCE_DIR}/docs/*.md)
+  add_custom_command(OUTPUT ${man_outputs}
+    COMMAND ${GLYPHSCAN_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/man.py ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/man ${PROJECT_VERSION}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/docs/man.py ${CMAKE_CURRENT_SOURCE_DIR}/README.md ${man_sources}
+    COMMENT "man pages from the README and docs/")
+  add_custom_target(glyphscan_man ALL DEPENDS ${man_outputs})
+  if(GLYPHSCAN_INSTALL)
+    install(FILES ${man_outputs} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  endif()
+endif()
+
 # ---- install and package config ----------------------------------------------
 # find_package(glyphscan) gives glyphscan::glyphscan; find_package(glyphscan COMPONENTS text) also
 # glyphscan::text. pkg-config: glyphscan and glyphscan-text.

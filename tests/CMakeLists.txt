@@ -74,9 +74,14 @@ foreach(mode subdirectory fetch)
 endforeach()
 endif()
 
+# The man pages: one per command the binary has, each read by man(1) without a warning (tests/man_pages.sh).
+if(TARGET glyphscan_man)
+add_test(NAME man_pages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.sh $<TARGET_FILE:glyphscan_cli> ${PROJECT_BINARY_DIR}/man)
+set_tests_properties(man_pages PROPERTIES LABELS docs)
+endif()
+
 # info's tables against fontTools' reading of every font the tests use (Debian's python3-fonttools).
 if(NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN)
-find_program(GLYPHSCAN_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME info_fonttools
   COMMAND ${GLYPHSCAN_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/info_fonttools.py $<TARGET_FILE:glyphscan_cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(info_fonttools PROPERTIES LABELS fonttools)
