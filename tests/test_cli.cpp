@@ -706,6 +706,20 @@ TEST_CASE("every option with a fixed set of values refuses any other with exit 2
   }
 }
 
+TEST_CASE("one name per idea: --phases and --zoom on every command that has the idea, the old spellings as aliases, and lint --glyphs") {
+  test::TempDir tmp;
+  CHECK(run("render Hi --phases 1 -o " + tmp.path("a.png")).status == 0);
+  CHECK(run("render Hi --subpixel 1 -o " + tmp.path("b.png")).status == 0);
+  CHECK(read_file(tmp.path("a.png"), "png") == read_file(tmp.path("b.png"), "png"));
+  CHECK(run("glyph g --zoom 3 -o " + tmp.path("c.png")).status == 0);
+  CHECK(run("glyph g --scale 3 -o " + tmp.path("d.png")).status == 0);
+  CHECK(read_file(tmp.path("c.png"), "png") == read_file(tmp.path("d.png"), "png"));
+  const Run lint = run("lint --glyphs Hamburg");
+  CHECK(lint.status == 0);
+  CHECK(lint.out.find(", 7 glyphs,") != std::string::npos);  // H, a, m, b, u, r, g
+  CHECK(run("lint g --glyphs Hamburg").status == 2);
+}
+
 TEST_CASE("--font takes a bundled font by its bare name from any folder, and names a missing file") {
   test::TempDir tmp;
   const Run bundled = run("render Hi --font Cantarell-Regular.otf -o " + tmp.path("c.png"));

@@ -1,6 +1,7 @@
 #include "args.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <cstring>
 #include <cerrno>
@@ -368,6 +369,45 @@ std::string command_line(const char* command, std::span<const std::string> argv)
     out += '\'';
   }
   return out;
+}
+
+std::vector<unsigned> parse_glyphs(const std::string& sel, const Font& font) {
+  std::vector<unsigned> glyphs;
+  if (sel == "all") return glyphs;
+  // Index ranges: digits, commas and dashes only ("0-99,200"); anything else is text ("text:" forces it).
+  const bool ranges = !sel.empty() && sel.find_first_not_of("0123456789,-") == std::string::npos;
+  if (ranges) {
+    auto bad = [&] { return Error("--glyphs: '" + sel + "' is not a list of indices and ranges like 0-99,200 (text:" + sel + " for its characters)"); };
+    if (!std::isdigit(static_cast<unsigned char>(sel.front())) || !std::isdigit(static_cast<unsigned char>(sel.back())) ||
+        sel.find(",,") != std::string::npos || sel.find("--") != std::string::npos || sel.find(",-") != std::string::npos ||
+        sel.find("-,") != std::string::npos)
+      throw bad();
+    const std::string of = " of '" + font.name() + "'";
+    std::stringstream in(sel);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      const std::size_t dash = item.find('-');
+      if (item.find('-', dash == std::string::npos ? 0 : dash + 1) != std::string::npos) throw bad();
+      const long lo = parse_integer("--glyphs (glyph indices" + of + ")", item.substr(0, dash), 0, font.num_glyphs() - 1);
+      const long hi = dash == std::string::npos ? lo : parse_integer("--glyphs (glyph indices" + of + ")", item.substr(dash + 1), lo, font.num_glyphs() - 1);
+      for (long g = lo; g <= hi; ++g) glyphs.push_back(static_cast<unsigned>(g));
+    }
+    return glyphs;
+  }
+  const std::string text = sel.rfind("text:", 0) == 0 ? sel.substr(5) : sel;
+  const Utf8Result decoded = decode_utf8(text);
+  if (decoded.invalid_count) throw Error("--glyphs: the text is not valid UTF-8");
+  for (char32_t c : decoded.text) {
+    const unsigned g = font.glyph_index(c);
+    if (g == 0) throw Error("--glyphs: font '" + font.name() + "' has no glyph for U+" + [&] {
+                              char b[16];
+                              std::snprintf(b, sizeof b, "%04X", static_cast<unsigned>(c));
+                              return std::string(b);
+                            }());
+    if (std::find(glyphs.begin(), glyphs.end(), g) == glyphs.end()) glyphs.push_back(g);
+  }
+  if (glyphs.empty()) throw Error("--glyphs: no glyphs selected");
+  return glyphs;
 }
 
 void report_written(const char* command, const Args& args, const std::vector<std::string>& written) {

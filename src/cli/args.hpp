@@ -119,6 +119,9 @@ std::FILE* status_stream(const std::string& output);
 // "glyphscan COMMAND: wrote F, G" for the files an OutputBatch committed (the first few, and how many more),
 // on standard error when the JSON went to standard output.
 void report_written(const char* command, const Args& args, const std::vector<std::string>& written);
+// --glyphs, as compare and lint take it: "all" (an empty list), index ranges ("0-99,200"), or text (its
+// characters' glyphs, each once; "text:" forces text). Throws Error naming the value.
+std::vector<unsigned> parse_glyphs(const std::string& selection, const Font& font);
 
 // Options shared by the font-reading commands, for their option tables.
 #define GLYPHSCAN_FONT_OPTIONS                                                                 \

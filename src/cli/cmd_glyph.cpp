@@ -31,7 +31,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--canvas", "WxH", "canvas size; default: the glyph's pixel box plus a 2 px margin"},
     {"--origin", "X,Y", "pen position on the canvas in pixels, y down (with --canvas; fractions allowed)"},
-    {"--scale", "K", "enlarge the result K times, nearest neighbour, for viewing"},
+    {"--zoom,--scale", "K", "enlarge the result K times, nearest neighbour, for viewing, as inspect's --zoom"},
     {"--invert", nullptr, "dark ink on white instead of coverage (0 = no ink)"},
     {"--color", nullptr, "the glyph's colour form (COLR layers, colour bitmaps) as an RGBA PNG; fonts of colour bitmaps alone open too"},
     {"--palette", "N", "with --color: the CPAL palette (default 0)"},
@@ -64,7 +64,7 @@ int run_color_glyph(const Args& args, const std::string& output, double size, Hi
   RgbaImage image(straight.width() + 2 * kGlyphMarginPx, straight.height() + 2 * kGlyphMarginPx);
   for (int y = 0; y < straight.height(); ++y)
     for (int x = 0; x < straight.width(); ++x) image.at(x + kGlyphMarginPx, y + kGlyphMarginPx) = straight.at(x, y);
-  const int scale = static_cast<int>(integer_option(args, "--scale", 1, 1, 64));
+  const int scale = static_cast<int>(integer_option(args, "--zoom", 1, 1, 64));
   if (scale > 1) {
     check_canvas_size(std::int64_t{image.width()} * scale, std::int64_t{image.height()} * scale);
     RgbaImage big(image.width() * scale, image.height() * scale);
@@ -94,7 +94,7 @@ int run_glyph(std::span<const std::string> argv) {
   const std::optional<FillRule> fill = parse_fill(args.value("--fill").value_or("auto"));
   const Flattening flattening = flattening_option(args);
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
-  const int scale = static_cast<int>(integer_option(args, "--scale", 1, 1, 64));
+  const int scale = static_cast<int>(integer_option(args, "--zoom", 1, 1, 64));
   const double size = number_option(args, "--size", kDefaultGlyphSizePx, kMinPixelSize, kMaxPixelSize);
 
   if (args.flag("--color")) return run_color_glyph(args, *output, size, hinting, flattening);

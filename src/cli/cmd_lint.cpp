@@ -18,6 +18,7 @@ namespace {
 
 constexpr OptionSpec kOptions[] = {
     {"--index", "N", "glyph index instead of a character (without either: the whole font)"},
+    {"--glyphs", "SEL", "the glyphs to check, as compare takes them: all (default), index ranges like 0-99,200, or TEXT"},
     GLYPHSCAN_FONT_OPTIONS,
     GLYPHSCAN_INSTANCES_OPTION,
     {"--checks", "LIST", "comma-separated checks (default: all; see below)"},
@@ -69,10 +70,14 @@ int run_lint(std::span<const std::string> argv) {
   Font font = open_font_option(args);
 
   std::vector<unsigned> glyphs;
-  if (!args.positional.empty() || args.value("--index"))
+  if (!args.positional.empty() || args.value("--index")) {
+    if (args.value("--glyphs")) throw Error("--glyphs goes instead of a character or --index, not with them");
     glyphs.push_back(glyph_option(args, font));
-  else
-    for (int g = 0; g < font.num_glyphs(); ++g) glyphs.push_back(static_cast<unsigned>(g));
+  } else {
+    glyphs = parse_glyphs(args.value("--glyphs").value_or("all"), font);
+    if (glyphs.empty())
+      for (int g = 0; g < font.num_glyphs(); ++g) glyphs.push_back(static_cast<unsigned>(g));
+  }
 
   const ReportRun run{command_line("lint", argv), {}, {}};
   const bool several = args.value("--instances").has_value();

@@ -43,7 +43,7 @@ constexpr OptionSpec kOptions[] = {
     {"--tab-width", "N", "tab stops every N spaces' width (default 8)"},
     {"--margin", "M", "1 to 4 numbers, CSS order (top right bottom left), default 16"},
     {"--canvas", "WxH", "canvas size (default: the text's logical box plus the margins)"},
-    {"--subpixel", "N", "sub-pixel phases per pixel for glyph origins (default 4; 1: whole pixels)"},
+    {"--phases,--subpixel", "N", "sub-pixel phases per pixel for glyph origins (default 4; 1: whole pixels), as compare's --phases"},
     {"--hinting", "MODE", "none (default), light or normal", "none,light,normal"},
     {"--engine", "NAME", "ours (default) or freetype: the same layout rasterized by FreeType", "ours,freetype"},
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
@@ -150,7 +150,7 @@ int run_render(std::span<const std::string> argv) {
     o.margin[3] = left;
   }
   if (const auto c = args.value("--canvas")) o.canvas = parse_dimensions("--canvas", *c);
-  o.subpixel = static_cast<int>(integer_option(args, "--subpixel", 4, 1, 64));
+  o.subpixel = static_cast<int>(integer_option(args, "--phases", 4, 1, 64));
   o.hinting = parse_hinting(args.value("--hinting").value_or("none"));
   const std::string engine = args.value("--engine").value_or("ours");
   if (engine == "freetype") o.engine = Engine::FreeType;
