@@ -14,6 +14,7 @@
 
 #include "glyphscan/error.hpp"
 #include "glyphscan/json.hpp"
+#include "glyphscan/names.hpp"
 #include "outline_walk.hpp"
 
 namespace glyphscan {
@@ -344,14 +345,7 @@ int pieces_for(const CubicBezier& c, double tol) {
   return clamp_pieces(std::sqrt(3 * std::sqrt(std::max(dot(d1, d1), dot(d2, d2))) / (4 * tol)));
 }
 
-const char* name_of(FlattenMode mode) {
-  switch (mode) {
-    case FlattenMode::Exact: return "exact";
-    case FlattenMode::Chords: return "chords";
-    case FlattenMode::FreeType: return "freetype";
-  }
-  return "?";
-}
+const char* name_of(FlattenMode mode) { return name_of(kFlattenModeNames, mode); }
 
 std::string describe(const Flattening& how) {
   if (how.mode == FlattenMode::FreeType) return name_of(how.mode);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "glyphscan/error.hpp"
+#include "glyphscan/names.hpp"
 
 namespace glyphscan {
 namespace {
@@ -45,14 +46,7 @@ void scale_points(FT_Outline& outline, bool up) {
 
 }  // namespace
 
-const char* name_of(FreeTypeOverlap mode) {
-  switch (mode) {
-    case FreeTypeOverlap::Auto: return "auto";
-    case FreeTypeOverlap::Off: return "off";
-    case FreeTypeOverlap::Force: return "force";
-  }
-  return "?";
-}
+const char* name_of(FreeTypeOverlap mode) { return name_of(kFreeTypeOverlapNames, mode); }
 
 void freetype_render(FT_Library library, FT_Outline& outline, GlyphOrigin origin, std::optional<FillRule> fill,
                      GrayImage& canvas, FreeTypeOverlap overlap) {

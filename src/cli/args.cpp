@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 
 #include "glyphscan/file_io.hpp"
+#include "glyphscan/names.hpp"
 #include "glyphscan/parallel.hpp"
 #include "glyphscan/text/fonts.hpp"
 #include "glyphscan/utf8.hpp"
@@ -197,12 +198,7 @@ Vec2 parse_point(const std::string& option, const std::string& text) {
           parse_number(option + " y", text.substr(comma + 1), -kMaxCoordinatePx, kMaxCoordinatePx)};
 }
 
-Hinting parse_hinting(const std::string& text) {
-  if (text == "none") return Hinting::None;
-  if (text == "light") return Hinting::Light;
-  if (text == "normal") return Hinting::Normal;
-  throw Error("--hinting: '" + text + "' is not one of none, light, normal");
-}
+Hinting parse_hinting(const std::string& text) { return parse_name(kHintingNames, text, "--hinting"); }
 
 double number_option(const Args& args, const std::string& name, double fallback, double min, double max) {
   const auto v = args.value(name);
@@ -224,10 +220,8 @@ std::vector<double> parse_number_list(const std::string& option, const std::stri
 }
 
 std::optional<FillRule> parse_fill(const std::string& text) {
-  if (text == "auto") return std::nullopt;
-  if (text == "nonzero") return FillRule::NonZero;
-  if (text == "evenodd") return FillRule::EvenOdd;
-  throw Error("--fill: '" + text + "' is not one of auto, nonzero, evenodd");
+  if (text == "auto") return std::nullopt;  // the outline's own rule
+  return parse_name(kFillRuleNames, text, "--fill");
 }
 
 int jobs_option(const Args& args) {
@@ -237,11 +231,7 @@ int jobs_option(const Args& args) {
 
 Flattening flattening_option(const Args& args) {
   Flattening f;
-  const std::string mode = args.value("--flatten").value_or(name_of(FlattenMode::Exact));
-  const FlattenMode modes[] = {FlattenMode::Exact, FlattenMode::Chords, FlattenMode::FreeType};
-  const auto it = std::find_if(std::begin(modes), std::end(modes), [&](FlattenMode m) { return mode == name_of(m); });
-  if (it == std::end(modes)) throw Error("--flatten: '" + mode + "' is not one of exact, chords, freetype");
-  f.mode = *it;
+  f.mode = parse_name(kFlattenModeNames, args.value("--flatten").value_or(name_of(FlattenMode::Exact)), "--flatten");
   f.tolerance_px = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
   return f;
 }
@@ -349,10 +339,7 @@ bool run_instances(const Args& args, Font& font, const std::function<bool(std::s
 }
 
 FreeTypeOverlap freetype_overlap_option(const Args& args) {
-  const std::string mode = args.value("--freetype-overlap").value_or("auto");
-  for (FreeTypeOverlap m : {FreeTypeOverlap::Auto, FreeTypeOverlap::Off, FreeTypeOverlap::Force})
-    if (mode == name_of(m)) return m;
-  throw Error("--freetype-overlap: '" + mode + "' is not one of auto, off, force");
+  return parse_name(kFreeTypeOverlapNames, args.value("--freetype-overlap").value_or("auto"), "--freetype-overlap");
 }
 
 std::string command_line(const char* command, std::span<const std::string> argv) {

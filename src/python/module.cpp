@@ -25,6 +25,7 @@
 #include "glyphscan/intersect.hpp"
 #include "glyphscan/json.hpp"
 #include "glyphscan/lint.hpp"
+#include "glyphscan/names.hpp"
 #include "glyphscan/spline.hpp"
 #include "glyphscan/text.hpp"
 
@@ -42,26 +43,17 @@ py::array_t<std::uint8_t> rgba_array(RgbaImage&& image) {
                                    reinterpret_cast<std::uint8_t*>(owned->pixels().data()), free_it);
 }
 
-Hinting hinting_of(const std::string& name) {
-  if (name == "none") return Hinting::None;
-  if (name == "light") return Hinting::Light;
-  if (name == "normal") return Hinting::Normal;
-  throw Error("hinting: '" + name + "' is not one of none, light, normal");
-}
+// The option values by the tables the command line reads them with (glyphscan/names.hpp).
+Hinting hinting_of(const std::string& name) { return parse_name(kHintingNames, name, "hinting"); }
 
 std::optional<FillRule> fill_of(const std::optional<std::string>& name) {
   if (!name || *name == "auto") return std::nullopt;
-  if (*name == "nonzero") return FillRule::NonZero;
-  if (*name == "evenodd") return FillRule::EvenOdd;
-  throw Error("fill: '" + *name + "' is not one of auto, nonzero, evenodd");
+  return parse_name(kFillRuleNames, *name, "fill");
 }
 
 Flattening flattening_of(const std::string& mode, double tolerance) {
   Flattening f;
-  if (mode == "exact") f.mode = FlattenMode::Exact;
-  else if (mode == "chords") f.mode = FlattenMode::Chords;
-  else if (mode == "freetype") f.mode = FlattenMode::FreeType;
-  else throw Error("flatten: '" + mode + "' is not one of exact, chords, freetype");
+  f.mode = parse_name(kFlattenModeNames, mode, "flatten");
   if (!(tolerance >= kMinTolerancePx && tolerance <= kMaxTolerancePx))
     throw Error("tolerance: " + exact_number(tolerance) + " px is outside " + exact_number(kMinTolerancePx) + " to " +
                 exact_number(kMaxTolerancePx));
@@ -69,12 +61,7 @@ Flattening flattening_of(const std::string& mode, double tolerance) {
   return f;
 }
 
-FreeTypeOverlap overlap_of(const std::string& name) {
-  if (name == "auto") return FreeTypeOverlap::Auto;
-  if (name == "off") return FreeTypeOverlap::Off;
-  if (name == "force") return FreeTypeOverlap::Force;
-  throw Error("freetype_overlap: '" + name + "' is not one of auto, off, force");
-}
+FreeTypeOverlap overlap_of(const std::string& name) { return parse_name(kFreeTypeOverlapNames, name, "freetype_overlap"); }
 
 Align align_of(const std::string& name) {
   if (name == "start") return Align::Start;
