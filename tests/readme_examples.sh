@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every shell example of the README and of the manual (docs/*.md) runs: each line of a ``` block (not cpp or cmake) that calls glyphscan
+# Every shell example of the README and of the manual (docs/*.md) runs: each line of a ``` block (not cpp, cmake or text) that calls glyphscan
 # (as `glyphscan`, `./build/glyphscan`, `./build/glyphscan-bench`, or after a pipe), with a trailing `\` joining the next line, and the
 # lines that make its input files (`printf ... >`), run in one scratch folder with the repository's fonts/
 # and tests/ beside it, glyphscan being the build's. A command passes when it exits 0, or 1 for a check
@@ -26,7 +26,7 @@ done < <(/usr/bin/env python3 - "$source/README.md" "$source"/docs/*.md <<'PY'
 import re, sys
 text = "".join(open(path, encoding="utf-8").read() for path in sys.argv[1:])
 for lang, block in re.findall(r"```(\w*)\n(.*?)```", text, re.S):
-    if lang in ("cpp", "cmake"):
+    if lang in ("cpp", "cmake", "text"):  # code, and pictures or listings in text
         continue
     lines, joined = [], ""
     for line in block.splitlines():
