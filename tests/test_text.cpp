@@ -490,8 +490,9 @@ TEST_CASE("ink: the default blend is sRGB's (half coverage of black on white is 
     t.size_px = size;
     t.darken = darken;
     const TextLayout layout = layout_text(fonts, u("Hello, world"), t);
+    const TextImage image = render_text(fonts, layout, t);  // kept: a range-for over a temporary's member reads freed memory
     long sum = 0;
-    for (std::uint8_t v : render_text(fonts, layout, t).coverage.pixels()) sum += v;
+    for (std::uint8_t v : image.coverage.pixels()) sum += v;
     return std::pair{sum, layout.line_widths[0]};
   };
   const auto [plain, width] = ink_of(12, false);
