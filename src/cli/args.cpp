@@ -88,12 +88,14 @@ Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
       static const std::pair<const char*, const char*> kPeers[] = {
           {"--font-size", "--size"}, {"--foreground", "--fg"}, {"--background", "--bg"}, {"--font-file", "--font"},
           {"--output-file", "-o"},   {"--pointsize", "--pt"},  {"--fill", "--fg"}};
-      for (const auto& [peer, ours] : kPeers)
-        if (arg == peer && std::any_of(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) {
+      for (const auto& spelling : kPeers) {
+        const char* ours = spelling.second;  // named, not a structured binding: clang 14 cannot capture those
+        if (arg == spelling.first && std::any_of(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) {
               std::string name;
               return matches(o, ours, name);
             }))
           throw Error("unknown option '" + arg + "': glyphscan " + spec.name + " spells it " + ours + " (see glyphscan " + spec.name + " --help)");
+      }
       throw Error("unknown option '" + arg + "' (see glyphscan " + spec.name + " --help" +
                   (takes_text ? "; text that starts with '-' goes after -- or in --text)" : ")"));
     }
