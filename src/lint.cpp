@@ -362,7 +362,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
         report("short-segment", fontbakery_severity, cn, point_at(ci, at), at,
                std::string(a.kind == SegmentKind::Line ? "line" : "curve") + " of " + units(len) + ", under " + units(short_under) +
                    " (3 units, or 0.6% of its contour's " + units(contour_length) + ")");
-      if (on("semi-vertical") && !o.italic_font && a.kind == SegmentKind::Line) {
+      if (on("semi-vertical") && !o.italic_font.value_or(false) && a.kind == SegmentKind::Line) {
         const Vec2 d = a.end() - a.start();
         const double off_axis = std::atan2(std::min(std::fabs(d.x), std::fabs(d.y)), std::max(std::fabs(d.x), std::fabs(d.y))) * kDegrees;
         if (off_axis > 0 && off_axis <= kSemiVerticalDeg)
@@ -533,7 +533,7 @@ LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options) {
   const bool outer_clockwise = !(raw.flags & FT_OUTLINE_REVERSE_FILL);
   LintOptions o = options;
   o.variable_font |= FT_HAS_MULTIPLE_MASTERS(font.face());
-  o.italic_font |= is_italic_font(font.face());
+  if (!o.italic_font) o.italic_font = is_italic_font(font.face());
   // fontbakery's alignment zones: the baseline, the typographic ascender and descender, and from OS/2
   // version 2 on the cap height, and the x-height for glyphs named by one lower-case letter ("a", not "A"
   // or "a.sc").
@@ -552,11 +552,13 @@ LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options) {
 std::vector<LintResult> lint_font(const Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs,
                                   const std::function<void(std::size_t, std::size_t)>& progress) {
   std::vector<LintResult> results(glyphs.size());
+  LintOptions o = options;  // the font's italic flag found once, not per glyph (it reads the name table)
+  if (!o.italic_font) o.italic_font = is_italic_font(font.face());
   parallel_for_glyphs(
       font, glyphs.size(), jobs,
       [&](Font& local, std::size_t i) {
         try {
-          results[i] = lint_glyph(local, glyphs[i], options);
+          results[i] = lint_glyph(local, glyphs[i], o);
         } catch (const Error& e) {
           results[i].issues.push_back({"load", "error", glyphs[i], -1, -1, {}, e.what()});
         }

@@ -38,6 +38,7 @@
 // Severities: error (the exit status is 1), warning, info.
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -73,7 +74,9 @@ struct LintOptions {
   double kink_min_deg = 2;     // joins within this angle count as smooth (G1): integer coordinates wobble,
                                // and a designer sees a kink from about 2 degrees
   bool variable_font = false;  // crossings are information (lint_glyph sets it for variable fonts)
-  bool italic_font = false;    // semi-vertical is not run (lint_glyph sets it as fontbakery's is_italic says)
+  // Italic: semi-vertical is not run. Unset, it is what fontbakery's is_italic says of the font (lint_font
+  // asks once for all its glyphs).
+  std::optional<bool> italic_font;
   std::vector<AlignmentZone> alignment_zones = {{"baseline", 0}};  // lint_glyph adds the font's
   double kink_max_deg = 10;    // beyond this a corner is meant
   double extremum_slack = 0.5;  // font units an extreme must pass the segment's ends by to count

@@ -367,45 +367,45 @@ void optional_field(JsonWriter& j, const char* name, const std::optional<T>& v) 
 }
 
 // The tables as stored, each absent (null) when the font has none.
+// KEY: the table's object, or null when the font has none.
+template <class T, class Write>
+void table_or_null(JsonWriter& j, const char* key, const std::optional<T>& table, Write write) {
+  j.key(key);
+  if (!table) {
+    j.null();
+    return;
+  }
+  j.begin_object();
+  write(*table);
+  j.end_object();
+}
+
 void tables_json(JsonWriter& j, const FontInfo& info) {
-  j.key("head");
-  if (const auto& h = info.head) {
-    j.begin_object().field("font_revision", h->font_revision).field("flags", h->flags).field("mac_style", h->mac_style);
-    j.field("units_per_em", h->units_per_em).field("x_min", h->x_min).field("y_min", h->y_min).field("x_max", h->x_max).field("y_max", h->y_max);
-    j.field("lowest_rec_ppem", h->lowest_rec_ppem).field("index_to_loc_format", h->index_to_loc_format).end_object();
-  } else {
-    j.null();
-  }
-  j.key("hhea");
-  if (const auto& h = info.hhea) {
-    j.begin_object().field("ascender", h->ascender).field("descender", h->descender).field("line_gap", h->line_gap);
-    j.field("advance_width_max", h->advance_width_max).field("caret_slope_rise", h->caret_slope_rise).field("caret_slope_run", h->caret_slope_run);
-    j.field("number_of_hmetrics", h->number_of_hmetrics).end_object();
-  } else {
-    j.null();
-  }
-  j.key("os2");
-  if (const auto& o = info.os2) {
-    j.begin_object().field("version", o->version).field("x_avg_char_width", o->x_avg_char_width).field("weight_class", o->weight_class);
-    j.field("width_class", o->width_class).field("fs_selection", o->fs_selection).key("fs_selection_flags").begin_array();
-    for (const std::string& w : o->fs_selection_words) j.value(w);
-    j.end_array().field("vendor_id", o->vendor_id).key("panose").begin_array();
-    for (int v : o->panose) j.value(v);
-    j.end_array().field("typo_ascender", o->typo_ascender).field("typo_descender", o->typo_descender).field("typo_line_gap", o->typo_line_gap);
-    j.field("win_ascent", o->win_ascent).field("win_descent", o->win_descent);
-    optional_field(j, "x_height", o->x_height);
-    optional_field(j, "cap_height", o->cap_height);
-    j.end_object();
-  } else {
-    j.null();
-  }
-  j.key("post");
-  if (const auto& p = info.post) {
-    j.begin_object().field("format", p->format).field("italic_angle", p->italic_angle).field("underline_position", p->underline_position);
-    j.field("underline_thickness", p->underline_thickness).field("is_fixed_pitch", p->fixed_pitch).end_object();
-  } else {
-    j.null();
-  }
+  table_or_null(j, "head", info.head, [&](const FontInfo::Head& h) {
+    j.field("font_revision", h.font_revision).field("flags", h.flags).field("mac_style", h.mac_style);
+    j.field("units_per_em", h.units_per_em).field("x_min", h.x_min).field("y_min", h.y_min).field("x_max", h.x_max).field("y_max", h.y_max);
+    j.field("lowest_rec_ppem", h.lowest_rec_ppem).field("index_to_loc_format", h.index_to_loc_format);
+  });
+  table_or_null(j, "hhea", info.hhea, [&](const FontInfo::Hhea& h) {
+    j.field("ascender", h.ascender).field("descender", h.descender).field("line_gap", h.line_gap);
+    j.field("advance_width_max", h.advance_width_max).field("caret_slope_rise", h.caret_slope_rise).field("caret_slope_run", h.caret_slope_run);
+    j.field("number_of_hmetrics", h.number_of_hmetrics);
+  });
+  table_or_null(j, "os2", info.os2, [&](const FontInfo::Os2& o) {
+    j.field("version", o.version).field("x_avg_char_width", o.x_avg_char_width).field("weight_class", o.weight_class);
+    j.field("width_class", o.width_class).field("fs_selection", o.fs_selection).key("fs_selection_flags").begin_array();
+    for (const std::string& w : o.fs_selection_words) j.value(w);
+    j.end_array().field("vendor_id", o.vendor_id).key("panose").begin_array();
+    for (int v : o.panose) j.value(v);
+    j.end_array().field("typo_ascender", o.typo_ascender).field("typo_descender", o.typo_descender).field("typo_line_gap", o.typo_line_gap);
+    j.field("win_ascent", o.win_ascent).field("win_descent", o.win_descent);
+    optional_field(j, "x_height", o.x_height);
+    optional_field(j, "cap_height", o.cap_height);
+  });
+  table_or_null(j, "post", info.post, [&](const FontInfo::Post& p) {
+    j.field("format", p.format).field("italic_angle", p.italic_angle).field("underline_position", p.underline_position);
+    j.field("underline_thickness", p.underline_thickness).field("is_fixed_pitch", p.fixed_pitch);
+  });
   j.field("monospace", info.monospace);
   j.key("names").begin_array();
   for (const FontInfo::NameRecord& n : info.names) {
@@ -422,15 +422,15 @@ void tables_json(JsonWriter& j, const FontInfo& info) {
   j.end_array().key("strikes").begin_array();
   for (const FontInfo::Strike& k : info.strikes)
     j.begin_object().field("x_ppem", k.x_ppem).field("y_ppem", k.y_ppem).field("width", k.width).field("height", k.height).end_object();
-  j.end_array().key("stat");
-  if (const auto& st = info.stat) {
-    j.begin_object().field("major_version", st->major).field("minor_version", st->minor);
-    optional_field(j, "elided_fallback_name_id", st->elided_fallback_name_id);
+  j.end_array();
+  table_or_null(j, "stat", info.stat, [&](const FontInfo::Stat& st) {
+    j.field("major_version", st.major).field("minor_version", st.minor);
+    optional_field(j, "elided_fallback_name_id", st.elided_fallback_name_id);
     j.key("axes").begin_array();
-    for (const FontInfo::StatAxis& a : st->axes)
+    for (const FontInfo::StatAxis& a : st.axes)
       j.begin_object().field("tag", a.tag).field("name_id", a.name_id).field("name", a.name).field("ordering", a.ordering).end_object();
     j.end_array().key("values").begin_array();
-    for (const FontInfo::StatValue& v : st->values) {
+    for (const FontInfo::StatValue& v : st.values) {
       j.begin_object().field("format", v.format).field("flags", v.flags).field("name_id", v.name_id).field("name", v.name);
       j.key("values").begin_array();
       for (const auto& [axis, value] : v.values) j.begin_object().field("axis_index", axis).field("value", value).end_object();
@@ -441,19 +441,14 @@ void tables_json(JsonWriter& j, const FontInfo& info) {
       optional_field(j, "linked", v.linked);
       j.end_object();
     }
-    j.end_array().end_object();
-  } else {
-    j.null();
-  }
-  j.key("type1");
-  if (const auto& t = info.type1) {
-    j.begin_object().field("version", t->version).field("notice", t->notice).field("full_name", t->full_name);
-    j.field("family_name", t->family_name).field("weight", t->weight).field("italic_angle", t->italic_angle);
-    j.field("is_fixed_pitch", t->fixed_pitch).field("underline_position", t->underline_position);
-    j.field("underline_thickness", t->underline_thickness).end_object();
-  } else {
-    j.null();
-  }
+    j.end_array();
+  });
+  table_or_null(j, "type1", info.type1, [&](const FontInfo::Type1& t) {
+    j.field("version", t.version).field("notice", t.notice).field("full_name", t.full_name);
+    j.field("family_name", t.family_name).field("weight", t.weight).field("italic_angle", t.italic_angle);
+    j.field("is_fixed_pitch", t.fixed_pitch).field("underline_position", t.underline_position);
+    j.field("underline_thickness", t.underline_thickness);
+  });
 }
 
 }  // namespace
