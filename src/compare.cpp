@@ -11,6 +11,7 @@
 #include "glyphscan/error.hpp"
 #include "glyphscan/freetype_raster.hpp"
 #include "glyphscan/json.hpp"
+#include "glyphscan/overlap.hpp"
 #include "glyphscan/parallel.hpp"
 #include "glyphscan/raster.hpp"
 
@@ -106,10 +107,12 @@ void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const
                        GlyphRender& out) {
   thread_local Outline outline;
   thread_local Renderer renderer;
+  thread_local OverlapClassifier classifier;
   convert_outline(ft, place, outline);
   if (options.fill) outline.fill_rule = *options.fill;
   out.ours.resize(place.width, place.height);
-  out.overlap = renderer.render(outline, options.flattening, out.ours);
+  renderer.render(outline, options.flattening, out.ours);
+  out.overlap = classifier.classify(renderer.scratch());  // the render itself needs no decision
   out.freetype.reset(place.width, place.height);
   freetype_render(font.library(), ft, place.origin, options.fill, out.freetype, options.freetype_overlap);
   if (options.truth) {

@@ -515,10 +515,10 @@ void convert_outline(const FT_Outline& ft, const Placement& place, Outline& out)
   outline_walk::walk(ft, place, out);
 }
 
-Overlap render_outline(Renderer& renderer, const FT_Outline& ft, const Placement& place, const Flattening& how, GrayImage& canvas,
-                       Overlap known, std::optional<FillRule> rule) {
+void render_outline(Renderer& renderer, const FT_Outline& ft, const Placement& place, const Flattening& how, GrayImage& canvas,
+                    Overlap known, std::optional<FillRule> rule) {
   flatten_outline(ft, place, how, renderer.scratch());
-  return renderer.render(renderer.scratch(), rule.value_or(fill_rule_of(ft)), known, canvas);
+  renderer.render(renderer.scratch(), rule.value_or(fill_rule_of(ft)), known, canvas);
 }
 
 FillRule fill_rule_of(const FT_Outline& ft) { return (ft.flags & FT_OUTLINE_EVEN_ODD_FILL) ? FillRule::EvenOdd : FillRule::NonZero; }

@@ -33,11 +33,12 @@
 // the rule tells apart as accumulation does: {c, c + 1} (even-odd), or {0, +-1} or values of one sign
 // (non-zero). Two contours of the same direction overlapping inside a pixel ({0, 1, 2}) come out too
 // dark, a +1 and a -1 region sharing one ({-1, 0, 1}) too light, as in FreeType and every accumulation
-// rasterizer. The filled region is found exactly in two steps:
-//   1. classify_overlap (overlap.hpp) proves, once per outline, that w is 0 or one sign's 1 everywhere
-//      (no two edges meet, and the contours nest with alternating directions): then this is the fast path
-//      above, untouched. Static fonts are nearly all there (DejaVu Sans: 82-102 of 6190 glyphs are not).
-//   2. Otherwise the band is swept top to bottom (fill_band_exact), not by rows but by chains: maximal runs
+// rasterizer. The filled region is found exactly by sweeping, and the sweep needs no decision first:
+//   1. An outline known not to overlap (Overlap::None: w is 0 or one sign's 1 everywhere, which
+//      classify_overlap in overlap.hpp can prove) takes the accumulation above alone, untouched.
+//      Rendering does not ask: deciding costs more than the sweep it would save, at every size on every
+//      font measured (docs/performance.md, "Deciding or sweeping"), so every other fill sweeps.
+//   2. The band is swept top to bottom (fill_band_exact), not by rows but by chains: maximal runs
 //      of a contour's edges going one way in y, about 4 to 20 a glyph at any size. The sweep cuts the band
 //      into slabs where a chain begins or ends and where two cross. In a slab no two chains cross, so they
 //      keep one order by x, and walking them from the left with the winding (0 left of the band, whose
@@ -54,12 +55,12 @@
 // Tested against Clipper's boolean union (tests/test_raster.cpp: random sets of crossing, coincident,
 // nested, sliver and self-intersecting polygons, both rules, partly off the canvas; tests/test_overlap.cpp:
 // exact values, every overlapping glyph of Inter at three weights and five sizes), within one level, and
-// against the fast path, its twin, on random sets and glyphs where accumulation is exact.
+// against accumulation, its twin, on random sets and glyphs where accumulation is exact.
 // Known limits. Floats accumulate the deltas: the error stays far below half a level of 255 for any
 // glyph-sized row. A fill whose sweep would take more than kExactBudget work (hostile outlines: thousands
 // of edges crossing in a few rows) accumulates the rest of its band as it is, overlaps counted twice. The
-// classification tests the polygon being filled, so an outline whose curves pass within the flattening's
-// deviation of each other without meeting may be classified by polygons that do.
+// sweep fills the polygon, so curves that pass within the flattening's deviation of each other without
+// meeting may be filled as polygons that do.
 #include "glyphscan/raster.hpp"
 
 #include <algorithm>
@@ -75,7 +76,6 @@
 #endif
 
 #include "glyphscan/error.hpp"
-#include "glyphscan/overlap.hpp"
 #include "resolve_rows.hpp"
 
 // The deposit's steps are inlined into its loops whatever the compiler's budget says: called from the
@@ -825,7 +825,6 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
   if (cells_.size() < rows_kept * stride) cells_.resize(rows_kept * stride, 0.0f);
   if (touched_.size() < rows_kept * words_) touched_.resize(rows_kept * words_, 0);
 
-  if (overlap == Overlap::Unknown) overlap = classify(polygons);
   const bool exact = overlap != Overlap::None;
   exact_budget_ = kExactBudget;
   // The common case, a glyph inside its canvas and one band: no edge needs clipping.
@@ -858,19 +857,18 @@ PixelBox Rasterizer::fill(const Polygons& polygons, FillRule rule, GrayImage& ca
   return {rx0, ry0, rx1, ry1};
 }
 
-Overlap Renderer::render(const Outline& outline, const Flattening& how, GrayImage& canvas) {
+void Renderer::render(const Outline& outline, const Flattening& how, GrayImage& canvas) {
   flatten(outline, how, polygons_);
-  return render(polygons_, outline.fill_rule, outline.overlap, canvas);
+  render(polygons_, outline.fill_rule, outline.overlap, canvas);
 }
 
-Overlap Renderer::render(const Polygons& polygons, FillRule rule, Overlap known, GrayImage& canvas) {
-  const Overlap overlap = known == Overlap::Unknown ? rasterizer_.classify(polygons) : known;
-  const PixelBox box = rasterizer_.fill(polygons, rule, canvas, overlap);
+void Renderer::render(const Polygons& polygons, FillRule rule, Overlap known, GrayImage& canvas) {
+  const PixelBox box = rasterizer_.fill(polygons, rule, canvas, known);
   // Every other pixel is blank: written here once, so that the canvas needs no clearing beforehand.
   const int w = canvas.width(), h = canvas.height();
   if (box.empty()) {
     canvas.fill(0);
-    return overlap;
+    return;
   }
   if (box.y0 > 0) std::memset(canvas.row(0), 0, static_cast<std::size_t>(box.y0) * w);
   if (box.x0 > 0 || box.x1 < w)  // usually not: a glyph's canvas is its box
@@ -879,7 +877,6 @@ Overlap Renderer::render(const Polygons& polygons, FillRule rule, Overlap known,
       fill_level(canvas.row(y) + box.x1, w - box.x1, 0);
     }
   if (box.y1 < h) std::memset(canvas.row(box.y1), 0, static_cast<std::size_t>(h - box.y1) * w);
-  return overlap;
 }
 
 }  // namespace glyphscan

@@ -174,11 +174,11 @@ TEST_CASE("glyphscan bench: the JSON keys, no allocations, and each flattening's
   CHECK(exact_edges > 1.3 * ft_edges);
 }
 
-TEST_CASE("bench: the full path (render_glyphs, the decision included) is the headline; the hoisted fill a labelled column") {
+TEST_CASE("bench: the full path (render_glyphs, the exact fill included) is the headline; the hoisted fill a labelled column") {
   test::TempDir tmp;
   const Run r = run("bench --sizes 12 --reps 1 --font " + test::font_path(test::kCantarell) + " --json " + tmp.path("b.json"));
   CHECK(r.status == 0);
-  CHECK(r.out.find("full path") < r.out.find("decision hoisted"));
+  CHECK(r.out.find("full path") < r.out.find("overlaps known"));
   const std::vector<std::uint8_t> bytes = read_file(tmp.path("b.json"), "json");
   const std::string json(bytes.begin(), bytes.end());
   auto value = [&](const std::string& key) {
@@ -189,7 +189,7 @@ TEST_CASE("bench: the full path (render_glyphs, the decision included) is the he
   for (const char* key : {"ours_ns_per_glyph", "freetype_ns_per_glyph", "ratio", "hoisted_ours_ns_per_glyph",
                           "hoisted_freetype_ns_per_glyph", "hoisted_ratio", "classify_ns_per_glyph"})
     CHECK(value(key) > 0);
-  // The full path does all the hoisted fill does and more (loading, the decision, an image each).
+  // The full path does all the hoisted fill does and more (loading, the exact sweep, an image each).
   CHECK(value("ours_ns_per_glyph") > value("hoisted_ours_ns_per_glyph"));
   CHECK(run("bench --batch --sizes 12 --reps 1").status == 2);  // the full path is always timed: no such option
 }

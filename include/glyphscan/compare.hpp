@@ -113,7 +113,7 @@ Placement compare_placement(const FT_Outline& ft, int phase, int phases);
 // engines, and the exact reference when options.truth is set.
 struct GlyphRender {
   GrayImage ours, freetype, truth;
-  Overlap overlap = Overlap::Unknown;  // how our render treated overlaps (None or Present)
+  Overlap overlap = Overlap::Unknown;  // what classify_overlap says of our flattened outline (for the report)
 };
 void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const CompareOptions& options,
                        GlyphRender& out);

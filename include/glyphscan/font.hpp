@@ -168,9 +168,9 @@ FillRule fill_rule_of(const FT_Outline& ft);
 // path (src/flatten.cpp). Throws as both do.
 void flatten_outline(const FT_Outline& ft, const Placement& place, const Flattening& how, Polygons& out);
 // Our pipeline on a FreeType outline: flatten_outline into the renderer's scratch, then Renderer::render with
-// the outline's fill rule (or `rule`) and what is `known` of its overlaps. Returns what render returns.
-Overlap render_outline(Renderer& renderer, const FT_Outline& ft, const Placement& place, const Flattening& how, GrayImage& canvas,
-                       Overlap known = Overlap::Unknown, std::optional<FillRule> rule = std::nullopt);
+// the outline's fill rule (or `rule`) and what is `known` of its overlaps.
+void render_outline(Renderer& renderer, const FT_Outline& ft, const Placement& place, const Flattening& how, GrayImage& canvas,
+                    Overlap known = Overlap::Unknown, std::optional<FillRule> rule = std::nullopt);
 
 // Control box of a FreeType outline in pixels relative to the pen, y down.
 Rect outline_box_px(const FT_Outline& ft);

@@ -17,10 +17,9 @@ enum class FillRule : std::uint8_t { NonZero, EvenOdd };
 
 // Whether a shape's contours may overlap, which decides how the filler finds its coverage (see
 // src/raster.cpp): None, accumulation alone is exact (no two contours meet, and the winding number is 0 or
-// one sign's 1 everywhere); BetweenContours, contours meet or nest the same way round but each is simple,
-// so only cells where two contours meet need the exact sweep; Present, something may cross itself, so
-// cells where two chains (runs of edges going one way in y) meet do; Unknown, the filler finds out
-// (classify_overlap in overlap.hpp).
+// one sign's 1 everywhere), and the filler trusts it; BetweenContours, contours meet or nest the same way
+// round but each is simple; Present, something may cross itself; Unknown, nothing is known. All but None
+// are filled by the exact sweep. classify_overlap (overlap.hpp) tells them apart, for reports.
 enum class Overlap : std::uint8_t { Unknown, None, BetweenContours, Present };
 
 enum class SegmentKind : std::uint8_t { Line = 1, Quad = 2, Cubic = 3 };  // value = degree

@@ -11,7 +11,6 @@
 #include "glyphscan/flatten.hpp"
 #include "glyphscan/image.hpp"
 #include "glyphscan/outline.hpp"
-#include "glyphscan/overlap.hpp"
 
 namespace glyphscan {
 
@@ -59,15 +58,13 @@ class Rasterizer {
   // Fills `polygons` with `rule` into `canvas`: every pixel of the polygons' bounding box clipped to the
   // canvas is overwritten with its coverage, the exact area of the region the rule calls inside, and that
   // box is returned; pixels outside it are left as they are. Geometry off the canvas is clipped without
-  // losing winding. `overlap` says what the caller knows: Unknown classifies the polygons first
-  // (classify_overlap); None trusts the caller and accumulates only (for overlapping polygons that is the
-  // classical result, overlaps counted twice and clamped); BetweenContours or Present sweeps the band by
-  // chains and deposits only the filled region's boundary. Throws Error for a non-finite coordinate or
-  // one beyond kMaxCoordinatePx. Allocates only when a box is larger, or an overlapping outline has more
-  // edges, than any before it (and for the classification).
+  // losing winding. `overlap` says what the caller knows: None trusts the caller and accumulates only
+  // (for overlapping polygons that is the classical result, overlaps counted twice and clamped); Unknown,
+  // BetweenContours and Present sweep the band by chains and deposit only the filled region's boundary,
+  // which is exact whether or not contours overlap (and cheaper than deciding first: see src/raster.cpp).
+  // Throws Error for a non-finite coordinate or one beyond kMaxCoordinatePx. Allocates only when a box is
+  // larger, or an outline has more edges, than any before it.
   PixelBox fill(const Polygons& polygons, FillRule rule, GrayImage& canvas, Overlap overlap = Overlap::Unknown);
-  // The classification fill makes when told Overlap::Unknown, with this rasterizer's scratch.
-  Overlap classify(const Polygons& polygons) { return classifier_.classify(polygons); }
 
  private:
   // The deposit's mode, a template parameter so that the plain dense path does not test for it: kSparse
@@ -135,7 +132,6 @@ class Rasterizer {
   std::vector<std::uint32_t> by_top_;     // the chains by their tops
   std::vector<std::uint32_t> active_;     // the chains spanning the slab, in x order
   double exact_budget_ = kExactBudget;    // left for this fill
-  OverlapClassifier classifier_;          // for fills told Overlap::Unknown
 };
 
 // Outline -> polygons -> coverage, with its scratch kept between calls: the whole of our pipeline after
@@ -143,15 +139,14 @@ class Rasterizer {
 class Renderer {
  public:
   // Writes every pixel of `canvas` (the outline's coverage, 0 elsewhere): it needs no clearing first.
-  // Returns how the overlaps were treated: outline.overlap, or when that is Unknown, the classification of
-  // the flattened outline (None or Present).
-  Overlap render(const Outline& outline, const Flattening& how, GrayImage& canvas);
-  Overlap render(const Outline& outline, double tolerance_px, GrayImage& canvas) {
-    return render(outline, Flattening{FlattenMode::Exact, tolerance_px}, canvas);
+  // Exact unless outline.overlap is None (Rasterizer::fill).
+  void render(const Outline& outline, const Flattening& how, GrayImage& canvas);
+  void render(const Outline& outline, double tolerance_px, GrayImage& canvas) {
+    render(outline, Flattening{FlattenMode::Exact, tolerance_px}, canvas);
   }
   // The same for polygons flattened elsewhere (flatten_outline, font.hpp: a FreeType outline straight to
   // polygons), with the fill rule and what is `known` of the overlaps, as the outline would carry them.
-  Overlap render(const Polygons& polygons, FillRule rule, Overlap known, GrayImage& canvas);
+  void render(const Polygons& polygons, FillRule rule, Overlap known, GrayImage& canvas);
   // The polygons render(outline, ...) flattens into, for callers that flatten elsewhere into them
   // (render_outline, font.hpp).
   Polygons& scratch() { return polygons_; }

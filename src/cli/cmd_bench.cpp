@@ -33,6 +33,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--glyph-set", "SET", "all (default), plain (contours that do not overlap) or overlapping (our exact path; FreeType's 4x4 one with --freetype-overlap force)", "all,plain,overlapping"},
     {"--accumulate", nullptr, "the hoisted columns fill by accumulation alone, overlaps counted twice as FreeType does: the exact sweep's baseline"},
+    {"--sweep", nullptr, "the hoisted columns sweep every glyph exactly, as the full path does: against the default, what deciding saves"},
     {"--simd", "WIDTH", "the resolve's vector width: avx2 (the default where the CPU has it) or baseline (SSE2), its twin", "avx2,baseline"},
     {"--json", "FILE", "also write the figures as JSON"},
     {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)", "both,ours,freetype"},
@@ -45,13 +46,15 @@ constexpr CommandSpec kSpec = {
     "Times every outline glyph of a font, single-threaded, per pixel size, ours against FreeType, as ns per\n"
     "glyph and the ratio ours / FreeType (the median of interleaved repetitions' own ratios).\n"
     "The headline, the full path, is what a library user pays: render_glyphs (as Python's render_many),\n"
-    "which loads each glyph from the font, decides whether its contours overlap, flattens, fills and\n"
-    "returns a new image, against the same loading with FreeType's FT_Outline_Render (what FT_Render_Glyph\n"
-    "calls; 4x4 oversampling for glyphs flagged as overlapping, as it does).\n"
-    "The hoisted columns time the fill alone on outlines loaded beforehand, with the overlap decision made\n"
-    "once per glyph outside the timing (its cost, with conversion and flattening, is the classify column),\n"
-    "into a reused buffer, against FT_Outline_Render into a cleared one; also our heap allocations and\n"
-    "polygon edges per glyph (--flatten freetype gives FreeType's own edges).",
+    "which loads each glyph from the font, flattens it, fills it exactly (the sweep, which needs no\n"
+    "decision on overlaps) and returns a new image, against the same loading with FreeType's\n"
+    "FT_Outline_Render (what FT_Render_Glyph calls; 4x4 oversampling for glyphs flagged as overlapping, as\n"
+    "it does).\n"
+    "The hoisted columns time the fill alone on outlines loaded beforehand whose overlaps are known, as a\n"
+    "font's own flag would tell: classified once per glyph outside the timing (the classify column is that\n"
+    "decision's cost, with conversion and flattening), plain glyphs accumulated, the others swept; into a\n"
+    "reused buffer, against FT_Outline_Render into a cleared one; also our heap allocations and polygon\n"
+    "edges per glyph (--flatten freetype gives FreeType's own edges).",
     "glyphscan bench [--font F] [--sizes 8,12,...] [--reps N] [--peers] [--json FILE]",
     kOptions,
 };
@@ -152,14 +155,15 @@ int run_bench(std::span<const std::string> argv) {
   const bool run_ours = which != "freetype", run_ft = which != "ours";
   const FreeTypeOverlap ft_overlap = freetype_overlap_option(args);
   const std::string glyph_set = args.value("--glyph-set").value_or("all");
-  const bool accumulate = args.flag("--accumulate");
+  const bool accumulate = args.flag("--accumulate"), sweep = args.flag("--sweep");
+  if (accumulate && sweep) throw Error("--accumulate and --sweep are two ways to fill the hoisted columns: give one");
   const std::string simd = args.value("--simd").value_or(widest_resolve_path() == ResolvePath::Avx2 ? "avx2" : "baseline");
   if (simd == "avx2" && widest_resolve_path() != ResolvePath::Avx2) throw Error("--simd: avx2 is not available on this CPU or in this build");
   set_resolve_path(simd == "avx2" ? ResolvePath::Avx2 : ResolvePath::Baseline);
   using Clock = std::chrono::steady_clock;
   std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, resolve %s, FreeType overlap %s%s%s\n", printable(font.name()).c_str(),
               font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), simd.c_str(), name_of(ft_overlap),
-              glyph_set == "all" ? "" : (", " + glyph_set + " glyphs only").c_str(), accumulate ? ", ours by accumulation alone" : "");
+              glyph_set == "all" ? "" : (", " + glyph_set + " glyphs only").c_str(), accumulate ? ", ours by accumulation alone" : sweep ? ", ours swept exactly" : "");
   std::vector<std::unique_ptr<Peer>> peers;
   if (args.flag("--peers")) {
     if (which != "both") throw Error("--peers times every engine: --engine cannot be given with it");
@@ -167,7 +171,7 @@ int run_bench(std::span<const std::string> argv) {
     for (const MissingPeer& m : missing_peers()) std::printf("not built in: %s (%s)\n", m.name.c_str(), m.why.c_str());
     std::printf("%6s  %-26s %10s %10s %11s %10s %8s\n", "px", "engine", "ns/glyph", "x FreeType", "mean error", "max error", "ink");
   } else {
-    std::printf("%6s %8s %8s | %-30s | %-40s |\n", "", "", "", "full path (what a user pays)", "decision hoisted (the fill alone)");
+    std::printf("%6s %8s %8s | %-30s | %-40s |\n", "", "", "", "full path (what a user pays)", "overlaps known (the fill alone)");
     std::printf("%6s %8s %8s | %10s %10s %7s | %10s %10s %7s %9s | %12s %11s\n", "px", "glyphs", "overlap", "ours ns", "FT ns", "ratio",
                 "ours ns", "FT ns", "ratio", "classify", "allocs/glyph", "edges/glyph");
   }
@@ -223,8 +227,8 @@ int run_bench(std::span<const std::string> argv) {
     options.hinting = hinting;
     options.freetype_overlap = ft_overlap;
     // Each repetition times, in turn: the full path, ours then FreeType's (render_glyphs: loading, the
-    // overlap decision, a new image each, as render_many pays for them), then the hoisted fill, ours then
-    // FreeType's, on the outlines loaded above with the decision made beforehand.
+    // exact fill, a new image each, as render_many pays for them), then the hoisted fill, ours then
+    // FreeType's, on the outlines loaded above with their overlaps known beforehand.
     std::vector<double> full_ours_ns, full_ft_ns, full_ratios, ours_ns, ft_ns, ratios;
     const double glyph_count = static_cast<double>(std::max<std::size_t>(glyphs.size(), 1));  // per-glyph divisor
     auto per_glyph = [&](Clock::time_point from, Clock::time_point to) {
@@ -243,7 +247,7 @@ int run_bench(std::span<const std::string> argv) {
       if (run_ours)
         for (LoadedGlyph& g : glyphs) {
           canvas.resize(g.place.width, g.place.height);  // the renderer writes every pixel: no clearing
-          render_outline(renderer, g.outline, g.place, flattening, canvas, accumulate ? Overlap::None : g.overlap);
+          render_outline(renderer, g.outline, g.place, flattening, canvas, accumulate ? Overlap::None : sweep ? Overlap::Unknown : g.overlap);
         }
       const auto t1 = Clock::now();
       // The first repetition warms the reused buffers; allocations after it are per-glyph costs.
@@ -293,7 +297,7 @@ int run_bench(std::span<const std::string> argv) {
     json.field("hoisted_ours_ns_per_glyph", ours).field("hoisted_freetype_ns_per_glyph", ft).field("hoisted_ratio", ratio);
     json.field("classify_ns_per_glyph", classify_ns);
     json.field("ours_allocations_per_glyph", allocs).field("ours_edges_per_glyph", edges_per_glyph);
-    json.field("glyph_set", glyph_set).field("resolve", simd);
+    json.field("glyph_set", glyph_set).field("resolve", simd).field("hoisted_fill", accumulate ? "accumulate" : sweep ? "sweep" : "overlaps known");
     json.field("overlapping_glyphs", static_cast<std::int64_t>(overlapping_shown));
     json.field("freetype_overlap", name_of(ft_overlap)).end_object();
   }

@@ -44,13 +44,6 @@ std::string code_point(char32_t c) {
   return buffer;
 }
 
-// Every string from the font goes through printable(): names can hold terminal escape sequences.
-std::string hex32(std::uint32_t v) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "0x%08x", static_cast<unsigned>(v));
-  return buffer;
-}
-
 // What the name IDs below 26 stand for (OpenType's name table).
 const char* name_id_label(int id) {
   static const char* const kNames[] = {"copyright",          "family",           "subfamily",          "unique ID",
