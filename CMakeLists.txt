@@ -67,40 +67,41 @@ endif()
 # (glyphscan::text): text layout and rendering, with HarfBuzz, FriBiDi, ICU and fontconfig. Static by
 # default; -DBUILD_SHARED_LIBS=ON builds both shared.
 add_library(glyphscan
-  src/geometry.cpp
-  src/bezier.cpp
-  src/outline.cpp
-  src/font.cpp
-  src/flatten.cpp
-  src/raster.cpp
-  src/overlap.cpp
-  src/glyph.cpp
-  src/image.cpp
-  src/png.cpp
-  src/freetype_raster.cpp
-  src/default_font.cpp
-  src/file_io.cpp
-  src/utf8.cpp
-  src/compare.cpp
-  src/report_html.cpp
-  src/json.cpp
-  src/spline.cpp
-  src/intersect.cpp
-  src/draw.cpp
-  src/inspect.cpp
-  src/lint.cpp
-  src/parallel.cpp
-  src/text/color.cpp
-  src/text/colr.cpp
-  src/text/paint.cpp)
-# The resolve's AVX2 steps (src/raster_avx2.cpp), chosen at run time where the CPU has AVX2; that file
+  src/raster/geometry.cpp
+  src/raster/bezier.cpp
+  src/raster/outline.cpp
+  src/font/font.cpp
+  src/raster/flatten.cpp
+  src/raster/raster.cpp
+  src/raster/overlap.cpp
+  src/font/glyph.cpp
+  src/raster/image.cpp
+  src/font/png.cpp
+  src/font/freetype_raster.cpp
+  src/font/default_font.cpp
+  src/font/file_io.cpp
+  src/raster/utf8.cpp
+  src/tools/compare.cpp
+  src/tools/report_html.cpp
+  src/font/json.cpp
+  src/tools/spline.cpp
+  src/tools/intersect.cpp
+  src/font/draw.cpp
+  src/tools/inspect.cpp
+  src/tools/lint.cpp
+  src/font/parallel.cpp
+  src/font/color.cpp
+  src/font/colr.cpp
+  src/font/paint.cpp)
+# The resolve's AVX2 steps (src/raster/raster_avx2.cpp), chosen at run time where the CPU has AVX2; that file
 # alone is compiled for AVX2. x86-64 only; elsewhere the baseline path is all there is.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(glyphscan PRIVATE src/raster_avx2.cpp)
-  set_source_files_properties(src/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  target_sources(glyphscan PRIVATE src/raster/raster_avx2.cpp)
+  set_source_files_properties(src/raster/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
   target_compile_definitions(glyphscan PRIVATE GLYPHSCAN_HAVE_AVX2)
 endif()
 add_library(glyphscan::glyphscan ALIAS glyphscan)
+target_include_directories(glyphscan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(glyphscan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -122,20 +123,21 @@ add_library(glyphscan_text
   src/text/svg.cpp)
 add_library(glyphscan::text ALIAS glyphscan_text)
 target_link_libraries(glyphscan_text PUBLIC glyphscan PRIVATE PkgConfig::TEXT_DEPS)
+target_include_directories(glyphscan_text PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(glyphscan_text PROPERTIES EXPORT_NAME text VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 endif()
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
 set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
-set_source_files_properties(src/default_font.cpp PROPERTIES
+set_source_files_properties(src/font/default_font.cpp PROPERTIES
   COMPILE_DEFINITIONS "GLYPHSCAN_DEFAULT_FONT_PATH=\"${GLYPHSCAN_DEFAULT_FONT}\""
   OBJECT_DEPENDS ${GLYPHSCAN_DEFAULT_FONT})
 # The report pages' sources, embedded the same way.
-set(GLYPHSCAN_REPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/report)
+set(GLYPHSCAN_REPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/report)
 set(GLYPHSCAN_REPORT_SOURCES)
 foreach(file page.html report.css report.js compare.html compare.css compare.js lint.html lint.css lint.js)
   list(APPEND GLYPHSCAN_REPORT_SOURCES ${GLYPHSCAN_REPORT_DIR}/${file})
 endforeach()
-set_source_files_properties(src/report_html.cpp PROPERTIES
+set_source_files_properties(src/tools/report_html.cpp PROPERTIES
   COMPILE_DEFINITIONS "GLYPHSCAN_REPORT_DIR=\"${GLYPHSCAN_REPORT_DIR}\""
   OBJECT_DEPENDS "${GLYPHSCAN_REPORT_SOURCES}")
 

@@ -5,7 +5,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK}
 if(rc)
   message(FATAL_ERROR "cmake --install failed")
 endif()
-if(NOT EXISTS ${WORK}/prefix/bin/glyphscan OR NOT EXISTS ${WORK}/prefix/include/glyphscan/raster.hpp)
+if(NOT EXISTS ${WORK}/prefix/bin/glyphscan OR NOT EXISTS ${WORK}/prefix/include/glyphscan/raster/raster.hpp)
   message(FATAL_ERROR "the install lacks the binary or the headers")
 endif()
 if(NOT EXISTS ${WORK}/prefix/share/doc/glyphscan/LICENSE OR NOT EXISTS ${WORK}/prefix/share/glyphscan/fonts/Cantarell-LICENSE.txt)

@@ -6,9 +6,9 @@
 
 #include <polyclipping/clipper.hpp>
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/geometry.hpp"
-#include "glyphscan/overlap.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/geometry.hpp"
+#include "glyphscan/raster/overlap.hpp"
 
 namespace glyphscan::reference {
 

@@ -2,10 +2,10 @@
 // Brute-force oracles for the tests: slow, obviously right, independent of the code under test.
 #include <vector>
 
-#include "glyphscan/flatten.hpp"
-#include "glyphscan/font.hpp"
-#include "glyphscan/image.hpp"
-#include "glyphscan/outline.hpp"
+#include "glyphscan/raster/flatten.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/raster/image.hpp"
+#include "glyphscan/raster/outline.hpp"
 
 namespace glyphscan::reference {
 

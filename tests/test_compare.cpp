@@ -12,12 +12,12 @@
 #include <thread>
 #include <vector>
 
-#include "glyphscan/compare.hpp"
-#include "glyphscan/error.hpp"
-#include "glyphscan/freetype_raster.hpp"
-#include "glyphscan/lint.hpp"
-#include "glyphscan/parallel.hpp"
-#include "glyphscan/raster.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/tools/lint.hpp"
+#include "glyphscan/font/parallel.hpp"
+#include "glyphscan/raster/raster.hpp"
 #include "glyphscan/text.hpp"
 #include "test_support.hpp"
 

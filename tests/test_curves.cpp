@@ -4,9 +4,9 @@
 #include <cmath>
 #include <random>
 
-#include "glyphscan/bezier.hpp"
-#include "glyphscan/intersect.hpp"
-#include "glyphscan/spline.hpp"
+#include "glyphscan/raster/bezier.hpp"
+#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/tools/spline.hpp"
 
 using namespace glyphscan;
 

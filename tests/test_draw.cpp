@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "glyphscan/draw.hpp"
-#include "glyphscan/error.hpp"
-#include "glyphscan/raster.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/font/draw.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/raster.hpp"
+#include "glyphscan/raster/utf8.hpp"
 #include "reference.hpp"
 
 using namespace glyphscan;

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/flatten.hpp"
-#include "glyphscan/font.hpp"
-#include "glyphscan/inspect.hpp"
-#include "glyphscan/raster.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/flatten.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/tools/inspect.hpp"
+#include "glyphscan/raster/raster.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

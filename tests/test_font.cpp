@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/flatten.hpp"
-#include "glyphscan/font.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/flatten.hpp"
+#include "glyphscan/font/font.hpp"
 #include "reference.hpp"
 #include "test_support.hpp"
 

@@ -11,13 +11,13 @@
 
 #include <cstring>
 
-#include "glyphscan/compare.hpp"
-#include "glyphscan/error.hpp"
-#include "glyphscan/file_io.hpp"
-#include "glyphscan/flatten.hpp"
-#include "glyphscan/font.hpp"
-#include "glyphscan/freetype_raster.hpp"
-#include "glyphscan/raster.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/file_io.hpp"
+#include "glyphscan/raster/flatten.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/raster/raster.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

@@ -7,11 +7,11 @@
 
 #include <algorithm>
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/inspect.hpp"
-#include "glyphscan/json.hpp"
-#include "glyphscan/lint.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/tools/inspect.hpp"
+#include "glyphscan/font/json.hpp"
+#include "glyphscan/tools/lint.hpp"
+#include "glyphscan/raster/utf8.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

@@ -9,11 +9,11 @@
 #include <random>
 #include <string>
 
-#include "glyphscan/compare.hpp"
-#include "glyphscan/font.hpp"
-#include "glyphscan/freetype_raster.hpp"
-#include "glyphscan/overlap.hpp"
-#include "glyphscan/raster.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/raster/overlap.hpp"
+#include "glyphscan/raster/raster.hpp"
 #include "reference.hpp"
 #include "test_support.hpp"
 

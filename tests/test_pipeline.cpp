@@ -5,13 +5,13 @@
 #include <vector>
 #include <doctest/doctest.h>
 
-#include "glyphscan/compare.hpp"
-#include "glyphscan/error.hpp"
-#include "glyphscan/flatten.hpp"
-#include "glyphscan/font.hpp"
-#include "glyphscan/freetype_raster.hpp"
-#include "glyphscan/glyph.hpp"
-#include "glyphscan/raster.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/flatten.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/glyph.hpp"
+#include "glyphscan/raster/raster.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

@@ -7,10 +7,10 @@
 #include <numbers>
 #include <random>
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/glyph.hpp"
-#include "glyphscan/overlap.hpp"
-#include "glyphscan/raster.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/glyph.hpp"
+#include "glyphscan/raster/overlap.hpp"
+#include "glyphscan/raster/raster.hpp"
 #include "reference.hpp"
 #include "test_support.hpp"
 

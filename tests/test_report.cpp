@@ -1,4 +1,4 @@
-// The report pages' format, read back here as the page's script reads it (src/report/report.js): each
+// The report pages' format, read back here as the page's script reads it (src/tools/report/report.js): each
 // chunk of pictures decodes to exactly the images compare_font compared, the page is ASCII but for the
 // chunks, and no text from a font can end a script element. tests/browser checks the pages in chromium.
 #include <doctest/doctest.h>
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/compare.hpp"
-#include "glyphscan/report_html.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/tools/report_html.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

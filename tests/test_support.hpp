@@ -13,10 +13,10 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
-#include "glyphscan/flatten.hpp"
-#include "glyphscan/font.hpp"
-#include "glyphscan/image.hpp"
-#include "glyphscan/raster.hpp"
+#include "glyphscan/raster/flatten.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/raster/image.hpp"
+#include "glyphscan/raster/raster.hpp"
 
 namespace glyphscan::test {
 

@@ -5,10 +5,10 @@
 #include <chrono>
 #include <cmath>
 
-#include "glyphscan/compare.hpp"
-#include "glyphscan/error.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/text.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/raster/utf8.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

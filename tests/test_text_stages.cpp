@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <random>
 
-#include "glyphscan/error.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/text/bidi.hpp"
 #include "glyphscan/text/breaking.hpp"
 #include "glyphscan/text/font_info.hpp"

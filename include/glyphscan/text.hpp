@@ -16,11 +16,11 @@
 // line spacing, not the ink) plus the margins, unless a canvas size is given.
 #include "glyphscan/text/bidi.hpp"
 #include "glyphscan/text/breaking.hpp"
-#include "glyphscan/text/color.hpp"
+#include "glyphscan/font/color.hpp"
 #include "glyphscan/text/composite.hpp"
 #include "glyphscan/text/font_info.hpp"
 #include "glyphscan/text/fonts.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
-#include "glyphscan/text/paint.hpp"
+#include "glyphscan/font/paint.hpp"
 #include "glyphscan/text/svg.hpp"

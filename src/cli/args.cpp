@@ -13,11 +13,11 @@
 
 #include <sys/stat.h>
 
-#include "glyphscan/file_io.hpp"
-#include "glyphscan/names.hpp"
-#include "glyphscan/parallel.hpp"
+#include "glyphscan/font/file_io.hpp"
+#include "glyphscan/raster/names.hpp"
+#include "glyphscan/font/parallel.hpp"
 #include "glyphscan/text/fonts.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan::cli {
 namespace {

@@ -6,12 +6,12 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "glyphscan/compare.hpp"
-#include "glyphscan/file_io.hpp"
-#include "glyphscan/json.hpp"
-#include "glyphscan/png.hpp"
-#include "glyphscan/report_html.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/font/file_io.hpp"
+#include "glyphscan/font/json.hpp"
+#include "glyphscan/font/png.hpp"
+#include "glyphscan/tools/report_html.hpp"
+#include "glyphscan/raster/utf8.hpp"
 #include "progress.hpp"
 
 namespace glyphscan::cli {

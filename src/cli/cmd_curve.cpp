@@ -5,9 +5,9 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "glyphscan/draw.hpp"
-#include "glyphscan/intersect.hpp"
-#include "glyphscan/spline.hpp"
+#include "glyphscan/font/draw.hpp"
+#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/tools/spline.hpp"
 
 namespace glyphscan::cli {
 namespace {

@@ -7,14 +7,14 @@
 #include <ft2build.h>
 #include FT_OUTLINE_H
 #include "commands.hpp"
-#include "glyphscan/compare.hpp"
-#include "glyphscan/flatten.hpp"
-#include "glyphscan/freetype_raster.hpp"
-#include "glyphscan/glyph.hpp"
-#include "glyphscan/json.hpp"
-#include "glyphscan/png.hpp"
-#include "glyphscan/raster.hpp"
-#include "glyphscan/text/paint.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/raster/flatten.hpp"
+#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/glyph.hpp"
+#include "glyphscan/font/json.hpp"
+#include "glyphscan/font/png.hpp"
+#include "glyphscan/raster/raster.hpp"
+#include "glyphscan/font/paint.hpp"
 
 namespace glyphscan::cli {
 namespace {

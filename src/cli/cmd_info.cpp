@@ -5,10 +5,10 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "glyphscan/file_io.hpp"
-#include "glyphscan/json.hpp"
+#include "glyphscan/font/file_io.hpp"
+#include "glyphscan/font/json.hpp"
 #include "glyphscan/text/font_info.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan::cli {
 namespace {

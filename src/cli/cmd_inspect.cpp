@@ -4,8 +4,8 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "glyphscan/file_io.hpp"
-#include "glyphscan/inspect.hpp"
+#include "glyphscan/font/file_io.hpp"
+#include "glyphscan/tools/inspect.hpp"
 
 namespace glyphscan::cli {
 namespace {

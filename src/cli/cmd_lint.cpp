@@ -6,11 +6,11 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "glyphscan/file_io.hpp"
-#include "glyphscan/json.hpp"
-#include "glyphscan/lint.hpp"
-#include "glyphscan/report_html.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/font/file_io.hpp"
+#include "glyphscan/font/json.hpp"
+#include "glyphscan/tools/lint.hpp"
+#include "glyphscan/tools/report_html.hpp"
+#include "glyphscan/raster/utf8.hpp"
 #include "progress.hpp"
 
 namespace glyphscan::cli {

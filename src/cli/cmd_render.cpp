@@ -12,10 +12,10 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "glyphscan/file_io.hpp"
-#include "glyphscan/png.hpp"
+#include "glyphscan/font/file_io.hpp"
+#include "glyphscan/font/png.hpp"
 #include "glyphscan/text.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan::cli {
 namespace {

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "glyphscan/error.hpp"
-#include "glyphscan/file_io.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/file_io.hpp"
+#include "glyphscan/raster/utf8.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/font.hpp"
-#include "glyphscan/image.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/raster/image.hpp"
 
 namespace glyphscan::cli {
 

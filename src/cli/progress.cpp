@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "glyphscan/file_io.hpp"
+#include "glyphscan/font/file_io.hpp"
 
 namespace glyphscan::cli {
 

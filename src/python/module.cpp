@@ -17,16 +17,16 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/bezier.hpp"
-#include "glyphscan/compare.hpp"
-#include "glyphscan/error.hpp"
-#include "glyphscan/glyph.hpp"
-#include "glyphscan/inspect.hpp"
-#include "glyphscan/intersect.hpp"
-#include "glyphscan/json.hpp"
-#include "glyphscan/lint.hpp"
-#include "glyphscan/names.hpp"
-#include "glyphscan/spline.hpp"
+#include "glyphscan/raster/bezier.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/glyph.hpp"
+#include "glyphscan/tools/inspect.hpp"
+#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/font/json.hpp"
+#include "glyphscan/tools/lint.hpp"
+#include "glyphscan/raster/names.hpp"
+#include "glyphscan/tools/spline.hpp"
 #include "glyphscan/text.hpp"
 
 namespace py = pybind11;
@@ -43,7 +43,7 @@ py::array_t<std::uint8_t> rgba_array(RgbaImage&& image) {
                                    reinterpret_cast<std::uint8_t*>(owned->pixels().data()), free_it);
 }
 
-// The option values by the tables the command line reads them with (glyphscan/names.hpp).
+// The option values by the tables the command line reads them with (glyphscan/raster/names.hpp).
 Hinting hinting_of(const std::string& name) { return parse_name(kHintingNames, name, "hinting"); }
 
 std::optional<FillRule> fill_of(const std::optional<std::string>& name) {

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "glyphscan/error.hpp"
+#include "glyphscan/raster/error.hpp"
 
 namespace glyphscan {
 

@@ -8,13 +8,13 @@
 #include <cstring>
 #include <unordered_map>
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/freetype_raster.hpp"
-#include "glyphscan/parallel.hpp"
-#include "glyphscan/raster.hpp"
-#include "glyphscan/text/color.hpp"
-#include "glyphscan/text/paint.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/parallel.hpp"
+#include "glyphscan/raster/raster.hpp"
+#include "glyphscan/font/color.hpp"
+#include "glyphscan/font/paint.hpp"
+#include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan {
 

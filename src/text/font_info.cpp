@@ -21,10 +21,10 @@
 #include FT_TRUETYPE_IDS_H
 #include FT_TRUETYPE_TABLES_H
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/json.hpp"
-#include "glyphscan/utf8.hpp"
-#include "sfnt_tables.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/json.hpp"
+#include "glyphscan/raster/utf8.hpp"
+#include "text/sfnt_tables.hpp"
 
 namespace glyphscan {
 namespace {

@@ -10,10 +10,10 @@
 #include <memory>
 #include <set>
 
-#include "glyphscan/error.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/text/breaking.hpp"
-#include "glyphscan/text/paint.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/font/paint.hpp"
+#include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan {
 

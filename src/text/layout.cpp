@@ -7,10 +7,10 @@
 #include <functional>
 #include <memory>
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/parallel.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/parallel.hpp"
 #include "glyphscan/text/breaking.hpp"
-#include "shaping.hpp"
+#include "text/shaping.hpp"
 
 namespace glyphscan {
 

@@ -1,9 +1,9 @@
-#include "sfnt_tables.hpp"
+#include "text/sfnt_tables.hpp"
 
 #include FT_TRUETYPE_IDS_H
 #include FT_TRUETYPE_TABLES_H
 
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan::sfnt {
 namespace {

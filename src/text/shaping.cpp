@@ -1,4 +1,4 @@
-#include "shaping.hpp"
+#include "text/shaping.hpp"
 
 #include <hb-ft.h>
 #include <unicode/uchar.h>
@@ -8,11 +8,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "glyphscan/error.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/text/bidi.hpp"
 #include "glyphscan/text/breaking.hpp"
 #include "glyphscan/text/fonts.hpp"
-#include "glyphscan/text/paint.hpp"
+#include "glyphscan/font/paint.hpp"
 
 namespace glyphscan {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/font.hpp"
+#include "glyphscan/font/font.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
 

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "glyphscan/draw.hpp"
-#include "glyphscan/error.hpp"
+#include "glyphscan/font/draw.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/text/composite.hpp"
-#include "glyphscan/text/paint.hpp"
+#include "glyphscan/font/paint.hpp"
 
 namespace glyphscan {
 

@@ -1,6 +1,6 @@
 // One glyph to a PNG with the rasterizer alone (glyphscan::glyphscan: FreeType, libpng, zlib).
-#include <glyphscan/glyph.hpp>
-#include <glyphscan/png.hpp>
+#include <glyphscan/font/glyph.hpp>
+#include <glyphscan/font/png.hpp>
 
 int main() {
   glyphscan::Font font = glyphscan::Font::open_default();  // or Font::open("/path/to/font.ttf")

@@ -1,5 +1,5 @@
 // A line of text to a PNG (glyphscan::text: HarfBuzz, FriBiDi, ICU, fontconfig as well).
-#include <glyphscan/png.hpp>
+#include <glyphscan/font/png.hpp>
 #include <glyphscan/text.hpp>
 
 int main() {

@@ -1,7 +1,7 @@
 // The host's program: one glyph of the bundled font through glyphscan's public path, its ink counted.
 #include <cstdio>
 
-#include "glyphscan/glyph.hpp"
+#include "glyphscan/font/glyph.hpp"
 
 int main() {
   glyphscan::Font font = glyphscan::Font::open_default();

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/file_io.hpp"
-#include "glyphscan/text/paint.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/file_io.hpp"
+#include "glyphscan/font/paint.hpp"
 
 using namespace glyphscan;
 

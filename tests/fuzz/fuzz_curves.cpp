@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <cstring>
 
-#include "glyphscan/bezier.hpp"
-#include "glyphscan/error.hpp"
-#include "glyphscan/intersect.hpp"
-#include "glyphscan/spline.hpp"
+#include "glyphscan/raster/bezier.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/tools/spline.hpp"
 
 using namespace glyphscan;
 

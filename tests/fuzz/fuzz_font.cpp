@@ -5,11 +5,11 @@
 #include <memory>
 #include <vector>
 
-#include "glyphscan/compare.hpp"
-#include "glyphscan/error.hpp"
-#include "glyphscan/inspect.hpp"
-#include "glyphscan/lint.hpp"
-#include "glyphscan/text/paint.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/tools/inspect.hpp"
+#include "glyphscan/tools/lint.hpp"
+#include "glyphscan/font/paint.hpp"
 #include "text/sfnt_tables.hpp"
 
 using namespace glyphscan;

@@ -9,9 +9,9 @@
 #include <cstring>
 #include <vector>
 
-#include "glyphscan/error.hpp"
-#include "glyphscan/font.hpp"
-#include "glyphscan/raster.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/raster/raster.hpp"
 #include "reference.hpp"
 
 using namespace glyphscan;

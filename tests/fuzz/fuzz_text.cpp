@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <string_view>
 
-#include "glyphscan/error.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/text.hpp"
-#include "glyphscan/utf8.hpp"
+#include "glyphscan/raster/utf8.hpp"
 
 using namespace glyphscan;
 

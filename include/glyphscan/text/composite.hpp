@@ -7,11 +7,11 @@
 #include <string_view>
 #include <vector>
 
-#include "glyphscan/font.hpp"
-#include "glyphscan/image.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/raster/image.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
-#include "glyphscan/text/paint.hpp"
+#include "glyphscan/font/paint.hpp"
 
 namespace glyphscan {
 

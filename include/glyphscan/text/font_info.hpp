@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/font.hpp"
+#include "glyphscan/font/font.hpp"
 
 namespace glyphscan {
 

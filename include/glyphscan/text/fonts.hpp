@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "glyphscan/font.hpp"
+#include "glyphscan/font/font.hpp"
 
 namespace glyphscan {
 

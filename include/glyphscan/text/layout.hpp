@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/font.hpp"
+#include "glyphscan/font/font.hpp"
 #include "glyphscan/text/options.hpp"
 
 namespace glyphscan {

@@ -4,10 +4,10 @@
 #include <string>
 #include <utility>
 
-#include "glyphscan/flatten.hpp"
-#include "glyphscan/font.hpp"
-#include "glyphscan/freetype_raster.hpp"
-#include "glyphscan/image.hpp"
+#include "glyphscan/raster/flatten.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/raster/image.hpp"
 
 namespace glyphscan {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/font.hpp"
+#include "glyphscan/font/font.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
 
