@@ -62,69 +62,84 @@ if(GLYPHSCAN_FUZZ)
 endif()
 
 # ---- the libraries -----------------------------------------------------------
-# glyphscan (glyphscan::glyphscan): fonts, the curve toolkit, flattening, the filler, compare, inspect, lint,
-# and colour glyphs (CBDT/sbix bitmaps, COLR), with FreeType, libpng and zlib only. glyphscan_text
-# (glyphscan::text): text layout and rendering, with HarfBuzz, FriBiDi, ICU and fontconfig. Static by
-# default; -DBUILD_SHARED_LIBS=ON builds both shared.
-add_library(glyphscan
+# Four libraries, each depending only on those before it (docs/design.md, "The house"), each with its
+# sources in src/NAME/ and its headers in include/glyphscan/NAME/:
+#   glyphscan::raster  geometry, Bezier segments, outlines, flattening, overlaps, the filler, images; no
+#                      dependency at all (its headers need nothing but the C++20 library)
+#   glyphscan::font    fonts through FreeType (the bridge: glyphscan/font/freetype.hpp), one glyph to
+#                      pixels, PNG, colour glyphs (CBDT/sbix bitmaps, COLR), drawings, JSON, threads
+#   glyphscan::tools   compare, inspect, lint, the HTML reports, the curve toolkit
+#   glyphscan::text    text layout and rendering: HarfBuzz, FriBiDi, ICU, fontconfig (when found)
+# glyphscan::glyphscan is all but text. Static by default; -DBUILD_SHARED_LIBS=ON builds them shared.
+find_package(Threads REQUIRED)
+function(glyphscan_library name)
+  add_library(glyphscan_${name} ${ARGN})
+  add_library(glyphscan::${name} ALIAS glyphscan_${name})
+  target_include_directories(glyphscan_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(glyphscan_${name} PUBLIC cxx_std_20)  # the headers are C++20: a C++17 host compiles what links them as C++20
+  set_target_properties(glyphscan_${name} PROPERTIES EXPORT_NAME ${name} VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+endfunction()
+
+glyphscan_library(raster
+  src/raster/names.cpp
+  src/raster/utf8.cpp
   src/raster/geometry.cpp
   src/raster/bezier.cpp
   src/raster/outline.cpp
-  src/font/font.cpp
   src/raster/flatten.cpp
-  src/raster/raster.cpp
   src/raster/overlap.cpp
-  src/font/glyph.cpp
-  src/raster/image.cpp
-  src/font/png.cpp
-  src/font/freetype_raster.cpp
-  src/font/default_font.cpp
-  src/font/file_io.cpp
-  src/raster/utf8.cpp
-  src/tools/compare.cpp
-  src/tools/report_html.cpp
-  src/font/json.cpp
-  src/tools/spline.cpp
-  src/tools/intersect.cpp
-  src/font/draw.cpp
-  src/tools/inspect.cpp
-  src/tools/lint.cpp
-  src/font/parallel.cpp
-  src/font/color.cpp
-  src/font/colr.cpp
-  src/font/paint.cpp)
+  src/raster/raster.cpp
+  src/raster/image.cpp)
 # The resolve's AVX2 steps (src/raster/raster_avx2.cpp), chosen at run time where the CPU has AVX2; that file
 # alone is compiled for AVX2. x86-64 only; elsewhere the baseline path is all there is.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(glyphscan PRIVATE src/raster/raster_avx2.cpp)
+  target_sources(glyphscan_raster PRIVATE src/raster/raster_avx2.cpp)
   set_source_files_properties(src/raster/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
-  target_compile_definitions(glyphscan PRIVATE GLYPHSCAN_HAVE_AVX2)
+  target_compile_definitions(glyphscan_raster PRIVATE GLYPHSCAN_HAVE_AVX2)
 endif()
+
+glyphscan_library(font
+  src/font/font.cpp
+  src/font/glyph.cpp
+  src/font/freetype_render.cpp
+  src/font/default_font.cpp
+  src/font/file_io.cpp
+  src/font/png.cpp
+  src/font/json.cpp
+  src/font/parallel.cpp
+  src/font/draw.cpp
+  src/font/color.cpp
+  src/font/colr.cpp
+  src/font/paint.cpp)
+# FreeType is public: the bridge header includes FreeType's.
+target_link_libraries(glyphscan_font PUBLIC glyphscan_raster Freetype::Freetype Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB)
+
+glyphscan_library(tools
+  src/tools/compare.cpp
+  src/tools/report_html.cpp
+  src/tools/inspect.cpp
+  src/tools/lint.cpp
+  src/tools/spline.cpp
+  src/tools/intersect.cpp)
+target_link_libraries(glyphscan_tools PUBLIC glyphscan_font PRIVATE ZLIB::ZLIB)
+
+add_library(glyphscan INTERFACE)
 add_library(glyphscan::glyphscan ALIAS glyphscan)
-target_include_directories(glyphscan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(glyphscan PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-find_package(Threads REQUIRED)
-target_link_libraries(glyphscan PUBLIC Freetype::Freetype Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB)
-target_compile_features(glyphscan PUBLIC cxx_std_20)  # the headers are C++20: a C++17 host compiles what links them as C++20
-set_target_properties(glyphscan PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_link_libraries(glyphscan INTERFACE glyphscan_tools)
 
 if(GLYPHSCAN_TEXT)
-add_library(glyphscan_text
-  src/text/bidi.cpp
-  src/text/breaking.cpp
-  src/text/composite.cpp
-  src/text/font_info.cpp
-  src/text/sfnt_tables.cpp
-  src/text/fonts.cpp
-  src/text/layout.cpp
-  src/text/shaping.cpp
-  src/text/svg.cpp)
-add_library(glyphscan::text ALIAS glyphscan_text)
-target_link_libraries(glyphscan_text PUBLIC glyphscan PRIVATE PkgConfig::TEXT_DEPS)
-target_include_directories(glyphscan_text PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-set_target_properties(glyphscan_text PROPERTIES EXPORT_NAME text VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  glyphscan_library(text
+    src/text/bidi.cpp
+    src/text/breaking.cpp
+    src/text/composite.cpp
+    src/text/font_info.cpp
+    src/text/sfnt_tables.cpp
+    src/text/fonts.cpp
+    src/text/layout.cpp
+    src/text/shaping.cpp
+    src/text/svg.cpp)
+  target_link_libraries(glyphscan_text PUBLIC glyphscan_font PRIVATE PkgConfig::TEXT_DEPS)
 endif()
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
 set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
@@ -159,7 +174,7 @@ add_executable(glyphscan_cli
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
 target_include_directories(glyphscan_cli PRIVATE src/cli)
 find_package(Threads REQUIRED)
-target_link_libraries(glyphscan_cli PRIVATE glyphscan_text)
+target_link_libraries(glyphscan_cli PRIVATE glyphscan_text glyphscan_tools)
 target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}"
   # Where --font finds the bundled fonts by name: installed, then in this source tree (for the build tree).
   GLYPHSCAN_FONT_DIRS="${CMAKE_INSTALL_FULL_DATADIR}/glyphscan/fonts:${PROJECT_SOURCE_DIR}/fonts")
@@ -171,7 +186,7 @@ add_executable(glyphscan_bench bench/main.cpp bench/peers.cpp bench/alloc_count.
   src/cli/progress.cpp)
 set_target_properties(glyphscan_bench PROPERTIES OUTPUT_NAME glyphscan-bench)
 target_include_directories(glyphscan_bench PRIVATE src/cli)
-target_link_libraries(glyphscan_bench PRIVATE glyphscan_text)
+target_link_libraries(glyphscan_bench PRIVATE glyphscan_text glyphscan_tools)
 target_compile_definitions(glyphscan_bench PRIVATE GLYPHSCAN_FONT_DIRS="${CMAKE_INSTALL_FULL_DATADIR}/glyphscan/fonts:${PROJECT_SOURCE_DIR}/fonts")
 
 # The peers of `bench --peers` (bench/peers.cpp), each built in when found; the set-up installs them all.
@@ -233,7 +248,7 @@ if(GLYPHSCAN_PYTHON AND NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN AND NOT GL
     pybind11_add_module(glyphscan_python src/python/module.cpp)
     set(GLYPHSCAN_PYTHON_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/python/glyphscan)
     set_target_properties(glyphscan_python PROPERTIES OUTPUT_NAME _glyphscan LIBRARY_OUTPUT_DIRECTORY ${GLYPHSCAN_PYTHON_PACKAGE})
-    target_link_libraries(glyphscan_python PRIVATE glyphscan_text)
+    target_link_libraries(glyphscan_python PRIVATE glyphscan_text glyphscan_tools)
     set(GLYPHSCAN_PYTHON_FILES __init__.py __init__.pyi curves.py curves.pyi py.typed)
     foreach(file ${GLYPHSCAN_PYTHON_FILES})
       configure_file(src/python/glyphscan/${file} ${GLYPHSCAN_PYTHON_PACKAGE}/${file} COPYONLY)
@@ -276,9 +291,10 @@ if(GLYPHSCAN_TEXT AND GLYPHSCAN_DEBIAN_PYTHON)
 endif()
 
 # ---- install and package config ----------------------------------------------
-# find_package(glyphscan) gives glyphscan::glyphscan; find_package(glyphscan COMPONENTS text) also
-# glyphscan::text. pkg-config: glyphscan and glyphscan-text.
-install(TARGETS glyphscan EXPORT glyphscanTargets
+# find_package(glyphscan) gives glyphscan::raster, ::font, ::tools and ::glyphscan (all three);
+# find_package(glyphscan COMPONENTS text) also glyphscan::text. pkg-config: glyphscan-raster,
+# glyphscan-font, glyphscan-tools, glyphscan (all three) and glyphscan-text.
+install(TARGETS glyphscan glyphscan_raster glyphscan_font glyphscan_tools EXPORT glyphscanTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 if(GLYPHSCAN_TEXT)
@@ -324,20 +340,27 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glyphscanConfig.cmake
 # libraries are static by default: then what they link is a plain requirement, so that plain
 # `pkg-config --libs glyphscan` (no --static) links; shared, it is private.
 file(RELATIVE_PATH pc_to_prefix /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
-foreach(pc glyphscan glyphscan-text)
-  if(pc STREQUAL "glyphscan")
-    set(pc_description "exact-area glyph rasterizer over FreeType outlines")
-    set(pc_requires "freetype2")
-    set(pc_requires_private "libpng zlib")
-    set(pc_lib "glyphscan")
-  else()
-    set(pc_description "glyphscan's text layout and rendering (HarfBuzz, FriBiDi, ICU, fontconfig)")
-    set(pc_requires "glyphscan")
-    set(pc_requires_private "harfbuzz fribidi icu-uc fontconfig")
-    set(pc_lib "glyphscan_text")
-  endif()
-  if(pc STREQUAL "glyphscan-text" AND NOT GLYPHSCAN_TEXT)
+# Each: description; requires (other .pc files); private requires (what the library links privately); the
+# library, none for the umbrella.
+set(pc_raster "glyphscan's rasterizer: Bezier outlines, flattening, exact-area filler" "" "" glyphscan_raster)
+set(pc_font "glyphscan's fonts through FreeType, glyphs to pixels, PNG, colour glyphs" "glyphscan-raster freetype2" "libpng zlib" glyphscan_font)
+set(pc_tools "glyphscan's tools: compare against FreeType, inspect, lint, HTML reports, curves" "glyphscan-font" "zlib" glyphscan_tools)
+set(pc_glyphscan "exact-area glyph rasterizer over FreeType outlines (raster, font and tools)" "glyphscan-tools" "" "")
+set(pc_text "glyphscan's text layout and rendering (HarfBuzz, FriBiDi, ICU, fontconfig)" "glyphscan-font" "harfbuzz fribidi icu-uc fontconfig" glyphscan_text)
+foreach(part raster font tools glyphscan text)
+  if(part STREQUAL "text" AND NOT GLYPHSCAN_TEXT)
     continue()
+  endif()
+  list(GET pc_${part} 0 pc_description)
+  list(GET pc_${part} 1 pc_requires)
+  list(GET pc_${part} 2 pc_requires_private)
+  list(GET pc_${part} 3 pc_lib)
+  if(part STREQUAL "glyphscan")
+    set(pc glyphscan)
+    set(pc_libs "")
+  else()
+    set(pc glyphscan-${part})
+    set(pc_libs "Libs: -L\${libdir} -l${pc_lib}\nLibs.private: -lpthread\n")
   endif()
   if(NOT BUILD_SHARED_LIBS)
     string(APPEND pc_requires " ${pc_requires_private}")
@@ -352,9 +375,7 @@ Description: ${pc_description}
 Version: ${PROJECT_VERSION}
 Requires: ${pc_requires}
 Requires.private: ${pc_requires_private}
-Libs: -L\${libdir} -l${pc_lib}
-Libs.private: -lpthread
-Cflags: -I\${includedir}
+${pc_libs}Cflags: -I\${includedir}
 ")
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()

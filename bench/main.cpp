@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/file_io.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/utf8.hpp"
 
 int main(int argc, char** argv) {

@@ -23,7 +23,7 @@ add_executable(glyphscan_tests
 find_package(ZLIB REQUIRED)
 pkg_check_modules(BROTLI_ENC REQUIRED IMPORTED_TARGET libbrotlienc)  # to build a WOFF2 file in test_formats
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # the union reference (test-only)
-target_link_libraries(glyphscan_tests PRIVATE glyphscan_text doctest::doctest ZLIB::ZLIB PkgConfig::BROTLI_ENC PkgConfig::POLYCLIPPING)
+target_link_libraries(glyphscan_tests PRIVATE glyphscan_text glyphscan_tools doctest::doctest ZLIB::ZLIB PkgConfig::BROTLI_ENC PkgConfig::POLYCLIPPING)
 target_compile_definitions(glyphscan_tests PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLYPHSCAN_PEERS_BUILT=${GLYPHSCAN_PEERS_BUILT}
   GLYPHSCAN_EXE="$<TARGET_FILE:glyphscan_cli>" GLYPHSCAN_BENCH_EXE="$<TARGET_FILE:glyphscan_bench>")
 add_dependencies(glyphscan_tests glyphscan_cli glyphscan_bench)
@@ -109,3 +109,7 @@ add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovi
 set_tests_properties(python PROPERTIES RUN_SERIAL TRUE LABELS python ENVIRONMENT
   "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GLYPHSCAN_EXE=$<TARGET_FILE:glyphscan_cli>;GLYPHSCAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+
+# The house's rules on the tree: headers that stand alone without FreeType, includes that run one way.
+add_test(NAME header_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/header_layers.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+set_tests_properties(header_layers PROPERTIES LABELS "package;fast")

@@ -6,6 +6,7 @@
 
 #include <polyclipping/clipper.hpp>
 
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/geometry.hpp"
 #include "glyphscan/raster/overlap.hpp"

@@ -2,8 +2,9 @@
 // Brute-force oracles for the tests: slow, obviously right, independent of the code under test.
 #include <vector>
 
-#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype.hpp"
+#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/image.hpp"
 #include "glyphscan/raster/outline.hpp"
 

@@ -18,12 +18,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "glyphscan/tools/compare.hpp"
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/png.hpp"
 #include "glyphscan/raster/raster.hpp"
-#include "glyphscan/text/fonts.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/text/fonts.hpp"
+#include "glyphscan/tools/compare.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

@@ -12,13 +12,13 @@
 #include <thread>
 #include <vector>
 
-#include "glyphscan/tools/compare.hpp"
-#include "glyphscan/raster/error.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
-#include "glyphscan/tools/lint.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/parallel.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "glyphscan/text.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/tools/lint.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

@@ -7,11 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/flatten.hpp"
-#include "glyphscan/font/font.hpp"
-#include "glyphscan/tools/inspect.hpp"
 #include "glyphscan/raster/raster.hpp"
+#include "glyphscan/tools/inspect.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

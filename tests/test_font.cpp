@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/flatten.hpp"
-#include "glyphscan/font/font.hpp"
 #include "reference.hpp"
 #include "test_support.hpp"
 

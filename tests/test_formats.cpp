@@ -11,13 +11,13 @@
 
 #include <cstring>
 
-#include "glyphscan/tools/compare.hpp"
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/file_io.hpp"
-#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/font/font.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/freetype.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/raster.hpp"
+#include "glyphscan/tools/compare.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

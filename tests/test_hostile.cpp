@@ -10,15 +10,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "glyphscan/tools/compare.hpp"
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/file_io.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/freetype.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/raster.hpp"
+#include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/text.hpp"
+#include "glyphscan/tools/compare.hpp"
 #include "glyphscan/tools/inspect.hpp"
 #include "glyphscan/tools/lint.hpp"
-#include "glyphscan/raster/raster.hpp"
-#include "glyphscan/text.hpp"
-#include "glyphscan/raster/utf8.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

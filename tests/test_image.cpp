@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <string>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/png.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

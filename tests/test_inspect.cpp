@@ -7,11 +7,12 @@
 
 #include <algorithm>
 
-#include "glyphscan/raster/error.hpp"
-#include "glyphscan/tools/inspect.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/json.hpp"
-#include "glyphscan/tools/lint.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/tools/inspect.hpp"
+#include "glyphscan/tools/lint.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

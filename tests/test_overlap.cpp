@@ -9,11 +9,11 @@
 #include <random>
 #include <string>
 
-#include "glyphscan/tools/compare.hpp"
 #include "glyphscan/font/font.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/raster/overlap.hpp"
 #include "glyphscan/raster/raster.hpp"
+#include "glyphscan/tools/compare.hpp"
 #include "reference.hpp"
 #include "test_support.hpp"
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <random>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/file_io.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/text.hpp"
 #include "test_support.hpp"
 

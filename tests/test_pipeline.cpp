@@ -5,13 +5,13 @@
 #include <vector>
 #include <doctest/doctest.h>
 
-#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype.hpp"
+#include "glyphscan/font/glyph.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/flatten.hpp"
-#include "glyphscan/font/font.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
-#include "glyphscan/font/glyph.hpp"
 #include "glyphscan/raster/raster.hpp"
+#include "glyphscan/tools/compare.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

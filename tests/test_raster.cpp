@@ -7,8 +7,8 @@
 #include <numbers>
 #include <random>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/glyph.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/overlap.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "reference.hpp"

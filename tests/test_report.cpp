@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/tools/compare.hpp"
 #include "glyphscan/tools/report_html.hpp"
 #include "test_support.hpp"

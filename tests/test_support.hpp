@@ -13,8 +13,9 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
-#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype.hpp"
+#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/image.hpp"
 #include "glyphscan/raster/raster.hpp"
 

@@ -5,10 +5,11 @@
 #include <chrono>
 #include <cmath>
 
-#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/raster/error.hpp"
-#include "glyphscan/text.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/text.hpp"
+#include "glyphscan/tools/compare.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;

@@ -14,13 +14,13 @@
 //
 // Coordinates: pixels, y down. The canvas is the logical box of the text (the pen advances and the
 // line spacing, not the ink) plus the margins, unless a canvas size is given.
+#include "glyphscan/font/color.hpp"
+#include "glyphscan/font/paint.hpp"
 #include "glyphscan/text/bidi.hpp"
 #include "glyphscan/text/breaking.hpp"
-#include "glyphscan/font/color.hpp"
 #include "glyphscan/text/composite.hpp"
 #include "glyphscan/text/font_info.hpp"
 #include "glyphscan/text/fonts.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
-#include "glyphscan/font/paint.hpp"
 #include "glyphscan/text/svg.hpp"

@@ -14,10 +14,10 @@
 #include <sys/stat.h>
 
 #include "glyphscan/font/file_io.hpp"
-#include "glyphscan/raster/names.hpp"
 #include "glyphscan/font/parallel.hpp"
-#include "glyphscan/text/fonts.hpp"
+#include "glyphscan/raster/names.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/text/fonts.hpp"
 
 namespace glyphscan::cli {
 namespace {

@@ -11,13 +11,13 @@
 #include <utility>
 #include <vector>
 
+#include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype.hpp"
+#include "glyphscan/font/json.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/flatten.hpp"
-#include "glyphscan/font/font.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
 #include "glyphscan/raster/geometry.hpp"
 #include "glyphscan/raster/image.hpp"
-#include "glyphscan/font/json.hpp"
 
 namespace glyphscan::cli {
 

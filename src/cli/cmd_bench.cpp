@@ -11,15 +11,15 @@
 #include "args.hpp"
 #include "alloc_count.hpp"
 #include "commands.hpp"
-#include "glyphscan/tools/compare.hpp"
 #include "glyphscan/font/file_io.hpp"
-#include "glyphscan/raster/flatten.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/glyph.hpp"
 #include "glyphscan/font/json.hpp"
+#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/overlap.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/tools/compare.hpp"
 #include "peers.hpp"
 
 namespace glyphscan::cli {

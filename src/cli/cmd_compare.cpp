@@ -6,12 +6,13 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "glyphscan/tools/compare.hpp"
 #include "glyphscan/font/file_io.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/json.hpp"
 #include "glyphscan/font/png.hpp"
-#include "glyphscan/tools/report_html.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/tools/report_html.hpp"
 #include "progress.hpp"
 
 namespace glyphscan::cli {

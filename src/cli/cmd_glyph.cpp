@@ -7,14 +7,14 @@
 #include <ft2build.h>
 #include FT_OUTLINE_H
 #include "commands.hpp"
-#include "glyphscan/tools/compare.hpp"
-#include "glyphscan/raster/flatten.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/glyph.hpp"
 #include "glyphscan/font/json.hpp"
-#include "glyphscan/font/png.hpp"
-#include "glyphscan/raster/raster.hpp"
 #include "glyphscan/font/paint.hpp"
+#include "glyphscan/font/png.hpp"
+#include "glyphscan/raster/flatten.hpp"
+#include "glyphscan/raster/raster.hpp"
+#include "glyphscan/tools/compare.hpp"
 
 namespace glyphscan::cli {
 namespace {

@@ -7,8 +7,8 @@
 #include "commands.hpp"
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/json.hpp"
-#include "glyphscan/text/font_info.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/text/font_info.hpp"
 
 namespace glyphscan::cli {
 namespace {

@@ -8,9 +8,9 @@
 #include "commands.hpp"
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/json.hpp"
+#include "glyphscan/raster/utf8.hpp"
 #include "glyphscan/tools/lint.hpp"
 #include "glyphscan/tools/report_html.hpp"
-#include "glyphscan/raster/utf8.hpp"
 #include "progress.hpp"
 
 namespace glyphscan::cli {

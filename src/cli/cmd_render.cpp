@@ -13,9 +13,10 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "glyphscan/font/file_io.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/png.hpp"
-#include "glyphscan/text.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/text.hpp"
 
 namespace glyphscan::cli {
 namespace {

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/file_io.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/utf8.hpp"
 
 namespace {

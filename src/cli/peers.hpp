@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/raster/image.hpp"
 
 namespace glyphscan::cli {

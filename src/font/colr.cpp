@@ -11,6 +11,7 @@
 #include <numbers>
 #include <vector>
 
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/raster.hpp"
 

@@ -13,10 +13,11 @@
 #include <optional>
 #include <string>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/font.hpp"
-#include "glyphscan/raster/geometry.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/paint.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/geometry.hpp"
 
 namespace glyphscan {
 

@@ -1,4 +1,5 @@
 #include "glyphscan/font/draw.hpp"
+#include "glyphscan/font/freetype.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +7,10 @@
 #include <numbers>
 #include <optional>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/font.hpp"
 #include "glyphscan/font/png.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "glyphscan/raster/utf8.hpp"
 

@@ -1,4 +1,5 @@
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype.hpp"
 
 #include <filesystem>
 
@@ -15,17 +16,14 @@
 #include FT_SFNT_NAMES_H
 #include FT_TRUETYPE_IDS_H
 
-#include "glyphscan/raster/error.hpp"
-#include "glyphscan/font/json.hpp"
 #include "glyphscan/font/file_io.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/image.hpp"
 #include "font/outline_walk.hpp"
+#include "raster/polygon_builder.hpp"
 
 namespace glyphscan {
 
-const char* name_of(Hinting hinting) {
-  return hinting == Hinting::None ? "none" : hinting == Hinting::Light ? "light" : "normal";
-}
 namespace {
 
 // FreeType's own table of error strings, expanded from FT_ERRORS_H (its documented idiom).
@@ -513,6 +511,10 @@ void convert_outline(const FT_Outline& ft, const Placement& place, Outline& out)
   out.clear();
   out.fill_rule = fill_rule_of(ft);
   outline_walk::walk(ft, place, out);
+}
+
+void flatten_outline(const FT_Outline& ft, const Placement& place, const Flattening& how, Polygons& out) {
+  flattening::flatten_by_mode(how, out, [&](auto& builder) { outline_walk::walk(ft, place, builder); });
 }
 
 void render_outline(Renderer& renderer, const FT_Outline& ft, const Placement& place, const Flattening& how, GrayImage& canvas,

@@ -1,6 +1,6 @@
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/glyph.hpp"
 
-#include "glyphscan/tools/compare.hpp"
 #include "glyphscan/raster/raster.hpp"
 
 namespace glyphscan {

@@ -79,13 +79,6 @@ JsonWriter& JsonWriter::key(std::string_view name) {
   return *this;
 }
 
-std::string exact_number(double v) {
-  if (v == 0) v = 0;  // -0 becomes 0
-  char buf[32];
-  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
-  return std::string(buf, end);
-}
-
 JsonWriter& JsonWriter::value(double v) {
   if (!std::isfinite(v)) return null();
   before_value();

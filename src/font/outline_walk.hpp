@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/raster/error.hpp"
-#include "glyphscan/font/font.hpp"
 
 namespace glyphscan::outline_walk {
 

@@ -1,3 +1,4 @@
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/paint.hpp"
 
 #include FT_COLOR_H

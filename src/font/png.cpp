@@ -15,9 +15,9 @@
 #include <memory>
 #include <vector>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/parallel.hpp"
+#include "glyphscan/raster/error.hpp"
 
 namespace glyphscan {
 namespace {

@@ -17,17 +17,18 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/raster/bezier.hpp"
-#include "glyphscan/tools/compare.hpp"
-#include "glyphscan/raster/error.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/glyph.hpp"
+#include "glyphscan/font/json.hpp"
+#include "glyphscan/raster/bezier.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/names.hpp"
+#include "glyphscan/text.hpp"
+#include "glyphscan/tools/compare.hpp"
 #include "glyphscan/tools/inspect.hpp"
 #include "glyphscan/tools/intersect.hpp"
-#include "glyphscan/font/json.hpp"
 #include "glyphscan/tools/lint.hpp"
-#include "glyphscan/raster/names.hpp"
 #include "glyphscan/tools/spline.hpp"
-#include "glyphscan/text.hpp"
 
 namespace py = pybind11;
 using namespace glyphscan;

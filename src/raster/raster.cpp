@@ -879,4 +879,9 @@ void Renderer::render(const Polygons& polygons, FillRule rule, Overlap known, Gr
   if (box.y1 < h) std::memset(canvas.row(box.y1), 0, static_cast<std::size_t>(h - box.y1) * w);
 }
 
+void render_truth(Renderer& renderer, Outline& outline, GrayImage& canvas) {
+  outline.overlap = Overlap::Present;
+  renderer.render(outline, Flattening{FlattenMode::Chords, kTruthTolerancePx}, canvas);
+}
+
 }  // namespace glyphscan

@@ -1,6 +1,6 @@
 #include "glyphscan/text/composite.hpp"
 
-#include FT_OUTLINE_H
+#include "glyphscan/font/freetype.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,12 +8,12 @@
 #include <cstring>
 #include <unordered_map>
 
-#include "glyphscan/raster/error.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
-#include "glyphscan/font/parallel.hpp"
-#include "glyphscan/raster/raster.hpp"
 #include "glyphscan/font/color.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/paint.hpp"
+#include "glyphscan/font/parallel.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/raster.hpp"
 #include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan {

@@ -1,3 +1,4 @@
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/text/font_info.hpp"
 
 #include <hb-ft.h>
@@ -21,8 +22,8 @@
 #include FT_TRUETYPE_IDS_H
 #include FT_TRUETYPE_TABLES_H
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/json.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/utf8.hpp"
 #include "text/sfnt_tables.hpp"
 

@@ -10,10 +10,10 @@
 #include <memory>
 #include <set>
 
-#include "glyphscan/raster/error.hpp"
-#include "glyphscan/text/breaking.hpp"
 #include "glyphscan/font/paint.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/text/breaking.hpp"
 
 namespace glyphscan {
 

@@ -1,3 +1,4 @@
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/text/layout.hpp"
 
 #include <algorithm>
@@ -7,8 +8,8 @@
 #include <functional>
 #include <memory>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/parallel.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/text/breaking.hpp"
 #include "text/shaping.hpp"
 

@@ -3,6 +3,7 @@
 #include FT_TRUETYPE_IDS_H
 #include FT_TRUETYPE_TABLES_H
 
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan::sfnt {

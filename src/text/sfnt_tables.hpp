@@ -12,6 +12,7 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/text/font_info.hpp"
 
 namespace glyphscan::sfnt {

@@ -8,11 +8,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "glyphscan/font/freetype.hpp"
+#include "glyphscan/font/paint.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/text/bidi.hpp"
 #include "glyphscan/text/breaking.hpp"
 #include "glyphscan/text/fonts.hpp"
-#include "glyphscan/font/paint.hpp"
 
 namespace glyphscan {
 

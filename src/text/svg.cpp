@@ -1,11 +1,12 @@
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/text/svg.hpp"
 
 #include <cmath>
 
 #include "glyphscan/font/draw.hpp"
+#include "glyphscan/font/paint.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/text/composite.hpp"
-#include "glyphscan/font/paint.hpp"
 
 namespace glyphscan {
 

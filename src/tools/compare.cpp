@@ -8,11 +8,11 @@
 #include <limits>
 #include <string>
 
-#include "glyphscan/raster/error.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/json.hpp"
-#include "glyphscan/raster/overlap.hpp"
 #include "glyphscan/font/parallel.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/overlap.hpp"
 #include "glyphscan/raster/raster.hpp"
 
 namespace glyphscan {
@@ -96,11 +96,6 @@ Placement compare_placement(const FT_Outline& ft, int phase, int phases) {
   place.origin.x64 += shift;
   place.origin.y64 += shift;
   return place;
-}
-
-void render_truth(Renderer& renderer, Outline& outline, GrayImage& canvas) {
-  outline.overlap = Overlap::Present;
-  renderer.render(outline, Flattening{FlattenMode::Chords, kTruthTolerancePx}, canvas);
 }
 
 void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const CompareOptions& options,

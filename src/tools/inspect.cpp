@@ -1,13 +1,14 @@
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/tools/inspect.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "glyphscan/font/json.hpp"
 #include "glyphscan/raster/bezier.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/flatten.hpp"
-#include "glyphscan/font/json.hpp"
 #include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan {

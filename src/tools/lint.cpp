@@ -1,3 +1,4 @@
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/tools/lint.hpp"
 
 #include <algorithm>
@@ -13,12 +14,12 @@
 #include FT_TRUETYPE_IDS_H
 #include FT_TRUETYPE_TABLES_H
 
+#include "glyphscan/font/json.hpp"
+#include "glyphscan/font/parallel.hpp"
 #include "glyphscan/raster/bezier.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/tools/intersect.hpp"
-#include "glyphscan/font/json.hpp"
-#include "glyphscan/font/parallel.hpp"
 #include "glyphscan/tools/spline.hpp"
 
 namespace glyphscan {

@@ -1,3 +1,4 @@
+#include "glyphscan/font/freetype.hpp"
 #include "glyphscan/tools/report_html.hpp"
 
 #include <zlib.h>
@@ -8,11 +9,11 @@
 #include <string_view>
 #include <utility>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/json.hpp"
-#include "glyphscan/raster/outline.hpp"
 #include "glyphscan/font/parallel.hpp"
 #include "glyphscan/font/png.hpp"
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/outline.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "glyphscan/raster/utf8.hpp"
 

@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only): configure with -DGLYPHSCAN_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++.
 foreach(target fuzz_font fuzz_outline fuzz_text fuzz_curves fuzz_colr)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE glyphscan_text)
+  target_link_libraries(${target} PRIVATE glyphscan_text glyphscan_tools)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 # fuzz_font reads info's SFNT tables through their internal header (src/text/sfnt_tables.hpp).

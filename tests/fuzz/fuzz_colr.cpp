@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/paint.hpp"
+#include "glyphscan/raster/error.hpp"
 
 using namespace glyphscan;
 

@@ -5,11 +5,12 @@
 #include <memory>
 #include <vector>
 
-#include "glyphscan/tools/compare.hpp"
+#include "glyphscan/font/freetype.hpp"
+#include "glyphscan/font/paint.hpp"
 #include "glyphscan/raster/error.hpp"
+#include "glyphscan/tools/compare.hpp"
 #include "glyphscan/tools/inspect.hpp"
 #include "glyphscan/tools/lint.hpp"
-#include "glyphscan/font/paint.hpp"
 #include "text/sfnt_tables.hpp"
 
 using namespace glyphscan;

@@ -9,8 +9,9 @@
 #include <cstring>
 #include <vector>
 
-#include "glyphscan/raster/error.hpp"
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/font/freetype.hpp"
+#include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "reference.hpp"
 

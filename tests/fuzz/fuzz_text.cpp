@@ -4,8 +4,8 @@
 #include <string_view>
 
 #include "glyphscan/raster/error.hpp"
-#include "glyphscan/text.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/text.hpp"
 
 using namespace glyphscan;
 

@@ -3,10 +3,9 @@
 // opened from a file or from memory, with a face index for collections. It maps characters to glyph
 // indices, sets the pixel size, loads glyph outlines (unhinted by default) and reports metrics.
 //
-// convert_outline() is the one place in glyphscan that knows FreeType's 26.6 fixed point and its y-up
-// axis: it turns FreeType's outline into our Outline in pixel space (y down), placed at a GlyphOrigin.
-// flatten_outline() walks the points the same way (src/font/outline_walk.hpp, shared) and flattens each
-// segment as it is found, for the render paths that need no Outline.
+// This header needs none of FreeType's: FreeType's types appear here only declared (FT_Outline_,
+// FT_FaceRec_, FT_LibraryRec_), for the members that hand them out. glyphscan/font/freetype.hpp, the
+// FreeType bridge, includes FreeType's headers and holds everything that works on FreeType's outline.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -14,19 +13,30 @@
 #include <string>
 #include <vector>
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#include FT_OUTLINE_H
-
 #include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/geometry.hpp"
+#include "glyphscan/raster/names.hpp"
 #include "glyphscan/raster/outline.hpp"
-#include "glyphscan/raster/raster.hpp"
+
+// FreeType's handles, as FreeType's headers define them (FT_Outline, FT_Face, FT_Library).
+struct FT_Outline_;
+struct FT_FaceRec_;
+struct FT_LibraryRec_;
 
 namespace glyphscan {
 
 enum class Hinting { None, Light, Normal };
-const char* name_of(Hinting hinting);  // "none", "light" or "normal", as --hinting takes them
+inline constexpr Named<Hinting> kHintingNames[] = {{Hinting::None, "none"}, {Hinting::Light, "light"}, {Hinting::Normal, "normal"}};
+inline const char* name_of(Hinting hinting) { return name_of(kHintingNames, hinting); }  // as --hinting takes them
+
+// How FreeType treats overlapping contours. Auto is what applications get from FT_Render_Glyph: glyphs
+// whose outline carries FT_OUTLINE_OVERLAP (TrueType's OVERLAP_SIMPLE / OVERLAP_COMPOUND flags) are
+// rendered 4x4 oversampled, each sub-pixel row still accumulated and clamped, and averaged; others
+// plainly. Off is always plain FT_Outline_Render (overlaps counted twice and clamped); Force always 4x4.
+enum class FreeTypeOverlap { Auto, Off, Force };
+inline constexpr Named<FreeTypeOverlap> kFreeTypeOverlapNames[] = {
+    {FreeTypeOverlap::Auto, "auto"}, {FreeTypeOverlap::Off, "off"}, {FreeTypeOverlap::Force, "force"}};
+inline const char* name_of(FreeTypeOverlap mode) { return name_of(kFreeTypeOverlapNames, mode); }
 
 inline constexpr double kMinPixelSize = 0.25;
 inline constexpr double kMaxPixelSize = 20000;
@@ -117,10 +127,10 @@ class Font {
   // Loads `glyph` at the current size into FreeType's glyph slot and returns its outline (26.6, y up,
   // relative to the pen). Valid until the next load. Throws Error naming the glyph when it cannot be
   // loaded or has no outline.
-  FT_Outline& load_outline(unsigned glyph, Hinting hinting = Hinting::None);
+  FT_Outline_& load_outline(unsigned glyph, Hinting hinting = Hinting::None);
   GlyphMetrics loaded_metrics() const;
   // The glyph in font units (FT_LOAD_NO_SCALE), valid until the next load; for inspection.
-  FT_Outline& load_unscaled(unsigned glyph);
+  FT_Outline_& load_unscaled(unsigned glyph);
   // Font-unit metrics of the glyph last loaded with load_unscaled: advance and left side bearing.
   std::pair<double, double> unscaled_advance_lsb() const;
   // The glyph indices a composite glyph is built from (empty for a simple glyph).
@@ -130,8 +140,9 @@ class Font {
   // FreeType's name of the font format ("TrueType", "CFF", "Type 1", ...).
   std::string format() const;
 
-  FT_Library library() const;
-  FT_Face face() const;
+  // The FreeType library and face, for the bridge (glyphscan/font/freetype.hpp) and FreeType's own calls.
+  FT_LibraryRec_* library() const;
+  FT_FaceRec_* face() const;
 
  private:
   struct Impl;
@@ -149,35 +160,9 @@ struct Placement {
   GlyphOrigin origin;
 };
 
-// The canvas frame both engines work in: 26.6, y up from the canvas's bottom edge, so a FreeType outline
-// is translated by this offset before it is decomposed or rasterized. Decomposing in one frame matters:
-// FreeType computes implied on-curve points as integer halves truncated toward zero, which depends on
-// the sign of the coordinates, and a 1/64 px difference there can change FreeType's flattening.
-FT_Vector canvas_frame_offset(GlyphOrigin origin, int canvas_height);
-
-// FreeType outline (26.6, y up, relative to the pen) -> our Outline in pixels, y down, on the canvas
-// `place` (pen at place.origin); the fill rule follows FT_OUTLINE_EVEN_ODD_FILL. `out` is cleared first
-// and its storage reused. The segments are exactly those FT_Outline_Decompose gives for the outline
-// translated into the canvas frame (tests/test_font.cpp checks it on every glyph), without the callbacks
-// or the translation. Throws Error for tags or contour ends FreeType would refuse, or past the points.
-void convert_outline(const FT_Outline& ft, const Placement& place, Outline& out);
-// The fill rule convert_outline gives: FT_OUTLINE_EVEN_ODD_FILL's.
-FillRule fill_rule_of(const FT_Outline& ft);
-// convert_outline and flatten (flatten.hpp) in one pass, FreeType's points straight to polygons with no
-// Outline between them: the same polygons, bit for bit (tests/test_flatten.cpp), for the pipeline's hot
-// path (src/raster/flatten.cpp). Throws as both do.
-void flatten_outline(const FT_Outline& ft, const Placement& place, const Flattening& how, Polygons& out);
-// Our pipeline on a FreeType outline: flatten_outline into the renderer's scratch, then Renderer::render with
-// the outline's fill rule (or `rule`) and what is `known` of its overlaps.
-void render_outline(Renderer& renderer, const FT_Outline& ft, const Placement& place, const Flattening& how, GrayImage& canvas,
-                    Overlap known = Overlap::Unknown, std::optional<FillRule> rule = std::nullopt);
-
-// Control box of a FreeType outline in pixels relative to the pen, y down.
-Rect outline_box_px(const FT_Outline& ft);
-// The glyph's pixel box (its control box rounded out to whole pixels, the pen at a whole pixel) with
-// `margin_px` blank pixels around it; an empty outline gives a margin-only canvas with the pen in it.
-Placement fit_canvas(const FT_Outline& ft, int margin_px);
-// The same from the control box outline_box_px gave (empty for an empty outline).
+// The glyph's pixel box (its control box, pixels relative to the pen, y down: GlyphMetrics::bbox_px) rounded
+// out to whole pixels, the pen at a whole pixel, with `margin_px` blank pixels around it; an empty box gives a
+// margin-only canvas with the pen in it.
 Placement fit_canvas(const Rect& box_px, int margin_px);
 
 }  // namespace glyphscan

@@ -6,9 +6,8 @@
 #include <span>
 #include <vector>
 
-#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/font/font.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/image.hpp"
 #include "glyphscan/raster/outline.hpp"
 #include "glyphscan/raster/raster.hpp"

@@ -7,11 +7,9 @@
 #include <string_view>
 #include <vector>
 
-namespace glyphscan {
+#include "glyphscan/raster/names.hpp"  // exact_number
 
-// The shortest text that reads back as exactly `v` (std::to_chars), with -0 written as 0: for JSON and for
-// the listings, so that 431590.5 stays 431590.5 and 7.265625 is not cut to 7.26562.
-std::string exact_number(double v);
+namespace glyphscan {
 
 class JsonWriter {
  public:

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/geometry.hpp"
 #include "glyphscan/raster/image.hpp"
 

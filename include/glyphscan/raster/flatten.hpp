@@ -86,6 +86,8 @@ struct Polygons {
 
 // How curves become pieces: see the top of this file.
 enum class FlattenMode { Exact, Chords, FreeType };
+inline constexpr Named<FlattenMode> kFlattenModeNames[] = {
+    {FlattenMode::Exact, "exact"}, {FlattenMode::Chords, "chords"}, {FlattenMode::FreeType, "freetype"}};
 // "exact", "chords", "freetype": the names the command line and the JSON reports use.
 const char* name_of(FlattenMode mode);
 

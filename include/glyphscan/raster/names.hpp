@@ -1,19 +1,19 @@
 #pragma once
 // The names of glyphscan's option values, as the command line, the Python module and the JSON reports spell
-// them: each enumeration's names in one table beside it, read by parse_name and written by name_of, so that
-// the three never disagree.
+// them: each enumeration's names in one table beside the enumeration (kFillRuleNames in outline.hpp, and so
+// on), read by parse_name and written by name_of, so that the three never disagree; and numbers as text.
 #include <cstddef>
 #include <string>
 #include <string_view>
 
 #include "glyphscan/raster/error.hpp"
-#include "glyphscan/raster/flatten.hpp"
-#include "glyphscan/font/font.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
-#include "glyphscan/raster/outline.hpp"
 #include "glyphscan/raster/utf8.hpp"
 
 namespace glyphscan {
+
+// The shortest text that reads back as exactly `v` (std::to_chars), with -0 written as 0: for messages,
+// JSON and the listings, so that 431590.5 stays 431590.5 and 7.265625 is not cut to 7.26562.
+std::string exact_number(double v);
 
 template <class E>
 struct Named {
@@ -43,12 +43,5 @@ const char* name_of(const Named<E> (&names)[N], E value) {
     if (n.value == value) return n.name;
   return "?";
 }
-
-inline constexpr Named<Hinting> kHintingNames[] = {{Hinting::None, "none"}, {Hinting::Light, "light"}, {Hinting::Normal, "normal"}};
-inline constexpr Named<FillRule> kFillRuleNames[] = {{FillRule::NonZero, "nonzero"}, {FillRule::EvenOdd, "evenodd"}};
-inline constexpr Named<FlattenMode> kFlattenModeNames[] = {
-    {FlattenMode::Exact, "exact"}, {FlattenMode::Chords, "chords"}, {FlattenMode::FreeType, "freetype"}};
-inline constexpr Named<FreeTypeOverlap> kFreeTypeOverlapNames[] = {
-    {FreeTypeOverlap::Auto, "auto"}, {FreeTypeOverlap::Off, "off"}, {FreeTypeOverlap::Force, "force"}};
 
 }  // namespace glyphscan

@@ -10,10 +10,12 @@
 
 #include "glyphscan/raster/bezier.hpp"
 #include "glyphscan/raster/geometry.hpp"
+#include "glyphscan/raster/names.hpp"
 
 namespace glyphscan {
 
 enum class FillRule : std::uint8_t { NonZero, EvenOdd };
+inline constexpr Named<FillRule> kFillRuleNames[] = {{FillRule::NonZero, "nonzero"}, {FillRule::EvenOdd, "evenodd"}};
 
 // Whether a shape's contours may overlap, which decides how the filler finds its coverage (see
 // src/raster/raster.cpp): None, accumulation alone is exact (no two contours meet, and the winding number is 0 or

@@ -156,4 +156,11 @@ class Renderer {
   Rasterizer rasterizer_;
 };
 
+// The exact reference of --truth: our filler's exact path (the area of the filled region, overlaps
+// included, whatever the classification says) on a flattening far finer than any pixel can show.
+inline constexpr double kTruthTolerancePx = 0.0002;
+// The exact reference of one outline (converted onto `canvas`'s placement): every pixel of the canvas.
+// It marks the outline Overlap::Present, so that the truth never rests on the classification.
+void render_truth(Renderer& renderer, Outline& outline, GrayImage& canvas);
+
 }  // namespace glyphscan

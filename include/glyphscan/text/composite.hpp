@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/font/paint.hpp"
 #include "glyphscan/raster/image.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
-#include "glyphscan/font/paint.hpp"
 
 namespace glyphscan {
 
@@ -36,11 +36,11 @@ double stem_darkening_px(double stem_px);
 // The outline grown by that amount (half on each side) for the font's dominant stems at `size_px`: the
 // vertical ones taken as 75/1000 em and the horizontal ones as 110/1000 em, the CFF engine's defaults
 // when a font has no StdVW. The advance is not changed.
-void darken_outline(FT_Outline& outline, double size_px);
+void darken_outline(FT_Outline_& outline, double size_px);
 
 // A glyph's outline as a text draws it: loaded at the font's size with the options' hinting, darkened
 // with --darken, and turned a quarter clockwise when `rotated` (sideways in vertical text).
-FT_Outline& text_outline(Font& font, unsigned glyph, const TextOptions& options, bool rotated);
+FT_Outline_& text_outline(Font& font, unsigned glyph, const TextOptions& options, bool rotated);
 
 // The bytes of colour glyph images a text keeps for reuse (each distinct glyph and phase); past it they are
 // painted each time they are placed.

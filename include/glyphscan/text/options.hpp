@@ -4,9 +4,8 @@
 #include <string>
 #include <utility>
 
-#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/font/font.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/image.hpp"
 
 namespace glyphscan {

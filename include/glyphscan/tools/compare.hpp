@@ -9,9 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/font/font.hpp"
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/image.hpp"
 #include "glyphscan/raster/raster.hpp"
 
@@ -36,13 +35,6 @@ struct DiffStats {
 // Throws Error when the images differ in size.
 DiffStats diff_stats(const GrayImage& a, const GrayImage& b);
 
-// The exact reference of --truth: our filler's exact path (the area of the filled region, overlaps
-// included, whatever the classification says) on a flattening far finer than any pixel can show.
-inline constexpr double kTruthTolerancePx = 0.0002;
-// The exact reference of one outline (converted onto `canvas`'s placement): every pixel of the canvas.
-// It marks the outline Overlap::Present, so that the truth never rests on the classification.
-void render_truth(Renderer& renderer, Outline& outline, GrayImage& canvas);
-
 struct GlyphRender;
 
 struct CompareOptions {
@@ -57,7 +49,7 @@ struct CompareOptions {
   int jobs = 1;
   // When set, called from the worker threads once per (size, glyph) item of CompareReport::glyphs with the
   // render of its worst phase, that phase's placement and the outline it came from (for report pages).
-  std::function<void(std::size_t item, const FT_Outline&, const Placement&, const GlyphRender&)> on_glyph;
+  std::function<void(std::size_t item, const FT_Outline_&, const Placement&, const GlyphRender&)> on_glyph;
 };
 
 // CompareOptions::fill as --fill takes it: "auto", "nonzero" or "evenodd".
@@ -107,7 +99,7 @@ bool too_large_to_compare(const Placement& place, double px);
 
 // The placement compare uses for a glyph at a phase: its pixel box with a 2 px margin, the origin moved
 // by (phase / phases) px in x and y.
-Placement compare_placement(const FT_Outline& ft, int phase, int phases);
+Placement compare_placement(const FT_Outline_& ft, int phase, int phases);
 
 // Renders one loaded outline (Font::load_outline with options.hinting) at one placement through both
 // engines, and the exact reference when options.truth is set.
@@ -115,7 +107,7 @@ struct GlyphRender {
   GrayImage ours, freetype, truth;
   Overlap overlap = Overlap::Unknown;  // what classify_overlap says of our flattened outline (for the report)
 };
-void render_glyph_both(Font& font, FT_Outline& ft, const Placement& place, const CompareOptions& options,
+void render_glyph_both(Font& font, FT_Outline_& ft, const Placement& place, const CompareOptions& options,
                        GlyphRender& out);
 
 // Sweeps the font. `progress(done, total)` is called from the calling thread now and then.

@@ -52,7 +52,7 @@ struct GlyphInfo {
 
 // The contours of a font-unit FreeType outline (FT_LOAD_NO_SCALE): raw points (their px left zero),
 // implied points, our segments (font units, y up) and signed areas; polyline_vertices left zero.
-std::vector<ContourInfo> contours_of(FT_Outline& units);
+std::vector<ContourInfo> contours_of(FT_Outline_& units);
 
 // Throws Error for a bad glyph index or size.
 GlyphInfo inspect_glyph(Font& font, unsigned glyph, double px, Hinting hinting, double tolerance_px);

@@ -105,7 +105,7 @@ LintResult lint_contours(const std::vector<ContourInfo>& contours, bool outer_cl
 LintResult lint_glyph(Font& font, unsigned glyph, const LintOptions& options);
 // fontbakery's is_italic: OS/2 fsSelection's or head macStyle's italic bit, "italic" in the full name, or a
 // non-zero post italicAngle.
-bool is_italic_font(FT_Face face);
+bool is_italic_font(FT_FaceRec_* face);
 // Every glyph, in parallel; one result per glyph index.
 std::vector<LintResult> lint_font(const Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options, int jobs,
                                   const std::function<void(std::size_t, std::size_t)>& progress = {});

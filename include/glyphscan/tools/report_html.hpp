@@ -27,7 +27,7 @@ class CompareHtmlData {
   CompareHtmlData(const CompareOptions& options, std::size_t glyphs);
   // Keeps one item's images and outline; safe from several threads for distinct items. Past
   // kMaxPictureBytes in all, it keeps nothing more, and compare_html refuses the page.
-  void keep(std::size_t item, const FT_Outline& ft, const Placement& place, const GlyphRender& render);
+  void keep(std::size_t item, const FT_Outline_& ft, const Placement& place, const GlyphRender& render);
   decltype(CompareOptions::on_glyph) keeper();
   static constexpr std::size_t kChunkGlyphs = 16;
   std::size_t chunks() const { return (glyphs_ + kChunkGlyphs - 1) / kChunkGlyphs; }

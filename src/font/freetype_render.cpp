@@ -1,4 +1,4 @@
-#include "glyphscan/font/freetype_raster.hpp"
+#include "glyphscan/font/freetype.hpp"
 
 #include <cstdint>
 #include <cstring>
@@ -46,7 +46,6 @@ void scale_points(FT_Outline& outline, bool up) {
 
 }  // namespace
 
-const char* name_of(FreeTypeOverlap mode) { return name_of(kFreeTypeOverlapNames, mode); }
 
 void freetype_render(FT_Library library, FT_Outline& outline, GlyphOrigin origin, std::optional<FillRule> fill,
                      GrayImage& canvas, FreeTypeOverlap overlap) {
