@@ -90,6 +90,9 @@ glyphscan_library(raster
   src/raster/flatten.cpp
   src/raster/overlap.cpp
   src/raster/raster.cpp
+  src/raster/accumulate.cpp
+  src/raster/sweep.cpp
+  src/raster/resolve.cpp
   src/raster/image.cpp)
 # The resolve's AVX2 steps (src/raster/raster_avx2.cpp), chosen at run time where the CPU has AVX2; that file
 # alone is compiled for AVX2. x86-64 only; elsewhere the baseline path is all there is.
@@ -101,6 +104,7 @@ endif()
 
 glyphscan_library(font
   src/font/font.cpp
+  src/font/flatten_outline.cpp
   src/font/glyph.cpp
   src/font/freetype_render.cpp
   src/font/default_font.cpp
@@ -172,7 +176,7 @@ add_executable(glyphscan_cli
   src/cli/progress.cpp
   src/cli/bench_plain.cpp)
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
-target_include_directories(glyphscan_cli PRIVATE src/cli)
+target_include_directories(glyphscan_cli PRIVATE src/cli src)  # src/: the library's private switches (raster/resolve.hpp: bench --simd)
 find_package(Threads REQUIRED)
 target_link_libraries(glyphscan_cli PRIVATE glyphscan_text glyphscan_tools)
 target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VERSION}"
@@ -185,7 +189,7 @@ target_compile_definitions(glyphscan_cli PRIVATE GLYPHSCAN_VERSION="${PROJECT_VE
 add_executable(glyphscan_bench bench/main.cpp bench/peers.cpp bench/alloc_count.cpp src/cli/cmd_bench.cpp src/cli/args.cpp
   src/cli/progress.cpp)
 set_target_properties(glyphscan_bench PROPERTIES OUTPUT_NAME glyphscan-bench)
-target_include_directories(glyphscan_bench PRIVATE src/cli)
+target_include_directories(glyphscan_bench PRIVATE src/cli src)
 target_link_libraries(glyphscan_bench PRIVATE glyphscan_text glyphscan_tools)
 target_compile_definitions(glyphscan_bench PRIVATE GLYPHSCAN_FONT_DIRS="${CMAKE_INSTALL_FULL_DATADIR}/glyphscan/fonts:${PROJECT_SOURCE_DIR}/fonts")
 

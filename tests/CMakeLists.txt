@@ -23,6 +23,7 @@ add_executable(glyphscan_tests
 find_package(ZLIB REQUIRED)
 pkg_check_modules(BROTLI_ENC REQUIRED IMPORTED_TARGET libbrotlienc)  # to build a WOFF2 file in test_formats
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # the union reference (test-only)
+target_include_directories(glyphscan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the library's private seams (raster/resolve.hpp)
 target_link_libraries(glyphscan_tests PRIVATE glyphscan_text glyphscan_tools doctest::doctest ZLIB::ZLIB PkgConfig::BROTLI_ENC PkgConfig::POLYCLIPPING)
 target_compile_definitions(glyphscan_tests PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLYPHSCAN_PEERS_BUILT=${GLYPHSCAN_PEERS_BUILT}
   GLYPHSCAN_EXE="$<TARGET_FILE:glyphscan_cli>" GLYPHSCAN_BENCH_EXE="$<TARGET_FILE:glyphscan_bench>")

@@ -18,6 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "raster/resolve.hpp"
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/png.hpp"
 #include "glyphscan/raster/raster.hpp"

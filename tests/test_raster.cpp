@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "raster/resolve.hpp"
 #include "glyphscan/font/glyph.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/overlap.hpp"

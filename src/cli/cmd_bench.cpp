@@ -11,6 +11,7 @@
 #include "args.hpp"
 #include "alloc_count.hpp"
 #include "commands.hpp"
+#include "raster/resolve.hpp"
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/glyph.hpp"

@@ -20,7 +20,6 @@
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/image.hpp"
 #include "font/outline_walk.hpp"
-#include "raster/polygon_builder.hpp"
 
 namespace glyphscan {
 
@@ -511,10 +510,6 @@ void convert_outline(const FT_Outline& ft, const Placement& place, Outline& out)
   out.clear();
   out.fill_rule = fill_rule_of(ft);
   outline_walk::walk(ft, place, out);
-}
-
-void flatten_outline(const FT_Outline& ft, const Placement& place, const Flattening& how, Polygons& out) {
-  flattening::flatten_by_mode(how, out, [&](auto& builder) { outline_walk::walk(ft, place, builder); });
 }
 
 void render_outline(Renderer& renderer, const FT_Outline& ft, const Placement& place, const Flattening& how, GrayImage& canvas,

@@ -273,9 +273,8 @@ class BalancedRule {
 // The area-balanced polygon of a quadratic P(t) = P0 + t (B + t A), A = P0 - 2 P1 + P2, B = 2 (P1 - P0),
 // in n pieces: vertex i is P(t_i) - (h^2 / 12) P''(t_i) = P(t_i) - (h^2 / 6) A at t_i = e + (i - 1) h, a
 // quadratic in i with constant second difference 2 A h^2, so two additions per vertex (forward
-// differences, whose rounding grows only linearly in n). Forced inline into the walk (PolygonBuilder):
-// called, a DejaVu glyph took 5% longer at 8 px, 4% at 16 (pinned runs); the cubic's, forced inline,
-// made Cantarell's 20% slower.
+// differences, whose rounding grows only linearly in n). Forced inline into the walk (PolygonBuilder),
+// where the cubic's is not: docs/performance.md, "Choices measured".
 [[gnu::always_inline]] inline void emit_balanced(Vec2 p0, Vec2 p1, Vec2 p2, int n, Polygons& out) {
   Vec2* vertex = extend(out, n);
   if (n > 1) {
@@ -336,8 +335,8 @@ inline void check_tolerance(double tol) {
 // ends with its last segment's end (its start again: the closing edge has length zero, which adds
 // nothing); a contour of fewer than three points encloses nothing and is dropped. The mode is a template
 // parameter, so that the walk's inlined steps test it nowhere. Lines and quadratics are forced inline into
-// the walk (left to GCC, the walk called them, and DejaVu's 8 px glyphs took 10% longer); cubics are not:
-// forced, the walk ran short of registers and Cantarell's took 7% longer (pinned runs, ratios to FreeType).
+// the walk, cubics are not (forced, the walk runs short of registers): docs/performance.md, "Choices
+// measured".
 template <FlattenMode mode_>
 class PolygonBuilder {
  public:

@@ -1,6 +1,6 @@
 // The filler's resolve with AVX2 steps: this file alone is compiled with -mavx2 (CMakeLists.txt), and
 // Rasterizer::resolve calls it only where the CPU has AVX2 (resolve_path(), raster.hpp). The row loops are
-// src/raster/resolve_rows.hpp's, shared with the SSE2 path in raster.cpp, which is this path's tested twin.
+// src/raster/resolve_rows.hpp's, shared with the SSE2 path in resolve.cpp, which is this path's tested twin.
 //
 // What eight cells cost. The SSE2 step makes two four-cell prefix sums, carries the low half's total into
 // the high half and adds the running total, then converts two registers to levels. Here the two prefix
@@ -25,7 +25,7 @@ inline void fill_vector(std::uint8_t* out, int n, __m256i v) {
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + n - 32), v);
 }
 
-// The fill rule and the conversion to levels of eight running totals: raster.cpp's levels_of, eight wide.
+// The fill rule and the conversion to levels of eight running totals: resolve.cpp's levels_of, eight wide.
 inline __m256i levels_of(__m256 v, FillRule rule) {
   const __m256 sign = _mm256_set1_ps(-0.0f), one = _mm256_set1_ps(1.0f), two = _mm256_set1_ps(2.0f), half = _mm256_set1_ps(0.5f),
                scale = _mm256_set1_ps(255.0f);
@@ -69,7 +69,7 @@ struct Avx2Lanes {
 
 }  // namespace
 
-void resolve_rows_avx2(const ResolveGrid& grid, FillRule rule, GrayImage& canvas, int x0, int y0) {
+void resolve_rows_avx2(const ResolveGrid& grid, FillRule rule, GrayImage& canvas, int x0, int y0) noexcept {
   resolve_rows<Avx2Lanes>(grid, rule, canvas, x0, y0);
 }
 

@@ -1,8 +1,8 @@
 #pragma once
-// The filler's resolve row by row (src/raster/raster.cpp, "Dense cells, sparse resolve"), written once for every
+// The filler's resolve row by row (src/raster/resolve.cpp, "Dense cells, sparse resolve"), written once for every
 // vector width. A Lanes class gives the steps: a running total (Running, running_from, running_value),
 // resolve8 (eight cells to eight levels, the cells left zero) and fill (n pixels of the running total's
-// level). raster.cpp instantiates the loops with SSE2 steps (scalar ones where the target has no SSE2),
+// level). resolve.cpp instantiates the loops with SSE2 steps (scalar ones where the target has no SSE2),
 // raster_avx2.cpp with AVX2 ones, that file alone compiled for AVX2 and chosen at run time. The templates
 // here have internal linkage, so that the linker never takes one file's instance, compiled for its
 // instruction set, for the other's.
@@ -16,9 +16,11 @@
 #endif
 
 #include "glyphscan/raster/image.hpp"
-#include "glyphscan/raster/raster.hpp"
+#include "raster/accumulator.hpp"
 
 namespace glyphscan {
+
+using raster_detail::kChunkCells;
 
 // The accumulator as the resolve sees it (Rasterizer's fields).
 struct ResolveGrid {
@@ -29,7 +31,7 @@ struct ResolveGrid {
 };
 
 // resolve_rows with AVX2 steps (raster_avx2.cpp): only where the CPU has AVX2 (resolve_path()).
-void resolve_rows_avx2(const ResolveGrid& grid, FillRule rule, GrayImage& canvas, int x0, int y0);
+void resolve_rows_avx2(const ResolveGrid& grid, FillRule rule, GrayImage& canvas, int x0, int y0) noexcept;
 
 namespace {
 
@@ -79,7 +81,7 @@ inline void resolve_span(float* cells, int n, typename Lanes::Running& running, 
 // Row by row, only the touched chunks are read (and cleared); between them the running total is constant,
 // so the pixels there are wide stores of its level. Big glyphs are mostly such gaps: outside the ink and
 // inside the stems. The fill rule is a template parameter so that no eight-cell step tests it
-// (GCC does not hoist the test out of the row loops by itself; it was 2.5% of a 128 px glyph).
+// (GCC does not hoist the test out of the row loops by itself).
 template <class Lanes, FillRule rule>
 void resolve_rows(const ResolveGrid& g, GrayImage& canvas, int x0, int y0) {
   if (!g.sparse) {

@@ -18,7 +18,7 @@ enum class FillRule : std::uint8_t { NonZero, EvenOdd };
 inline constexpr Named<FillRule> kFillRuleNames[] = {{FillRule::NonZero, "nonzero"}, {FillRule::EvenOdd, "evenodd"}};
 
 // Whether a shape's contours may overlap, which decides how the filler finds its coverage (see
-// src/raster/raster.cpp): None, accumulation alone is exact (no two contours meet, and the winding number is 0 or
+// src/raster/sweep.cpp): None, accumulation alone is exact (no two contours meet, and the winding number is 0 or
 // one sign's 1 everywhere), and the filler trusts it; BetweenContours, contours meet or nest the same way
 // round but each is simple; Present, something may cross itself; Unknown, nothing is known. All but None
 // are filled by the exact sweep. classify_overlap (overlap.hpp) tells them apart, for reports.

@@ -6,7 +6,7 @@
 //
 // Accumulation integrates the winding number w over each pixel and then applies the fill rule to the
 // integral; that equals the area where the rule says "inside" whenever w takes only the values 0 and one
-// sign's 1 (see src/raster/raster.cpp). classify_overlap proves that for the whole shape or answers Present:
+// sign's 1 (see src/raster/sweep.cpp). classify_overlap proves that for the whole shape or answers Present:
 //   1. no two edges meet, except consecutive edges of one polygon at their shared vertex. Edges "meet"
 //      when some horizontal line finds them within kOverlapTouchPx of each other (a horizontal distance:
 //      never more than the true one, so an answer of "apart" is robust to rounding), so coincident and
