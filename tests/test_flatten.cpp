@@ -13,6 +13,7 @@
 #include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "glyphscan/tools/inspect.hpp"
+#include "raster/polygon_builder.hpp"
 #include "test_support.hpp"
 
 using namespace glyphscan;
@@ -173,7 +174,8 @@ TEST_CASE("differential: the SSE2 cubic bounds are the scalar reference's, to th
       CubicBezier c{s.p[0], s.p[1], s.p[2], s.p[3]};
       if (i % 7 == 0) c.p2 = c.p1;                          // coincident control points
       if (i % 11 == 0) c.p3 = c.p0 + 3.0 * (c.p1 - c.p0);  // collinear (c.p2 aside)
-      const CubicBounds fast = cubic_bounds(c), reference = cubic_bounds_scalar(c);
+      const flattening::CubicBounds fast = flattening::bounds_of_cubic(c.p0, c.p1, c.p2, c.p3),
+                                    reference = flattening::scalar_bounds_of_cubic(c.p0, c.p1, c.p2, c.p3);
       CHECK(fast.second2 == reference.second2);
       CHECK(fast.bend2 == reference.bend2);
       ++checked;
@@ -181,7 +183,7 @@ TEST_CASE("differential: the SSE2 cubic bounds are the scalar reference's, to th
   }
   // Exact values for one cubic: E = (0, 12), (12, 0), (0, -12); D1 = (12, -12), D2 = (-12, -12), so
   // second2 = 36 * 288; X01 = -144, X12 = -144, X02 = 0, so the bend is 18 * 144.
-  const CubicBounds b = cubic_bounds(CubicBezier{{0, 0}, {0, 12}, {12, 12}, {12, 0}});
+  const flattening::CubicBounds b = flattening::bounds_of_cubic({0, 0}, {0, 12}, {12, 12}, {12, 0});
   CHECK(b.second2 == 36.0 * 288);
   CHECK(b.bend2 == (18.0 * 144) * (18.0 * 144));
   CHECK(checked == 20000);

@@ -38,8 +38,6 @@ int pieces_of(const Segment& s, const Flattening& how) {
   return quad ? rule.pieces(s.p[0], s.p[1], s.p[2]) : rule.pieces(s.p[0], s.p[1], s.p[2], s.p[3]);
 }
 
-CubicBounds cubic_bounds(const CubicBezier& c) { return bounds_of_cubic(c.p0, c.p1, c.p2, c.p3); }
-CubicBounds cubic_bounds_scalar(const CubicBezier& c) { return scalar_bounds_of_cubic(c.p0, c.p1, c.p2, c.p3); }
 
 void flatten(const Outline& outline, double tol, Polygons& out) { flatten(outline, Flattening{FlattenMode::Exact, tol}, out); }
 

@@ -187,7 +187,16 @@ constexpr Factors factors_for(double tol) {
 }
 constexpr Factors kDefaultFactors = factors_for(kDefaultTolerancePx);
 
-// The cubic's bounds for the rule below (see flatten.hpp), in scalar arithmetic: the reference.
+// What the exact rule takes from a cubic: second2 = 36 max(|D1|^2, |D2|^2) >= |B''|^2, for the second
+// differences D1 = E1 - E0 and D2 = E2 - E1 of its control polygon's edges E0, E1, E2, and bend2 = the
+// square of 18 max(|X01|, |X12|, |X02 - X12|, |X02 - X01|) >= |B' x B''|^2, for Xij = Ei x Ej.
+// bounds_of_cubic uses SSE2 where the target has it; scalar_bounds_of_cubic is its reference, with the
+// same operations in the same order, so the two agree to the bit.
+struct CubicBounds {
+  double second2 = 0, bend2 = 0;
+};
+
+// The cubic's bounds for the rule below, in scalar arithmetic: the reference.
 inline CubicBounds scalar_bounds_of_cubic(const Vec2& p0, const Vec2& p1, const Vec2& p2, const Vec2& p3) {
   const Vec2 e0 = p1 - p0, e1 = p2 - p1, e2 = p3 - p2, d1 = e1 - e0, d2 = e2 - e1;
   const double x01 = cross(e0, e1), x12 = cross(e1, e2), x02 = cross(e0, e2);

@@ -104,17 +104,6 @@ int pieces_for(const CubicBezier& c, double tolerance_px);
 // Pieces the exact and chords rules cut a segment into (1 for a line).
 int pieces_of(const Segment& s, const Flattening& how);
 
-// What the exact rule takes from a cubic: second2 = 36 max(|D1|^2, |D2|^2) >= |B''|^2, for the second
-// differences D1 = E1 - E0 and D2 = E2 - E1 of its control polygon's edges E0, E1, E2, and bend2 = the
-// square of 18 max(|X01|, |X12|, |X02 - X12|, |X02 - X01|) >= |B' x B''|^2, for Xij = Ei x Ej.
-// cubic_bounds uses SSE2 where the target has it; cubic_bounds_scalar is its reference, with the same
-// operations in the same order, so the two agree to the bit.
-struct CubicBounds {
-  double second2 = 0, bend2 = 0;
-};
-CubicBounds cubic_bounds(const CubicBezier& c);
-CubicBounds cubic_bounds_scalar(const CubicBezier& c);
-
 // Clears `out` and fills it with the flattened outline. Throws Error when the tolerance is outside
 // [kMinTolerancePx, kMaxTolerancePx] or the result would exceed kMaxPolygonPoints.
 void flatten(const Outline& outline, double tolerance_px, Polygons& out);
