@@ -252,10 +252,7 @@ TEST_CASE("glyphscan compare: table, JSON, pictures and thresholds" * doctest::t
 
 TEST_CASE("compare --html and lint --html: a page per instance, written whole or not at all" * doctest::test_suite("fast-threads")) {
   test::TempDir tmp;
-  const auto read = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
+  const auto read = test::read_text;
   CHECK(run("compare --sizes 8,16 --glyphs Ag --html " + tmp.path("c.html")).status == 0);
   const std::string page = read(tmp.path("c.html"));
   CHECK(page.find("\"command\":\"glyphscan compare --sizes 8,16 --glyphs Ag --html ") != std::string::npos);
@@ -347,15 +344,22 @@ TEST_CASE("glyphscan inspect lists, writes JSON and draws") {
   const Run text = run("inspect g");
   CHECK(text.status == 0);
   CHECK(text.out.find("point    0 on") != std::string::npos);
-  const Run json = run("inspect g --format json");
+  const Run json = run("inspect g --json -");
   CHECK(json.status == 0);
   CHECK(json.out.find("\"contours\"") != std::string::npos);
   CHECK(json.out.find("\"tag\": \"conic\"") != std::string::npos);
+  // The former spelling is refused with the new one; -o FILE.json and --json FILE write the same listing.
+  const Run old = run("inspect g --format json");
+  CHECK(old.status == 2);
+  CHECK(old.out.find("spells it --json") != std::string::npos);
+  CHECK(run("inspect g --json " + tmp.path("a.json") + " -o " + tmp.path("b.json")).status == 0);
+  CHECK(test::read_text(tmp.path("a.json")) == json.out);
+  CHECK(test::read_text(tmp.path("b.json")) == json.out);
   CHECK(run("inspect g --size 200 -o " + tmp.path("g.svg")).status == 0);
   CHECK(run("inspect --index 100 --font " + test::font_path(test::kCantarell) +
             " --show points,handles,numbers,polyline,hull,grid,metrics -o " + tmp.path("x.png")).status == 0);
   CHECK(run("inspect g -o " + tmp.path("g.json")).status == 0);
-  CHECK(tmp.entries() == 3);
+  CHECK(tmp.entries() == 5);
   CHECK(run("inspect g --show sparkles").status == 2);
   CHECK(run("inspect --index 99999").status == 2);
 }
@@ -380,8 +384,16 @@ TEST_CASE("glyphscan lint: one glyph, a whole font, JSON, exit status" * doctest
   CHECK(shade.out.find("warning touching           glyph 475 (shade) contour 0 point 1 at (164, 583): contour touches itself at (164, 583) without crossing") !=
         std::string::npos);
   // Messages say the threshold they tested against.
-  const Run shorts = run("lint --checks short-segment --max-issues 1");
+  const Run shorts = run("lint --checks short-segment --worst 1");
   CHECK(shorts.out.find("(3 units, or 0.6% of its contour's") != std::string::npos);
+  // --worst lists errors, then warnings, then notes (here 281 warnings and 78 notes, met in glyph order
+  // mixed); --max-issues is its former name.
+  const Run worst = run("lint --glyphs 0-999 --worst 1000");
+  const std::size_t last_warning = worst.out.rfind("\nwarning "), first_info = worst.out.find("\ninfo ");
+  REQUIRE(last_warning != std::string::npos);
+  REQUIRE(first_info != std::string::npos);
+  CHECK(last_warning < first_info);
+  CHECK(run("lint --glyphs 0-999 --max-issues 1000").out == worst.out);
 }
 
 TEST_CASE("glyphscan info: text, JSON, --chars, a colour font, a collection's faces, and errors") {
@@ -698,7 +710,7 @@ TEST_CASE("every option with a fixed set of values refuses any other with exit 2
                          "glyph A --engine nope",     "render x --engine nope",      "bench --engine nope",
                          "compare --flatten wobbly",  "glyph A --flatten wobbly",    "render x --flatten wobbly",
                          "compare --freetype-overlap sometimes", "glyph A --engine freetype --freetype-overlap sometimes",
-                         "inspect g --format yaml",   "render x --align middle",     "render x --direction btt",
+                         "bench --engine truth",   "render x --align middle",     "render x --direction btt",
                          "render x --blend hsl",      "bench --glyph-set some",      "bench --simd avx512"};
   for (const char* c : cases) {
     const Run r = run(c);
@@ -906,15 +918,41 @@ TEST_CASE("the progress bar on a terminal: SIGINT clears its line instead of lea
   CHECK(out.substr(out.size() - 4) == "\r\033[K");  // and its line cleared last
 }
 
-TEST_CASE("--flatten and --tolerance with --engine freetype are refused: FreeType flattens by its own rule") {
+TEST_CASE("--flatten and --tolerance with --engine freetype or truth are refused: each flattens by its own rule") {
   test::TempDir tmp;
   for (const std::string& cmd : {"glyph A --engine freetype --tolerance 0.5 -o " + tmp.path("a.png"),
                                  "render x --engine freetype --flatten chords -o " + tmp.path("b.png")}) {
     const Run r = run(cmd);
     CHECK(r.status == 2);
-    CHECK(r.out.find("FreeType flattens by its own rule") != std::string::npos);
+    CHECK(r.out.find("flattens by FreeType's own rule") != std::string::npos);
+  }
+  for (const std::string& cmd : {"glyph A --engine truth --flatten chords -o " + tmp.path("c.png"),
+                                 "render x --engine truth --tolerance 0.5 -o " + tmp.path("d.png")}) {
+    const Run r = run(cmd);
+    CHECK(r.status == 2);
+    CHECK(r.out.find("--engine truth flattens to chords of 0.0002 px") != std::string::npos);
   }
   CHECK(tmp.entries() == 0);
+}
+
+TEST_CASE("render --engine truth: the exact coverage, within a level of ours where glyphs do not overlap") {
+  test::TempDir tmp;
+  REQUIRE(run("render Hamburgefonstiv --size 24 -o " + tmp.path("ours.png")).status == 0);
+  REQUIRE(run("render Hamburgefonstiv --size 24 --engine truth -o " + tmp.path("truth.png")).status == 0);
+  const Run svg = run("render x --engine truth -o " + tmp.path("x.svg"));
+  CHECK(svg.status == 2);
+  CHECK(svg.out.find("--engine truth rasterizes") != std::string::npos);
+  const RgbaImage ours = read_png(tmp.path("ours.png")), truth = read_png(tmp.path("truth.png"));
+  REQUIRE(ours.width() == truth.width());
+  REQUIRE(ours.height() == truth.height());
+  int worst = 0, differing = 0;
+  for (std::size_t i = 0; i < ours.pixels().size(); ++i) {
+    const int d = std::abs(int(ours.pixels()[i].r) - int(truth.pixels()[i].r));
+    worst = std::max(worst, d);
+    differing += d > 0;
+  }
+  CHECK(worst <= 3);     // our flattening to 0.1 px against chords of 0.0002 px, blended in sRGB
+  CHECK(differing > 0);  // but not the same pixels: the engine was used
 }
 
 TEST_CASE("glyph --canvas warns when the glyph lies partly or wholly outside the canvas, and not when it fits") {

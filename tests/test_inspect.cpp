@@ -343,6 +343,9 @@ TEST_CASE("numbers in JSON and listings are exact: the shortest text that reads 
   CHECK(exact_number(-1120.125) == "-1120.125");
   CHECK(exact_number(-0.0) == "0");
   CHECK(exact_number(0.1) == "0.1");
+  CHECK(exact_number(0.0002) == "0.0002");  // fixed where %g would be, not 2e-04
+  CHECK(exact_number(1e-5) == "1e-05");
+  CHECK(exact_number(1e20) == "1e+20");
   std::mt19937_64 rng(5);
   for (int i = 0; i < 2000; ++i) {
     const double v = std::ldexp(static_cast<double>(rng() >> 11) - 4e15, static_cast<int>(rng() % 80) - 60);

@@ -148,7 +148,7 @@ TEST_CASE("render_glyphs (one set of scratch for a whole font) gives what render
     Font font = Font::open(test::font_path(file));
     std::vector<unsigned> glyphs;
     for (int g = 0; g < font.num_glyphs(); g += 7) glyphs.push_back(static_cast<unsigned>(g));
-    for (GlyphEngine engine : {GlyphEngine::Ours, GlyphEngine::Truth, GlyphEngine::FreeType}) {
+    for (Engine engine : {Engine::Ours, Engine::Truth, Engine::FreeType}) {
       GlyphOptions options;
       options.engine = engine;
       for (double px : {8.0, 33.5}) {

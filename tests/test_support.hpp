@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <random>
 #include <string>
@@ -108,6 +109,12 @@ inline GrayImage filled(const Polygons& p, FillRule rule, int w, int h, Overlap 
 }
 
 // A fresh empty directory under the system temporary directory, removed when the object goes.
+// A file's bytes as text ("" when it cannot be read).
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 class TempDir {
  public:
   TempDir();

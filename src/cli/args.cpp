@@ -84,10 +84,11 @@ Args parse_args(std::span<const std::string> argv, const CommandSpec& spec) {
       }
     if (!found) {
       const bool takes_text = std::any_of(spec.options.begin(), spec.options.end(), [](const OptionSpec& o) { return std::string(o.name) == "--text"; });
-      // The spellings of hb-view, pango-view and ImageMagick, for people who come from them.
+      // The spellings of hb-view, pango-view and ImageMagick, for people who come from them, and glyphscan's
+      // own former ones (inspect's --format json is --json FILE, as on every other command).
       static const std::pair<const char*, const char*> kPeers[] = {
           {"--font-size", "--size"}, {"--foreground", "--fg"}, {"--background", "--bg"}, {"--font-file", "--font"},
-          {"--output-file", "-o"},   {"--pointsize", "--pt"},  {"--fill", "--fg"}};
+          {"--output-file", "-o"},   {"--pointsize", "--pt"},  {"--fill", "--fg"},        {"--format", "--json"}};
       for (const auto& spelling : kPeers) {
         const char* ours = spelling.second;  // named, not a structured binding: clang 14 cannot capture those
         if (arg == spelling.first && std::any_of(spec.options.begin(), spec.options.end(), [&](const OptionSpec& o) {
@@ -198,6 +199,16 @@ Vec2 parse_point(const std::string& option, const std::string& text) {
   if (comma == std::string::npos) throw Error(option + ": '" + text + "' is not of the form X,Y");
   return {parse_number(option + " x", text.substr(0, comma), -kMaxCoordinatePx, kMaxCoordinatePx),
           parse_number(option + " y", text.substr(comma + 1), -kMaxCoordinatePx, kMaxCoordinatePx)};
+}
+
+Engine engine_option(const Args& args) { return parse_name(kEngineNames, args.value("--engine").value_or("ours"), "--engine"); }
+
+void check_engine_options(const Args& args, Engine engine) {
+  if (engine != Engine::FreeType && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
+  for (const char* ours_only : {"--flatten", "--tolerance"})
+    if (engine != Engine::Ours && args.value(ours_only))
+      throw Error(std::string(ours_only) + " sets our flattening: --engine " + name_of(engine) +
+                  (engine == Engine::FreeType ? " flattens by FreeType's own rule" : " flattens to chords of " + exact_number(kTruthTolerancePx) + " px"));
 }
 
 Hinting parse_hinting(const std::string& text) { return parse_name(kHintingNames, text, "--hinting"); }

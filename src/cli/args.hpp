@@ -95,6 +95,11 @@ void apply_instance(Font& font, const InstanceChoice& instance);
 // there are several; `one` adds its JSON object to the writer it is given, and the document (a list under
 // "instances" when there are several) goes to --json. Returns whether any run found failures.
 bool run_instances(const Args& args, Font& font, const std::function<bool(std::size_t index, JsonWriter& json)>& one);
+// --engine ours|freetype|truth (default ours).
+Engine engine_option(const Args& args);
+// Refuses the options the engine does not take: --freetype-overlap but with freetype, --flatten and
+// --tolerance but with ours.
+void check_engine_options(const Args& args, Engine engine);
 // --freetype-overlap auto|off|force.
 FreeTypeOverlap freetype_overlap_option(const Args& args);
 // The glyph named by a positional CHAR (one code point) or by --index N; throws naming the value.

@@ -37,7 +37,7 @@ constexpr OptionSpec kOptions[] = {
     {"--sweep", nullptr, "the hoisted columns sweep every glyph exactly, as the full path does: against the default, what deciding saves"},
     {"--simd", "WIDTH", "the resolve's vector width: avx2 (the default where the CPU has it) or baseline (SSE2), its twin", "avx2,baseline"},
     {"--json", "FILE", "also write the figures as JSON"},
-    {"--engine", "WHICH", "both (default), ours or freetype: time one alone (for valgrind --tool=callgrind)", "both,ours,freetype"},
+    {"--engine", "NAME", "ours or freetype: time that engine alone (for valgrind --tool=callgrind; default: both)", "ours,freetype"},
     {"--peers", nullptr, "also time the other rasterizers built in (ab_glyph_rasterizer, stb_truetype, AGG, cairo) on the same outlines, "
                          "each with its error against the exact coverage and its ink"},
 };
@@ -152,8 +152,8 @@ int run_bench(std::span<const std::string> argv) {
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
   Font font = open_font_option(args);
 
-  const std::string which = args.value("--engine").value_or("both");
-  const bool run_ours = which != "freetype", run_ft = which != "ours";
+  const std::optional<Engine> alone = args.value("--engine") ? std::optional(engine_option(args)) : std::nullopt;
+  const bool run_ours = alone != Engine::FreeType, run_ft = alone != Engine::Ours;
   const FreeTypeOverlap ft_overlap = freetype_overlap_option(args);
   const std::string glyph_set = args.value("--glyph-set").value_or("all");
   const bool accumulate = args.flag("--accumulate"), sweep = args.flag("--sweep");
@@ -167,7 +167,7 @@ int run_bench(std::span<const std::string> argv) {
               glyph_set == "all" ? "" : (", " + glyph_set + " glyphs only").c_str(), accumulate ? ", ours by accumulation alone" : sweep ? ", ours swept exactly" : "");
   std::vector<std::unique_ptr<Peer>> peers;
   if (args.flag("--peers")) {
-    if (which != "both") throw Error("--peers times every engine: --engine cannot be given with it");
+    if (alone) throw Error("--peers times every engine: --engine cannot be given with it");
     peers = make_peers();
     for (const MissingPeer& m : missing_peers()) std::printf("not built in: %s (%s)\n", m.name.c_str(), m.why.c_str());
     std::printf("%6s  %-26s %10s %10s %11s %10s %8s\n", "px", "engine", "ns/glyph", "x FreeType", "mean error", "max error", "ink");
@@ -238,10 +238,10 @@ int run_bench(std::span<const std::string> argv) {
     unsigned long long steady_allocations = 0;
     for (int r = 0; r < reps; ++r) {
       const auto f0 = Clock::now();
-      options.engine = GlyphEngine::Ours;
+      options.engine = Engine::Ours;
       if (run_ours) render_glyphs(font, indices, sizes[si], options);
       const auto f1 = Clock::now();
-      options.engine = GlyphEngine::FreeType;
+      options.engine = Engine::FreeType;
       if (run_ft) render_glyphs(font, indices, sizes[si], options);
       const auto f2 = Clock::now();
       const unsigned long long allocations_before = allocation_count();

@@ -41,7 +41,7 @@ constexpr OptionSpec kOptions[] = {
 constexpr CommandSpec kSpec = {
     "glyph",
     "Renders one glyph (a character, or --index) to an 8-bit gray PNG: 0 = no ink, 255 = full coverage.",
-    "glyphscan glyph [CHAR] [--index N] [--font PATH] [--size PX] [--engine ours|freetype] -o FILE.png",
+    "glyphscan glyph [CHAR] [--index N] [--font PATH] [--size PX] [--engine ours|freetype|truth] -o FILE.png",
     kOptions,
 };
 
@@ -86,11 +86,8 @@ int run_glyph(std::span<const std::string> argv) {
   const auto output = args.value("--output");
   if (!output) throw Error("an output file is required: -o FILE.png, or -o - for PNG on standard output");
   output_format(*output, {OutputFormat::Png});
-  const std::string engine = args.value("--engine").value_or("ours");
-  if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
-  for (const char* ours_only : {"--flatten", "--tolerance"})
-    if (engine == "freetype" && args.value(ours_only))
-      throw Error(std::string(ours_only) + " sets our flattening: FreeType flattens by its own rule (--engine freetype)");
+  const Engine engine = engine_option(args);
+  check_engine_options(args, engine);
   const std::optional<FillRule> fill = parse_fill(args.value("--fill").value_or("auto"));
   const Flattening flattening = flattening_option(args);
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
@@ -102,7 +99,7 @@ int run_glyph(std::span<const std::string> argv) {
   Font font = open_font_option(args);
   const unsigned glyph = glyph_option(args, font);
   GlyphOptions options;
-  options.engine = engine == "freetype" ? GlyphEngine::FreeType : engine == "truth" ? GlyphEngine::Truth : GlyphEngine::Ours;
+  options.engine = engine;
   options.flattening = flattening;
   options.fill = fill;
   options.hinting = hinting;
@@ -120,7 +117,7 @@ int run_glyph(std::span<const std::string> argv) {
   if (args.flag("--invert")) image = inverted(image);
   write_png(*output, image);
   std::fprintf(status_stream(*output), "%s: glyph %u at %s px, %dx%d, engine %s\n", output->c_str(), glyph, exact_number(size).c_str(), image.width(), image.height(),
-              engine.c_str());
+              name_of(engine));
   return 0;
 }
 

@@ -15,7 +15,7 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     {"--size", "PX", "pixel size for pixel coordinates, the polyline and the grid (default 64)"},
     {"--tolerance", "PX", "flattening tolerance for the polyline vertex counts (default 0.1)"},
-    {"--format", "FMT", "text (default) or json, for the listing", "text,json"},
+    {"--json", "FILE", "the listing as JSON ('-' for standard output)"},
     {"--show", "LAYERS", "drawing layers, comma-separated: fill,outline,points,handles,numbers,start,grid,metrics,polyline,hull,legend (or all)"},
     {"--zoom", "Z", "drawing pixels per glyph pixel (default: about 600 px tall)"},
     {"--output,-o", "FILE", ".svg or .png (- for PNG on standard output): a drawing; .json or .txt: the listing; default: the listing on stdout"},
@@ -25,7 +25,7 @@ constexpr CommandSpec kSpec = {
     "inspect",
     "Lists a glyph's raw FreeType points (font units, tags, indices), implied on-curve points, our segments,\n"
     "contour directions and areas, metrics and components; or draws them like FreeType's ftgrid.",
-    "glyphscan inspect [CHAR] [--index N] [--font F] [--format text|json] [--show LAYERS] [-o FILE.svg|.png]",
+    "glyphscan inspect [CHAR] [--index N] [--font F] [--json FILE] [--show LAYERS] [-o FILE.svg|.png]",
     kOptions,
 };
 
@@ -40,7 +40,6 @@ int run_inspect(std::span<const std::string> argv) {
   const double size = number_option(args, "--size", 64, kMinPixelSize, kMaxPixelSize);
   const double tolerance = number_option(args, "--tolerance", kDefaultTolerancePx, kMinTolerancePx, kMaxTolerancePx);
   const Hinting hinting = parse_hinting(args.value("--hinting").value_or("none"));
-  const std::string format = args.value("--format").value_or("text");
   std::set<std::string> layers = kDefaultInspectLayers;
   if (const auto show = args.value("--show")) {
     layers.clear();
@@ -60,6 +59,10 @@ int run_inspect(std::span<const std::string> argv) {
   const GlyphInfo info = inspect_glyph(font, glyph, size, hinting, tolerance);
 
   const auto output = args.value("--output");
+  if (const auto json = args.value("--json")) {
+    write_text_file(*json, inspect_json(info));
+    if (!output) return 0;
+  }
   const OutputFormat out_format = output ? output_format(*output, {OutputFormat::Png, OutputFormat::Svg, OutputFormat::Json, OutputFormat::Text})
                                          : OutputFormat::Text;
   if (output && (out_format == OutputFormat::Png || out_format == OutputFormat::Svg)) {
@@ -70,7 +73,7 @@ int run_inspect(std::span<const std::string> argv) {
     std::fprintf(status_stream(*output), "%s: glyph %u, %dx%d\n", output->c_str(), glyph, scene.width(), scene.height());
     return 0;
   }
-  const bool json = format == "json" || (output && out_format == OutputFormat::Json);
+  const bool json = output && out_format == OutputFormat::Json;
   const std::string text = json ? inspect_json(info) : inspect_text(info);
   if (output)
     write_text_file(*output, text);

@@ -27,7 +27,7 @@ constexpr OptionSpec kOptions[] = {
     {"--jobs", "N", "threads for a whole font (default: all cores)"},
     {"--json", "FILE", "write every issue as JSON"},
     {"--html", "FILE", "write a report page to open in a browser: each glyph drawn with its issues marked"},
-    {"--max-issues", "N", "issues listed on stdout (default 50; all go to --json)"},
+    {"--worst,--max-issues", "N", "list the N worst issues on stdout, errors first (default 50; all go to --json)"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -66,7 +66,7 @@ int run_lint(std::span<const std::string> argv) {
   options.kink_min_deg = number_option(args, "--kink-min", options.kink_min_deg, 0, 45);
   options.kink_max_deg = number_option(args, "--kink-angle", options.kink_max_deg, options.kink_min_deg, 90);
   const int jobs = jobs_option(args);
-  const long max_listed = integer_option(args, "--max-issues", 50, 0, 1000000000);
+  const long max_listed = integer_option(args, "--worst", 50, 0, 1000000000);
   Font font = open_font_option(args);
 
   std::vector<unsigned> glyphs;
@@ -118,15 +118,21 @@ bool lint_instance(Font& font, const std::vector<unsigned>& glyphs, const LintOp
       std::printf(" %u (%s) %d;", per_glyph[i].second, printable(font.glyph_name(per_glyph[i].second)).c_str(), per_glyph[i].first);
     std::printf("\n");
   }
-  long listed = 0;
+  // Errors first, then warnings, then notes, each in glyph order.
+  std::vector<const LintIssue*> ranked;
   for (const LintResult& r : results)
-    for (const LintIssue& i : r.issues) {
-      if (listed++ >= max_listed) continue;
-      const std::string name = font.glyph_name(i.glyph);
-      std::printf("%-7s %-18s glyph %u%s contour %d point %d at (%s, %s): %s\n", i.severity.c_str(), i.check.c_str(), i.glyph,
-                  name.empty() ? "" : (" (" + printable(name) + ")").c_str(), i.contour, i.point, exact_number(i.at.x).c_str(),
-                  exact_number(i.at.y).c_str(), i.message.c_str());
-    }
+    for (const LintIssue& i : r.issues) ranked.push_back(&i);
+  const auto rank = [](const LintIssue* i) { return i->severity == "error" ? 0 : i->severity == "warning" ? 1 : 2; };
+  std::stable_sort(ranked.begin(), ranked.end(), [&](const LintIssue* a, const LintIssue* b) { return rank(a) < rank(b); });
+  long listed = 0;
+  for (const LintIssue* issue : ranked) {
+    const LintIssue& i = *issue;
+    if (listed++ >= max_listed) continue;
+    const std::string name = font.glyph_name(i.glyph);
+    std::printf("%-7s %-18s glyph %u%s contour %d point %d at (%s, %s): %s\n", i.severity.c_str(), i.check.c_str(), i.glyph,
+                name.empty() ? "" : (" (" + printable(name) + ")").c_str(), i.contour, i.point, exact_number(i.at.x).c_str(),
+                exact_number(i.at.y).c_str(), i.message.c_str());
+  }
   if (listed > max_listed) std::printf("... %ld more (see --json)\n", listed - max_listed);
 
   if (args.value("--json")) lint_report_json(j, font, glyphs, options, results);

@@ -46,7 +46,7 @@ constexpr OptionSpec kOptions[] = {
     {"--canvas", "WxH", "canvas size (default: the text's logical box plus the margins)"},
     {"--phases,--subpixel", "N", "sub-pixel phases per pixel for glyph origins (default 4; 1: whole pixels), as compare's --phases"},
     {"--hinting", "MODE", "none (default), light or normal", "none,light,normal"},
-    {"--engine", "NAME", "ours (default) or freetype: the same layout rasterized by FreeType", "ours,freetype"},
+    {"--engine", "NAME", "ours (default), freetype (the same layout rasterized by FreeType) or truth (the exact coverage)", "ours,freetype,truth"},
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--fg", "COLOR", "text colour: #rgb, #rrggbb, #rrggbbaa (default #000000)"},
@@ -153,14 +153,11 @@ int run_render(std::span<const std::string> argv) {
   if (const auto c = args.value("--canvas")) o.canvas = parse_dimensions("--canvas", *c);
   o.subpixel = static_cast<int>(integer_option(args, "--phases", 4, 1, 64));
   o.hinting = parse_hinting(args.value("--hinting").value_or("none"));
-  const std::string engine = args.value("--engine").value_or("ours");
-  if (engine == "freetype") o.engine = Engine::FreeType;
-  if (svg && engine == "freetype") throw Error("--engine freetype rasterizes: it goes with a PNG output, not SVG");
+  o.engine = engine_option(args);
+  if (svg && o.engine != Engine::Ours)
+    throw Error(std::string("--engine ") + name_of(o.engine) + " rasterizes: it goes with a PNG output, not SVG");
   o.freetype_overlap = freetype_overlap_option(args);
-  if (engine != "freetype" && args.value("--freetype-overlap")) throw Error("--freetype-overlap goes with --engine freetype");
-  for (const char* ours_only : {"--flatten", "--tolerance"})
-    if (engine == "freetype" && args.value(ours_only))
-      throw Error(std::string(ours_only) + " sets our flattening: FreeType flattens by its own rule (--engine freetype)");
+  check_engine_options(args, o.engine);
   o.flattening = flattening_option(args);
   o.jobs = jobs_option(args);
   o.fg = parse_color(args.value("--fg").value_or("#000000"));

@@ -21,11 +21,11 @@ GlyphImage GlyphRenderer::render(Font& font, unsigned glyph, double size_px, con
   if (ft.n_points > 0) {
     out.ink_box = Rect{out.origin.x + box.x0, out.origin.y + box.y0, out.origin.x + box.x1, out.origin.y + box.y1};
   }
-  if (options.engine == GlyphEngine::FreeType) {
+  if (options.engine == Engine::FreeType) {
     freetype_render(font.library(), ft, place.origin, options.fill, out.image, options.freetype_overlap);
     return out;
   }
-  if (options.engine == GlyphEngine::Truth) {
+  if (options.engine == Engine::Truth) {
     convert_outline(ft, place, outline_);
     if (options.fill) outline_.fill_rule = *options.fill;
     render_truth(renderer_, outline_, out.image);

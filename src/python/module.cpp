@@ -134,10 +134,7 @@ GlyphOptions render_options(const std::string& engine, const std::string& flatte
                        const std::string& hinting, const std::string& freetype_overlap, std::optional<std::pair<int, int>> canvas,
                        std::optional<std::pair<double, double>> origin) {
   GlyphOptions o;
-  if (engine == "ours") o.engine = GlyphEngine::Ours;
-  else if (engine == "freetype") o.engine = GlyphEngine::FreeType;
-  else if (engine == "truth") o.engine = GlyphEngine::Truth;
-  else throw Error("engine: '" + engine + "' is not one of ours, freetype, truth");
+  o.engine = parse_name(kEngineNames, engine, "engine");
   o.flattening = flattening_of(flatten, tolerance);
   o.fill = fill_of(fill);
   o.hinting = hinting_of(hinting);

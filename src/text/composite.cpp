@@ -145,7 +145,8 @@ TextImage render_text(std::vector<Font>& fonts, const TextLayout& layout, const 
         if (o.engine == Engine::FreeType) {
           freetype_render(fonts[g.font].library(), ft, place.origin, std::nullopt, c.bitmap, o.freetype_overlap);
         } else {
-          render_outline(renderer, ft, place, o.flattening, c.bitmap);
+          render_outline(renderer, ft, place, o.engine == Engine::Truth ? Flattening{FlattenMode::Chords, kTruthTolerancePx} : o.flattening,
+                         c.bitmap);
         }
         out.rasterize_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         c.left = static_cast<int>(-ox);

@@ -97,7 +97,7 @@ def test_render_many_equals_render():
 
 def test_outline_equals_inspect_json():
     for font_args, glyph in (([], "g"), (["--font", CANTARELL], "a")):
-        listed = json.loads(cli("inspect", glyph, "--size", "40", "--format", "json", *font_args).stdout)
+        listed = json.loads(cli("inspect", glyph, "--size", "40", "--json", "-", *font_args).stdout)
         font = glyphscan.Font(font_args[1]) if font_args else glyphscan.Font.default()
         assert font.outline(glyph, 40) == listed
 

@@ -38,6 +38,15 @@ inline constexpr Named<FreeTypeOverlap> kFreeTypeOverlapNames[] = {
     {FreeTypeOverlap::Auto, "auto"}, {FreeTypeOverlap::Off, "off"}, {FreeTypeOverlap::Force, "force"}};
 inline const char* name_of(FreeTypeOverlap mode) { return name_of(kFreeTypeOverlapNames, mode); }
 
+// Who rasterizes a glyph or a text, as every command's --engine and Python's engine= name them.
+enum class Engine {
+  Ours,      // our flattening and exact filler
+  FreeType,  // FreeType's rasterizer on the same outline (FT_Outline_Render, or its 4x4 path: FreeTypeOverlap)
+  Truth,     // the exact coverage (raster.hpp's render_truth): chords of kTruthTolerancePx filled exactly
+};
+inline constexpr Named<Engine> kEngineNames[] = {{Engine::Ours, "ours"}, {Engine::FreeType, "freetype"}, {Engine::Truth, "truth"}};
+inline const char* name_of(Engine engine) { return name_of(kEngineNames, engine); }
+
 inline constexpr double kMinPixelSize = 0.25;
 inline constexpr double kMaxPixelSize = 20000;
 

@@ -17,14 +17,8 @@ namespace glyphscan {
 // Blank pixels around the glyph's box when no canvas is given.
 inline constexpr int kGlyphMarginPx = 2;
 
-enum class GlyphEngine {
-  Ours,      // our flattening and exact filler
-  FreeType,  // FreeType's rasterizer on the same outline (FT_Outline_Render, or its 4x4 path; see freetype_overlap)
-  Truth,     // the exact coverage: chords of kTruthTolerancePx filled exactly
-};
-
 struct GlyphOptions {
-  GlyphEngine engine = GlyphEngine::Ours;
+  Engine engine = Engine::Ours;
   Flattening flattening;          // ours: exact to 0.1 px by default
   std::optional<FillRule> fill;   // the outline's own rule unless given
   Hinting hinting = Hinting::None;

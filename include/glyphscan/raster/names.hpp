@@ -11,8 +11,9 @@
 
 namespace glyphscan {
 
-// The shortest text that reads back as exactly `v` (std::to_chars), with -0 written as 0: for messages,
-// JSON and the listings, so that 431590.5 stays 431590.5 and 7.265625 is not cut to 7.26562.
+// The shortest text that reads back as exactly `v` (std::to_chars, in %g's choice of fixed or exponent, so
+// 0.0002 rather than 2e-04), with -0 written as 0: for messages, JSON and the listings, so that 431590.5
+// stays 431590.5 and 7.265625 is not cut to 7.26562.
 std::string exact_number(double v);
 
 template <class E>

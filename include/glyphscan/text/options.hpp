@@ -13,7 +13,6 @@ namespace glyphscan {
 // Start and End: the side a line's base direction starts or ends on (left and right for left-to-right).
 enum class Align { Start, End, Left, Center, Right };
 enum class Blend { Linear, Srgb };
-enum class Engine { Ours, FreeType };
 
 struct TextOptions {
   double size_px = 32;

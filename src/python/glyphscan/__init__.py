@@ -4,7 +4,7 @@
     font = glyphscan.Font("/usr/share/fonts/truetype/inter-vf/Inter.var.ttf", variations={"wght": 700})
     img = font.render("g", size=48)            # numpy uint8 (H, W): 0 = no ink, 255 = covered
     img.origin, img.box                         # the pen on the image, the ink's box (pixels, y down)
-    outline = font.outline("g")                 # what `glyphscan inspect --format json` gives
+    outline = font.outline("g")                 # what `glyphscan inspect --json -` gives
     report = glyphscan.compare(font, sizes=[8, 16, 32], truth=True)   # what `compare --json` writes
     issues = glyphscan.lint(font)               # the issues `lint --json` lists
     page = glyphscan.render_text("Hello, world", fonts=[font], size=32, width=600)  # uint8 (H, W, 4)
@@ -160,7 +160,7 @@ class Font:
                               _text("freetype_overlap", freetype_overlap))
 
     def outline(self, glyph, size=64, *, hinting=None, tolerance=0.1):
-        """The glyph's outline data as `glyphscan inspect --format json` gives it: contours with their points
+        """The glyph's outline data as `glyphscan inspect --json -` gives it: contours with their points
         (font units, y up; on-curve, conic or cubic), implied points, segments, metrics and pixel data at `size`."""
         return _json.loads(_python_errors(self._font._outline_json, glyph, _number("size", size), hinting or self.hinting,
                                           _number("tolerance", tolerance)))
