@@ -987,7 +987,8 @@ TEST_CASE("the README's library examples are tests/consumer's sources, verbatim"
     return std::string(bytes.begin(), bytes.end());
   };
   const std::string readme = text_of("README.md");
-  for (const char* source : {"tests/consumer/glyph.cpp", "tests/consumer/text.cpp", "tests/consumer/CMakeLists.txt"})
+  for (const char* source : {"tests/consumer/raster.cpp", "tests/consumer/glyph.cpp", "tests/consumer/tools.cpp", "tests/consumer/text.cpp",
+                             "tests/consumer/CMakeLists.txt"})
     CHECK_MESSAGE(readme.find(text_of(source)) != std::string::npos, source << " is not in README.md as it is");
 }
 

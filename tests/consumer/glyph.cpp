@@ -1,4 +1,4 @@
-// One glyph to a PNG with the rasterizer alone (glyphscan::glyphscan: FreeType, libpng, zlib).
+// One glyph to a PNG (glyphscan::font: FreeType, libpng, zlib).
 #include <glyphscan/font/glyph.hpp>
 #include <glyphscan/font/png.hpp>
 
