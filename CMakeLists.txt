@@ -89,6 +89,8 @@ glyphscan_library(raster
   src/raster/outline.cpp
   src/raster/flatten.cpp
   src/raster/overlap.cpp
+  src/raster/intersect.cpp
+  src/raster/distance.cpp
   src/raster/raster.cpp
   src/raster/accumulate.cpp
   src/raster/sweep.cpp
@@ -124,8 +126,7 @@ glyphscan_library(tools
   src/tools/report_html.cpp
   src/tools/inspect.cpp
   src/tools/lint.cpp
-  src/tools/spline.cpp
-  src/tools/intersect.cpp)
+  src/tools/spline.cpp)
 target_link_libraries(glyphscan_tools PUBLIC glyphscan_font PRIVATE ZLIB::ZLIB)
 
 add_library(glyphscan INTERFACE)

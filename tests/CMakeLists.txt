@@ -3,6 +3,7 @@ add_executable(glyphscan_tests
   test_main.cpp
   reference.cpp
   test_raster.cpp
+  test_distance.cpp
   test_flatten.cpp
   test_font.cpp
   test_pipeline.cpp

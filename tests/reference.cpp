@@ -83,6 +83,30 @@ Polygons filled_region(const Polygons& polys, FillRule rule) {
   return out;
 }
 
+std::vector<float> signed_distance(const Outline& outline, int width, int height, double spread_px) {
+  Polygons chords;
+  flatten(outline, Flattening{FlattenMode::Chords, 1e-4}, chords);
+  const Polygons region = filled_region(chords, outline.fill_rule);
+  std::vector<float> out(static_cast<std::size_t>(width) * height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const Vec2 p{x + 0.5, y + 0.5};
+      double best = spread_px;
+      int winding = 0;
+      for (std::size_t i = 0; i < region.count(); ++i) {
+        const std::span<const Vec2> poly = region.polygon(i);
+        for (std::size_t k = 0; k < poly.size(); ++k) {
+          const Vec2 a = poly[k], b = poly[(k + 1) % poly.size()], e = b - a;
+          const double t = dot(e, e) > 0 ? std::clamp(dot(p - a, e) / dot(e, e), 0.0, 1.0) : 0.0;
+          best = std::min(best, distance(p, a + t * e));
+          if ((a.y <= p.y) != (b.y <= p.y) && a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) > p.x) winding += b.y > a.y ? 1 : -1;
+        }
+      }
+      out[static_cast<std::size_t>(y) * width + x] = static_cast<float>(winding != 0 ? best : -best);
+    }
+  return out;
+}
+
 namespace {
 
 struct Sink {

@@ -30,6 +30,12 @@ int worst_level_difference(const GrayImage& image, const Polygons& region, FillR
 // the pixel, overlaps included.
 Polygons filled_region(const Polygons& polys, FillRule rule);
 
+// The distance field's twin (raster/distance.hpp), by other means: the outline flattened to chords of
+// 1e-4 px, its filled region's boundary by Clipper's union (filled_region), then every pixel centre against
+// every edge of that boundary, its sign by the boundary's winding. Within 1e-4 px (the chords) plus
+// Clipper's grid of the exact field.
+std::vector<float> signed_distance(const Outline& outline, int width, int height, double spread_px);
+
 // The overlap classification's twin (overlap.hpp), the edge-pair sweep it replaced: flat runs cut to their
 // ends, every pair of edges whose boxes meet tested by distance, then the windings. The two answer alike
 // unless edges come within kOverlapTouchPx of each other (this one measures the distance, the chains the

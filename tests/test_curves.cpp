@@ -5,7 +5,7 @@
 #include <random>
 
 #include "glyphscan/raster/bezier.hpp"
-#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/raster/intersect.hpp"
 #include "glyphscan/tools/spline.hpp"
 
 using namespace glyphscan;

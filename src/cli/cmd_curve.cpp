@@ -6,7 +6,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "glyphscan/font/draw.hpp"
-#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/raster/intersect.hpp"
 #include "glyphscan/tools/spline.hpp"
 
 namespace glyphscan::cli {

@@ -1,5 +1,7 @@
 #include "glyphscan/font/freetype.hpp"
 
+#include FT_MODULE_H
+
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -96,6 +98,26 @@ void freetype_render(FT_Library library, FT_Outline& outline, GlyphOrigin origin
   FT_Outline_Translate(&outline, -dx, -dy);
   outline.flags = saved_flags;
   if (error) throw Error("FreeType's rasterizer failed with error " + std::to_string(error));
+}
+
+GrayImage freetype_sdf(Font& font, int spread_px, const Placement& place) {
+  FT_UInt spread = static_cast<FT_UInt>(spread_px);
+  if (FT_Property_Set(font.library(), "sdf", "spread", &spread) != 0)
+    throw Error("FreeType's sdf renderer refuses a spread of " + std::to_string(spread_px) + " px (it takes 2 to 32)");
+  FT_GlyphSlot slot = font.face()->glyph;
+  if (slot->format != FT_GLYPH_FORMAT_OUTLINE) throw Error("freetype_sdf: no outline is loaded");
+  GrayImage out(place.width, place.height, 0);  // an empty glyph: all outside, past the spread
+  if (slot->outline.n_points == 0) return out;
+  if (const FT_Error e = FT_Render_Glyph(slot, FT_RENDER_MODE_SDF))
+    throw Error("FreeType's sdf renderer failed on glyph " + std::to_string(slot->glyph_index) + " (error " + std::to_string(e) + ")");
+  const FT_Bitmap& b = slot->bitmap;
+  const Vec2 pen = place.origin.pixels();
+  if (static_cast<int>(b.width) != place.width || static_cast<int>(b.rows) != place.height || slot->bitmap_left != -pen.x ||
+      slot->bitmap_top != pen.y || b.pixel_mode != FT_PIXEL_MODE_GRAY)
+    throw Error("FreeType's sdf bitmap (" + std::to_string(b.width) + "x" + std::to_string(b.rows) + " at " +
+                std::to_string(slot->bitmap_left) + ", " + std::to_string(slot->bitmap_top) + ") is not on the glyph's grid");
+  for (int y = 0; y < place.height; ++y) std::memcpy(out.row(y), b.buffer + static_cast<std::ptrdiff_t>(y) * b.pitch, place.width);
+  return out;
 }
 
 }  // namespace glyphscan

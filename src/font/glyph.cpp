@@ -1,6 +1,11 @@
 #include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/glyph.hpp"
 
+#include <cmath>
+#include <string>
+
+#include "glyphscan/raster/error.hpp"
+#include "glyphscan/raster/names.hpp"
 #include "glyphscan/raster/raster.hpp"
 
 namespace glyphscan {
@@ -50,6 +55,31 @@ std::vector<GlyphImage> render_glyphs(Font& font, std::span<const unsigned> glyp
 
 GlyphImage render_character(Font& font, char32_t character, double size_px, const GlyphOptions& options) {
   return render_glyph(font, font.glyph_index(character), size_px, options);
+}
+
+GlyphField render_glyph_sdf(Font& font, unsigned glyph, double size_px, double spread_px, Engine engine, Hinting hinting) {
+  if (engine == Engine::Truth) throw Error("a distance field's engine is ours (the exact field) or freetype: truth is ours");
+  if (!(spread_px >= kMinSpreadPx && spread_px <= kMaxSpreadPx))
+    throw Error("spread " + exact_number(spread_px) + " px is out of range (valid: " + exact_number(kMinSpreadPx) + " to " +
+                exact_number(kMaxSpreadPx) + ")");
+  font.set_pixel_size(size_px);
+  FT_Outline& ft = font.load_outline(glyph, hinting);
+  const Placement place = fit_canvas(outline_box_px(ft), static_cast<int>(std::ceil(spread_px)));
+  GlyphField out;
+  out.origin = place.origin.pixels();
+  if (engine == Engine::FreeType) {
+    if (spread_px != std::floor(spread_px)) throw Error("FreeType's sdf renderer takes a whole number of pixels as its spread, not " + exact_number(spread_px));
+    out.bytes = freetype_sdf(font, static_cast<int>(spread_px), place);
+    out.field = DistanceField{place.width, place.height, spread_px, std::vector<float>(out.bytes.pixels().size())};
+    for (std::size_t i = 0; i < out.field.distances.size(); ++i)
+      out.field.distances[i] = static_cast<float>(sdf_distance(out.bytes.pixels()[i], spread_px));
+    return out;
+  }
+  Outline outline;
+  convert_outline(ft, place, outline);
+  out.field = signed_distance(outline, place.width, place.height, spread_px);
+  out.bytes = sdf_bytes(out.field);
+  return out;
 }
 
 Outline glyph_outline(Font& font, unsigned glyph, double size_px, Hinting hinting) {

@@ -26,7 +26,7 @@
 #include "glyphscan/text.hpp"
 #include "glyphscan/tools/compare.hpp"
 #include "glyphscan/tools/inspect.hpp"
-#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/raster/intersect.hpp"
 #include "glyphscan/tools/lint.hpp"
 #include "glyphscan/tools/spline.hpp"
 

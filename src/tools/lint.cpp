@@ -19,7 +19,7 @@
 #include "glyphscan/raster/bezier.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/flatten.hpp"
-#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/raster/intersect.hpp"
 #include "glyphscan/tools/spline.hpp"
 
 namespace glyphscan {

@@ -6,7 +6,7 @@
 
 #include "glyphscan/raster/bezier.hpp"
 #include "glyphscan/raster/error.hpp"
-#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/raster/intersect.hpp"
 #include "glyphscan/tools/spline.hpp"
 
 using namespace glyphscan;

@@ -55,4 +55,10 @@ Placement fit_canvas(const FT_Outline& ft, int margin_px);
 void freetype_render(FT_Library library, FT_Outline& outline, GlyphOrigin origin, std::optional<FillRule> fill,
                      GrayImage& canvas, FreeTypeOverlap overlap = FreeTypeOverlap::Auto);
 
+// FreeType's sdf renderer (FT_RENDER_MODE_SDF, `spread_px` from 2 to 32) on the glyph last loaded into the
+// font's slot (Font::load_outline: the outline is consumed), checked to come out on `place`: the glyph's
+// pixel box grown by the spread (fit_canvas with the spread as margin). Throws Error when FreeType fails
+// or its bitmap lies elsewhere.
+GrayImage freetype_sdf(Font& font, int spread_px, const Placement& place);
+
 }  // namespace glyphscan

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/raster/distance.hpp"
 #include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/image.hpp"
 #include "glyphscan/raster/outline.hpp"
@@ -57,6 +58,19 @@ class GlyphRenderer {
 std::vector<GlyphImage> render_glyphs(Font& font, std::span<const unsigned> glyphs, double size_px, const GlyphOptions& options = {});
 // The same for the glyph the font maps `character` to (its .notdef when it maps none).
 GlyphImage render_character(Font& font, char32_t character, double size_px, const GlyphOptions& options = {});
+
+// A glyph's signed distance field at `size_px`, on FreeType's sdf grid: the glyph's pixel box grown by
+// ceil(spread) pixels on every side (glyphscan/raster/distance.hpp has the field and the byte mapping).
+// Engine::Ours is the exact field; Engine::FreeType is FreeType's sdf renderer (FT_RENDER_MODE_SDF, whose
+// spread is a whole number of pixels), its bytes decoded by sdf_distance. Throws Error for Engine::Truth
+// (ours is exact), a spread out of range, or a glyph the font cannot load.
+struct GlyphField {
+  DistanceField field;
+  GrayImage bytes;  // FreeType's 8-bit form: 128 at the edge, more inside
+  Vec2 origin;      // where the pen sits on the field: pixels, y down
+};
+GlyphField render_glyph_sdf(Font& font, unsigned glyph, double size_px, double spread_px, Engine engine = Engine::Ours,
+                            Hinting hinting = Hinting::None);
 
 // The glyph's outline at `size_px`: our segments in pixels, y down, the pen at (0, 0).
 Outline glyph_outline(Font& font, unsigned glyph, double size_px, Hinting hinting = Hinting::None);

@@ -1,4 +1,4 @@
-#include "glyphscan/tools/intersect.hpp"
+#include "glyphscan/raster/intersect.hpp"
 
 #include <algorithm>
 #include <cmath>
