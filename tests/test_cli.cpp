@@ -1067,3 +1067,48 @@ TEST_CASE("compare leaves out glyphs past 16 ems with the reason, and refuses an
 }
 
 TEST_SUITE_END();
+
+TEST_CASE("glyph --mode sdf writes FreeType's bytes as a PNG and the exact distances as .pfm and .npy") {
+  test::TempDir tmp;
+  REQUIRE(run("glyph g --size 32 --mode sdf -o " + tmp.path("g.png")).status == 0);
+  REQUIRE(run("glyph g --size 32 --mode sdf --engine freetype -o " + tmp.path("ft.png")).status == 0);
+  REQUIRE(run("glyph g --size 32 --mode sdf --spread 4 -o " + tmp.path("g.npy")).status == 0);
+  REQUIRE(run("glyph g --size 32 --mode sdf --spread 4 -o " + tmp.path("g.pfm")).status == 0);
+  const RgbaImage ours = read_png(tmp.path("g.png")), ft = read_png(tmp.path("ft.png"));
+  CHECK(ours.width() == 33);  // the glyph's 17 px box and the spread of 8 on each side, as FreeType's
+  CHECK(ft.width() == ours.width());
+  CHECK(ft.height() == ours.height());
+  // The float files: their headers, and the same values in both (the .pfm's rows bottom to top).
+  const std::string npy = test::read_text(tmp.path("g.npy")), pfm = test::read_text(tmp.path("g.pfm"));
+  CHECK(npy.substr(1, 5) == "NUMPY");
+  CHECK(npy.find("'shape': (33, 25)") != std::string::npos);
+  CHECK(npy.size() % 64 == (33 * 25 * 4) % 64);
+  CHECK(pfm.rfind("Pf\n25 33\n-1.0\n", 0) == 0);
+  const std::size_t npy_data = npy.size() - 33 * 25 * 4, pfm_data = pfm.size() - 33 * 25 * 4;
+  CHECK(npy.substr(npy_data, 25 * 4) == pfm.substr(pfm_data + 32 * 25 * 4, 25 * 4));  // the top row
+  for (const char* refused : {"glyph g --mode sdf --fill evenodd -o ", "glyph g --spread 4 -o ", "glyph g --mode sdf --engine truth -o ",
+                              "glyph g --mode sdf --spread 1 -o ", "glyph g --mode sdf --engine freetype --spread 2.5 -o ",
+                              "glyph g --mode sdf --zoom 2 -o x.npy --font ", "glyph g --mode blur -o "}) {
+    const Run r = run(std::string(refused) + tmp.path("x.png"));
+    CHECK_MESSAGE(r.status == 2, refused);
+  }
+  CHECK(tmp.entries() == 4);
+}
+
+TEST_CASE("compare --mode sdf: FreeType's field against the exact one, sign errors where contours overlap") {
+  test::TempDir tmp;
+  const Run plain = run("compare --mode sdf --sizes 32 --glyphs gS@ --json " + tmp.path("plain.json"));
+  CHECK(plain.status == 0);
+  CHECK(plain.out.find("FreeType's sdf renderer against the exact field") != std::string::npos);
+  const std::string json = test::read_text(tmp.path("plain.json"));
+  CHECK(json.find("\"sign_errors\": 0") != std::string::npos);
+  const Run inter = run("compare --mode sdf --sizes 32 --font /usr/share/fonts/truetype/inter-vf/Inter.var.ttf --glyphs A --json " +
+                        tmp.path("inter.json"));
+  CHECK(inter.status == 0);
+  const std::string overlapping = test::read_text(tmp.path("inter.json"));
+  const std::size_t at = overlapping.find("\"glyphs_with_sign_errors\": ");
+  REQUIRE(at != std::string::npos);
+  CHECK(overlapping.substr(at + 27, 1) == "1");  // FreeType measures to the edges inside the glyph
+  CHECK(run("compare --mode sdf --truth").status == 2);
+  CHECK(run("compare --spread 8").status == 2);
+}

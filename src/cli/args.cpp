@@ -437,7 +437,8 @@ OutputFormat output_format(const std::string& path, std::initializer_list<Output
     OutputFormat format;
     const char* extension;
   };
-  static constexpr Known kKnown[] = {{OutputFormat::Png, ".png"}, {OutputFormat::Svg, ".svg"}, {OutputFormat::Json, ".json"}, {OutputFormat::Text, ".txt"}};
+  static constexpr Known kKnown[] = {{OutputFormat::Png, ".png"}, {OutputFormat::Svg, ".svg"}, {OutputFormat::Json, ".json"}, {OutputFormat::Text, ".txt"},
+                                     {OutputFormat::Pfm, ".pfm"}, {OutputFormat::Npy, ".npy"}};
   std::string lower = path;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   auto writes_format = [&](OutputFormat f) { return std::find(writes.begin(), writes.end(), f) != writes.end(); };

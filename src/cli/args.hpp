@@ -108,7 +108,7 @@ unsigned glyph_option(const Args& args, const Font& font);
 // What an output's file name asks for, by its extension (any case); "-" is PNG on standard output, and a
 // device or a pipe takes the first of the formats the command writes.
 // Throws Error naming the path and the formats the command writes when the extension names none of them.
-enum class OutputFormat { Png, Svg, Json, Text };
+enum class OutputFormat { Png, Svg, Json, Text, Pfm, Npy };
 OutputFormat output_format(const std::string& path, std::initializer_list<OutputFormat> writes);
 // No silent blank or cut picture: one warning on stderr when `box` (pixels, y down; `what` names it: "the
 // glyph's box") lies partly or wholly outside a width x height canvas; nothing for an empty box.

@@ -10,8 +10,10 @@
 #include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/json.hpp"
 #include "glyphscan/font/png.hpp"
+#include "glyphscan/raster/distance.hpp"
 #include "glyphscan/raster/utf8.hpp"
 #include "glyphscan/tools/compare.hpp"
+#include "glyphscan/tools/compare_sdf.hpp"
 #include "glyphscan/tools/report_html.hpp"
 #include "progress.hpp"
 
@@ -28,6 +30,8 @@ constexpr OptionSpec kOptions[] = {
     {"--fill", "RULE", "auto (default), nonzero or evenodd, in both engines", "auto,nonzero,evenodd"},
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--truth", nullptr, "also measure both engines against the exact coverage"},
+    {"--mode", "MODE", "gray (default: coverage) or sdf (FreeType's sdf renderer against the exact distance field; sizes default 16,32)", "gray,sdf"},
+    {"--spread", "PX", "with --mode sdf: the field's spread, 2 to 32 whole pixels (default 8)"},
     {"--jobs", "N", "threads (default: all cores)"},
     {"--worst", "N", "list (and draw) the N worst glyphs (default 10, at most 1000; the contact sheet shows the first 100)"},
     {"--json", "FILE", "write the whole report as JSON"},
@@ -84,11 +88,48 @@ bool compare_instance(Font& font, const CompareOptions& o, const Args& args, Jso
 
 constexpr int kMaxWorst = 1000;  // pictures that one command writes, all or none
 
+// --mode sdf: the distance fields, a table per size; exit 0 (a measurement of FreeType, no thresholds).
+int run_compare_sdf(const Args& args) {
+  for (const char* other : {"--truth", "--phases", "--html", "--diff-dir", "--flatten", "--tolerance", "--fill", "--freetype-overlap",
+                            "--instances", "--max-diff", "--mean-diff", "--worst"})
+    if (args.value(other) || args.flag(other)) throw Error(std::string(other) + " does not go with --mode sdf");
+  SdfCompareOptions o;
+  if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);
+  o.spread_px = static_cast<int>(integer_option(args, "--spread", static_cast<long>(kDefaultSpreadPx), static_cast<long>(kMinSpreadPx),
+                                                static_cast<long>(kMaxSpreadPx)));
+  o.hinting = parse_hinting(args.value("--hinting").value_or("none"));
+  o.jobs = jobs_option(args);
+  Font font = open_font_option(args);
+  o.glyphs = parse_glyphs(args.value("--glyphs").value_or("all"), font);
+  SdfReport report;
+  {
+    Progress progress("compare");
+    report = compare_sdf(font, o, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
+  }
+  std::printf("glyphscan compare --mode sdf: %s (%s), spread %d px: FreeType's sdf renderer against the exact field\n",
+              printable(font.name()).c_str(), font.instance_label().c_str(), o.spread_px);
+  std::printf("%8s %7s %14s %15s %12s %14s %14s %10s %10s\n", "px", "glyphs", "FT max (px)", "FT mean (px)", "sign errors",
+              "in glyphs", "ours max (px)", "ours ms", "FT ms");
+  for (const SdfSizeSummary& s : report.sizes)
+    std::printf("%8s %7d %14.3f %15.4f %12lld %14d %14.4f %10.1f %10.1f   worst: %s\n", exact_number(s.px).c_str(), s.glyphs, s.freetype_max_px,
+                s.freetype_mean_px, static_cast<long long>(s.sign_errors), s.glyphs_with_sign_errors, s.ours_max_px, s.ours_ms, s.freetype_ms,
+                glyph_label(font, s.worst_glyph).c_str());
+  if (report.failed_glyphs > 0) std::printf("%d glyph renders left out (they could not be loaded or measured)\n", report.failed_glyphs);
+  if (const auto path = args.value("--json")) {
+    JsonWriter json;
+    sdf_report_json(json, font, o, report);
+    write_text_file(*path, json.str());
+  }
+  return 0;
+}
+
 int run_compare(std::span<const std::string> argv) {
   const std::optional<Args> parsed = parse_command(argv, kSpec);
   if (!parsed) return 0;
   const Args& args = *parsed;
   if (!args.positional.empty()) throw Error("unexpected argument '" + args.positional[0] + "' (see glyphscan compare --help)");
+  if (args.value("--mode").value_or("gray") == "sdf") return run_compare_sdf(args);
+  if (args.value("--spread")) throw Error("--spread goes with --mode sdf");
   CompareOptions o;
   if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);
   o.phases = static_cast<int>(integer_option(args, "--phases", 1, 1, 64));

@@ -12,6 +12,7 @@
 #include "glyphscan/font/json.hpp"
 #include "glyphscan/font/paint.hpp"
 #include "glyphscan/font/png.hpp"
+#include "glyphscan/raster/distance.hpp"
 #include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "glyphscan/tools/compare.hpp"
@@ -26,6 +27,8 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     {"--size", "PX", "pixel size (em height), default 64"},
     {"--engine", "NAME", "ours (default), freetype (FreeType's smooth rasterizer on the same outline) or truth (the exact coverage compare --truth uses)", "ours,freetype,truth"},
+    {"--mode", "MODE", "gray (default: coverage) or sdf (a signed distance field, positive inside: FreeType's bytes in a PNG, or pixels as floats in a .pfm or .npy)", "gray,sdf"},
+    {"--spread", "PX", "with --mode sdf: how far the field reaches either way, 2 to 32 (default 8; whole pixels for --engine freetype)"},
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--fill", "RULE", "auto (the outline's own, default), nonzero or evenodd", "auto,nonzero,evenodd"},
     GLYPHSCAN_FLATTEN_OPTIONS,
@@ -35,15 +38,36 @@ constexpr OptionSpec kOptions[] = {
     {"--invert", nullptr, "dark ink on white instead of coverage (0 = no ink)"},
     {"--color", nullptr, "the glyph's colour form (COLR layers, colour bitmaps) as an RGBA PNG; fonts of colour bitmaps alone open too"},
     {"--palette", "N", "with --color: the CPAL palette (default 0)"},
-    {"--output,-o", "FILE", "the PNG to write (required; - for standard output)"},
+    {"--output,-o", "FILE", "the PNG to write (required; - for standard output); with --mode sdf also .pfm or .npy"},
 };
 
 constexpr CommandSpec kSpec = {
     "glyph",
-    "Renders one glyph (a character, or --index) to an 8-bit gray PNG: 0 = no ink, 255 = full coverage.",
-    "glyphscan glyph [CHAR] [--index N] [--font PATH] [--size PX] [--engine ours|freetype|truth] -o FILE.png",
+    "Renders one glyph (a character, or --index) to an 8-bit gray PNG: 0 = no ink, 255 = full coverage; or\n"
+    "its signed distance field (--mode sdf), exact where contours overlap, in FreeType's bytes or as floats.",
+    "glyphscan glyph [CHAR] [--index N] [--font PATH] [--size PX] [--engine ours|freetype|truth] [--mode gray|sdf] -o FILE.png",
     kOptions,
 };
+
+// --mode sdf: the glyph's distance field on FreeType's sdf grid (its pixel box grown by the spread).
+int run_sdf_glyph(const Args& args, const std::string& output, double size, Hinting hinting, Engine engine, int scale) {
+  for (const char* other : {"--canvas", "--origin", "--fill", "--invert", "--color", "--freetype-overlap", "--flatten", "--tolerance"})
+    if (args.value(other) || args.flag(other)) throw Error(std::string(other) + " does not go with --mode sdf");
+  const OutputFormat format = output_format(output, {OutputFormat::Png, OutputFormat::Pfm, OutputFormat::Npy});
+  const double spread = number_option(args, "--spread", kDefaultSpreadPx, kMinSpreadPx, kMaxSpreadPx);
+  Font font = open_font_option(args);
+  const unsigned glyph = glyph_option(args, font);
+  const GlyphField field = render_glyph_sdf(font, glyph, size, spread, engine, hinting);
+  if (format == OutputFormat::Png) {
+    write_png(output, scale > 1 ? scale_nearest(field.bytes, scale) : field.bytes);
+  } else {
+    if (scale > 1) throw Error("--zoom enlarges pictures: it goes with a PNG, not a field of floats");
+    (format == OutputFormat::Pfm ? write_pfm : write_npy)(output, field.field.width, field.field.height, field.field.distances);
+  }
+  std::fprintf(status_stream(output), "%s: glyph %u at %s px, distance field of spread %s px, %dx%d, engine %s\n", output.c_str(), glyph,
+               exact_number(size).c_str(), exact_number(spread).c_str(), field.field.width, field.field.height, name_of(engine));
+  return 0;
+}
 
 // --color: the colour form over a transparent canvas (the glyph's box and the margin), straight alpha.
 int run_color_glyph(const Args& args, const std::string& output, double size, Hinting hinting, const Flattening& flattening) {
@@ -85,7 +109,9 @@ int run_glyph(std::span<const std::string> argv) {
   const Args& args = *parsed;
   const auto output = args.value("--output");
   if (!output) throw Error("an output file is required: -o FILE.png, or -o - for PNG on standard output");
-  output_format(*output, {OutputFormat::Png});
+  const bool sdf = args.value("--mode").value_or("gray") == "sdf";
+  if (!sdf && args.value("--spread")) throw Error("--spread goes with --mode sdf");
+  if (!sdf) output_format(*output, {OutputFormat::Png});
   const Engine engine = engine_option(args);
   check_engine_options(args, engine);
   const std::optional<FillRule> fill = parse_fill(args.value("--fill").value_or("auto"));
@@ -94,6 +120,7 @@ int run_glyph(std::span<const std::string> argv) {
   const int scale = static_cast<int>(integer_option(args, "--zoom", 1, 1, 64));
   const double size = number_option(args, "--size", kDefaultGlyphSizePx, kMinPixelSize, kMaxPixelSize);
 
+  if (sdf) return run_sdf_glyph(args, *output, size, hinting, engine, scale);
   if (args.flag("--color")) return run_color_glyph(args, *output, size, hinting, flattening);
   if (args.value("--palette")) throw Error("--palette goes with --color");
   Font font = open_font_option(args);

@@ -311,3 +311,51 @@ RgbaImage read_png(const std::string& path) {
 }
 
 }  // namespace glyphscan
+
+namespace glyphscan {
+namespace {
+
+void check_field(int width, int height, std::span<const float> values) {
+  check_canvas_size(width, height);
+  if (values.size() != static_cast<std::size_t>(width) * height) throw Error("a field of " + std::to_string(values.size()) + " values is not " +
+                                                                          std::to_string(width) + "x" + std::to_string(height));
+}
+
+// The floats' bytes, little-endian whatever the machine.
+void put_floats(std::FILE* f, const float* values, std::size_t n) {
+  std::vector<std::uint8_t> bytes(n * 4);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t u;
+    std::memcpy(&u, &values[i], 4);
+    for (int b = 0; b < 4; ++b) bytes[i * 4 + b] = static_cast<std::uint8_t>(u >> (8 * b));
+  }
+  std::fwrite(bytes.data(), 1, bytes.size(), f);
+}
+
+}  // namespace
+
+void write_pfm(const std::string& path, int width, int height, std::span<const float> values) {
+  check_field(width, height, values);
+  write_file_atomically(path, [&](std::FILE* f) {
+    std::fprintf(f, "Pf\n%d %d\n-1.0\n", width, height);  // a negative scale: little-endian
+    for (int y = height - 1; y >= 0; --y) put_floats(f, values.data() + static_cast<std::size_t>(y) * width, static_cast<std::size_t>(width));
+  });
+}
+
+void write_npy(const std::string& path, int width, int height, std::span<const float> values) {
+  check_field(width, height, values);
+  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(height) + ", " + std::to_string(width) + "), }";
+  // The magic, version 1.0, the header's length, then the header padded with spaces to a multiple of 64.
+  const std::size_t total = (10 + header.size() + 1 + 63) / 64 * 64;
+  header.append(total - 10 - header.size() - 1, ' ');
+  header += '\n';
+  write_file_atomically(path, [&](std::FILE* f) {
+    const std::uint16_t n = static_cast<std::uint16_t>(header.size());
+    const unsigned char magic[10] = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<unsigned char>(n & 0xff), static_cast<unsigned char>(n >> 8)};
+    std::fwrite(magic, 1, sizeof magic, f);
+    std::fwrite(header.data(), 1, header.size(), f);
+    put_floats(f, values.data(), values.size());
+  });
+}
+
+}  // namespace glyphscan

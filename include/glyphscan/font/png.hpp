@@ -7,6 +7,7 @@
 // only when every byte reached the disk, so a failed write never leaves a half-written or empty file.
 // A target that exists and is not a regular file (a device such as /dev/full, a pipe) is written directly.
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,11 @@ void write_png(const std::string& path, const RgbaImage& image, int jobs = 1);
 // RGBA: the fewest channels that hold the palette's colours exactly.
 void write_png(const std::string& path, const GrayImage& indices, const std::array<Rgba, 256>& palette, int jobs = 1);
 RgbaImage read_png(const std::string& path);
+
+// A field of floats (a distance field: raster/distance.hpp) as a file, atomically like every output: PFM
+// ("Pf", one channel, little-endian, rows bottom to top as the format has them) or NumPy's .npy (float32,
+// shape (height, width), rows top to bottom).
+void write_pfm(const std::string& path, int width, int height, std::span<const float> values);
+void write_npy(const std::string& path, int width, int height, std::span<const float> values);
 
 }  // namespace glyphscan
