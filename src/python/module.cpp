@@ -434,6 +434,25 @@ PYBIND11_MODULE(_glyphscan, m) {
              for (GlyphImage& g : images) out.append(glyph_image(std::move(g)));
              return out;
            })
+      .def("_sdf",
+           [](PyFont& f, py::handle glyph_name, double size, double spread, const std::string& engine, const std::string& hinting) {
+             const unsigned glyph = glyph_of(f, glyph_name);
+             const Engine e = parse_name(kEngineNames, engine, "engine");
+             const Hinting h = hinting_of(hinting);
+             check_size(size);
+             GlyphField field;
+             {
+               py::gil_scoped_release release;
+               PyFont::Lease font(f);
+               field = render_glyph_sdf(*font, glyph, size, spread, e, h);
+             }
+             const py::ssize_t w = field.field.width, ht = field.field.height;
+             py::array_t<float> distances({ht, w});
+             std::copy(field.field.distances.begin(), field.field.distances.end(), distances.mutable_data());
+             py::array_t<std::uint8_t> bytes({ht, w});
+             std::copy(field.bytes.pixels().begin(), field.bytes.pixels().end(), bytes.mutable_data());
+             return py::make_tuple(distances, bytes, py::make_tuple(field.origin.x, field.origin.y));
+           })
       .def("_outline_json",
            [](PyFont& f, py::handle glyph_name, double size, const std::string& hinting, double tolerance) {
              const unsigned glyph = glyph_of(f, glyph_name);

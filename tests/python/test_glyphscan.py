@@ -52,6 +52,22 @@ def test_render_equals_the_png_glyph_writes(tmp_path, font_args, glyph, size, cl
     assert np.array_equal(np.asarray(image), png(out))
 
 
+@pytest.mark.parametrize("font_path, glyph, engine", [(None, "g", "ours"), (None, "g", "freetype"), (INTER, "A", "ours")])
+def test_sdf_equals_the_files_glyph_mode_sdf_writes(tmp_path, font_path, glyph, engine):
+    font_args = ["--font", font_path] if font_path else []
+    cli("glyph", glyph, "--size", "32", "--mode", "sdf", "--spread", "6", "--engine", engine, *font_args, "-o", str(tmp_path / "f.png"))
+    font = glyphscan.Font(font_path) if font_path else glyphscan.Font.default()
+    field = font.sdf(glyph, 32, spread=6, engine=engine)
+    assert field.distances.dtype == np.float32 and field.bytes.dtype == np.uint8
+    assert np.array_equal(field.bytes, png(tmp_path / "f.png"))
+    if engine == "ours":
+        cli("glyph", glyph, "--size", "32", "--mode", "sdf", "--spread", "6", *font_args, "-o", str(tmp_path / "f.npy"))
+        assert np.array_equal(field.distances, np.load(tmp_path / "f.npy"))
+        assert field.distances.max() <= 6 and field.distances.min() == -6
+    with pytest.raises(glyphscan.Error, match="spread"):
+        font.sdf(glyph, 32, spread=40)
+
+
 def test_a_variable_instance_and_a_glyph_index(tmp_path):
     font = glyphscan.Font(INTER, variations={"wght": 700})
     assert font.instance == "wght=700"

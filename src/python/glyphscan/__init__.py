@@ -19,11 +19,12 @@ import json as _json
 import numbers as _numbers
 import os as _os
 import warnings as _warnings
+from typing import NamedTuple as _NamedTuple
 
 from . import _glyphscan, curves
 from ._glyphscan import Error
 
-__all__ = ["Font", "GlyphImage", "Error", "compare", "lint", "render_text", "shape", "curves"]
+__all__ = ["Font", "GlyphImage", "DistanceField", "Error", "compare", "lint", "render_text", "shape", "curves"]
 
 
 def _number(name, value):
@@ -84,6 +85,14 @@ def _axes_text(variations):
     if variations is None or isinstance(variations, str):
         return variations
     return ",".join(f"{tag}={value}" for tag, value in variations.items())
+
+
+class DistanceField(_NamedTuple):
+    """A glyph's signed distance field (Font.sdf): distances in pixels (float32, positive inside), the same
+    in FreeType's bytes (uint8, 128 at the edge), and the pen's position on both (x, y; pixels, y down)."""
+    distances: object
+    bytes: object
+    origin: tuple
 
 
 class Font:
@@ -158,6 +167,16 @@ class Font:
         return _python_errors(self._font._render_many, glyphs, _number("size", size), _text("engine", engine), _text("flatten", flatten),
                               _number("tolerance", tolerance), _optional_text("fill", fill), _text("hinting", hinting or self.hinting),
                               _text("freetype_overlap", freetype_overlap))
+
+    def sdf(self, glyph, size, *, spread=8, engine="ours", hinting=None):
+        """The glyph's signed distance field at `size` px, as `glyphscan glyph --mode sdf` makes it: a
+        DistanceField of `distances` (float32, pixels, positive inside, within +-spread), `bytes` (uint8,
+        FreeType's FT_RENDER_MODE_SDF form: 128 at the edge) and `origin` (the pen on them, y down). The grid is
+        FreeType's: the glyph's pixel box grown by the spread. engine: "ours" (exact, overlaps included) or
+        "freetype" (FreeType's sdf renderer, a whole-pixel spread)."""
+        distances, data, origin = _python_errors(self._font._sdf, glyph, _number("size", size), _number("spread", spread),
+                                                 _text("engine", engine), _text("hinting", hinting or self.hinting))
+        return DistanceField(distances, data, origin)
 
     def outline(self, glyph, size=64, *, hinting=None, tolerance=0.1):
         """The glyph's outline data as `glyphscan inspect --json -` gives it: contours with their points

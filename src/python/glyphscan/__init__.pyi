@@ -1,5 +1,5 @@
 from os import PathLike
-from typing import Any, Iterable, Literal, Sequence, TypedDict, overload
+from typing import Any, Iterable, Literal, NamedTuple, Sequence, TypedDict, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -24,6 +24,11 @@ class GlyphImage(np.ndarray[Any, np.dtype[np.uint8]]):
     def advance(self) -> float | None: ...  # the pen's horizontal advance, pixels
     @property
     def bearings(self) -> tuple[float, float] | None: ...  # (box left - pen x, baseline - box top), pixels
+
+class DistanceField(NamedTuple):
+    distances: np.ndarray[Any, np.dtype[np.float32]]
+    bytes: np.ndarray[Any, np.dtype[np.uint8]]
+    origin: tuple[float, float]
 
 class Font:
     hinting: HintingMode
@@ -64,6 +69,8 @@ class Font:
     def render_many(self, glyphs: Iterable[Glyph], size: float, *, engine: Engine = "ours", flatten: FlattenMode = "exact",
                     tolerance: float = 0.1, fill: FillRule | None = None, hinting: HintingMode | None = None,
                     freetype_overlap: OverlapMode = "auto") -> list[GlyphImage]: ...
+    def sdf(self, glyph: Glyph, size: float, *, spread: float = 8, engine: Literal["ours", "freetype"] = "ours",
+            hinting: HintingMode | None = None) -> DistanceField: ...
     def outline(self, glyph: Glyph, size: float = 64, *, hinting: HintingMode | None = None,
                 tolerance: float = 0.1) -> dict[str, Any]: ...
     def metrics(self, glyph: Glyph, size: float, *, hinting: HintingMode | None = None) -> GlyphMetrics: ...
