@@ -117,7 +117,8 @@ glyphscan_library(font
   src/font/draw.cpp
   src/font/color.cpp
   src/font/colr.cpp
-  src/font/paint.cpp)
+  src/font/paint.cpp
+  src/font/lcd.cpp)
 # FreeType is public: the bridge header includes FreeType's.
 target_link_libraries(glyphscan_font PUBLIC glyphscan_raster Freetype::Freetype Threads::Threads PRIVATE PNG::PNG ZLIB::ZLIB)
 

@@ -4,6 +4,7 @@ add_executable(glyphscan_tests
   reference.cpp
   test_raster.cpp
   test_distance.cpp
+  test_lcd.cpp
   test_flatten.cpp
   test_font.cpp
   test_pipeline.cpp

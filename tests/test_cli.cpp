@@ -20,6 +20,7 @@
 
 #include "raster/resolve.hpp"
 #include "glyphscan/font/file_io.hpp"
+#include "glyphscan/font/glyph.hpp"
 #include "glyphscan/font/png.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "glyphscan/raster/utf8.hpp"
@@ -1111,4 +1112,28 @@ TEST_CASE("compare --mode sdf: FreeType's field against the exact one, sign erro
   CHECK(overlapping.substr(at + 27, 1) == "1");  // FreeType measures to the edges inside the glyph
   CHECK(run("compare --mode sdf --truth").status == 2);
   CHECK(run("compare --spread 8").status == 2);
+}
+
+TEST_CASE("glyph --mode lcd and lcd-v write the sub-pixels as RGB, as render_glyph_lcd gives them") {
+  test::TempDir tmp;
+  REQUIRE(run("glyph g --size 24 --mode lcd -o " + tmp.path("h.png")).status == 0);
+  REQUIRE(run("glyph g --size 24 --mode lcd-v --lcd-filter light --bgr --engine freetype -o " + tmp.path("v.png")).status == 0);
+  Font font = Font::open_default();
+  const LcdGlyph h = render_glyph_lcd(font, font.glyph_index(U'g'), 24);
+  LcdOptions o;
+  o.vertical = true;
+  o.filter = LcdFilter::Light;
+  o.bgr = true;
+  o.engine = Engine::FreeType;
+  const LcdGlyph v = render_glyph_lcd(font, font.glyph_index(U'g'), 24, o);
+  CHECK(std::ranges::equal(read_png(tmp.path("h.png")).pixels(), h.image.pixels()));
+  CHECK(std::ranges::equal(read_png(tmp.path("v.png")).pixels(), v.image.pixels()));
+  CHECK(h.image.width() * 3 == h.subpixels.width());
+  CHECK(v.image.height() * 3 == v.subpixels.height());
+  for (const char* refused : {"glyph g --lcd-filter none -o ", "glyph g --bgr -o ", "glyph g --mode lcd --lcd-filter soft -o ",
+                              "glyph g --mode lcd --invert -o "}) {
+    const Run r = run(std::string(refused) + tmp.path("x.png"));
+    CHECK_MESSAGE(r.status == 2, refused);
+  }
+  CHECK(tmp.entries() == 2);
 }

@@ -27,7 +27,9 @@ constexpr OptionSpec kOptions[] = {
     GLYPHSCAN_FONT_OPTIONS,
     {"--size", "PX", "pixel size (em height), default 64"},
     {"--engine", "NAME", "ours (default), freetype (FreeType's smooth rasterizer on the same outline) or truth (the exact coverage compare --truth uses)", "ours,freetype,truth"},
-    {"--mode", "MODE", "gray (default: coverage) or sdf (a signed distance field, positive inside: FreeType's bytes in a PNG, or pixels as floats in a .pfm or .npy)", "gray,sdf"},
+    {"--mode", "MODE", "gray (default: coverage), lcd or lcd-v (sub-pixel coverage as RGB, as FreeType's LCD modes), or sdf (a signed distance field, positive inside: FreeType's bytes in a PNG, or pixels as floats in a .pfm or .npy)", "gray,lcd,lcd-v,sdf"},
+    {"--lcd-filter", "NAME", "with --mode lcd or lcd-v: FreeType's filter across the sub-pixels, default (8 77 86 77 8), light (0 85 86 85 0) or none", "default,light,none"},
+    {"--bgr", nullptr, "with --mode lcd or lcd-v: the panel's sub-pixels are blue, green, red"},
     {"--spread", "PX", "with --mode sdf: how far the field reaches either way, 2 to 32 (default 8; whole pixels for --engine freetype)"},
     GLYPHSCAN_FREETYPE_OVERLAP_OPTION,
     {"--fill", "RULE", "auto (the outline's own, default), nonzero or evenodd", "auto,nonzero,evenodd"},
@@ -45,9 +47,34 @@ constexpr CommandSpec kSpec = {
     "glyph",
     "Renders one glyph (a character, or --index) to an 8-bit gray PNG: 0 = no ink, 255 = full coverage; or\n"
     "its signed distance field (--mode sdf), exact where contours overlap, in FreeType's bytes or as floats.",
-    "glyphscan glyph [CHAR] [--index N] [--font PATH] [--size PX] [--engine ours|freetype|truth] [--mode gray|sdf] -o FILE.png",
+    "glyphscan glyph [CHAR] [--index N] [--font PATH] [--size PX] [--engine ours|freetype|truth] [--mode gray|lcd|lcd-v|sdf] -o FILE.png",
     kOptions,
 };
+
+// --mode lcd, lcd-v: the sub-pixels' coverage as an RGB picture, on FreeType's LCD grid.
+int run_lcd_glyph(const Args& args, const std::string& output, double size, Hinting hinting, Engine engine, const Flattening& flattening,
+                  int scale) {
+  for (const char* other : {"--canvas", "--origin", "--fill", "--invert", "--color", "--freetype-overlap"})
+    if (args.value(other) || args.flag(other)) throw Error(std::string(other) + " does not go with --mode lcd or lcd-v");
+  output_format(output, {OutputFormat::Png});
+  LcdOptions o;
+  o.vertical = args.value("--mode") == "lcd-v";
+  o.filter = parse_name(kLcdFilterNames, args.value("--lcd-filter").value_or("default"), "--lcd-filter");
+  o.bgr = args.flag("--bgr");
+  o.engine = engine;
+  o.flattening = flattening;
+  o.hinting = hinting;
+  Font font = open_font_option(args);
+  const unsigned glyph = glyph_option(args, font);
+  const LcdGlyph lcd = render_glyph_lcd(font, glyph, size, o);
+  RgbaImage image = lcd.image;
+  if (scale > 1) image = scale_nearest(image, scale);
+  write_png(output, image);
+  std::fprintf(status_stream(output), "%s: glyph %u at %s px, %s sub-pixels (%s filter%s), %dx%d, engine %s\n", output.c_str(), glyph,
+               exact_number(size).c_str(), o.vertical ? "vertical" : "horizontal", name_of(kLcdFilterNames, o.filter), o.bgr ? ", BGR" : "",
+               image.width(), image.height(), name_of(engine));
+  return 0;
+}
 
 // --mode sdf: the glyph's distance field on FreeType's sdf grid (its pixel box grown by the spread).
 int run_sdf_glyph(const Args& args, const std::string& output, double size, Hinting hinting, Engine engine, int scale) {
@@ -89,13 +116,7 @@ int run_color_glyph(const Args& args, const std::string& output, double size, Hi
   for (int y = 0; y < straight.height(); ++y)
     for (int x = 0; x < straight.width(); ++x) image.at(x + kGlyphMarginPx, y + kGlyphMarginPx) = straight.at(x, y);
   const int scale = static_cast<int>(integer_option(args, "--zoom", 1, 1, 64));
-  if (scale > 1) {
-    check_canvas_size(std::int64_t{image.width()} * scale, std::int64_t{image.height()} * scale);
-    RgbaImage big(image.width() * scale, image.height() * scale);
-    for (int y = 0; y < big.height(); ++y)
-      for (int x = 0; x < big.width(); ++x) big.at(x, y) = image.at(x / scale, y / scale);
-    image = std::move(big);
-  }
+  if (scale > 1) image = scale_nearest(image, scale);
   write_png(output, image);
   std::fprintf(status_stream(output), "%s: glyph %u at %s px in colour, %dx%d\n", output.c_str(), glyph, exact_number(size).c_str(), image.width(), image.height());
   return 0;
@@ -109,8 +130,10 @@ int run_glyph(std::span<const std::string> argv) {
   const Args& args = *parsed;
   const auto output = args.value("--output");
   if (!output) throw Error("an output file is required: -o FILE.png, or -o - for PNG on standard output");
-  const bool sdf = args.value("--mode").value_or("gray") == "sdf";
+  const std::string mode = args.value("--mode").value_or("gray");
+  const bool sdf = mode == "sdf", lcd = mode == "lcd" || mode == "lcd-v";
   if (!sdf && args.value("--spread")) throw Error("--spread goes with --mode sdf");
+  if (!lcd && (args.value("--lcd-filter") || args.flag("--bgr"))) throw Error("--lcd-filter and --bgr go with --mode lcd or lcd-v");
   if (!sdf) output_format(*output, {OutputFormat::Png});
   const Engine engine = engine_option(args);
   check_engine_options(args, engine);
@@ -121,6 +144,7 @@ int run_glyph(std::span<const std::string> argv) {
   const double size = number_option(args, "--size", kDefaultGlyphSizePx, kMinPixelSize, kMaxPixelSize);
 
   if (sdf) return run_sdf_glyph(args, *output, size, hinting, engine, scale);
+  if (lcd) return run_lcd_glyph(args, *output, size, hinting, engine, flattening, scale);
   if (args.flag("--color")) return run_color_glyph(args, *output, size, hinting, flattening);
   if (args.value("--palette")) throw Error("--palette goes with --color");
   Font font = open_font_option(args);

@@ -1,5 +1,6 @@
 #include "glyphscan/font/freetype.hpp"
 
+#include FT_LCD_FILTER_H
 #include FT_MODULE_H
 
 #include <cstdint>
@@ -117,6 +118,25 @@ GrayImage freetype_sdf(Font& font, int spread_px, const Placement& place) {
     throw Error("FreeType's sdf bitmap (" + std::to_string(b.width) + "x" + std::to_string(b.rows) + " at " +
                 std::to_string(slot->bitmap_left) + ", " + std::to_string(slot->bitmap_top) + ") is not on the glyph's grid");
   for (int y = 0; y < place.height; ++y) std::memcpy(out.row(y), b.buffer + static_cast<std::ptrdiff_t>(y) * b.pitch, place.width);
+  return out;
+}
+
+GrayImage freetype_lcd(Font& font, LcdFilter filter, bool vertical, const Placement& place) {
+  const FT_LcdFilter ft_filter = filter == LcdFilter::Default ? FT_LCD_FILTER_DEFAULT : filter == LcdFilter::Light ? FT_LCD_FILTER_LIGHT : FT_LCD_FILTER_NONE;
+  if (FT_Library_SetLcdFilter(font.library(), ft_filter) != 0) throw Error("this FreeType has no LCD filtering (FT_CONFIG_OPTION_SUBPIXEL_RENDERING)");
+  FT_GlyphSlot slot = font.face()->glyph;
+  if (slot->format != FT_GLYPH_FORMAT_OUTLINE) throw Error("freetype_lcd: no outline is loaded");
+  const int w = vertical ? place.width : 3 * place.width, h = vertical ? 3 * place.height : place.height;
+  GrayImage out(w, h, 0);
+  if (slot->outline.n_points == 0) return out;
+  if (const FT_Error e = FT_Render_Glyph(slot, vertical ? FT_RENDER_MODE_LCD_V : FT_RENDER_MODE_LCD))
+    throw Error("FreeType's LCD rendering failed on glyph " + std::to_string(slot->glyph_index) + " (error " + std::to_string(e) + ")");
+  const FT_Bitmap& b = slot->bitmap;
+  const Vec2 pen = place.origin.pixels();
+  if (static_cast<int>(b.width) != w || static_cast<int>(b.rows) != h || slot->bitmap_left != -pen.x || slot->bitmap_top != pen.y)
+    throw Error("FreeType's LCD bitmap (" + std::to_string(b.width) + "x" + std::to_string(b.rows) + " at " + std::to_string(slot->bitmap_left) +
+                ", " + std::to_string(slot->bitmap_top) + ") is not on the glyph's grid");
+  for (int y = 0; y < h; ++y) std::memcpy(out.row(y), b.buffer + static_cast<std::ptrdiff_t>(y) * b.pitch, w);
   return out;
 }
 

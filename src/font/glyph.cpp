@@ -82,6 +82,67 @@ GlyphField render_glyph_sdf(Font& font, unsigned glyph, double size_px, double s
   return out;
 }
 
+namespace {
+
+// The outline three times wider (or taller): the sub-pixels' grid.
+Outline tripled(const Outline& outline, bool vertical) {
+  const auto scale = [vertical](Vec2 p) { return vertical ? Vec2{p.x, 3 * p.y} : Vec2{3 * p.x, p.y}; };
+  Outline out;
+  out.fill_rule = outline.fill_rule;
+  for (std::size_t c = 0; c < outline.contour_count(); ++c) {
+    const auto segments = outline.contour(c);
+    if (segments.empty()) continue;
+    out.move_to(scale(segments.front().start()));
+    for (const Segment& s : segments) {
+      switch (s.kind) {
+        case SegmentKind::Line: out.line_to(scale(s.p[1])); break;
+        case SegmentKind::Quad: out.quad_to(scale(s.p[1]), scale(s.p[2])); break;
+        case SegmentKind::Cubic: out.cubic_to(scale(s.p[1]), scale(s.p[2]), scale(s.p[3])); break;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+LcdGlyph render_glyph_lcd(Font& font, unsigned glyph, double size_px, const LcdOptions& options) {
+  font.set_pixel_size(size_px);
+  FT_Outline& ft = font.load_outline(glyph, options.hinting);
+  Rect box = outline_box_px(ft);
+  const double pad = lcd_padding_64(options.filter) / 64.0;
+  if (!box.empty()) {
+    if (options.vertical) {
+      box.y0 -= pad;
+      box.y1 += pad;
+    } else {
+      box.x0 -= pad;
+      box.x1 += pad;
+    }
+  }
+  const Placement place = fit_canvas(box, 0);
+  LcdGlyph out;
+  out.origin = place.origin.pixels();
+  const int sub_w = options.vertical ? place.width : 3 * place.width, sub_h = options.vertical ? 3 * place.height : place.height;
+  check_canvas_size(sub_w, sub_h);
+  if (options.engine == Engine::FreeType) {
+    out.subpixels = freetype_lcd(font, options.filter, options.vertical, place);
+  } else {
+    Outline outline;
+    convert_outline(ft, place, outline);
+    Outline sub = tripled(outline, options.vertical);
+    out.subpixels.resize(sub_w, sub_h);
+    Renderer renderer;
+    if (options.engine == Engine::Truth)
+      render_truth(renderer, sub, out.subpixels);
+    else
+      renderer.render(sub, options.flattening, out.subpixels);
+    apply_lcd_filter(out.subpixels, options.filter, options.vertical);
+  }
+  out.image = pack_lcd(out.subpixels, options.vertical, options.bgr);
+  return out;
+}
+
 Outline glyph_outline(Font& font, unsigned glyph, double size_px, Hinting hinting) {
   font.set_pixel_size(size_px);
   const FT_Outline& ft = font.load_outline(glyph, hinting);

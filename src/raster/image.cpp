@@ -42,17 +42,22 @@ RgbaImage::RgbaImage(int width, int height, Rgba fill) : width_(width), height_(
   pixels_.assign(static_cast<std::size_t>(width) * height, fill);
 }
 
-GrayImage scale_nearest(const GrayImage& image, int factor) {
+namespace {
+
+template <class Image>
+Image scaled_nearest(const Image& image, int factor) {
   if (factor < 1) throw Error("scale factor " + std::to_string(factor) + " must be at least 1");
   check_canvas_size(std::int64_t{image.width()} * factor, std::int64_t{image.height()} * factor);
-  GrayImage out(image.width() * factor, image.height() * factor);
-  for (int y = 0; y < out.height(); ++y) {
-    const std::uint8_t* src = image.row(y / factor);
-    std::uint8_t* dst = out.row(y);
-    for (int x = 0; x < out.width(); ++x) dst[x] = src[x / factor];
-  }
+  Image out(image.width() * factor, image.height() * factor);
+  for (int y = 0; y < out.height(); ++y)
+    for (int x = 0; x < out.width(); ++x) out.at(x, y) = image.at(x / factor, y / factor);
   return out;
 }
+
+}  // namespace
+
+GrayImage scale_nearest(const GrayImage& image, int factor) { return scaled_nearest(image, factor); }
+RgbaImage scale_nearest(const RgbaImage& image, int factor) { return scaled_nearest(image, factor); }
 
 GrayImage inverted(const GrayImage& image) {
   GrayImage out = image;

@@ -14,6 +14,7 @@
 #include FT_OUTLINE_H
 
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/font/lcd.hpp"
 #include "glyphscan/raster/image.hpp"
 #include "glyphscan/raster/raster.hpp"
 
@@ -60,5 +61,9 @@ void freetype_render(FT_Library library, FT_Outline& outline, GlyphOrigin origin
 // pixel box grown by the spread (fit_canvas with the spread as margin). Throws Error when FreeType fails
 // or its bitmap lies elsewhere.
 GrayImage freetype_sdf(Font& font, int spread_px, const Placement& place);
+// FreeType's LCD rendering (FT_RENDER_MODE_LCD, or LCD_V, with FT_Library_SetLcdFilter) of the glyph last
+// loaded into the font's slot (consumed), checked to come out on `place` (in whole pixels: the bitmap is
+// three times as wide, or as tall): its sub-pixels, filtered.
+GrayImage freetype_lcd(Font& font, LcdFilter filter, bool vertical, const Placement& place);
 
 }  // namespace glyphscan

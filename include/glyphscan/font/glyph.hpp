@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/font/lcd.hpp"
 #include "glyphscan/raster/distance.hpp"
 #include "glyphscan/raster/flatten.hpp"
 #include "glyphscan/raster/image.hpp"
@@ -71,6 +72,26 @@ struct GlyphField {
 };
 GlyphField render_glyph_sdf(Font& font, unsigned glyph, double size_px, double spread_px, Engine engine = Engine::Ours,
                             Hinting hinting = Hinting::None);
+
+// A glyph rendered for an LCD's sub-pixels, as FT_RENDER_MODE_LCD (LCD_V: vertical) renders it, on
+// FreeType's grid: the glyph's control box grown by the filter's reach across the sub-pixels
+// (lcd_padding_64) and rounded out to whole pixels. Ours is the exact coverage of each sub-pixel (the
+// outline three times wider, or taller, through our filler; Engine::Truth on chords of kTruthTolerancePx),
+// then FreeType's filter (font/lcd.hpp); Engine::FreeType is FreeType's own LCD rendering.
+struct LcdOptions {
+  bool vertical = false;  // LCD_V: sub-pixels stacked top to bottom
+  LcdFilter filter = LcdFilter::Default;
+  bool bgr = false;       // the panel's order: blue first
+  Engine engine = Engine::Ours;
+  Flattening flattening;  // ours
+  Hinting hinting = Hinting::None;
+};
+struct LcdGlyph {
+  GrayImage subpixels;  // filtered: 3W x H (3H tall for vertical), 0 = no ink
+  RgbaImage image;      // W x H, each pixel's three sub-pixels as red, green, blue (or blue, green, red), opaque
+  Vec2 origin;          // where the pen sits on the image: pixels, y down
+};
+LcdGlyph render_glyph_lcd(Font& font, unsigned glyph, double size_px, const LcdOptions& options = {});
 
 // The glyph's outline at `size_px`: our segments in pixels, y down, the pen at (0, 0).
 Outline glyph_outline(Font& font, unsigned glyph, double size_px, Hinting hinting = Hinting::None);

@@ -75,6 +75,7 @@ class RgbaImage {
 
 // Nearest-neighbour enlargement by an integer factor (for looking at small glyphs).
 GrayImage scale_nearest(const GrayImage& image, int factor);
+RgbaImage scale_nearest(const RgbaImage& image, int factor);
 // 255 - v for every pixel: dark ink on white.
 GrayImage inverted(const GrayImage& image);
 
