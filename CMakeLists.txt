@@ -125,6 +125,7 @@ target_link_libraries(glyphscan_font PUBLIC glyphscan_raster Freetype::Freetype 
 glyphscan_library(tools
   src/tools/compare.cpp
   src/tools/compare_sdf.cpp
+  src/tools/compare_lcd.cpp
   src/tools/report_html.cpp
   src/tools/inspect.cpp
   src/tools/lint.cpp

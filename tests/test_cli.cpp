@@ -1137,3 +1137,23 @@ TEST_CASE("glyph --mode lcd and lcd-v write the sub-pixels as RGB, as render_gly
   }
   CHECK(tmp.entries() == 2);
 }
+
+TEST_CASE("compare --mode lcd: ours within a level of the truth's sub-pixels, FreeType's LCD rendering measured beside it") {
+  test::TempDir tmp;
+  const Run r = run("compare --mode lcd --sizes 12 --glyphs 0-299 --json " + tmp.path("lcd.json"));
+  CHECK(r.status == 0);
+  CHECK(r.out.find("ours / FreeType") != std::string::npos);
+  const std::string json = test::read_text(tmp.path("lcd.json"));
+  CHECK(json.find("\"mode\": \"lcd\"") != std::string::npos);
+  // The first max_diff after each key.
+  const auto max_after = [&](const std::string& key) {
+    const std::size_t at = json.find("\"max_diff\": ", json.find("\"" + key + "\""));
+    REQUIRE(at != std::string::npos);
+    return std::stoi(json.substr(at + 12));
+  };
+  CHECK(max_after("ours_truth") <= 1);
+  CHECK(max_after("freetype_truth") > 8);  // FreeType's coarse flattening, three times wider
+  CHECK(run("compare --mode lcd-v --sizes 9 --glyphs ag --lcd-filter light").status == 0);
+  CHECK(run("compare --mode lcd --truth").status == 2);
+  CHECK(run("compare --lcd-filter none").status == 2);
+}

@@ -201,6 +201,11 @@ Vec2 parse_point(const std::string& option, const std::string& text) {
           parse_number(option + " y", text.substr(comma + 1), -kMaxCoordinatePx, kMaxCoordinatePx)};
 }
 
+void refuse_options(const Args& args, std::initializer_list<const char*> options, const char* what) {
+  for (const char* option : options)
+    if (args.value(option) || args.flag(option)) throw Error(std::string(option) + " does not go with " + what);
+}
+
 Engine engine_option(const Args& args) { return parse_name(kEngineNames, args.value("--engine").value_or("ours"), "--engine"); }
 
 void check_engine_options(const Args& args, Engine engine) {

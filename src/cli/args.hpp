@@ -95,6 +95,8 @@ void apply_instance(Font& font, const InstanceChoice& instance);
 // there are several; `one` adds its JSON object to the writer it is given, and the document (a list under
 // "instances" when there are several) goes to --json. Returns whether any run found failures.
 bool run_instances(const Args& args, Font& font, const std::function<bool(std::size_t index, JsonWriter& json)>& one);
+// Refuses any of `options` that was given: "OPTION does not go with WHAT".
+void refuse_options(const Args& args, std::initializer_list<const char*> options, const char* what);
 // --engine ours|freetype|truth (default ours).
 Engine engine_option(const Args& args);
 // Refuses the options the engine does not take: --freetype-overlap but with freetype, --flatten and

@@ -13,6 +13,7 @@
 #include "glyphscan/raster/distance.hpp"
 #include "glyphscan/raster/utf8.hpp"
 #include "glyphscan/tools/compare.hpp"
+#include "glyphscan/tools/compare_lcd.hpp"
 #include "glyphscan/tools/compare_sdf.hpp"
 #include "glyphscan/tools/report_html.hpp"
 #include "progress.hpp"
@@ -30,7 +31,8 @@ constexpr OptionSpec kOptions[] = {
     {"--fill", "RULE", "auto (default), nonzero or evenodd, in both engines", "auto,nonzero,evenodd"},
     GLYPHSCAN_FLATTEN_OPTIONS,
     {"--truth", nullptr, "also measure both engines against the exact coverage"},
-    {"--mode", "MODE", "gray (default: coverage) or sdf (FreeType's sdf renderer against the exact distance field; sizes default 16,32)", "gray,sdf"},
+    {"--mode", "MODE", "gray (default: coverage), lcd or lcd-v (sub-pixels, against FreeType's LCD rendering; sizes default 8,12,16,24) or sdf (FreeType's sdf renderer against the exact distance field; sizes default 16,32)", "gray,lcd,lcd-v,sdf"},
+    {"--lcd-filter", "NAME", "with --mode lcd or lcd-v: FreeType's filter, default, light or none, in both engines", "default,light,none"},
     {"--spread", "PX", "with --mode sdf: the field's spread, 2 to 32 whole pixels (default 8)"},
     {"--jobs", "N", "threads (default: all cores)"},
     {"--worst", "N", "list (and draw) the N worst glyphs (default 10, at most 1000; the contact sheet shows the first 100)"},
@@ -88,11 +90,46 @@ bool compare_instance(Font& font, const CompareOptions& o, const Args& args, Jso
 
 constexpr int kMaxWorst = 1000;  // pictures that one command writes, all or none
 
+// --mode lcd, lcd-v: the sub-pixels of both engines and the truth, a table per size; exit 0.
+int run_compare_lcd(const Args& args) {
+  refuse_options(args, {"--truth", "--phases", "--html", "--diff-dir", "--fill", "--freetype-overlap", "--instances", "--max-diff",
+                        "--mean-diff", "--worst", "--spread"}, "--mode lcd or lcd-v");
+  LcdCompareOptions o;
+  if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);
+  o.lcd.vertical = args.value("--mode") == "lcd-v";
+  o.lcd.filter = parse_name(kLcdFilterNames, args.value("--lcd-filter").value_or("default"), "--lcd-filter");
+  o.lcd.flattening = flattening_option(args);
+  o.lcd.hinting = parse_hinting(args.value("--hinting").value_or("none"));
+  o.jobs = jobs_option(args);
+  Font font = open_font_option(args);
+  o.glyphs = parse_glyphs(args.value("--glyphs").value_or("all"), font);
+  LcdReport report;
+  {
+    Progress progress("compare");
+    report = compare_lcd(font, o, [&](std::size_t done, std::size_t total) { progress.update(done, total); });
+  }
+  std::printf("glyphscan compare --mode %s: %s (%s), %s filter, ours %s: sub-pixels in levels of 255, max / mean over inked\n",
+              o.lcd.vertical ? "lcd-v" : "lcd", printable(font.name()).c_str(), font.instance_label().c_str(), name_of(kLcdFilterNames, o.lcd.filter),
+              describe(o.lcd.flattening).c_str());
+  std::printf("%8s %7s %18s %18s %18s\n", "px", "glyphs", "ours / FreeType", "ours / truth", "FreeType / truth");
+  for (const LcdSizeSummary& s : report.sizes) {
+    auto cell = [](const DiffStats& d) { return std::to_string(d.max_diff) + " / " + exact_number(std::round(d.mean_diff * 1000) / 1000); };
+    std::printf("%8s %7d %18s %18s %18s   worst: %s\n", exact_number(s.px).c_str(), s.glyphs, cell(s.ours_freetype).c_str(),
+                cell(s.ours_truth).c_str(), cell(s.freetype_truth).c_str(), glyph_label(font, s.worst_glyph).c_str());
+  }
+  if (report.failed_glyphs > 0) std::printf("%d glyph renders left out (they could not be loaded)\n", report.failed_glyphs);
+  if (const auto path = args.value("--json")) {
+    JsonWriter json;
+    lcd_report_json(json, font, o, report);
+    write_text_file(*path, json.str());
+  }
+  return 0;
+}
+
 // --mode sdf: the distance fields, a table per size; exit 0 (a measurement of FreeType, no thresholds).
 int run_compare_sdf(const Args& args) {
-  for (const char* other : {"--truth", "--phases", "--html", "--diff-dir", "--flatten", "--tolerance", "--fill", "--freetype-overlap",
-                            "--instances", "--max-diff", "--mean-diff", "--worst"})
-    if (args.value(other) || args.flag(other)) throw Error(std::string(other) + " does not go with --mode sdf");
+  refuse_options(args, {"--truth", "--phases", "--html", "--diff-dir", "--flatten", "--tolerance", "--fill", "--freetype-overlap", "--lcd-filter",
+                            "--instances", "--max-diff", "--mean-diff", "--worst"}, "--mode sdf");
   SdfCompareOptions o;
   if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);
   o.spread_px = static_cast<int>(integer_option(args, "--spread", static_cast<long>(kDefaultSpreadPx), static_cast<long>(kMinSpreadPx),
@@ -128,8 +165,11 @@ int run_compare(std::span<const std::string> argv) {
   if (!parsed) return 0;
   const Args& args = *parsed;
   if (!args.positional.empty()) throw Error("unexpected argument '" + args.positional[0] + "' (see glyphscan compare --help)");
-  if (args.value("--mode").value_or("gray") == "sdf") return run_compare_sdf(args);
+  const std::string mode = args.value("--mode").value_or("gray");
+  if (mode == "sdf") return run_compare_sdf(args);
+  if (mode == "lcd" || mode == "lcd-v") return run_compare_lcd(args);
   if (args.value("--spread")) throw Error("--spread goes with --mode sdf");
+  if (args.value("--lcd-filter")) throw Error("--lcd-filter goes with --mode lcd or lcd-v");
   CompareOptions o;
   if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);
   o.phases = static_cast<int>(integer_option(args, "--phases", 1, 1, 64));

@@ -54,8 +54,7 @@ constexpr CommandSpec kSpec = {
 // --mode lcd, lcd-v: the sub-pixels' coverage as an RGB picture, on FreeType's LCD grid.
 int run_lcd_glyph(const Args& args, const std::string& output, double size, Hinting hinting, Engine engine, const Flattening& flattening,
                   int scale) {
-  for (const char* other : {"--canvas", "--origin", "--fill", "--invert", "--color", "--freetype-overlap"})
-    if (args.value(other) || args.flag(other)) throw Error(std::string(other) + " does not go with --mode lcd or lcd-v");
+  refuse_options(args, {"--canvas", "--origin", "--fill", "--invert", "--color", "--freetype-overlap"}, "--mode lcd or lcd-v");
   output_format(output, {OutputFormat::Png});
   LcdOptions o;
   o.vertical = args.value("--mode") == "lcd-v";
@@ -78,8 +77,7 @@ int run_lcd_glyph(const Args& args, const std::string& output, double size, Hint
 
 // --mode sdf: the glyph's distance field on FreeType's sdf grid (its pixel box grown by the spread).
 int run_sdf_glyph(const Args& args, const std::string& output, double size, Hinting hinting, Engine engine, int scale) {
-  for (const char* other : {"--canvas", "--origin", "--fill", "--invert", "--color", "--freetype-overlap", "--flatten", "--tolerance"})
-    if (args.value(other) || args.flag(other)) throw Error(std::string(other) + " does not go with --mode sdf");
+  refuse_options(args, {"--canvas", "--origin", "--fill", "--invert", "--color", "--freetype-overlap", "--flatten", "--tolerance"}, "--mode sdf");
   const OutputFormat format = output_format(output, {OutputFormat::Png, OutputFormat::Pfm, OutputFormat::Npy});
   const double spread = number_option(args, "--spread", kDefaultSpreadPx, kMinSpreadPx, kMaxSpreadPx);
   Font font = open_font_option(args);
@@ -98,8 +96,7 @@ int run_sdf_glyph(const Args& args, const std::string& output, double size, Hint
 
 // --color: the colour form over a transparent canvas (the glyph's box and the margin), straight alpha.
 int run_color_glyph(const Args& args, const std::string& output, double size, Hinting hinting, const Flattening& flattening) {
-  for (const char* other : {"--engine", "--canvas", "--origin", "--fill", "--invert", "--freetype-overlap"})
-    if (args.value(other) || args.flag(other)) throw Error(std::string(other) + " does not go with --color");
+  refuse_options(args, {"--engine", "--canvas", "--origin", "--fill", "--invert", "--freetype-overlap"}, "--color");
   const std::string spec = args.value("--font").value_or("");
   Font font = spec.empty() ? Font::open_default() : open_font_spec(args, spec, FontNeeds::OutlinesOrColor);
   apply_instance_options(args, font);
