@@ -146,7 +146,8 @@ if(GLYPHSCAN_TEXT)
     src/text/fonts.cpp
     src/text/layout.cpp
     src/text/shaping.cpp
-    src/text/svg.cpp)
+    src/text/svg.cpp
+    src/text/atlas.cpp)
   target_link_libraries(glyphscan_text PUBLIC glyphscan_font PRIVATE PkgConfig::TEXT_DEPS)
 endif()
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
@@ -170,6 +171,7 @@ add_executable(glyphscan_cli
   src/cli/main.cpp
   src/cli/args.cpp
   src/cli/cmd_glyph.cpp
+  src/cli/cmd_atlas.cpp
   src/cli/cmd_bench.cpp
   src/cli/cmd_compare.cpp
   src/cli/cmd_curve.cpp
@@ -282,7 +284,7 @@ if(GLYPHSCAN_INSTALL)
 find_program(GLYPHSCAN_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(GLYPHSCAN_TEXT AND GLYPHSCAN_DEBIAN_PYTHON)
   set(GLYPHSCAN_MAN_PAGES glyphscan glyphscan-render glyphscan-glyph glyphscan-compare glyphscan-info glyphscan-inspect
-      glyphscan-lint glyphscan-curve glyphscan-bench)
+      glyphscan-lint glyphscan-curve glyphscan-bench glyphscan-atlas)
   set(man_outputs)
   foreach(page ${GLYPHSCAN_MAN_PAGES})
     list(APPEND man_outputs ${CMAKE_CURRENT_BINARY_DIR}/man/${page}.1)

@@ -20,6 +20,7 @@ PAGES = {  # page name: (source, the one-line description of NAME)
     "glyphscan-lint": ("docs/lint.md", "outline checks, with their rules and sources"),
     "glyphscan-curve": ("docs/curve.md", "the splines-and-curves lecture, drawn"),
     "glyphscan-bench": ("docs/performance.md", "glyphscan's speed against FreeType's"),
+    "glyphscan-atlas": ("docs/atlas.md", "glyph atlases for GPU text"),
 }
 # The README's sections that belong in glyphscan(1); the rest of it points to the other pages.
 README_SECTIONS = ("A tour", "What every command shares", "The manual", "Licence")

@@ -22,6 +22,7 @@
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/glyph.hpp"
 #include "glyphscan/font/png.hpp"
+#include "glyphscan/text/atlas.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "glyphscan/raster/utf8.hpp"
 #include "glyphscan/text/fonts.hpp"
@@ -1156,4 +1157,66 @@ TEST_CASE("compare --mode lcd: ours within a level of the truth's sub-pixels, Fr
   CHECK(run("compare --mode lcd-v --sizes 9 --glyphs ag --lcd-filter light").status == 0);
   CHECK(run("compare --mode lcd --truth").status == 2);
   CHECK(run("compare --lcd-filter none").status == 2);
+}
+
+TEST_CASE("glyphscan atlas: every glyph once, in its own rectangle, its pixels its own render's; kerning, BMFont, SDF") {
+  test::TempDir tmp;
+  const Run r = run("atlas --chars AVAWTo. --size 40 --padding 2 -o " + tmp.path("a.png") + " --json " + tmp.path("a.json") + " --bmfont " +
+                    tmp.path("a.fnt"));
+  REQUIRE(r.status == 0);
+  Font font = Font::open_default();
+  Atlas expected;
+  {
+    AtlasOptions o;
+    o.characters = U"AVAWTo.";
+    o.size_px = 40;
+    o.padding_px = 2;
+    expected = build_atlas(font, o);
+  }
+  const RgbaImage image = read_png(tmp.path("a.png"));
+  REQUIRE(image.width() == expected.image.width());
+  REQUIRE(expected.glyphs.size() == 6);  // A once, though it comes twice
+  for (std::size_t i = 0; i < expected.glyphs.size(); ++i) {
+    const AtlasGlyph& g = expected.glyphs[i];
+    CAPTURE(g.glyph);
+    // Inside the atlas, padded, and apart from every other rectangle.
+    CHECK(g.x >= 2);
+    CHECK(g.y >= 2);
+    CHECK(g.x + g.width + 2 <= image.width());
+    CHECK(g.y + g.height + 2 <= image.height());
+    for (std::size_t k = 0; k < i; ++k) {
+      const AtlasGlyph& o = expected.glyphs[k];
+      CHECK((g.x + g.width + 2 <= o.x || o.x + o.width + 2 <= g.x || g.y + g.height + 2 <= o.y || o.y + o.height + 2 <= g.y));
+    }
+    // The pixels are the glyph's own render, placed as left and top say.
+    GlyphOptions alone;
+    alone.margin_px = 0;
+    const GlyphImage own = render_glyph(font, g.glyph, 40, alone);
+    CHECK(own.image.width() == g.width);
+    CHECK(g.left == -own.origin.x);
+    CHECK(g.top == -own.origin.y);
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x) CHECK(image.at(g.x + x, g.y + y).r == own.image.at(x, y));
+  }
+  // DejaVu Sans kerns A and V, A and W, T and o (GPOS), each by a negative amount.
+  int kerned = 0;
+  for (const AtlasKerning& k : expected.kerning)
+    if ((k.left == font.glyph_index(U'A') && k.right == font.glyph_index(U'V')) || (k.left == font.glyph_index(U'T') && k.right == font.glyph_index(U'o')))
+      kerned += k.amount < 0;
+  CHECK(kerned == 2);
+  const std::string json = test::read_text(tmp.path("a.json")), fnt = test::read_text(tmp.path("a.fnt"));
+  CHECK(json.find("\"image\": \"a.png\"") != std::string::npos);
+  CHECK(fnt.find("page id=0 file=\"a.png\"") != std::string::npos);
+  CHECK(fnt.find("chars count=6") != std::string::npos);
+  CHECK(fnt.find("kerning first=65 second=86 amount=-") != std::string::npos);
+  // Distance fields, power-of-two sides.
+  REQUIRE(run("atlas --mode sdf --spread 4 --pot -o " + tmp.path("s.png")).status == 0);
+  const RgbaImage sdf = read_png(tmp.path("s.png"));
+  CHECK((sdf.width() & (sdf.width() - 1)) == 0);
+  CHECK((sdf.height() & (sdf.height() - 1)) == 0);
+  // Refused: nothing written.
+  for (const char* bad : {"atlas --chars \xf4\x8f\xbf\xbd -o ", "atlas --spread 4 -o ", "atlas --padding 99 -o ", "atlas --max-width 16 -o "}) {
+    CHECK_MESSAGE(run(std::string(bad) + tmp.path("x.png")).status == 2, bad);
+  }
+  CHECK(tmp.entries() == 4);
 }

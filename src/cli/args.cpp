@@ -134,7 +134,7 @@ std::optional<Args> parse_command(std::span<const std::string> argv, const Comma
     for (const std::string& family : args.values("--font-family")) inputs.push_back(find_font_family(family).first);
     for (const std::string& t : args.values("--text-file")) inputs.push_back(t);
     std::vector<std::pair<std::string, std::string>> outputs;  // option, path
-    for (const char* output : {"--output", "--json", "--html"})
+    for (const char* output : {"--output", "--json", "--html", "--bmfont"})
       for (const std::string& path : args.values(output)) {
         check_output_path(path);
         refuse_overwriting_inputs(path, inputs);

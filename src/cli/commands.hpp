@@ -6,6 +6,7 @@
 
 namespace glyphscan::cli {
 
+int run_atlas(std::span<const std::string> args);
 int run_glyph(std::span<const std::string> args);
 int run_bench(std::span<const std::string> args);
 int run_compare(std::span<const std::string> args);

@@ -20,6 +20,7 @@ struct Subcommand {
 constexpr Subcommand kCommands[] = {
     {"render", glyphscan::cli::run_render, "render text to a PNG: shaped, laid out, composited through our pipeline"},
     {"glyph", glyphscan::cli::run_glyph, "render one glyph to a PNG with our pipeline or FreeType's"},
+    {"atlas", glyphscan::cli::run_atlas, "pack a character set's glyphs (coverage or distance fields) into one PNG with a JSON or BMFont layout"},
     {"compare", glyphscan::cli::run_compare, "compare our rasterization with FreeType's over whole fonts and sizes"},
     {"info", glyphscan::cli::run_info, "what a font holds: names, metrics, coverage, scripts, features, axes, colour, licence"},
     {"inspect", glyphscan::cli::run_inspect, "list or draw a glyph's control points, segments and metrics"},

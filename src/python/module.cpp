@@ -19,6 +19,7 @@
 
 #include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/glyph.hpp"
+#include "glyphscan/text/atlas.hpp"
 #include "glyphscan/font/json.hpp"
 #include "glyphscan/raster/bezier.hpp"
 #include "glyphscan/raster/error.hpp"
@@ -517,6 +518,34 @@ PYBIND11_MODULE(_glyphscan, m) {
              py::gil_scoped_release release;
              PyFont::Lease font(f);
              return font_info_json(*font, font_info(*font), chars);
+           })
+      .def("_atlas",
+           [](PyFont& f, const std::u32string& chars, std::vector<unsigned> glyphs, double size, const std::string& mode, double spread,
+              int padding, bool pot, int max_width, const std::string& hinting) {
+             check_size(size);
+             AtlasOptions o;
+             o.characters = chars;
+             o.glyphs = std::move(glyphs);
+             o.size_px = size;
+             if (mode != "gray" && mode != "sdf") throw Error("mode: '" + mode + "' is not one of gray, sdf");
+             o.sdf = mode == "sdf";
+             o.spread_px = spread;
+             o.padding_px = padding;
+             o.power_of_two = pot;
+             o.max_width_px = max_width;
+             o.hinting = hinting_of(hinting);
+             Atlas atlas;
+             std::string layout;
+             {
+               py::gil_scoped_release release;
+               PyFont::Lease font(f);
+               atlas = build_atlas(*font, o);
+               layout = atlas_json(atlas, *font, "");
+             }
+             const py::ssize_t w = atlas.image.width(), h = atlas.image.height();
+             py::array_t<std::uint8_t> image({h, w});
+             std::copy(atlas.image.pixels().begin(), atlas.image.pixels().end(), image.mutable_data());
+             return py::make_tuple(image, layout);
            })
       .def("_shape",
            [](PyFont& f, const std::u32string& text, double size, const std::string& features, const std::string& direction,

@@ -68,6 +68,20 @@ def test_sdf_equals_the_files_glyph_mode_sdf_writes(tmp_path, font_path, glyph, 
         font.sdf(glyph, 32, spread=40)
 
 
+def test_atlas_equals_the_png_and_json_atlas_writes(tmp_path):
+    cli("atlas", "--chars", "AVTo.", "--size", "30", "--mode", "sdf", "--spread", "4", "-o", str(tmp_path / "a.png"),
+        "--json", str(tmp_path / "a.json"))
+    image, layout = glyphscan.atlas(glyphscan.Font.default(), "AVTo.", size=30, mode="sdf", spread=4)
+    assert np.array_equal(image, png(tmp_path / "a.png"))
+    written = json.loads((tmp_path / "a.json").read_text())
+    assert written["image"] == "a.png" and layout["image"] == ""
+    written["image"] = ""
+    assert layout == written
+    assert [g["codepoints"] for g in layout["glyphs"]] == [[ord(c)] for c in "AVTo."]
+    with pytest.raises(glyphscan.Error, match="mode"):
+        glyphscan.atlas(mode="msdf")
+
+
 def test_a_variable_instance_and_a_glyph_index(tmp_path):
     font = glyphscan.Font(INTER, variations={"wght": 700})
     assert font.instance == "wght=700"

@@ -24,7 +24,7 @@ from typing import NamedTuple as _NamedTuple
 from . import _glyphscan, curves
 from ._glyphscan import Error
 
-__all__ = ["Font", "GlyphImage", "DistanceField", "Error", "compare", "lint", "render_text", "shape", "curves"]
+__all__ = ["Font", "GlyphImage", "DistanceField", "Error", "atlas", "compare", "lint", "render_text", "shape", "curves"]
 
 
 def _number(name, value):
@@ -257,6 +257,20 @@ def render_text(text, fonts=None, *, size=32, width=None, height=None, align="st
     if info["controls"]:
         _warnings.warn(f"{info['controls']} control character{'s' if info['controls'] != 1 else ''} not drawn", stacklevel=2)
     return (image, info) if layout else image
+
+
+def atlas(font=None, chars=None, *, glyphs=(), size=32, mode="gray", spread=8, padding=1, pot=False, max_width=4096, hinting="none"):
+    """The glyphs of `chars` (default printable ASCII) and `glyphs` (indices) at `size` px packed into one
+    atlas, as `glyphscan atlas` makes it: (image, layout), the image a numpy uint8 array (H, W) of coverage
+    (mode="gray") or distance fields in FreeType's bytes (mode="sdf", with spread), the layout the dict of
+    `glyphscan atlas --json` (each glyph's rectangle x, y, w, h, its left, top and advance, the line
+    metrics, the kerning pairs); its "image" is empty."""
+    font = font or Font.default()
+    chars = "".join(chr(c) for c in range(0x20, 0x7F)) if chars is None else chars
+    image, layout = _python_errors(font._font._atlas, _text("chars", chars), [int(g) for g in glyphs], _number("size", size),
+                                   _text("mode", mode), _number("spread", spread), int(padding), bool(pot), int(max_width),
+                                   _text("hinting", hinting))
+    return image, _json.loads(layout)
 
 
 def shape(text, font=None, *, size=32, features="", direction="", script="", language="", hinting="none"):

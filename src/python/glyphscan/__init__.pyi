@@ -116,6 +116,9 @@ def render_text(text: str, fonts: Sequence[Font] | None = None, *, size: float =
                 hinting: HintingMode = "none", margin: float | Sequence[float] = 16, canvas: tuple[int, int] | None = None,
                 tab_width: float = 8, blend: Literal["srgb", "linear"] = "srgb", darken: bool = False, palette: int = 0,
                 fallback: bool = True, layout: Literal[True], jobs: int = 1) -> tuple[npt.NDArray[np.uint8], dict[str, Any]]: ...
+def atlas(font: Font | None = None, chars: str | None = None, *, glyphs: Iterable[int] = (), size: float = 32,
+          mode: Literal["gray", "sdf"] = "gray", spread: float = 8, padding: int = 1, pot: bool = False, max_width: int = 4096,
+          hinting: HintingMode = "none") -> tuple[np.ndarray[Any, np.dtype[np.uint8]], dict[str, Any]]: ...
 def shape(text: str, font: Font | None = None, *, size: float = 32, features: Features = "",
           direction: Literal["", "ltr", "rtl", "ttb"] = "", script: str = "", language: str = "",
           hinting: HintingMode = "none") -> list[GlyphPosition]: ...
