@@ -138,6 +138,50 @@ TEST_CASE("the field equals its twin by Clipper's union on glyphs, overlapping o
   CHECK(glyphs == 16);
 }
 
+TEST_CASE("random overlapping contours of lines, quadratics and cubics: the field equals its twin, both rules") {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coord(2, 22), wobble(-4, 4);
+  int cases = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Outline o;
+    o.fill_rule = trial % 2 ? FillRule::EvenOdd : FillRule::NonZero;
+    const int contours = 1 + static_cast<int>(rng() % 3);
+    for (int c = 0; c < contours; ++c) {
+      const int sides = 3 + static_cast<int>(rng() % 3);
+      Vec2 first{coord(rng), coord(rng)}, at = first;
+      o.move_to(first);
+      for (int s = 0; s < sides; ++s) {
+        const Vec2 to = s + 1 == sides ? first : Vec2{coord(rng), coord(rng)};
+        const Vec2 mid = 0.5 * (at + to);
+        switch (rng() % 3) {
+          case 0: o.line_to(to); break;
+          case 1: o.quad_to({mid.x + wobble(rng), mid.y + wobble(rng)}, to); break;
+          default: o.cubic_to({mid.x + wobble(rng), mid.y + wobble(rng)}, {mid.x + wobble(rng), mid.y + wobble(rng)}, to); break;
+        }
+        at = to;
+      }
+    }
+    CAPTURE(trial);
+    const DistanceField f = signed_distance(o, 24, 24, 5);
+    const std::vector<float> twin = reference::signed_distance(o, 24, 24, 5);
+    double worst = 0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < twin.size(); ++i)
+      if (std::abs(double(f.distances[i]) - twin[i]) > worst) {
+        worst = std::abs(double(f.distances[i]) - twin[i]);
+        at = i;
+      }
+    CAPTURE(at % 24);
+    CAPTURE(at / 24);
+    // The twin's chords move a crossing of two curves by their 1e-4 px over the sine of the angle between
+    // them, and the field near a corner of the region moves with it (4e-4 px seen at shallow crossings):
+    // the bound is the field's own target, 1e-3 px.
+    CHECK(worst <= 1e-3);
+    ++cases;
+  }
+  CHECK(cases == 60);
+}
+
 TEST_CASE("the byte mapping is FreeType's, and each byte's middle is within a step of its distances") {
   CHECK(sdf_byte(0, 8) == 128);
   CHECK(sdf_byte(8, 8) == 255);   // clamped: 128 + 127

@@ -134,12 +134,19 @@ std::vector<Piece> boundary_of(const std::vector<Curve>& curves, FillRule rule) 
     boxes[i].include(curves[i].p2);
     if (curves[i].quad) boxes[i].include(curves[i].p1);
   }
-  long budget = kMaxIntersectionWork * 64;  // shared by every pair: coincident curves never separate
+  // Each pair has its own allowance, so that one pair of curves that never separate (tangent where they meet,
+  // as a contour's smooth joins are, or coincident) cannot leave the others unsearched; all of them
+  // together draw on one more, so that a hostile outline's time stays bounded.
+  long total = kMaxIntersectionWork * 4096;
   for (std::size_t i = 0; i < curves.size(); ++i)
     for (std::size_t j = i + 1; j < curves.size(); ++j) {
       const Rect &a = boxes[i], &b = boxes[j];
       if (a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0) continue;
-      for (const Intersection& hit : intersect(curves[i].bezier(), curves[j].bezier(), 1e-12, budget)) {
+      long budget = std::min<long>(kMaxIntersectionWork, total);
+      const long before = budget;
+      const std::vector<Intersection> hits = intersect(curves[i].bezier(), curves[j].bezier(), 1e-12, budget);
+      total -= before - budget;
+      for (const Intersection& hit : hits) {
         cuts[i].push_back(hit.t);
         cuts[j].push_back(hit.u);
       }

@@ -25,7 +25,10 @@ void merge_close(std::vector<Intersection>& hits, double tolerance) {
 }
 
 // Intersections of a over [0, 1] with b over [0, 1], refined by subdivision; each pair examined takes one
-// unit of `work`, and the search stops when it runs out.
+// unit of `work`, and the search stops when it runs out. Each step halves both pieces when they are of a
+// size (by their control boxes, within a factor of two), else only the larger: halving both, a long line
+// against a tiny curve kept every piece of the curve beside the line's one piece until the line's pieces
+// were as small, more pairs than kMaxIntersectionPairs, and the thinning below could drop the crossing's.
 std::vector<Intersection> intersect_pieces(const Piece& first, const Piece& second, double tolerance, long& work) {
   std::vector<std::pair<Piece, Piece>> level{{first, second}};
   std::vector<Intersection> hits;
@@ -35,22 +38,35 @@ std::vector<Intersection> intersect_pieces(const Piece& first, const Piece& seco
     return r;
   }();
   const double slack = 1e-12 * std::max({1.0, whole.width(), whole.height()});
-  for (int depth = 0; depth <= kMaxIntersectionDepth && !level.empty(); ++depth) {
+  const int max_depth = 2 * kMaxIntersectionDepth;  // one piece halved per step: twice the steps of both at once
+  auto halves = [](const Piece& p) {
+    const auto [l, r] = split(p.curve, 0.5);
+    const double m = (p.t0 + p.t1) / 2;
+    return std::pair<Piece, Piece>{{l, p.t0, m}, {r, m, p.t1}};
+  };
+  for (int depth = 0; depth <= max_depth && !level.empty(); ++depth) {
     std::vector<std::pair<Piece, Piece>> next;
     for (auto& [a, b] : level) {
       if (--work < 0) break;
-      if (!control_box(a.curve).meets(control_box(b.curve), slack)) continue;
-      if ((a.t1 - a.t0 <= tolerance && b.t1 - b.t0 <= tolerance) || depth == kMaxIntersectionDepth) {
+      const Rect box_a = control_box(a.curve), box_b = control_box(b.curve);
+      if (!box_a.meets(box_b, slack)) continue;
+      const bool a_done = a.t1 - a.t0 <= tolerance, b_done = b.t1 - b.t0 <= tolerance;
+      if ((a_done && b_done) || depth == max_depth) {
         const double t = (a.t0 + a.t1) / 2, u = (b.t0 + b.t1) / 2;
         hits.push_back({t, u, lerp(eval(a.curve, 0.5), eval(b.curve, 0.5), 0.5)});
         continue;
       }
-      const auto [al, ar] = split(a.curve, 0.5);
-      const auto [bl, br] = split(b.curve, 0.5);
-      const double am = (a.t0 + a.t1) / 2, bm = (b.t0 + b.t1) / 2;
-      const Piece ap[2] = {{al, a.t0, am}, {ar, am, a.t1}}, bp[2] = {{bl, b.t0, bm}, {br, bm, b.t1}};
-      for (const Piece& x : ap)
-        for (const Piece& y : bp) next.emplace_back(x, y);
+      const double size_a = box_a.width() + box_a.height(), size_b = box_b.width() + box_b.height();
+      const bool split_a = !a_done && (b_done || size_a * 2 >= size_b), split_b = !b_done && (a_done || size_b * 2 >= size_a);
+      const std::pair<Piece, Piece> as = split_a ? halves(a) : std::pair<Piece, Piece>{a, a};
+      const std::pair<Piece, Piece> bs = split_b ? halves(b) : std::pair<Piece, Piece>{b, b};
+      for (const Piece* x : {&as.first, &as.second}) {
+        if (!split_a && x == &as.second) break;
+        for (const Piece* y : {&bs.first, &bs.second}) {
+          if (!split_b && y == &bs.second) break;
+          next.emplace_back(*x, *y);
+        }
+      }
     }
     if (next.size() > static_cast<std::size_t>(kMaxIntersectionPairs)) {
       // Tangent or overlapping curves: keep an even spread of the candidate pairs.
