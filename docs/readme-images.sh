@@ -42,6 +42,12 @@ g glyph g --invert --scale 3 -o "$out/glyph-g.png"
 g glyph --index 68 --size 12 --font $cantarell --scale 8 -o "$out/glyph-a-12px.png"
 g glyph --index 68 --size 12 --font $cantarell --scale 8 --engine freetype -o "$out/glyph-a-12px-freetype.png"
 
+# LCD sub-pixels, ours and FreeType's; a distance field drawn 10 times larger, ours and FreeType's; an atlas
+g glyph a --size 14 --mode lcd --zoom 12 -o "$out/glyph-a-lcd.png"
+g glyph a --size 14 --mode lcd --zoom 12 --engine freetype -o "$out/glyph-a-lcd-freetype.png"
+/usr/bin/python3 docs/sdf-figure.py "$exe" $inter A wght=900 "$out/sdf-A-black.png"
+g atlas --size 20 -o "$out/atlas-ascii.png"
+
 # compare: the worst glyph's picture, and the contact sheet
 for flatten in exact freetype; do
   g compare --font $cantarell --glyphs g --sizes 16 --worst 1 --flatten $flatten --diff-dir "$tmp/g-$flatten"
