@@ -8,6 +8,7 @@
 #include "glyphscan/font/freetype.hpp"
 #include "glyphscan/font/glyph.hpp"
 #include "glyphscan/font/lcd.hpp"
+#include "glyphscan/tools/compare_lcd.hpp"
 #include "reference.hpp"
 #include "test_support.hpp"
 
@@ -90,6 +91,28 @@ TEST_CASE("the filters keep a flat field flat and spread a lone sub-pixel by the
   CHECK(rgb.at(2, 0) == Rgba{76, 85, 76, 255});
   CHECK(rgb.at(1, 0) == Rgba{0, 0, 7, 255});
   CHECK(bgr.at(1, 0) == Rgba{7, 0, 0, 255});
+}
+
+TEST_CASE("FreeType's LCD rendering on plain Latin letters: within its measured distance of the truth; ours within a level") {
+  // Measured (compare --mode lcd --sizes 8,16,24 on these letters): FreeType 9-15 levels from the truth's
+  // sub-pixels on DejaVu Sans, 18-28 on Cantarell (CFF: its flattening is coarser on cubics).
+  for (const std::pair<const char*, int> font_bound : {std::pair{test::kDejaVu, 16}, std::pair{test::kCantarell, 30}}) {
+    const char* file = font_bound.first;
+    const int freetype_bound = font_bound.second;
+    CAPTURE(file);
+    Font font = Font::open(test::font_path(file));
+    LcdCompareOptions o;
+    o.sizes = {8, 16, 24};
+    for (char32_t c = U'a'; c <= U'z'; ++c) o.glyphs.push_back(font.glyph_index(c));
+    const LcdReport report = compare_lcd(font, o);
+    REQUIRE(report.sizes.size() == 3);
+    for (const LcdSizeSummary& s : report.sizes) {
+      CHECK(s.glyphs == 26);
+      CHECK(s.ours_truth.max_diff <= 1);
+      CHECK(s.freetype_truth.max_diff <= freetype_bound);
+      CHECK(s.freetype_truth.max_diff > 4);  // FreeType's own flattening, not ours
+    }
+  }
 }
 
 TEST_SUITE_END();
