@@ -22,6 +22,7 @@
 #include "glyphscan/font/file_io.hpp"
 #include "glyphscan/font/glyph.hpp"
 #include "glyphscan/font/png.hpp"
+#include "glyphscan/raster/distance.hpp"
 #include "glyphscan/text/atlas.hpp"
 #include "glyphscan/raster/raster.hpp"
 #include "glyphscan/raster/utf8.hpp"
@@ -1219,4 +1220,36 @@ TEST_CASE("glyphscan atlas: every glyph once, in its own rectangle, its pixels i
     CHECK_MESSAGE(run(std::string(bad) + tmp.path("x.png")).status == 2, bad);
   }
   CHECK(tmp.entries() == 4);
+}
+
+TEST_CASE("render --mode sdf: the whole text's field, inside where the text is drawn, outside where it is not") {
+  test::TempDir tmp;
+  REQUIRE(run("render Hamburgefonstiv --size 24 --gray -o " + tmp.path("t.png")).status == 0);
+  REQUIRE(run("render Hamburgefonstiv --size 24 --mode sdf --spread 4 -o " + tmp.path("t.npy")).status == 0);
+  REQUIRE(run("render Hamburgefonstiv --size 24 --mode sdf --spread 4 -o " + tmp.path("s.png")).status == 0);
+  const RgbaImage drawn = read_png(tmp.path("t.png")), bytes = read_png(tmp.path("s.png"));
+  const std::string npy = test::read_text(tmp.path("t.npy"));
+  const std::size_t n = static_cast<std::size_t>(drawn.width()) * drawn.height();
+  REQUIRE(npy.size() >= n * 4);
+  REQUIRE(bytes.width() == drawn.width());
+  const char* data = npy.data() + npy.size() - n * 4;
+  int inside = 0, outside = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    float d;
+    std::memcpy(&d, data + 4 * i, 4);
+    const int luma = drawn.pixels()[i].r;  // black text on white
+    if (d > 1.0f) {  // a pixel whose centre is a px from the edge, the glyph placed to a quarter px (--phases 4)
+      CHECK(luma == 0);
+      ++inside;
+    } else if (d < -1.0f) {
+      CHECK(luma == 255);
+      ++outside;
+    }
+    CHECK(bytes.pixels()[i].r == sdf_byte(d, 4));
+  }
+  CHECK(inside > 50);
+  CHECK(outside > 1000);
+  CHECK(run("render x --mode sdf --fg red -o " + tmp.path("x.png")).status == 2);
+  CHECK(run("render x --spread 4 -o " + tmp.path("x.png")).status == 2);
+  CHECK(run("render x --mode sdf -o " + tmp.path("x.svg")).status == 2);
 }

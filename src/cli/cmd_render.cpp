@@ -56,7 +56,9 @@ constexpr OptionSpec kOptions[] = {
     {"--darken", nullptr, "stem darkening (FreeType's CFF curve): thin stems grown by up to 0.4 px, for linear light"},
     {"--gray", nullptr, "write an 8-bit gray PNG instead of RGBA"},
     {"--jobs", "N", "threads for compositing and PNG compression (default: all cores)"},
-    {"--output,-o", "FILE", "the picture to write (required): .png, .svg (each glyph a path of our outline segments), or - for PNG on standard output"},
+    {"--mode", "MODE", "gray (default: the text drawn) or sdf (the whole text's signed distance field: FreeType's bytes in a PNG, or floats in a .pfm or .npy)", "gray,sdf"},
+    {"--spread", "PX", "with --mode sdf: how far the field reaches either way, 2 to 32 (default 8)"},
+    {"--output,-o", "FILE", "the picture to write (required): .png, .svg (each glyph a path of our outline segments), or - for PNG on standard output; with --mode sdf .png, .pfm or .npy"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -113,7 +115,12 @@ int run_render(std::span<const std::string> argv) {
   const Args& args = *parsed;
   const auto output = args.value("--output");
   if (!output) throw Error("an output file is required: -o FILE.png, -o FILE.svg, or -o - for PNG on standard output");
-  const bool svg = output_format(*output, {OutputFormat::Png, OutputFormat::Svg}) == OutputFormat::Svg;
+  const bool sdf = args.value("--mode").value_or("gray") == "sdf";
+  if (!sdf && args.value("--spread")) throw Error("--spread goes with --mode sdf");
+  const OutputFormat format = sdf ? output_format(*output, {OutputFormat::Png, OutputFormat::Pfm, OutputFormat::Npy})
+                                  : output_format(*output, {OutputFormat::Png, OutputFormat::Svg});
+  const bool svg = format == OutputFormat::Svg;
+  if (sdf) refuse_options(args, {"--gray", "--engine", "--flatten", "--tolerance", "--fg", "--bg", "--blend", "--darken"}, "--mode sdf");
   if (svg && args.flag("--gray")) throw Error("--gray goes with a PNG output, not SVG");
   TextOptions o;
   if (args.value("--dpi") && !args.value("--pt")) throw Error("--dpi goes with --pt (a size in points); --size is in pixels");
@@ -231,7 +238,14 @@ int run_render(std::span<const std::string> argv) {
   warn_ink_outside(fonts, layout, o);
   double rasterize_ms = 0, ms = 0;  // ms: layout and drawing, the writing not included
   auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(); };
-  if (svg) {
+  if (sdf) {
+    const DistanceField field = text_distance_field(fonts, layout, o, number_option(args, "--spread", kDefaultSpreadPx, kMinSpreadPx, kMaxSpreadPx));
+    ms = elapsed();
+    if (format == OutputFormat::Png)
+      write_png(*output, sdf_bytes(field));
+    else
+      (format == OutputFormat::Pfm ? write_pfm : write_npy)(*output, field.width, field.height, field.distances);
+  } else if (svg) {
     const TextSvg vector = text_svg(fonts, layout, o);
     ms = elapsed();
     warn_failed(vector);
