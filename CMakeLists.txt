@@ -147,7 +147,8 @@ if(GLYPHSCAN_TEXT)
     src/text/layout.cpp
     src/text/shaping.cpp
     src/text/svg.cpp
-    src/text/atlas.cpp)
+    src/text/atlas.cpp
+    src/text/whole_text.cpp)
   target_link_libraries(glyphscan_text PUBLIC glyphscan_font PRIVATE PkgConfig::TEXT_DEPS)
 endif()
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.

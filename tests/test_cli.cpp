@@ -1253,3 +1253,29 @@ TEST_CASE("render --mode sdf: the whole text's field, inside where the text is d
   CHECK(run("render x --spread 4 -o " + tmp.path("x.png")).status == 2);
   CHECK(run("render x --mode sdf -o " + tmp.path("x.svg")).status == 2);
 }
+
+TEST_CASE("render --mode lcd: the text's sub-pixels over an opaque background, as much ink as the gray text") {
+  test::TempDir tmp;
+  REQUIRE(run("render Hamburgefonstiv --size 20 --gray -o " + tmp.path("gray.png")).status == 0);
+  REQUIRE(run("render Hamburgefonstiv --size 20 --mode lcd --lcd-filter none -o " + tmp.path("lcd.png")).status == 0);
+  REQUIRE(run("render Hamburgefonstiv --size 20 --mode lcd-v --bgr -o " + tmp.path("lcd-v.png")).status == 0);
+  const RgbaImage gray = read_png(tmp.path("gray.png")), lcd = read_png(tmp.path("lcd.png"));
+  REQUIRE(gray.width() == lcd.width());
+  // Black on white: each channel is 255 less its sub-pixel's coverage, so the ink is the same, three times.
+  double ink_gray = 0, ink_lcd = 0;
+  bool fringes = false;
+  for (std::size_t i = 0; i < gray.pixels().size(); ++i) {
+    const Rgba g = gray.pixels()[i], c = lcd.pixels()[i];
+    ink_gray += 255 - g.r;
+    ink_lcd += (3 * 255 - c.r - c.g - c.b) / 3.0;
+    fringes |= c.r != c.g || c.g != c.b;
+  }
+  CHECK(ink_lcd == doctest::Approx(ink_gray).epsilon(0.01));
+  CHECK(fringes);
+  const Run transparent = run("render x --mode lcd --bg none -o " + tmp.path("x.png"));
+  CHECK(transparent.status == 2);
+  CHECK(transparent.out.find("opaque background") != std::string::npos);
+  CHECK(run("render x --mode lcd -o " + tmp.path("x.svg")).status == 2);
+  CHECK(run("render x --bgr -o " + tmp.path("x.png")).status == 2);
+  CHECK(tmp.entries() == 3);
+}

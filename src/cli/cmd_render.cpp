@@ -17,6 +17,7 @@
 #include "glyphscan/font/png.hpp"
 #include "glyphscan/raster/utf8.hpp"
 #include "glyphscan/text.hpp"
+#include "glyphscan/text/whole_text.hpp"
 
 namespace glyphscan::cli {
 namespace {
@@ -56,7 +57,9 @@ constexpr OptionSpec kOptions[] = {
     {"--darken", nullptr, "stem darkening (FreeType's CFF curve): thin stems grown by up to 0.4 px, for linear light"},
     {"--gray", nullptr, "write an 8-bit gray PNG instead of RGBA"},
     {"--jobs", "N", "threads for compositing and PNG compression (default: all cores)"},
-    {"--mode", "MODE", "gray (default: the text drawn) or sdf (the whole text's signed distance field: FreeType's bytes in a PNG, or floats in a .pfm or .npy)", "gray,sdf"},
+    {"--mode", "MODE", "gray (default: the text drawn), lcd or lcd-v (drawn for an LCD's sub-pixels, over an opaque --bg), or sdf (the whole text's signed distance field: FreeType's bytes in a PNG, or floats in a .pfm or .npy)", "gray,lcd,lcd-v,sdf"},
+    {"--lcd-filter", "NAME", "with --mode lcd or lcd-v: FreeType's filter across the sub-pixels, default, light or none", "default,light,none"},
+    {"--bgr", nullptr, "with --mode lcd or lcd-v: the panel's sub-pixels are blue, green, red"},
     {"--spread", "PX", "with --mode sdf: how far the field reaches either way, 2 to 32 (default 8)"},
     {"--output,-o", "FILE", "the picture to write (required): .png, .svg (each glyph a path of our outline segments), or - for PNG on standard output; with --mode sdf .png, .pfm or .npy"},
 };
@@ -115,10 +118,14 @@ int run_render(std::span<const std::string> argv) {
   const Args& args = *parsed;
   const auto output = args.value("--output");
   if (!output) throw Error("an output file is required: -o FILE.png, -o FILE.svg, or -o - for PNG on standard output");
-  const bool sdf = args.value("--mode").value_or("gray") == "sdf";
+  const std::string mode = args.value("--mode").value_or("gray");
+  const bool sdf = mode == "sdf", lcd = mode == "lcd" || mode == "lcd-v";
   if (!sdf && args.value("--spread")) throw Error("--spread goes with --mode sdf");
-  const OutputFormat format = sdf ? output_format(*output, {OutputFormat::Png, OutputFormat::Pfm, OutputFormat::Npy})
-                                  : output_format(*output, {OutputFormat::Png, OutputFormat::Svg});
+  if (!lcd && (args.value("--lcd-filter") || args.flag("--bgr"))) throw Error("--lcd-filter and --bgr go with --mode lcd or lcd-v");
+  if (lcd) refuse_options(args, {"--gray", "--engine", "--darken"}, "--mode lcd or lcd-v");
+  const OutputFormat format = sdf   ? output_format(*output, {OutputFormat::Png, OutputFormat::Pfm, OutputFormat::Npy})
+                              : lcd ? output_format(*output, {OutputFormat::Png})
+                                    : output_format(*output, {OutputFormat::Png, OutputFormat::Svg});
   const bool svg = format == OutputFormat::Svg;
   if (sdf) refuse_options(args, {"--gray", "--engine", "--flatten", "--tolerance", "--fg", "--bg", "--blend", "--darken"}, "--mode sdf");
   if (svg && args.flag("--gray")) throw Error("--gray goes with a PNG output, not SVG");
@@ -245,6 +252,11 @@ int run_render(std::span<const std::string> argv) {
       write_png(*output, sdf_bytes(field));
     else
       (format == OutputFormat::Pfm ? write_pfm : write_npy)(*output, field.width, field.height, field.distances);
+  } else if (lcd) {
+    const RgbaImage picture = text_lcd(fonts, layout, o, parse_name(kLcdFilterNames, args.value("--lcd-filter").value_or("default"), "--lcd-filter"),
+                                       mode == "lcd-v", args.flag("--bgr"));
+    ms = elapsed();
+    write_png(*output, picture, o.jobs);
   } else if (svg) {
     const TextSvg vector = text_svg(fonts, layout, o);
     ms = elapsed();

@@ -56,28 +56,4 @@ TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextO
   return out;
 }
 
-DistanceField text_distance_field(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& o, double spread_px) {
-  for (Font& f : fonts) f.set_pixel_size(o.size_px);
-  Outline all, glyph;
-  for (const PlacedGlyph& g : layout.glyphs) {
-    if (!fonts[g.font].has_outlines()) continue;
-    const FT_Outline& ft = text_outline(fonts[g.font], g.glyph, o, g.rotated);
-    if (ft.n_points == 0) continue;
-    convert_outline(ft, Placement{layout.width, layout.height, GlyphOrigin::from_pixels({g.x, g.y})}, glyph);
-    for (std::size_t c = 0; c < glyph.contour_count(); ++c) {
-      const auto segments = glyph.contour(c);
-      if (segments.empty()) continue;
-      all.move_to(segments.front().start());
-      for (const Segment& s : segments) {
-        switch (s.kind) {
-          case SegmentKind::Line: all.line_to(s.p[1]); break;
-          case SegmentKind::Quad: all.quad_to(s.p[1], s.p[2]); break;
-          case SegmentKind::Cubic: all.cubic_to(s.p[1], s.p[2], s.p[3]); break;
-        }
-      }
-    }
-  }
-  return signed_distance(all, layout.width, layout.height, spread_px);
-}
-
 }  // namespace glyphscan

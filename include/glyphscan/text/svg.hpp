@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "glyphscan/font/font.hpp"
-#include "glyphscan/raster/distance.hpp"
 #include "glyphscan/text/layout.hpp"
 #include "glyphscan/text/options.hpp"
 
@@ -20,10 +19,5 @@ struct TextSvg {
   std::string first_uncolored;
 };
 TextSvg text_svg(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options);
-
-// The text's signed distance field on the layout's canvas: the distance to the boundary of the union of
-// every glyph's outline at its pen position (raster/distance.hpp; glyphs that touch or overlap are one
-// region, the non-zero rule), as the whole text's outline. Colour glyphs count by their outlines.
-DistanceField text_distance_field(std::vector<Font>& fonts, const TextLayout& layout, const TextOptions& options, double spread_px);
 
 }  // namespace glyphscan
