@@ -82,30 +82,6 @@ GlyphField render_glyph_sdf(Font& font, unsigned glyph, double size_px, double s
   return out;
 }
 
-namespace {
-
-// The outline three times wider (or taller): the sub-pixels' grid.
-Outline tripled(const Outline& outline, bool vertical) {
-  const auto scale = [vertical](Vec2 p) { return vertical ? Vec2{p.x, 3 * p.y} : Vec2{3 * p.x, p.y}; };
-  Outline out;
-  out.fill_rule = outline.fill_rule;
-  for (std::size_t c = 0; c < outline.contour_count(); ++c) {
-    const auto segments = outline.contour(c);
-    if (segments.empty()) continue;
-    out.move_to(scale(segments.front().start()));
-    for (const Segment& s : segments) {
-      switch (s.kind) {
-        case SegmentKind::Line: out.line_to(scale(s.p[1])); break;
-        case SegmentKind::Quad: out.quad_to(scale(s.p[1]), scale(s.p[2])); break;
-        case SegmentKind::Cubic: out.cubic_to(scale(s.p[1]), scale(s.p[2]), scale(s.p[3])); break;
-      }
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 LcdGlyph render_glyph_lcd(Font& font, unsigned glyph, double size_px, const LcdOptions& options) {
   font.set_pixel_size(size_px);
   FT_Outline& ft = font.load_outline(glyph, options.hinting);
@@ -130,7 +106,7 @@ LcdGlyph render_glyph_lcd(Font& font, unsigned glyph, double size_px, const LcdO
   } else {
     Outline outline;
     convert_outline(ft, place, outline);
-    Outline sub = tripled(outline, options.vertical);
+    Outline sub = subpixel_outline(outline, options.vertical);
     out.subpixels.resize(sub_w, sub_h);
     Renderer renderer;
     if (options.engine == Engine::Truth)

@@ -19,6 +19,13 @@ int lcd_padding_64(LcdFilter filter) {
   return w[0] ? 43 : w[1] ? 22 : 0;
 }
 
+Outline subpixel_outline(const Outline& outline, bool vertical) {
+  Outline out;
+  out.fill_rule = outline.fill_rule;
+  append_mapped(out, outline, [vertical](Vec2 p) { return vertical ? Vec2{p.x, 3 * p.y} : Vec2{3 * p.x, p.y}; });
+  return out;
+}
+
 void apply_lcd_filter(GrayImage& sub, LcdFilter filter, bool vertical) {
   if (filter == LcdFilter::None) return;
   const auto w = lcd_filter_weights(filter);

@@ -18,18 +18,7 @@ Outline text_outline_union(std::vector<Font>& fonts, const TextLayout& layout, c
     const FT_Outline& ft = text_outline(fonts[g.font], g.glyph, o, g.rotated);
     if (ft.n_points == 0) continue;
     convert_outline(ft, Placement{layout.width, layout.height, GlyphOrigin::from_pixels({g.x, g.y})}, glyph);
-    for (std::size_t c = 0; c < glyph.contour_count(); ++c) {
-      const auto segments = glyph.contour(c);
-      if (segments.empty()) continue;
-      all.move_to(segments.front().start());
-      for (const Segment& s : segments) {
-        switch (s.kind) {
-          case SegmentKind::Line: all.line_to(s.p[1]); break;
-          case SegmentKind::Quad: all.quad_to(s.p[1], s.p[2]); break;
-          case SegmentKind::Cubic: all.cubic_to(s.p[1], s.p[2], s.p[3]); break;
-        }
-      }
-    }
+    append_mapped(all, glyph, [](Vec2 p) { return p; });
   }
   return all;
 }
@@ -42,21 +31,7 @@ RgbaImage text_lcd(std::vector<Font>& fonts, const TextLayout& layout, const Tex
   if (o.bg.a != 255)
     throw Error("LCD text needs an opaque background: its sub-pixels' colours over an unknown backdrop mean nothing (give --bg a colour)");
   const Outline text = text_outline_union(fonts, layout, o);
-  Outline tripled;
-  tripled.fill_rule = text.fill_rule;
-  const auto scale = [vertical](Vec2 p) { return vertical ? Vec2{p.x, 3 * p.y} : Vec2{3 * p.x, p.y}; };
-  for (std::size_t c = 0; c < text.contour_count(); ++c) {
-    const auto segments = text.contour(c);
-    if (segments.empty()) continue;
-    tripled.move_to(scale(segments.front().start()));
-    for (const Segment& s : segments) {
-      switch (s.kind) {
-        case SegmentKind::Line: tripled.line_to(scale(s.p[1])); break;
-        case SegmentKind::Quad: tripled.quad_to(scale(s.p[1]), scale(s.p[2])); break;
-        case SegmentKind::Cubic: tripled.cubic_to(scale(s.p[1]), scale(s.p[2]), scale(s.p[3])); break;
-      }
-    }
-  }
+  const Outline tripled = subpixel_outline(text, vertical);
   const int w = vertical ? layout.width : 3 * layout.width, h = vertical ? 3 * layout.height : layout.height;
   check_canvas_size(w, h);
   GrayImage sub(w, h);

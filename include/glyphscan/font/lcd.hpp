@@ -8,6 +8,7 @@
 
 #include "glyphscan/raster/image.hpp"
 #include "glyphscan/raster/names.hpp"
+#include "glyphscan/raster/outline.hpp"
 
 namespace glyphscan {
 
@@ -19,6 +20,9 @@ std::array<std::uint8_t, 5> lcd_filter_weights(LcdFilter filter);
 // to whole pixels (26.6 units: about 2/3 px for a filter whose outer taps are set, 1/3 for one whose
 // second ones are, none for none).
 int lcd_padding_64(LcdFilter filter);
+
+// The outline three times wider (or taller, for vertical): on the sub-pixels' grid.
+Outline subpixel_outline(const Outline& outline, bool vertical);
 
 // The filter over the sub-pixels of `sub` in place: along its rows (vertical false: sub is 3W x H) or its
 // columns (vertical true: W x 3H). No filtering for LcdFilter::None.

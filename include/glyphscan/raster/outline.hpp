@@ -90,4 +90,22 @@ class Outline {
   Vec2 current_{};
 };
 
+// Appends `from`'s contours to `to`, each point p as map(p) (an affine map keeps the segments exact: a
+// Bezier's image is the Bezier of its control points' images).
+template <class Map>
+void append_mapped(Outline& to, const Outline& from, Map map) {
+  for (std::size_t c = 0; c < from.contour_count(); ++c) {
+    const auto segments = from.contour(c);
+    if (segments.empty()) continue;
+    to.move_to(map(segments.front().start()));
+    for (const Segment& s : segments) {
+      switch (s.kind) {
+        case SegmentKind::Line: to.line_to(map(s.p[1])); break;
+        case SegmentKind::Quad: to.quad_to(map(s.p[1]), map(s.p[2])); break;
+        case SegmentKind::Cubic: to.cubic_to(map(s.p[1]), map(s.p[2]), map(s.p[3])); break;
+      }
+    }
+  }
+}
+
 }  // namespace glyphscan
