@@ -156,15 +156,17 @@ int run_bench(std::span<const std::string> argv) {
   const bool run_ours = alone != Engine::FreeType, run_ft = alone != Engine::Ours;
   const FreeTypeOverlap ft_overlap = freetype_overlap_option(args);
   const std::string glyph_set = args.value("--glyph-set").value_or("all");
-  const bool accumulate = args.flag("--accumulate"), sweep = args.flag("--sweep");
-  if (accumulate && sweep) throw Error("--accumulate and --sweep are two ways to fill the hoisted columns: give one");
+  if (args.flag("--accumulate") && args.flag("--sweep")) throw Error("--accumulate and --sweep are two ways to fill the hoisted columns: give one");
+  // How the hoisted columns fill, named once for the header, the timing and the JSON.
+  enum class HoistedFill { OverlapsKnown, Accumulate, Sweep };
+  const HoistedFill hoisted = args.flag("--accumulate") ? HoistedFill::Accumulate : args.flag("--sweep") ? HoistedFill::Sweep : HoistedFill::OverlapsKnown;
   const std::string simd = args.value("--simd").value_or(widest_resolve_path() == ResolvePath::Avx2 ? "avx2" : "baseline");
   if (simd == "avx2" && widest_resolve_path() != ResolvePath::Avx2) throw Error("--simd: avx2 is not available on this CPU or in this build");
   set_resolve_path(simd == "avx2" ? ResolvePath::Avx2 : ResolvePath::Baseline);
   using Clock = std::chrono::steady_clock;
   std::printf("font %s (%s), %d glyphs, %d reps, flattening %s, resolve %s, FreeType overlap %s%s%s\n", printable(font.name()).c_str(),
               font.instance_label().c_str(), font.num_glyphs(), reps, describe(flattening).c_str(), simd.c_str(), name_of(ft_overlap),
-              glyph_set == "all" ? "" : (", " + glyph_set + " glyphs only").c_str(), accumulate ? ", ours by accumulation alone" : sweep ? ", ours swept exactly" : "");
+              glyph_set == "all" ? "" : (", " + glyph_set + " glyphs only").c_str(), hoisted == HoistedFill::Accumulate ? ", ours by accumulation alone" : hoisted == HoistedFill::Sweep ? ", ours swept exactly" : "");
   std::vector<std::unique_ptr<Peer>> peers;
   if (args.flag("--peers")) {
     if (alone) throw Error("--peers times every engine: --engine cannot be given with it");
@@ -248,7 +250,8 @@ int run_bench(std::span<const std::string> argv) {
       if (run_ours)
         for (LoadedGlyph& g : glyphs) {
           canvas.resize(g.place.width, g.place.height);  // the renderer writes every pixel: no clearing
-          render_outline(renderer, g.outline, g.place, flattening, canvas, accumulate ? Overlap::None : sweep ? Overlap::Unknown : g.overlap);
+          render_outline(renderer, g.outline, g.place, flattening, canvas,
+                         hoisted == HoistedFill::Accumulate ? Overlap::None : hoisted == HoistedFill::Sweep ? Overlap::Unknown : g.overlap);
         }
       const auto t1 = Clock::now();
       // The first repetition warms the reused buffers; allocations after it are per-glyph costs.
@@ -298,7 +301,7 @@ int run_bench(std::span<const std::string> argv) {
     json.field("hoisted_ours_ns_per_glyph", ours).field("hoisted_freetype_ns_per_glyph", ft).field("hoisted_ratio", ratio);
     json.field("classify_ns_per_glyph", classify_ns);
     json.field("ours_allocations_per_glyph", allocs).field("ours_edges_per_glyph", edges_per_glyph);
-    json.field("glyph_set", glyph_set).field("resolve", simd).field("hoisted_fill", accumulate ? "accumulate" : sweep ? "sweep" : "overlaps known");
+    json.field("glyph_set", glyph_set).field("resolve", simd).field("hoisted_fill", hoisted == HoistedFill::Accumulate ? "accumulate" : hoisted == HoistedFill::Sweep ? "sweep" : "overlaps known");
     json.field("overlapping_glyphs", static_cast<std::int64_t>(overlapping_shown));
     json.field("freetype_overlap", name_of(ft_overlap)).end_object();
   }
