@@ -1112,6 +1112,15 @@ TEST_CASE("compare --mode sdf: FreeType's field against the exact one, sign erro
   const std::size_t at = overlapping.find("\"glyphs_with_sign_errors\": ");
   REQUIRE(at != std::string::npos);
   CHECK(overlapping.substr(at + 27, 1) == "1");  // FreeType measures to the edges inside the glyph
+  // The page: the figures, then the worst glyphs' fields as iso-line pictures, three to a glyph.
+  CHECK(run("compare --mode sdf --sizes 32 --font /usr/share/fonts/truetype/inter-vf/Inter.var.ttf --glyphs A\u0283} --worst 2 --html " +
+            tmp.path("sdf.html")).status == 0);
+  const std::string page = test::read_text(tmp.path("sdf.html"));
+  CHECK(page.find("<title>glyphscan compare --mode sdf") != std::string::npos);
+  std::size_t pictures = 0;
+  for (std::size_t at = page.find("src=\"data:image/png;base64,"); at != std::string::npos; at = page.find("src=\"data:image/png;base64,", at + 1)) ++pictures;
+  CHECK(pictures == 6);
+  CHECK(page.find("sign errors</h3>") != std::string::npos);
   CHECK(run("compare --mode sdf --truth").status == 2);
   CHECK(run("compare --spread 8").status == 2);
 }

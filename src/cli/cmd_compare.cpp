@@ -127,9 +127,9 @@ int run_compare_lcd(const Args& args) {
 }
 
 // --mode sdf: the distance fields, a table per size; exit 0 (a measurement of FreeType, no thresholds).
-int run_compare_sdf(const Args& args) {
-  refuse_options(args, {"--truth", "--phases", "--html", "--diff-dir", "--flatten", "--tolerance", "--fill", "--freetype-overlap", "--lcd-filter",
-                            "--instances", "--max-diff", "--mean-diff", "--worst"}, "--mode sdf");
+int run_compare_sdf(const Args& args, std::span<const std::string> argv) {
+  refuse_options(args, {"--truth", "--phases", "--diff-dir", "--flatten", "--tolerance", "--fill", "--freetype-overlap", "--lcd-filter",
+                            "--instances", "--max-diff", "--mean-diff"}, "--mode sdf");
   SdfCompareOptions o;
   if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);
   o.spread_px = static_cast<int>(integer_option(args, "--spread", static_cast<long>(kDefaultSpreadPx), static_cast<long>(kMinSpreadPx),
@@ -157,6 +157,9 @@ int run_compare_sdf(const Args& args) {
     sdf_report_json(json, font, o, report);
     write_text_file(*path, json.str());
   }
+  if (const auto html = args.value("--html"))
+    write_text_file(*html, sdf_compare_html(font, o, report, static_cast<int>(integer_option(args, "--worst", 10, 0, kMaxWorst)),
+                                            command_line("compare", argv)));
   return 0;
 }
 
@@ -166,7 +169,7 @@ int run_compare(std::span<const std::string> argv) {
   const Args& args = *parsed;
   if (!args.positional.empty()) throw Error("unexpected argument '" + args.positional[0] + "' (see glyphscan compare --help)");
   const std::string mode = args.value("--mode").value_or("gray");
-  if (mode == "sdf") return run_compare_sdf(args);
+  if (mode == "sdf") return run_compare_sdf(args, argv);
   if (mode == "lcd" || mode == "lcd-v") return run_compare_lcd(args);
   if (args.value("--spread")) throw Error("--spread goes with --mode sdf");
   if (args.value("--lcd-filter")) throw Error("--lcd-filter goes with --mode lcd or lcd-v");

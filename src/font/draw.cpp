@@ -313,20 +313,6 @@ std::string num(double v) {
 }
 std::string pt(Vec2 p) { return num(p.x) + "," + num(p.y); }
 
-std::string base64(const std::vector<std::uint8_t>& bytes) {
-  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t n = std::uint32_t{bytes[i]} << 16 | (i + 1 < bytes.size() ? std::uint32_t{bytes[i + 1]} << 8 : 0) |
-                            (i + 2 < bytes.size() ? bytes[i + 2] : 0);
-    out += kAlphabet[n >> 18 & 63];
-    out += kAlphabet[n >> 12 & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[n >> 6 & 63] : '=';
-    out += i + 2 < bytes.size() ? kAlphabet[n & 63] : '=';
-  }
-  return out;
-}
-
 // Text for an SVG: well-formed XML 1.0 for any bytes. Invalid UTF-8, and the characters XML does not allow
 // (C0 controls but tab, line feed and carriage return; U+FFFE, U+FFFF), become U+FFFD.
 std::string xml_escape(const std::string& s) {
@@ -395,7 +381,7 @@ std::string Scene::svg(std::size_t max_bytes) const {
       }
       case Item::Kind::Image:
         s += "<image x=\"" + num(item.at.x) + "\" y=\"" + num(item.at.y) + "\" width=\"" + std::to_string(item.pixels.width()) +
-             "\" height=\"" + std::to_string(item.pixels.height()) + "\" href=\"data:image/png;base64," + base64(encode_png(item.pixels)) + "\"/>\n";
+             "\" height=\"" + std::to_string(item.pixels.height()) + "\" href=\"" + png_data_uri(item.pixels) + "\"/>\n";
         break;
       case Item::Kind::Label:
         s += "<text x=\"" + num(item.at.x) + "\" y=\"" + num(item.at.y) + "\" font-family=\"DejaVu Sans\" font-size=\"" +

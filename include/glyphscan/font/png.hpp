@@ -26,6 +26,8 @@ void write_png(const std::string& path, const RgbaImage& image, int jobs = 1);
 // RGBA: the fewest channels that hold the palette's colours exactly.
 void write_png(const std::string& path, const GrayImage& indices, const std::array<Rgba, 256>& palette, int jobs = 1);
 RgbaImage read_png(const std::string& path);
+// The picture as a data: URI ("data:image/png;base64,..."), for SVG and HTML that carry their pictures.
+std::string png_data_uri(const RgbaImage& image);
 
 // A field of floats (a distance field: raster/distance.hpp) as a file, atomically like every output: PFM
 // ("Pf", one channel, little-endian, rows bottom to top as the format has them) or NumPy's .npy (float32,

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/raster/distance.hpp"
+#include "glyphscan/raster/image.hpp"
 
 namespace glyphscan {
 
@@ -51,6 +53,13 @@ struct SdfReport {
 
 SdfReport compare_sdf(const Font& font, const SdfCompareOptions& options,
                       const std::function<void(std::size_t, std::size_t)>& progress = {});
+// The field drawn `scale` times larger, sampled bilinearly: inside blue and outside sand, shading with the
+// distance, an iso-line at every whole pixel of distance and the edge (0) in black.
+RgbaImage iso_line_picture(const DistanceField& field, int scale);
+// The report as a page to open in a browser: the figures per size, then the `worst` glyphs (FreeType's
+// largest error first), each with the exact field, FreeType's and their difference as iso-line pictures.
+// The fields are made again for the page, one glyph at a time.
+std::string sdf_compare_html(Font& font, const SdfCompareOptions& options, const SdfReport& report, int worst, const std::string& command);
 // The report as the JSON object `compare --mode sdf --json` writes (docs/compare.md has the schema).
 void sdf_report_json(JsonWriter& j, const Font& font, const SdfCompareOptions& options, const SdfReport& report);
 
