@@ -78,7 +78,10 @@ function(glyphscan_library name)
   target_include_directories(glyphscan_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(glyphscan_${name} PUBLIC cxx_std_20)  # the headers are C++20: a C++17 host compiles what links them as C++20
-  set_target_properties(glyphscan_${name} PROPERTIES EXPORT_NAME ${name} VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  # Shared, each installed library finds the ones it links beside itself ($ORIGIN): a program's own run path
+  # reaches only the libraries it links directly.
+  set_target_properties(glyphscan_${name} PROPERTIES EXPORT_NAME ${name} VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    INSTALL_RPATH "$ORIGIN")
 endfunction()
 
 glyphscan_library(raster
@@ -183,6 +186,9 @@ add_executable(glyphscan_cli
   src/cli/progress.cpp
   src/cli/bench_plain.cpp)
 set_target_properties(glyphscan_cli PROPERTIES OUTPUT_NAME glyphscan)
+if(BUILD_SHARED_LIBS)  # the installed command finds the installed libraries
+  set_target_properties(glyphscan_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 target_include_directories(glyphscan_cli PRIVATE src/cli src)  # src/: the library's private switches (raster/resolve.hpp: bench --simd)
 find_package(Threads REQUIRED)
 target_link_libraries(glyphscan_cli PRIVATE glyphscan_text glyphscan_tools)
