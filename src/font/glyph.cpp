@@ -59,9 +59,7 @@ GlyphImage render_character(Font& font, char32_t character, double size_px, cons
 
 GlyphField render_glyph_sdf(Font& font, unsigned glyph, double size_px, double spread_px, Engine engine, Hinting hinting) {
   if (engine == Engine::Truth) throw Error("a distance field's engine is ours (the exact field) or freetype: truth is ours");
-  if (!(spread_px >= kMinSpreadPx && spread_px <= kMaxSpreadPx))
-    throw Error("spread " + exact_number(spread_px) + " px is out of range (valid: " + exact_number(kMinSpreadPx) + " to " +
-                exact_number(kMaxSpreadPx) + ")");
+  check_spread(spread_px);
   font.set_pixel_size(size_px);
   FT_Outline& ft = font.load_outline(glyph, hinting);
   const Placement place = fit_canvas(outline_box_px(ft), static_cast<int>(std::ceil(spread_px)));

@@ -246,10 +246,14 @@ double squared_box_distance(const Rect& box, Vec2 p) {
 
 }  // namespace
 
-DistanceField signed_distance(const Outline& outline, int width, int height, double spread_px) {
+void check_spread(double spread_px) {
   if (!(spread_px >= kMinSpreadPx && spread_px <= kMaxSpreadPx))
     throw Error("spread " + exact_number(spread_px) + " px is out of range (valid: " + exact_number(kMinSpreadPx) + " to " +
                 exact_number(kMaxSpreadPx) + ")");
+}
+
+DistanceField signed_distance(const Outline& outline, int width, int height, double spread_px) {
+  check_spread(spread_px);
   check_canvas_size(width, height);
   outline.validate();
   const std::vector<Curve> curves = curves_of(outline);

@@ -9,26 +9,15 @@
 #include "glyphscan/font/parallel.hpp"
 #include "glyphscan/font/png.hpp"
 #include "glyphscan/raster/utf8.hpp"
+#include "glyphscan/tools/report_html.hpp"
 #include "glyphscan/raster/distance.hpp"
 #include "glyphscan/raster/error.hpp"
 
 namespace glyphscan {
 namespace {
 
-// Text for the page: a font's names and glyph names made printable, and HTML's special characters escaped.
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : printable(text)) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+// Text for the page: a font's names and glyph names with their control characters shown, then escaped.
+std::string page_text(const std::string& text) { return html_escape(printable(text)); }
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -158,12 +147,12 @@ RgbaImage iso_line_picture(const DistanceField& f, int scale) {
 }
 
 std::string sdf_compare_html(Font& font, const SdfCompareOptions& o, const SdfReport& report, int worst, const std::string& command) {
-  std::string html = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>glyphscan compare --mode sdf: " + html_escape(font.name()) +
+  std::string html = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>glyphscan compare --mode sdf: " + page_text(font.name()) +
                      "</title>\n<style>body{font:14px sans-serif;margin:20px}table{border-collapse:collapse}td,th{padding:3px 8px;border-bottom:1px "
                      "solid #ddd;text-align:right}figure{display:inline-block;margin:0 12px 12px 0}figcaption{font-size:12px}"
                      "img{image-rendering:pixelated}.glyph{margin:18px 0}</style></head><body>\n";
-  html += "<h1>Distance fields: FreeType's sdf renderer against the exact field</h1>\n<p>" + html_escape(font.name()) + " (" +
-          html_escape(font.instance_label()) + "), spread " + std::to_string(o.spread_px) + " px. <code>" + html_escape(command) + "</code></p>\n";
+  html += "<h1>Distance fields: FreeType's sdf renderer against the exact field</h1>\n<p>" + page_text(font.name()) + " (" +
+          page_text(font.instance_label()) + "), spread " + std::to_string(o.spread_px) + " px. <code>" + page_text(command) + "</code></p>\n";
   html += "<table><tr><th>px</th><th>glyphs</th><th>FreeType max (px)</th><th>mean (px)</th><th>sign errors</th><th>in glyphs</th><th>ours (bytes) max (px)</th></tr>\n";
   for (const SdfSizeSummary& s : report.sizes)
     html += "<tr><td>" + exact_number(s.px) + "</td><td>" + std::to_string(s.glyphs) + "</td><td>" + exact_number(std::round(s.freetype_max_px * 1000) / 1000) +
@@ -191,7 +180,7 @@ std::string sdf_compare_html(Font& font, const SdfCompareOptions& o, const SdfRe
         const bool sign_error = (byte > 128 && exact <= -o.spread_px / 128.0) || (byte < 128 && exact >= o.spread_px / 128.0);
         difference.at(x, y) = sign_error ? Rgba{200, 0, 200, 255} : e > 0 ? Rgba{255, fade, fade, 255} : Rgba{fade, fade, 255, 255};
       }
-    html += "<div class=\"glyph\"><h3>glyph " + std::to_string(g->glyph) + " " + html_escape(font.glyph_name(g->glyph)) + " at " + exact_number(g->px) +
+    html += "<div class=\"glyph\"><h3>glyph " + std::to_string(g->glyph) + " " + page_text(font.glyph_name(g->glyph)) + " at " + exact_number(g->px) +
             " px: FreeType " + exact_number(std::round(g->freetype_max_px * 1000) / 1000) + " px off at most, " + std::to_string(g->sign_errors) +
             " sign errors</h3>\n";
     const std::pair<const char*, RgbaImage> pictures[] = {{"exact (ours)", iso_line_picture(ours.field, scale)},

@@ -44,6 +44,20 @@ GLYPHSCAN_EMBED(lint_js, "lint.js")
 #undef GLYPHSCAN_EMBED
 
 namespace glyphscan {
+
+std::string html_escape(std::string_view s) {  // as ASCII
+  std::string out;
+  for (const char32_t c : decode_utf8(s).text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (c == '"') out += "&quot;";
+    else if (c < 0x80) out += static_cast<char>(c);
+    else out += "&#" + std::to_string(static_cast<std::uint32_t>(c)) + ";";
+  }
+  return out;
+}
+
 namespace {
 
 void put_varint(std::vector<std::uint8_t>& out, std::uint64_t v) {
@@ -116,19 +130,6 @@ std::string script_json(std::string_view json) {
   return out;
 }
 
-
-std::string html_escape(std::string_view s) {  // as ASCII
-  std::string out;
-  for (const char32_t c : decode_utf8(s).text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else if (c < 0x80) out += static_cast<char>(c);
-    else out += "&#" + std::to_string(static_cast<std::uint32_t>(c)) + ";";
-  }
-  return out;
-}
 
 // The page template with its placeholders (/*@NAME@*/) filled in, in one pass over the template, so that
 // no inserted text (a font's name) is ever taken for a placeholder.

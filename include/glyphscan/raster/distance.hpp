@@ -33,6 +33,9 @@ struct DistanceField {
   float at(int x, int y) const { return distances[static_cast<std::size_t>(y) * width + x]; }
 };
 
+// Throws Error naming the spread when it is outside [kMinSpreadPx, kMaxSpreadPx].
+void check_spread(double spread_px);
+
 // The field of `outline` (pixels, y down, as Renderer takes it; contours close themselves) on a width x
 // height canvas whose pixel (x, y) has its centre at (x + 0.5, y + 0.5), each distance clamped to the
 // spread. Throws Error for a spread outside [kMinSpreadPx, kMaxSpreadPx], a canvas past the limits, or an

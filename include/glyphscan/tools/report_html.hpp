@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "glyphscan/tools/compare.hpp"
@@ -56,6 +57,10 @@ class CompareHtmlData {
   std::size_t outline_size_;  // the size index whose outline is kept, or sizes_ for all of them
   std::atomic<std::size_t> kept_bytes_{0};
 };
+
+// Text for an HTML page, as ASCII: HTML's special characters as entities, other characters as numeric
+// references, invalid UTF-8 as U+FFFD.
+std::string html_escape(std::string_view s);
 
 // How the run was made, for the page's header and its failure marks.
 struct ReportRun {
