@@ -151,7 +151,11 @@ if(GLYPHSCAN_TEXT)
     src/text/shaping.cpp
     src/text/svg.cpp
     src/text/atlas.cpp
-    src/text/whole_text.cpp)
+    src/text/whole_text.cpp
+    src/text/font_diff.cpp
+    src/text/font_diff_report.cpp
+    src/text/word_lists.cpp
+    src/text/corpus.cpp)
   target_link_libraries(glyphscan_text PUBLIC glyphscan_font PRIVATE PkgConfig::TEXT_DEPS)
 endif()
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
@@ -162,7 +166,8 @@ set_source_files_properties(src/font/default_font.cpp PROPERTIES
 # The report pages' sources, embedded the same way.
 set(GLYPHSCAN_REPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/report)
 set(GLYPHSCAN_REPORT_SOURCES)
-foreach(file page.html report.css report.js compare.html compare.css compare.js lint.html lint.css lint.js)
+foreach(file page.html report.css report.js compare.html compare.css compare.js lint.html lint.css lint.js
+    diff.html diff.css diff.js index.html index.css index.js)
   list(APPEND GLYPHSCAN_REPORT_SOURCES ${GLYPHSCAN_REPORT_DIR}/${file})
 endforeach()
 set_source_files_properties(src/tools/report_html.cpp PROPERTIES
@@ -179,6 +184,8 @@ add_executable(glyphscan_cli
   src/cli/cmd_bench.cpp
   src/cli/cmd_compare.cpp
   src/cli/cmd_curve.cpp
+  src/cli/cmd_diff.cpp
+  src/cli/corpus_run.cpp
   src/cli/cmd_inspect.cpp
   src/cli/cmd_info.cpp
   src/cli/cmd_lint.cpp

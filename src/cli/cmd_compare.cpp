@@ -16,6 +16,7 @@
 #include "glyphscan/tools/compare_lcd.hpp"
 #include "glyphscan/tools/compare_sdf.hpp"
 #include "glyphscan/tools/report_html.hpp"
+#include "corpus_run.hpp"
 #include "progress.hpp"
 
 namespace glyphscan::cli {
@@ -37,10 +38,11 @@ constexpr OptionSpec kOptions[] = {
     {"--jobs", "N", "threads (default: all cores)"},
     {"--worst", "N", "list (and draw) the N worst glyphs (default 10, at most 1000; the contact sheet shows the first 100)"},
     {"--json", "FILE", "write the whole report as JSON"},
-    {"--html", "FILE", "write a report page to open in a browser: every glyph in a grid, and its pictures at every size"},
+    {"--html", "FILE", "write a report page to open in a browser: every glyph in a grid, and its pictures at every size (with --fonts: an index page of the fonts, worst first, each linking to its own page)"},
     {"--diff-dir", "DIR", "write ours | FreeType | difference pictures of the worst glyphs, and a contact sheet"},
     {"--max-diff", "N", "exit 1 when a glyph's max difference exceeds N levels"},
     {"--mean-diff", "X", "exit 1 when a glyph's mean difference over inked pixels exceeds X levels"},
+    GLYPHSCAN_CORPUS_OPTIONS,
 };
 
 constexpr CommandSpec kSpec = {
@@ -189,6 +191,14 @@ int run_compare(std::span<const std::string> argv) {
   ReportRun run{command_line("compare", argv), {}, {}};
   if (args.value("--max-diff")) run.max_diff = max_diff;
   if (args.value("--mean-diff")) run.mean_diff = mean_diff;
+  if (const std::vector<CorpusFont> fonts = corpus_option(args); !fonts.empty()) {
+    CorpusOptions options;
+    options.compare = o;
+    options.compare_max_diff = run.max_diff;
+    options.compare_mean_diff = run.mean_diff;
+    return run_corpus(CorpusCommand::Compare, args, options, argv, fonts);
+  }
+  refuse_corpus_options(args);
 
   Font font = open_font_option(args);
   o.glyphs = parse_glyphs(args.value("--glyphs").value_or("all"), font);
@@ -291,10 +301,7 @@ bool compare_instance(Font& font, const CompareOptions& options, const Args& arg
   if (diff_dir) write_pictures(*diff_dir, font, o, ranked);
   if (html) write_text_file(*html, compare_html(font, o, report, *pictures, run));
 
-  std::vector<const GlyphComparison*> offenders;
-  for (const GlyphComparison& g : report.glyphs)
-    if (g.error.empty() && ((run.max_diff && g.stats.max_diff > *run.max_diff) || (run.mean_diff && g.stats.mean_diff > *run.mean_diff)))
-      offenders.push_back(&g);
+  const std::vector<const GlyphComparison*> offenders = glyphs_over_thresholds(report, run.max_diff, run.mean_diff);
   if (!offenders.empty()) {
     constexpr std::size_t kListed = 20;
     std::printf("\nFAIL: %zu glyph render%s over the thresholds", offenders.size(), offenders.size() == 1 ? "" : "s");

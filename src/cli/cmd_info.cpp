@@ -6,6 +6,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "glyphscan/font/file_io.hpp"
+#include "corpus_run.hpp"
 #include "glyphscan/font/json.hpp"
 #include "glyphscan/raster/utf8.hpp"
 #include "glyphscan/text/font_info.hpp"
@@ -18,6 +19,8 @@ constexpr OptionSpec kOptions[] = {
     {"--chars", nullptr, "also list every mapped character with its glyph index and name"},
     {"--names", nullptr, "also list every name table record (platform, encoding, language, name ID, text)"},
     {"--json", "FILE", "write the report as JSON ('-' for standard output)"},
+    GLYPHSCAN_CORPUS_OPTIONS,
+    {"--html", "FILE", "with --fonts: an index page of the fonts' records"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -181,6 +184,14 @@ int run_info(std::span<const std::string> argv) {
   if (!parsed) return 0;
   const Args& args = *parsed;
   if (!args.positional.empty()) throw Error("unexpected argument '" + args.positional[0] + "' (info takes only options)");
+  if (const std::vector<CorpusFont> fonts = corpus_option(args); !fonts.empty()) {
+    refuse_options(args, {"--names"}, "--fonts (the records hold every name)");
+    CorpusOptions options;
+    options.info_chars = args.flag("--chars");
+    return run_corpus(CorpusCommand::Info, args, options, argv, fonts);
+  }
+  refuse_corpus_options(args);
+  if (args.value("--html")) throw Error("--html goes with --fonts (an index page of many fonts)");
   const auto json = args.value("--json");
   Font font = open_font_option(args, FontNeeds::OutlinesOrColor);
   const FontInfo info = font_info(font);

@@ -11,6 +11,7 @@
 #include "glyphscan/raster/utf8.hpp"
 #include "glyphscan/tools/lint.hpp"
 #include "glyphscan/tools/report_html.hpp"
+#include "corpus_run.hpp"
 #include "progress.hpp"
 
 namespace glyphscan::cli {
@@ -26,8 +27,9 @@ constexpr OptionSpec kOptions[] = {
     {"--kink-min", "DEG", "joins within this angle are smooth, not kinks (default 2: smaller ones are hard to see)"},
     {"--jobs", "N", "threads for a whole font (default: all cores)"},
     {"--json", "FILE", "write every issue as JSON"},
-    {"--html", "FILE", "write a report page to open in a browser: each glyph drawn with its issues marked"},
+    {"--html", "FILE", "write a report page to open in a browser: each glyph drawn with its issues marked (with --fonts: an index page of the fonts, worst first, each linking to its own page)"},
     {"--worst,--max-issues", "N", "list the N worst issues on stdout, errors first (default 50; all go to --json)"},
+    GLYPHSCAN_CORPUS_OPTIONS,
 };
 
 constexpr CommandSpec kSpec = {
@@ -67,6 +69,14 @@ int run_lint(std::span<const std::string> argv) {
   options.kink_max_deg = number_option(args, "--kink-angle", options.kink_max_deg, options.kink_min_deg, 90);
   const int jobs = jobs_option(args);
   const long max_listed = integer_option(args, "--worst", 50, 0, 1000000000);
+  if (const std::vector<CorpusFont> fonts = corpus_option(args); !fonts.empty()) {
+    if (!args.positional.empty()) throw Error("a character goes with one font, not with --fonts");
+    CorpusOptions corpus;
+    corpus.lint = options;
+    corpus.compare.jobs = jobs;
+    return run_corpus(CorpusCommand::Lint, args, corpus, argv, fonts);
+  }
+  refuse_corpus_options(args);
   Font font = open_font_option(args);
 
   std::vector<unsigned> glyphs;

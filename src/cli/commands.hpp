@@ -11,6 +11,7 @@ int run_glyph(std::span<const std::string> args);
 int run_bench(std::span<const std::string> args);
 int run_compare(std::span<const std::string> args);
 int run_curve(std::span<const std::string> args);
+int run_diff(std::span<const std::string> args);
 int run_info(std::span<const std::string> args);
 int run_inspect(std::span<const std::string> args);
 int run_lint(std::span<const std::string> args);

@@ -22,6 +22,7 @@ constexpr Subcommand kCommands[] = {
     {"glyph", glyphscan::cli::run_glyph, "render one glyph to a PNG with our pipeline or FreeType's"},
     {"atlas", glyphscan::cli::run_atlas, "pack a character set's glyphs (coverage or distance fields) into one PNG with a JSON or BMFont layout"},
     {"compare", glyphscan::cli::run_compare, "compare our rasterization with FreeType's over whole fonts and sizes"},
+    {"diff", glyphscan::cli::run_diff, "compare two fonts, or two versions of one: glyphs, code points, outlines, metrics, renders, shaped words"},
     {"info", glyphscan::cli::run_info, "what a font holds: names, metrics, coverage, scripts, features, axes, colour, licence"},
     {"inspect", glyphscan::cli::run_inspect, "list or draw a glyph's control points, segments and metrics"},
     {"lint", glyphscan::cli::run_lint, "check outlines: direction, kinks, self-intersections, overlaps, extrema, degenerate parts"},

@@ -35,6 +35,7 @@ std::string json_escape(std::string_view s) {
 }
 
 void JsonWriter::newline() {
+  if (one_line_) return;
   out_ += '\n';
   out_.append(2 * first_.size(), ' ');
 }
@@ -74,7 +75,7 @@ JsonWriter& JsonWriter::end_array() { return close(']'); }
 JsonWriter& JsonWriter::key(std::string_view name) {
   before_value();
   out_ += json_escape(name);
-  out_ += ": ";
+  out_ += one_line_ ? ":" : ": ";
   after_key_ = true;
   return *this;
 }

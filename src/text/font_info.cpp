@@ -456,6 +456,11 @@ void tables_json(JsonWriter& j, const FontInfo& info) {
 
 std::string font_info_json(const Font& font, const FontInfo& info, bool chars) {
   JsonWriter j;
+  font_info_json(j, font, info, chars);
+  return j.str() + "\n";
+}
+
+void font_info_json(JsonWriter& j, const Font& font, const FontInfo& info, bool chars) {
   j.begin_object().field("font", font.name()).field("face_index", info.face_index).field("face_count", info.face_count);
   j.field("family", info.family).field("style", info.style).field("full_name", info.full_name);
   j.field("postscript_name", info.postscript_name).field("version", info.version).field("format", info.format);
@@ -514,7 +519,6 @@ std::string font_info_json(const Font& font, const FontInfo& info, bool chars) {
     j.end_array();
   }
   j.end_object();
-  return j.str() + "\n";
 }
 
 }  // namespace glyphscan

@@ -353,4 +353,12 @@ void compare_report_json(JsonWriter& j, const Font& font, const CompareOptions& 
   j.end_object();
 }
 
+std::vector<const GlyphComparison*> glyphs_over_thresholds(const CompareReport& report, std::optional<long> max_diff,
+                                                           std::optional<double> mean_diff) {
+  std::vector<const GlyphComparison*> over;
+  for (const GlyphComparison& g : report.glyphs)
+    if (g.error.empty() && ((max_diff && g.stats.max_diff > *max_diff) || (mean_diff && g.stats.mean_diff > *mean_diff))) over.push_back(&g);
+  return over;
+}
+
 }  // namespace glyphscan

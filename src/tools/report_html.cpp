@@ -41,6 +41,12 @@ GLYPHSCAN_EMBED(compare_js, "compare.js")
 GLYPHSCAN_EMBED(lint_html, "lint.html")
 GLYPHSCAN_EMBED(lint_css, "lint.css")
 GLYPHSCAN_EMBED(lint_js, "lint.js")
+GLYPHSCAN_EMBED(diff_html, "diff.html")
+GLYPHSCAN_EMBED(diff_css, "diff.css")
+GLYPHSCAN_EMBED(diff_js, "diff.js")
+GLYPHSCAN_EMBED(index_html, "index.html")
+GLYPHSCAN_EMBED(index_css, "index.css")
+GLYPHSCAN_EMBED(index_js, "index.js")
 #undef GLYPHSCAN_EMBED
 
 namespace glyphscan {
@@ -159,6 +165,8 @@ struct PageSources {
 };
 constexpr PageSources kComparePage{"glyphscan compare", glyphscan_report_compare_html, glyphscan_report_compare_css, glyphscan_report_compare_js};
 constexpr PageSources kLintPage{"glyphscan lint", glyphscan_report_lint_html, glyphscan_report_lint_css, glyphscan_report_lint_js};
+constexpr PageSources kDiffPage{"glyphscan diff", glyphscan_report_diff_html, glyphscan_report_diff_css, glyphscan_report_diff_js};
+constexpr PageSources kIndexPage{"glyphscan: fonts", glyphscan_report_index_html, glyphscan_report_index_css, glyphscan_report_index_js};
 
 std::string page(const PageSources& sources, std::string_view title, const std::string& data, const std::string& head = "",
                  const std::string& chunks = "") {
@@ -455,6 +463,10 @@ std::string lint_html(Font& font, const std::vector<unsigned>& glyphs, const Lin
           ",\"descender\":" + std::to_string(font.metrics().descender) + "}";
   json += ",\"glyphs\":" + glyph_table(font, shown) + ",\"outlines\":" + outlines + "],\"issues\":" + issues + "]}";
   return page(kLintPage, font.name() + " — glyphscan lint", json);
+}
+
+std::string report_page(ReportPage kind, std::string_view title, const std::string& data_json) {
+  return page(kind == ReportPage::Diff ? kDiffPage : kIndexPage, title, data_json);
 }
 
 }  // namespace glyphscan

@@ -13,6 +13,9 @@ namespace glyphscan {
 
 class JsonWriter {
  public:
+  // Indented (reports), or all on one line (a JSON Lines record: compact, no spaces, one newline at the end).
+  enum class Layout { Indented, OneLine };
+  explicit JsonWriter(Layout layout = Layout::Indented) : one_line_(layout == Layout::OneLine) {}
   JsonWriter& begin_object();
   JsonWriter& end_object();
   JsonWriter& begin_array();
@@ -43,6 +46,7 @@ class JsonWriter {
   std::string out_;
   std::vector<bool> first_;  // per open container: nothing written in it yet
   bool after_key_ = false;
+  bool one_line_;
 };
 
 std::string json_escape(std::string_view s);

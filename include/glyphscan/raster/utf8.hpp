@@ -17,6 +17,7 @@ struct Utf8Result {
 
 Utf8Result decode_utf8(std::string_view bytes);
 std::string encode_utf8(char32_t codepoint);
+std::string encode_utf8(std::u32string_view text);
 
 // Text from a font (names, glyph names, versions) made safe for a terminal: C0 and C1 control characters
 // and DEL as \xNN or \uNNNN, the bidi controls that reorder what a terminal shows (U+202A-U+202E,

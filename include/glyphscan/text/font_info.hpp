@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "glyphscan/font/font.hpp"
+#include "glyphscan/font/json.hpp"
 
 namespace glyphscan {
 
@@ -147,6 +148,7 @@ FontInfo font_info(Font& font);
 // The report as the JSON `glyphscan info --json` writes (docs/info.md), with every mapped character when
 // `chars` is set.
 std::string font_info_json(const Font& font, const FontInfo& info, bool chars);
+void font_info_json(JsonWriter& j, const Font& font, const FontInfo& info, bool chars);  // into a document
 
 struct MappedCharacter {
   char32_t code;

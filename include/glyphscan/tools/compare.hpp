@@ -114,6 +114,11 @@ void render_glyph_both(Font& font, FT_Outline_& ft, const Placement& place, cons
 CompareReport compare_font(const Font& font, const CompareOptions& options,
                            const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+// The loaded glyph renders whose max difference passes `max_diff` or whose mean passes `mean_diff` (each
+// when given), in the report's order: what `compare --max-diff/--mean-diff` fails on.
+std::vector<const GlyphComparison*> glyphs_over_thresholds(const CompareReport& report, std::optional<long> max_diff,
+                                                           std::optional<double> mean_diff);
+
 // Pictures: ours | FreeType | signed difference (red where ours has more ink, blue where FreeType has),
 // enlarged `scale` times, with a pixel grid from scale 6 up.
 class JsonWriter;

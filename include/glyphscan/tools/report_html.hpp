@@ -78,6 +78,12 @@ std::string compare_html(Font& font, const CompareOptions& options, const Compar
 std::string lint_html(Font& font, const std::vector<unsigned>& glyphs, const LintOptions& options,
                       const std::vector<LintResult>& results, const ReportRun& run);
 
+// The pages that other libraries fill with their own data (a JSON document, read by the page's script as
+// GS.data): diff's (glyphscan/text/font_diff.hpp) and the index page of a run over many fonts
+// (glyphscan/text/corpus.hpp). Throws Error past kMaxReportBytes.
+enum class ReportPage { Diff, Index };
+std::string report_page(ReportPage page, std::string_view title, const std::string& data_json);
+
 // No page larger than this is written (a font of 65,535 large glyphs at many sizes would reach gigabytes).
 inline constexpr std::size_t kMaxReportBytes = std::size_t{1} << 30;
 
