@@ -21,6 +21,7 @@ add_executable(glyphscan_tests
   test_overlap.cpp
   test_paint.cpp
   test_report.cpp
+  test_diff.cpp
   test_support.cpp)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(BROTLI_ENC REQUIRED IMPORTED_TARGET libbrotlienc)  # to build a WOFF2 file in test_formats

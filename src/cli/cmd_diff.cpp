@@ -156,7 +156,7 @@ void print_report(const FontDiffReport& r, const FontDiffOptions& o, std::size_t
   for (std::size_t i = 0; i < std::min<std::size_t>(worst, r.words.size()) && r.words[i].changed(); ++i) {
     const WordDiff& w = r.words[i];
     std::printf("  \"%s\"%s%s:", printable(encode_utf8(w.text)).c_str(), w.script.empty() ? "" : " ", w.script.c_str());
-    if (w.substitution_changed) std::printf(" glyphs %d -> %d or others;", w.old_glyphs, w.new_glyphs);
+    if (w.substitution_changed) std::printf(" other glyphs (%d -> %d);", w.old_glyphs, w.new_glyphs);
     if (w.kerning_changes) std::printf(" kerning at %d glyph%s;", w.kerning_changes, w.kerning_changes == 1 ? "" : "s");
     if (w.mark_changes) std::printf(" marks at %d glyph%s;", w.mark_changes, w.mark_changes == 1 ? "" : "s");
     std::printf(" max %d mean %.2f\n", w.render.max_diff, w.render.mean_diff);

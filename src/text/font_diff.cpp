@@ -202,33 +202,41 @@ DiffPictures render_word_pair(Font& old_font, Font& new_font, const std::u32stri
   return p;
 }
 
-// The glyph's own advance at the shaping size (no kerning), pixels.
-double plain_advance(Font& font, unsigned glyph, Hinting hinting) {
-  font.load_outline(glyph, hinting);
-  return font.loaded_metrics().advance_px;
+// The word as HarfBuzz positions it at one pixel per font unit (unhinted), so that its advances and
+// offsets are the font's own numbers, free of the rounding to 1/64 px at text sizes.
+std::vector<GlyphPosition> shape_in_units(Font& font, const std::u32string& text) {
+  TextOptions t;
+  t.size_px = std::clamp<double>(font.metrics().units_per_em, kMinPixelSize, kMaxPixelSize);
+  std::vector<GlyphPosition> out = shape_text(font, text, t);
+  const double units = font.metrics().units_per_em / t.size_px;
+  for (GlyphPosition& p : out) p.x_advance *= units, p.y_advance *= units, p.x_offset *= units, p.y_offset *= units;
+  return out;
+}
+
+// The glyph's own advance (hmtx, HVAR), font units.
+double own_advance(Font& font, unsigned glyph) {
+  font.load_unscaled(glyph);
+  return font.unscaled_advance_lsb().first;
 }
 
 WordDiff diff_word(Font& old_font, Font& new_font, const GlyphTable& old_table, const GlyphTable& new_table, const std::u32string& text,
                    const FontDiffOptions& o) {
   WordDiff w;
   w.text = text;
-  const TextOptions to = word_options(o, o.old_hinting), tn = word_options(o, o.new_hinting);
-  const std::vector<GlyphPosition> a = shape_text(old_font, text, to), b = shape_text(new_font, text, tn);
+  const std::vector<GlyphPosition> a = shape_in_units(old_font, text), b = shape_in_units(new_font, text);
   w.old_glyphs = static_cast<int>(a.size());
   w.new_glyphs = static_cast<int>(b.size());
   w.substitution_changed = a.size() != b.size();
-  constexpr double kEpsilonPx = 1.0 / 128;  // below HarfBuzz's 26.6 resolution
+  constexpr double kEpsilonUnits = 0.5;  // HarfBuzz rounds positions to 1/64 of a unit here
   for (std::size_t i = 0; i < a.size() && !w.substitution_changed; ++i) {
     if (old_table.glyphs.at(a[i].glyph).name != new_table.glyphs.at(b[i].glyph).name || a[i].cluster != b[i].cluster) {
       w.substitution_changed = true;
       break;
     }
-    old_font.set_pixel_size(o.word_size_px);
-    new_font.set_pixel_size(o.word_size_px);
-    const double kern_a = a[i].x_advance - plain_advance(old_font, a[i].glyph, o.old_hinting);
-    const double kern_b = b[i].x_advance - plain_advance(new_font, b[i].glyph, o.new_hinting);
-    if (std::abs(kern_a - kern_b) > kEpsilonPx) ++w.kerning_changes;
-    if (std::abs(a[i].x_offset - b[i].x_offset) > kEpsilonPx || std::abs(a[i].y_offset - b[i].y_offset) > kEpsilonPx) ++w.mark_changes;
+    // Kerning: the part of the advance that is not the glyph's own, changed.
+    const double kern_a = a[i].x_advance - own_advance(old_font, a[i].glyph), kern_b = b[i].x_advance - own_advance(new_font, b[i].glyph);
+    if (std::abs(kern_a - kern_b) > kEpsilonUnits) ++w.kerning_changes;
+    if (std::abs(a[i].x_offset - b[i].x_offset) > kEpsilonUnits || std::abs(a[i].y_offset - b[i].y_offset) > kEpsilonUnits) ++w.mark_changes;
   }
   if (w.substitution_changed) w.kerning_changes = w.mark_changes = 0;  // positions of other glyphs do not compare
   const DiffPictures p = render_word_pair(old_font, new_font, text, o);

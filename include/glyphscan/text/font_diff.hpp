@@ -65,13 +65,14 @@ struct Remap {
   std::string old_name, new_name;
 };
 
-// One word shaped by HarfBuzz in both fonts and rendered by our filler.
+// One word shaped by HarfBuzz in both fonts (compared in font units: shaped at one pixel per unit) and
+// rendered by our filler at word_size_px.
 struct WordDiff {
   std::u32string text;
   std::string script;              // the built-in list it came from, or "" for the user's text
   int old_glyphs = 0, new_glyphs = 0;
-  int kerning_changes = 0;         // glyphs whose advance changed by another amount than their own advance
-  int mark_changes = 0;            // glyphs whose offset changed (mark positioning)
+  int kerning_changes = 0;         // glyphs whose kerning changed: their advance, less their own (hmtx), by half a unit or more
+  int mark_changes = 0;            // glyphs whose offset changed by half a unit or more (mark positioning)
   bool substitution_changed = false;  // other glyphs (by name), or another count
   DiffStats render;
   bool render_changed = false;
