@@ -116,4 +116,5 @@ flicker.addEventListener("change", () => {
   else show();
 });
 refresh();
+document.body.dataset.ready = "1";
 })();

@@ -46,4 +46,5 @@ function refresh() {
 search.addEventListener("input", refresh);
 problems.addEventListener("change", refresh);
 refresh();
+document.body.dataset.ready = "1";
 })();
