@@ -273,7 +273,7 @@ if(GLYPHSCAN_PYTHON AND NOT GLYPHSCAN_SANITIZE AND NOT GLYPHSCAN_TSAN AND NOT GL
     set(GLYPHSCAN_PYTHON_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/python/glyphscan)
     set_target_properties(glyphscan_python PROPERTIES OUTPUT_NAME _glyphscan LIBRARY_OUTPUT_DIRECTORY ${GLYPHSCAN_PYTHON_PACKAGE})
     target_link_libraries(glyphscan_python PRIVATE glyphscan_text glyphscan_tools)
-    set(GLYPHSCAN_PYTHON_FILES __init__.py __init__.pyi curves.py curves.pyi py.typed)
+    set(GLYPHSCAN_PYTHON_FILES __init__.py __init__.pyi corpus.py curves.py curves.pyi py.typed)
     foreach(file ${GLYPHSCAN_PYTHON_FILES})
       configure_file(src/python/glyphscan/${file} ${GLYPHSCAN_PYTHON_PACKAGE}/${file} COPYONLY)
     endforeach()

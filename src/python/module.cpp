@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -21,10 +22,13 @@
 #include "glyphscan/font/glyph.hpp"
 #include "glyphscan/text/atlas.hpp"
 #include "glyphscan/font/json.hpp"
+#include "glyphscan/font/parallel.hpp"
 #include "glyphscan/raster/bezier.hpp"
 #include "glyphscan/raster/error.hpp"
 #include "glyphscan/raster/names.hpp"
+#include "glyphscan/raster/utf8.hpp"
 #include "glyphscan/text.hpp"
+#include "glyphscan/text/corpus.hpp"
 #include "glyphscan/tools/compare.hpp"
 #include "glyphscan/tools/inspect.hpp"
 #include "glyphscan/raster/intersect.hpp"
@@ -352,6 +356,61 @@ Bezier bezier_of(const py::array_t<double, py::array::c_style | py::array::force
   return b;
 }
 
+// A corpus job's options from glyphscan.corpus's keyword arguments (a dict of the ones given; the rest keep
+// the command line's defaults, so that the records are the CLI's).
+template <class T>
+std::optional<T> option(const py::dict& d, const char* key) {
+  if (!d.contains(key) || d[key].is_none()) return std::nullopt;
+  return d[key].cast<T>();
+}
+
+CorpusOptions corpus_options(const py::dict& d) {
+  CorpusOptions o;
+  if (const auto sizes = option<std::vector<double>>(d, "sizes")) {
+    for (const double s : *sizes) check_size(s);
+    o.compare.sizes = o.diff.sizes = *sizes;
+  }
+  if (const auto phases = option<int>(d, "phases")) {
+    if (*phases < 1 || *phases > 64) throw Error("phases: " + std::to_string(*phases) + " is outside 1 to 64");
+    o.compare.phases = *phases;
+  }
+  o.compare.truth = option<bool>(d, "truth").value_or(false);
+  o.compare.flattening = o.diff.flattening = flattening_of(option<std::string>(d, "flatten").value_or("exact"),
+                                                           option<double>(d, "tolerance").value_or(kDefaultTolerancePx));
+  o.compare.fill = fill_of(option<std::string>(d, "fill"));
+  o.compare.hinting = hinting_of(option<std::string>(d, "hinting").value_or("none"));
+  o.compare.freetype_overlap = overlap_of(option<std::string>(d, "freetype_overlap").value_or("auto"));
+  o.compare.jobs = std::clamp(option<int>(d, "jobs").value_or(1), 1, kMaxJobs);
+  const auto max_diff = option<long>(d, "max_diff");
+  const auto mean_diff = option<double>(d, "mean_diff");
+  if (max_diff && (*max_diff < 0 || *max_diff > 255)) throw Error("max_diff: " + std::to_string(*max_diff) + " is outside 0 to 255");
+  if (mean_diff && !(*mean_diff >= 0 && *mean_diff <= 255)) throw Error("mean_diff: " + exact_number(*mean_diff) + " is outside 0 to 255");
+  o.compare_max_diff = max_diff;
+  o.compare_mean_diff = mean_diff;
+  o.diff.max_diff = static_cast<int>(max_diff.value_or(0));
+  o.diff.mean_diff = mean_diff;
+  if (const auto checks = option<std::vector<std::string>>(d, "checks")) {
+    o.lint.checks.clear();
+    for (const std::string& c : *checks) {
+      if (!kLintChecks.count(c)) throw Error("checks: '" + c + "' is not a check");
+      o.lint.checks.insert(c);
+    }
+  }
+  o.lint.kink_max_deg = option<double>(d, "kink_angle").value_or(o.lint.kink_max_deg);
+  o.lint.kink_min_deg = option<double>(d, "kink_min").value_or(o.lint.kink_min_deg);
+  o.info_chars = option<bool>(d, "chars").value_or(false);
+  for (const std::string& w : option<std::vector<std::string>>(d, "text").value_or(std::vector<std::string>{}))
+    o.diff.words.push_back(decode_utf8(w).text);
+  if (const auto size = option<double>(d, "word_size")) {
+    check_size(*size);
+    o.diff.word_size_px = *size;
+  }
+  const std::string hinting = option<std::string>(d, "hinting").value_or("none");
+  o.diff.old_hinting = hinting_of(option<std::string>(d, "old_hinting").value_or(hinting));
+  o.diff.new_hinting = hinting_of(option<std::string>(d, "new_hinting").value_or(hinting));
+  return o;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_glyphscan, m) {
@@ -602,6 +661,19 @@ PYBIND11_MODULE(_glyphscan, m) {
         compare_report_json(j, f.base(), o, report);
         return j.str();
       });
+
+  m.def("_corpus_record", [](const std::string& command, const std::string& font, const std::string& new_font, const py::dict& options) {
+    const CorpusCommand c = parse_name(kCorpusCommandNames, command, "command");
+    const CorpusOptions o = corpus_options(options);
+    py::gil_scoped_release release;
+    return corpus_record(c, CorpusFont{font, new_font}, o).json;
+  });
+  m.def("_corpus_fonts", [](const std::string& folder_or_list) { return corpus_fonts(folder_or_list); });
+  m.def("_corpus_pairs", [](const std::string& old_folder, const std::string& new_folder) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const CorpusFont& f : corpus_pairs(old_folder, new_folder)) out.emplace_back(f.path, f.new_path);
+    return out;
+  });
 
   m.def("_render_text",
         [](const std::u32string& text, std::vector<PyFont*> fonts, const py::dict& options) {

@@ -48,6 +48,7 @@ std::string one_line(const std::string& message) {
 struct Finding {
   double score = 0;
   bool failed = false;
+  bool page = false;  // its page was written
 };
 
 Finding compare_finding(const CorpusFont& f, const CorpusOptions& o, JsonWriter& summary, JsonWriter& report, const std::string& page) {
@@ -76,6 +77,7 @@ Finding compare_finding(const CorpusFont& f, const CorpusOptions& o, JsonWriter&
   summary.field("failed_renders", failed_renders);
   compare_report_json(report, font, co, r);
   if (!page.empty()) write_text_file(page, compare_html(font, co, r, *pictures, ReportRun{"", o.compare_max_diff, o.compare_mean_diff}));
+  out.page = !page.empty();
   return out;
 }
 
@@ -88,7 +90,7 @@ Finding lint_finding(const CorpusFont& f, const CorpusOptions& o, JsonWriter& su
   summary.field("glyphs", static_cast<std::int64_t>(glyphs.size())).field("errors", s.errors).field("warnings", s.warnings).field("info", s.info);
   lint_report_json(report, font, glyphs, o.lint, results);
   if (!page.empty()) write_text_file(page, lint_html(font, glyphs, o.lint, results, ReportRun{}));
-  return {static_cast<double>(s.errors + s.warnings), s.errors > 0};
+  return {static_cast<double>(s.errors + s.warnings), s.errors > 0, !page.empty()};
 }
 
 Finding info_finding(const CorpusFont& f, const CorpusOptions& o, JsonWriter& summary, JsonWriter& report) {
@@ -114,7 +116,7 @@ Finding diff_finding(const CorpusFont& f, const CorpusOptions& o, JsonWriter& su
   summary.field("worst_levels", r.worst_levels());
   font_diff_json(report, o.diff, r);
   if (!page.empty()) write_text_file(page, font_diff_html(old_font, new_font, o.diff, r, ""));
-  return {static_cast<double>(r.worst_levels()), r.changed_past_thresholds()};
+  return {static_cast<double>(r.worst_levels()), r.changed_past_thresholds(), !page.empty()};
 }
 
 }  // namespace
@@ -197,9 +199,8 @@ CorpusRecord corpus_record(CorpusCommand command, const CorpusFont& font, const 
   j.field("command", name_of(kCorpusCommandNames, command)).field("status", out.error ? "error" : "ok");
   if (out.error) j.field("error", error);
   j.field("failed", out.failed).field("score", out.error ? 0.0 : finding.score);
-  if (!page_link.empty() && !out.error && command != CorpusCommand::Info) j.field("page", page_link);
-  std::string line = j.str();  // "{...}\n", to be closed with the summary and the report
-  line.erase(line.size() - 2);
+  if (finding.page) j.field("page", page_link);
+  const std::string& line = j.str();  // the object left open, for the summary and the report
   summary.end_object();
   std::string summary_text = out.error ? "{}" : summary.str().substr(0, summary.str().size() - 1);
   std::string report_text = out.error || report.str().empty() ? "null" : report.str().substr(0, report.str().size() - 1);

@@ -10,6 +10,7 @@
     page = glyphscan.render_text("Hello, world", fonts=[font], size=32, width=600)  # uint8 (H, W, 4)
     glyphs = glyphscan.shape("office", font=font, size=32)   # HarfBuzz's glyph ids, clusters, advances, offsets
     font.metrics("g", size=32), font.info()                 # a glyph's advance and bearings; what `info --json` gives
+    records = glyphscan.corpus.lint(glyphscan.corpus.fonts("/srv/fonts"), client=None)  # many fonts; a Dask client spreads them
 
 Errors are glyphscan.Error (a ValueError) with glyphscan's messages, naming the Python arguments; a
 wrong type is TypeError; a missing file is FileNotFoundError. The work runs without the GIL, so threads
@@ -21,10 +22,10 @@ import os as _os
 import warnings as _warnings
 from typing import NamedTuple as _NamedTuple
 
-from . import _glyphscan, curves
+from . import _glyphscan, corpus, curves
 from ._glyphscan import Error
 
-__all__ = ["Font", "GlyphImage", "DistanceField", "Error", "atlas", "compare", "lint", "render_text", "shape", "curves"]
+__all__ = ["Font", "GlyphImage", "DistanceField", "Error", "atlas", "compare", "lint", "render_text", "shape", "corpus", "curves"]
 
 
 def _number(name, value):

@@ -4,6 +4,7 @@ from typing import Any, Iterable, Literal, NamedTuple, Sequence, TypedDict, over
 import numpy as np
 import numpy.typing as npt
 
+from . import corpus as corpus
 from . import curves as curves
 
 Engine = Literal["ours", "freetype", "truth"]
