@@ -5,10 +5,13 @@
 // grid has one cell per glyph; search and the size selector work; clicking a cell shows ours | FreeType |
 // difference | truth at every size, each picture the size of the glyph's canvas and, pixel for pixel, what
 // `glyphscan glyph` makes; flicker changes the picture; lint's cards, markers and filters agree with its
-// JSON. Screenshots of each view and the load time go to WORKDIR.
+// JSON; diff's page (a fontTools-made release pair) shows each changed glyph and word with old | new |
+// difference, its filters and flicker work; a run over many fonts has an index page, worst first, whose links
+// open each font's page. Screenshots of each view and the load time go to WORKDIR.
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import path from "node:path";
+import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
 
 const [exe, work, browserPath = "/usr/bin/chromium"] = process.argv.slice(2);
@@ -47,6 +50,24 @@ try {
   if (e.status !== 1) throw e;
 }
 const lint = JSON.parse(fs.readFileSync(at("lint.json"), "utf8"));
+const data = path.join(path.dirname(fileURLToPath(import.meta.url)), "..", "data");
+const diffArgs = [path.join(data, "diff-old.ttf"), path.join(data, "diff-new.ttf"), "--text", "AV", "--text", "VA", "--text", "HO", "--text", "n"];
+for (const [flag, file] of [["--json", "diff.json"], ["--html", "diff.html"]]) {
+  try {
+    glyphscan("diff", ...diffArgs, flag, at(file));
+  } catch (e) {
+    if (e.status !== 1) throw e;  // exit 1: the fonts differ
+  }
+}
+const diff = JSON.parse(fs.readFileSync(at("diff.json"), "utf8"));
+fs.mkdirSync(at("library"));
+for (const f of ["diff-old.ttf", "diff-new.ttf", "overlap-flag.ttf"]) fs.copyFileSync(path.join(data, f), at(path.join("library", f)));
+try {
+  glyphscan("lint", "--fonts", at("library"), "--jsonl", at("library.jsonl"), "--html", at("library.html"));
+} catch (e) {
+  if (e.status !== 1) throw e;  // exit 1: a font with lint errors
+}
+const libraryRecords = fs.readFileSync(at("library.jsonl"), "utf8").trim().split("\n").map((l) => JSON.parse(l));
 
 const browser = await chromium.launch({ executablePath: browserPath, args: ["--no-sandbox"] });
 async function open(file) {
@@ -198,6 +219,45 @@ try {
   const found = await l.page.locator(".card").evaluateAll((cs) => cs.map((c) => c.dataset.index));
   check(found.length === 1 && found[0] === "68", `search 'a' leaves the card of glyph 68 (${found})`);
   check(l.errors.length === 0, `no console errors on the lint page${l.errors.length ? ": " + l.errors.join("; ") : ""}`);
+
+  // ---- diff ------------------------------------------------------------------------------------------------
+  const d = await open(at("diff.html"));
+  const cardNames = async () => d.page.locator("#cards .card").evaluateAll((cs) => cs.map((c) => c.dataset.glyph));
+  check(JSON.stringify(await cardNames()) === JSON.stringify(diff.glyphs.map((g) => g.name)),
+        `diff: one card per changed glyph, most changed first (${await cardNames()})`);
+  const pictureSizes = await d.page.locator("#cards .card").first().locator("img").evaluateAll((imgs) => imgs.map((i) => [i.naturalWidth, i.naturalHeight]));
+  check(pictureSizes.length === 3 && pictureSizes.every((p) => p[0] === pictureSizes[0][0] && p[1] === pictureSizes[0][1] && p[0] > 0),
+        "diff: old, new and difference, one canvas each of the same size");
+  await d.page.screenshot({ path: at("report-diff.png") });
+  await d.page.uncheck("input[data-filter=kind][value=outline]");
+  await d.page.uncheck("input[data-filter=kind][value=render]");
+  check(JSON.stringify(await cardNames()) === JSON.stringify(["O"]), "diff: metrics alone leaves the glyph whose advance changed");
+  await d.page.check("input[data-filter=kind][value=outline]");
+  await d.page.check("input[data-filter=kind][value=render]");
+  const oldSrc = () => d.page.locator("#cards .card img").first().getAttribute("src");
+  const firstSrc = await oldSrc();
+  await d.page.check("#flicker");
+  await d.page.waitForFunction((src) => document.querySelector("#cards .card img").getAttribute("src") !== src, firstSrc, { timeout: 3000 })
+    .then(() => check(true, "diff: flicker shows the new glyph in the old one's place"), () => check(false, "diff: flicker changes the picture"));
+  await d.page.uncheck("#flicker");
+  const changedWords = diff.words.filter((w) => w.changes.length).map((w) => w.text);
+  const wordCards = await d.page.locator("#words .card").evaluateAll((cs) => cs.map((c) => c.dataset.word));
+  check(JSON.stringify(wordCards) === JSON.stringify(changedWords), `diff: the changed words, each drawn (${wordCards})`);
+  check((await d.page.locator("#words .card[data-word=AV] .badge.kerning").count()) === 1, "diff: AV is marked as a kerning change");
+  await d.page.uncheck("#changed-words");
+  check((await d.page.locator("#words .card").count()) === diff.words.length, "diff: every word when asked");
+  check(d.errors.length === 0, `no console errors on the diff page${d.errors.length ? ": " + d.errors.join("; ") : ""}`);
+
+  // ---- the index of a run over many fonts -------------------------------------------------------------------
+  const x = await open(at("library.html"));
+  const rows = await x.page.locator("#fonts tbody tr").evaluateAll((trs) => trs.map((t) => t.dataset.font));
+  const worst = libraryRecords.slice().sort((a, b) => (b.failed - a.failed) || (b.score - a.score))[0].font;
+  check(rows.length === libraryRecords.length && rows[0] === worst, `index: one row per font, the worst first (${rows[0]})`);
+  await x.page.screenshot({ path: at("report-index.png") });
+  await x.page.click("#fonts tbody tr:first-child a");
+  await x.page.waitForSelector("body[data-ready='1']");
+  check((await x.page.locator(".card").count()) > 0 && x.page.url().includes("library-fonts/"), "index: a font's link opens its lint page");
+  check(x.errors.length === 0, `no console errors on the index page${x.errors.length ? ": " + x.errors.join("; ") : ""}`);
 } finally {
   await browser.close();
 }
