@@ -20,6 +20,7 @@
 
 #include "raster/resolve.hpp"
 #include "glyphscan/font/file_io.hpp"
+#include "glyphscan/font/json.hpp"
 #include "glyphscan/font/glyph.hpp"
 #include "glyphscan/font/png.hpp"
 #include "glyphscan/raster/distance.hpp"
@@ -1287,4 +1288,79 @@ TEST_CASE("render --mode lcd: the text's sub-pixels over an opaque background, a
   CHECK(run("render x --mode lcd -o " + tmp.path("x.svg")).status == 2);
   CHECK(run("render x --bgr -o " + tmp.path("x.png")).status == 2);
   CHECK(tmp.entries() == 3);
+}
+
+TEST_CASE("diff: exit 0 for a font against itself, 1 for a changed release, 2 for bad input; its JSON counts exactly the changes") {
+  test::TempDir tmp;
+  const std::string data = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/";
+  const std::string old_font = data + "diff-old.ttf", new_font = data + "diff-new.ttf";
+  const Run same = run("diff " + old_font + " " + old_font + " --text AV");
+  CHECK(same.status == 0);
+  CHECK(same.out.find("no changes past the thresholds") != std::string::npos);
+  const Run changed = run("diff " + old_font + " " + new_font + " --text AV --text VA --json " + tmp.path("d.json"));
+  CHECK(changed.status == 1);
+  CHECK(changed.out.find("unmapped     U+006E") != std::string::npos);
+  CHECK(changed.out.find("\"AV\": kerning at 1 glyph") != std::string::npos);
+  const std::string json = test::read_text(tmp.path("d.json"));
+  for (const char* field : {"\"outline_changed\": 1", "\"metrics_changed\": 1", "\"render_changed\": 1", "\"removed_codepoints\": 1",
+                            "\"added_codepoints\": 0", "\"remapped_codepoints\": 0", "\"added_glyphs\": 0", "\"removed_glyphs\": 0",
+                            "\"words_changed\": 1", "\"changed\": true", "\"matched_by\": \"name\""}) {
+    CAPTURE(field);
+    CHECK(json.find(field) != std::string::npos);
+  }
+  // Past the thresholds or not: a code point gone is a change whatever they are.
+  CHECK(run("diff " + old_font + " " + new_font + " --max-diff 255").status == 1);
+  CHECK(run("diff " + old_font + " " + old_font + " --max-diff 255 --mean-diff 10").status == 0);
+  // One font with itself: at two hinting modes.
+  CHECK(run("diff " + test::font_path(test::kDejaVu) + " --old-hinting none --new-hinting normal --sizes 12 --worst 0").status == 1);
+  for (const auto& refusal : std::vector<std::pair<std::string, std::string>>{
+           {"diff", "name the old font and the new one"},
+           {"diff " + old_font, "one font: compare it with itself"},
+           {"diff " + old_font + " " + tmp.path("missing.ttf"), "missing.ttf"},
+           {"diff " + old_font + " " + new_font + " --max-diff 256", "--max-diff"},
+           {"diff " + old_font + " " + new_font + " --jsonl " + tmp.path("x.jsonl"), "--jsonl goes with --fonts"},
+           {"diff " + old_font + " " + new_font + " --text ''", "--text: an empty string"},
+           {"diff --fonts " + data, "diff pairs two folders"},
+       }) {
+    const std::string& args = refusal.first;
+    const Run r = run(args);
+    CAPTURE(args);
+    CHECK(r.status == 2);
+    CHECK(lines(r.out) == 1);
+    CHECK(r.out.find(refusal.second) != std::string::npos);
+  }
+  CHECK(tmp.entries() == 1);  // d.json alone
+}
+
+TEST_CASE("--fonts: compare, lint and info over a folder, a record per font as it finishes; what goes with one font is refused") {
+  test::TempDir tmp;
+  std::filesystem::create_directories(tmp.path("lib/sub"));
+  const std::string data = std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/data/";
+  std::filesystem::copy_file(data + "diff-old.ttf", tmp.path("lib/a.ttf"));
+  std::filesystem::copy_file(data + "diff-new.ttf", tmp.path("lib/sub/b.ttf"));
+  for (const char* command : {"info", "lint", "compare --sizes 8"}) {
+    CAPTURE(command);
+    const std::string jsonl = tmp.path("r.jsonl");
+    const Run r = run(std::string(command) + " --fonts " + tmp.path("lib") + " --jsonl " + jsonl);
+    CHECK(r.status == 0);
+    CHECK(r.out.find("[2/2] " + tmp.path("lib/sub/b.ttf") + ": ok") != std::string::npos);
+    const std::string text = test::read_text(jsonl);
+    CHECK(lines(text) == 2);
+    CHECK(text.rfind("{\"font\":" + json_escape(tmp.path("lib/a.ttf")) + ",", 0) == 0);
+  }
+  for (const auto& refusal : std::vector<std::pair<std::string, std::string>>{
+           {"compare --fonts " + tmp.path("lib") + " --font x.ttf", "--font does not go with --fonts"},
+           {"lint --fonts " + tmp.path("lib") + " --json x.json", "--json does not go with --fonts"},
+           {"info --jsonl " + tmp.path("x.jsonl"), "--jsonl goes with --fonts"},
+           {"info --fonts " + tmp.path("lib") + " --resume", "--resume needs --jsonl"},
+           {"compare --fonts " + tmp.path("nothing"), "is neither a folder nor a list file"},
+           {"info --html " + tmp.path("x.html"), "--html goes with --fonts"},
+       }) {
+    const std::string& args = refusal.first;
+    const Run r = run(args);
+    CAPTURE(args);
+    CHECK(r.status == 2);
+    CHECK(lines(r.out) == 1);
+    CHECK(r.out.find(refusal.second) != std::string::npos);
+  }
 }
