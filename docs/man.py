@@ -15,6 +15,7 @@ PAGES = {  # page name: (source, the one-line description of NAME)
     "glyphscan-render": ("docs/render.md", "text to images"),
     "glyphscan-glyph": ("docs/glyph.md", "one glyph to a PNG"),
     "glyphscan-compare": ("docs/compare.md", "our filler against FreeType, font by font"),
+    "glyphscan-diff": ("docs/diff.md", "two fonts, or two versions of one, side by side"),
     "glyphscan-info": ("docs/info.md", "what a font holds"),
     "glyphscan-inspect": ("docs/inspect.md", "control points, listed and drawn"),
     "glyphscan-lint": ("docs/lint.md", "outline checks, with their rules and sources"),

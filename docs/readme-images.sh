@@ -10,6 +10,7 @@
 # build/tests/browser-report after ctest -R browser_report.
 # One picture is not made here: report-detail.png, from the same test.
 # One picture is not made here: report-lint.png, from the same test.
+# One picture is not made here: report-diff.png, from the same test (diff of tests/data/diff-old.ttf and diff-new.ttf).
 set -euo pipefail
 exe=$(realpath "$1")
 out=$(realpath -m "${2:-tests/readme-images}")
