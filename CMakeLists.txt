@@ -156,7 +156,7 @@ if(GLYPHSCAN_TEXT)
     src/text/font_diff_report.cpp
     src/text/word_lists.cpp
     src/text/corpus.cpp)
-  target_link_libraries(glyphscan_text PUBLIC glyphscan_font PRIVATE PkgConfig::TEXT_DEPS)
+  target_link_libraries(glyphscan_text PUBLIC glyphscan_tools PRIVATE PkgConfig::TEXT_DEPS)  # tools: diff and many fonts' records
 endif()
 # The default font is embedded with the assembler's .incbin: no generated source, no build-time tool.
 set(GLYPHSCAN_DEFAULT_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
@@ -370,7 +370,7 @@ set(pc_raster "glyphscan's rasterizer: Bezier outlines, flattening, exact-area f
 set(pc_font "glyphscan's fonts through FreeType, glyphs to pixels, PNG, colour glyphs" "glyphscan-raster freetype2" "libpng zlib" glyphscan_font)
 set(pc_tools "glyphscan's tools: compare against FreeType, inspect, lint, HTML reports, curves" "glyphscan-font" "zlib" glyphscan_tools)
 set(pc_glyphscan "exact-area glyph rasterizer over FreeType outlines (raster, font and tools)" "glyphscan-tools" "" "")
-set(pc_text "glyphscan's text layout and rendering (HarfBuzz, FriBiDi, ICU, fontconfig)" "glyphscan-font" "harfbuzz fribidi icu-uc fontconfig" glyphscan_text)
+set(pc_text "glyphscan's text layout and rendering (HarfBuzz, FriBiDi, ICU, fontconfig), font diffs, many fonts" "glyphscan-tools" "harfbuzz fribidi icu-uc fontconfig" glyphscan_text)
 foreach(part raster font tools glyphscan text)
   if(part STREQUAL "text" AND NOT GLYPHSCAN_TEXT)
     continue()

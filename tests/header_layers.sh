@@ -3,7 +3,7 @@
 #  1. every installed header but the FreeType bridge compiles on its own with nothing but include/ on the
 #     include path: no FreeType, libpng, HarfBuzz or any other project's headers;
 #  2. each library's headers and sources include only their own library's and those below it
-#     (raster < font < tools, raster < font < text): dependencies run one way.
+#     (raster < font < tools < text): dependencies run one way.
 # usage: header_layers.sh SOURCE_DIR CXX
 set -euo pipefail
 src=$1 cxx=$2
@@ -20,7 +20,7 @@ for h in $(cd include && find glyphscan -name '*.hpp' | sort); do
   fi
 done
 # What each library may include, by folder.
-declare -A allowed=([raster]="raster" [font]="raster font" [tools]="raster font tools" [text]="raster font text")
+declare -A allowed=([raster]="raster" [font]="raster font" [tools]="raster font tools" [text]="raster font tools text")
 for layer in raster font tools text; do
   for f in $(find include/glyphscan/$layer src/$layer -name '*.hpp' -o -name '*.cpp' 2>/dev/null | sort); do
     [ -f "$f" ] || continue

@@ -1,5 +1,4 @@
-# Projects outside the tree that find an installed glyphscan with find_package and link it, one program per
-# library. The sources are the README's library examples.
+# Outside the tree: an installed glyphscan through find_package, one program per library (the README's examples).
 cmake_minimum_required(VERSION 3.25)
 project(glyphscan_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
