@@ -229,3 +229,37 @@ TEST_CASE("corpus folders: fonts found through subfolders in path order; two fol
   CHECK_THROWS_WITH_AS(corpus_fonts((root / "missing").string()), doctest::Contains("neither a folder nor a list file"), Error);
   fs::remove_all(root);
 }
+
+TEST_CASE("hostile fonts: each against itself reports nothing (glyphs broken alike are counted apart), against another it ends") {
+  namespace fs = std::filesystem;
+  std::vector<std::string> fonts;
+  for (const auto& e : fs::directory_iterator(std::string(GLYPHSCAN_SOURCE_DIR) + "/tests/fuzz/corpus/font")) fonts.push_back(e.path().string());
+  std::sort(fonts.begin(), fonts.end());
+  REQUIRE(fonts.size() >= 20);
+  FontDiffOptions o;
+  o.sizes = {8};  // the exact fill of the hostile outlines is what costs: small sizes keep it short
+  o.words = {U"AVg"};
+  o.word_size_px = 8;
+  int broken_alike = 0;
+  for (const std::string& path : fonts) {
+    CAPTURE(path);
+    std::optional<Font> a, b;
+    try {
+      a.emplace(Font::open(path));
+      b.emplace(Font::open(path));
+    } catch (const Error&) {
+      continue;  // refused when opened, as every command refuses it
+    }
+    const FontDiffReport same = diff_fonts(*a, *b, o);
+    CHECK(same.failed_glyphs == 0);
+    CHECK_FALSE(same.changed_past_thresholds());
+    broken_alike += same.unloadable_in_both;
+    Font other = Font::open(data_path("diff-old.ttf"));
+    try {
+      (void)diff_fonts(other, *a, o);  // the hostile font as the new release
+    } catch (const Error&) {
+      // a clean refusal is fine; anything else fails the test
+    }
+  }
+  CHECK(broken_alike > 0);  // the corpus has glyphs no one can load: they must not count as changes
+}

@@ -34,7 +34,6 @@ constexpr OptionSpec kOptions[] = {
     {"--fonts", "DIR", "twice: an old folder and a new one, their fonts paired by file name (or give two folders)"},
     {"--jsonl", "FILE", "with --fonts: one JSON record per pair, written as each pair finishes"},
     {"--resume", nullptr, "with --jsonl: skip the pairs already in the file"},
-    {"--jobs", "N", "with --fonts: not used (pairs run one after another); accepted for the other commands' sake"},
 };
 
 constexpr CommandSpec kSpec = {
@@ -112,7 +111,9 @@ void print_report(const FontDiffReport& r, const FontDiffOptions& o, std::size_t
   std::printf("glyphs       %d and %d: %d compared, %zu added, %zu removed; %d outlines, %d metrics, %d renders changed\n", r.old_glyph_count,
               r.new_glyph_count, r.glyphs_compared, r.added.size(), r.removed.size(), outline, metrics, render);
   std::printf("code points  %zu added, %zu removed, %zu re-mapped\n", r.added_codepoints.size(), r.removed_codepoints.size(), r.remapped.size());
-  if (r.failed_glyphs) std::printf("broken       %d glyph pair%s could not be loaded\n", r.failed_glyphs, r.failed_glyphs == 1 ? "" : "s");
+  if (r.failed_glyphs) std::printf("broken       %d glyph pair%s: one font cannot load or draw the glyph\n", r.failed_glyphs, r.failed_glyphs == 1 ? "" : "s");
+  if (r.unloadable_in_both) std::printf("broken       %d glyph pair%s neither font can load (not a change)\n", r.unloadable_in_both, r.unloadable_in_both == 1 ? "" : "s");
+  if (r.failed_words) std::printf("words        %d left out: too large to lay out\n", r.failed_words);
   auto list_glyphs = [&](const char* what, const std::vector<DiffGlyphRef>& glyphs) {
     if (glyphs.empty()) return;
     std::printf("%-12s", what);

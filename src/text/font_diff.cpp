@@ -129,6 +129,25 @@ UnscaledOutline unscaled_outline(Font& font, unsigned glyph, const GlyphTable& t
   return o;
 }
 
+std::optional<UnscaledOutline> try_unscaled_outline(Font& font, unsigned glyph, const GlyphTable& table) {
+  try {
+    return unscaled_outline(font, glyph, table);
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
+// Whether the glyph loads at the size and fits a canvas (as PairRenderer needs it).
+bool renderable(Font& font, unsigned glyph, double px, Hinting hinting) {
+  try {
+    font.set_pixel_size(px);
+    fit_canvas(font.load_outline(glyph, hinting), 1);
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 // Outline and metric changes between two glyphs' unscaled outlines.
 void compare_outlines(const UnscaledOutline& a, const UnscaledOutline& b, GlyphDiff& d) {
   d.old_shape = a.shape;
@@ -296,9 +315,20 @@ FontDiffReport diff_fonts(Font& old_font, Font& new_font, const FontDiffOptions&
     GlyphDiff d;
     d.old_glyph = a.glyphs[ga];
     d.new_glyph = b.glyphs[gb];
+    ++r.glyphs_compared;
+    const std::optional<UnscaledOutline> ua = try_unscaled_outline(old_font, ga, a), ub = try_unscaled_outline(new_font, gb, b);
+    if (!ua && !ub) {  // broken in both fonts alike: nothing to compare, and nothing changed
+      ++r.unloadable_in_both;
+      continue;
+    }
     try {
-      compare_outlines(unscaled_outline(old_font, ga, a), unscaled_outline(new_font, gb, b), d);
+      if (!ua || !ub) throw Error("a glyph only one font can load");
+      compare_outlines(*ua, *ub, d);
       for (const double px : o.sizes) {
+        if (!renderable(old_font, ga, px, o.old_hinting) && !renderable(new_font, gb, px, o.new_hinting)) {
+          d.renders.emplace_back();  // neither can be drawn at this size: the same nothing
+          continue;
+        }
         renderer.render(old_font, new_font, ga, gb, px, o);
         d.renders.push_back(diff_stats(renderer.pictures.old_image, renderer.pictures.new_image));
         d.render_changed |= past_thresholds(d.renders.back(), o);
@@ -306,9 +336,8 @@ FontDiffReport diff_fonts(Font& old_font, Font& new_font, const FontDiffOptions&
     } catch (const Error&) {
       ++r.failed_glyphs;
       d.renders.clear();
-      d.outline_changed = true;  // one of them cannot be loaded: listed, with no pictures
+      d.outline_changed = true;  // one of them cannot be loaded or drawn: listed, with no pictures
     }
-    ++r.glyphs_compared;
     bool any_pixel = false;
     for (const DiffStats& s : d.renders) any_pixel |= s.max_diff > 0;
     if (d.outline_changed || d.metrics_changed || any_pixel) r.changed.push_back(std::move(d));
@@ -323,9 +352,13 @@ FontDiffReport diff_fonts(Font& old_font, Font& new_font, const FontDiffOptions&
     for (const std::u32string& w : o.words) words.emplace_back("", w);
   }
   for (const auto& [script, text] : words) {
-    WordDiff w = diff_word(old_font, new_font, a, b, text, o);
-    w.script = script;
-    r.words.push_back(std::move(w));
+    try {
+      WordDiff w = diff_word(old_font, new_font, a, b, text, o);
+      w.script = script;
+      r.words.push_back(std::move(w));
+    } catch (const Error&) {
+      ++r.failed_words;  // a text too large to lay out, in either font
+    }
   }
   std::stable_sort(r.words.begin(), r.words.end(), [](const WordDiff& x, const WordDiff& y) {
     return std::make_pair(x.changed(), x.render.max_diff) > std::make_pair(y.changed(), y.render.max_diff);

@@ -114,6 +114,7 @@ void font_diff_json(JsonWriter& j, const FontDiffOptions& o, const FontDiffRepor
   j.field("remapped_codepoints", static_cast<std::int64_t>(r.remapped.size()));
   j.field("outline_changed", outline).field("metrics_changed", metrics).field("render_changed", render);
   j.field("words", static_cast<std::int64_t>(r.words.size())).field("words_changed", words_changed).field("failed_glyphs", r.failed_glyphs);
+  j.field("unloadable_in_both", r.unloadable_in_both).field("failed_words", r.failed_words);
   j.end_object();
   j.key("added_glyphs").begin_array();
   for (const DiffGlyphRef& g : r.added) glyph_ref_json(j, g);
@@ -168,9 +169,15 @@ std::string font_diff_html(Font& old_font, Font& new_font, const FontDiffOptions
   j.key("glyph_pictures").begin_array();
   for (std::size_t i = 0; i < std::min(pictured, r.changed.size()); ++i) {
     const GlyphDiff& g = r.changed[i];
+    std::vector<DiffPictures> shots;
+    try {
+      if (!g.renders.empty())
+        for (const double px : o.sizes) shots.push_back(glyph_pictures(old_font, new_font, g.old_glyph.glyph, g.new_glyph.glyph, px, o));
+    } catch (const Error&) {
+      shots.clear();  // a size neither font can draw: the card has its figures and no pictures
+    }
     j.begin_array();
-    if (!g.renders.empty())
-      for (const double px : o.sizes) pictures_json(j, glyph_pictures(old_font, new_font, g.old_glyph.glyph, g.new_glyph.glyph, px, o));
+    for (const DiffPictures& p : shots) pictures_json(j, p);
     j.end_array();
   }
   j.end_array().key("word_pictures").begin_array();

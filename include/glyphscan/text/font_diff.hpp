@@ -89,7 +89,9 @@ struct FontDiffReport {
   int glyphs_compared = 0;
   std::vector<GlyphDiff> changed;    // the paired glyphs with any change, most rendered difference first
   std::vector<WordDiff> words;       // every word, changed ones first
-  int failed_glyphs = 0;             // pairs one of whose glyphs could not be loaded (counted as changed)
+  int failed_glyphs = 0;             // pairs one of whose glyphs could not be loaded or drawn (counted as changed)
+  int unloadable_in_both = 0;        // pairs neither font can load (broken alike: not a change)
+  int failed_words = 0;              // words left out: too large to lay out in either font
 
   // Whether something changed past the thresholds: glyphs or code points added, removed or remapped,
   // metrics changed, a glyph or a word rendered differently past them, or a glyph that failed.
