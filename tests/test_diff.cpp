@@ -263,3 +263,18 @@ TEST_CASE("hostile fonts: each against itself reports nothing (glyphs broken ali
   }
   CHECK(broken_alike > 0);  // the corpus has glyphs no one can load: they must not count as changes
 }
+
+TEST_CASE("diff sees mark positioning change apart from kerning: FreeSans against FreeSans Bold") {
+  Font regular = Font::open("/usr/share/fonts/truetype/freefont/FreeSans.ttf"), bold = Font::open("/usr/share/fonts/truetype/freefont/FreeSansBold.ttf");
+  FontDiffOptions o;
+  o.sizes = {12};
+  o.words = {U"q\u0323", U"n\u0308"};  // HarfBuzz: dotbelowcomb at (-67, -200) and (-154, -200); the diaeresis is another glyph
+  const FontDiffReport r = diff_fonts(regular, bold, o);
+  const WordDiff& q = word(r, U"q\u0323");
+  CHECK(q.mark_changes == 1);
+  CHECK(q.kerning_changes == 0);
+  CHECK_FALSE(q.substitution_changed);
+  CHECK(word(r, U"n\u0308").substitution_changed);  // dieresiscmb in one, diaeresiscomb in the other
+  Font again = Font::open("/usr/share/fonts/truetype/freefont/FreeSans.ttf");
+  for (const WordDiff& w : diff_fonts(regular, again, o).words) CHECK_FALSE(w.changed());
+}
