@@ -64,12 +64,14 @@ std::vector<CorpusFont> corpus_option(const Args& args) {
 }
 
 void refuse_corpus_options(const Args& args) {
-  for (const char* o : {"--jsonl", "--resume"})
+  for (const char* o : {"--jsonl", "--resume", "--records"})
     if (args.value(o) || args.flag(o)) throw Error(std::string(o) + " goes with --fonts");
 }
 
-int run_corpus(CorpusCommand command, const Args& args, const CorpusOptions& options, std::span<const std::string> argv,
+int run_corpus(CorpusCommand command, const Args& args, const CorpusOptions& given, std::span<const std::string> argv,
                const std::vector<CorpusFont>& fonts) {
+  CorpusOptions options = given;
+  options.reports = args.value("--records").value_or("full") == "full";
   const auto jsonl = args.value("--jsonl");
   const auto html = args.value("--html");
   const bool resume = args.flag("--resume");

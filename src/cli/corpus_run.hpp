@@ -15,7 +15,8 @@ namespace glyphscan::cli {
 #define GLYPHSCAN_CORPUS_OPTIONS                                                                                        \
   OptionSpec{"--fonts", "DIR|LIST", "many fonts instead of --font: a folder (searched through its subfolders) or a file listing one path a line"}, \
       OptionSpec{"--jsonl", "FILE", "with --fonts: one JSON record per font, written as each font finishes (docs/corpus.md)"},  \
-      OptionSpec{"--resume", nullptr, "with --jsonl: skip the fonts already in the file (after an interrupted run)"}
+      OptionSpec{"--resume", nullptr, "with --jsonl: skip the fonts already in the file (after an interrupted run)"},                \
+      OptionSpec{"--records", "WHAT", "with --fonts: full (default: each record with its report) or summary (without it: a short line a font)", "full,summary"}
 
 // The fonts of --fonts, as corpus_fonts finds them, refusing the options that name one font.
 std::vector<CorpusFont> corpus_option(const Args& args);

@@ -399,6 +399,10 @@ CorpusOptions corpus_options(const py::dict& d) {
   o.lint.kink_max_deg = option<double>(d, "kink_angle").value_or(o.lint.kink_max_deg);
   o.lint.kink_min_deg = option<double>(d, "kink_min").value_or(o.lint.kink_min_deg);
   o.info_chars = option<bool>(d, "chars").value_or(false);
+  if (const auto records = option<std::string>(d, "records")) {
+    if (*records != "full" && *records != "summary") throw Error("records: '" + *records + "' is not one of full, summary");
+    o.reports = *records == "full";
+  }
   for (const std::string& w : option<std::vector<std::string>>(d, "text").value_or(std::vector<std::string>{}))
     o.diff.words.push_back(decode_utf8(w).text);
   if (const auto size = option<double>(d, "word_size")) {

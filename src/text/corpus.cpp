@@ -203,7 +203,7 @@ CorpusRecord corpus_record(CorpusCommand command, const CorpusFont& font, const 
   const std::string& line = j.str();  // the object left open, for the summary and the report
   summary.end_object();
   std::string summary_text = out.error ? "{}" : summary.str().substr(0, summary.str().size() - 1);
-  std::string report_text = out.error || report.str().empty() ? "null" : report.str().substr(0, report.str().size() - 1);
+  std::string report_text = out.error || !options.reports || report.str().empty() ? "null" : report.str().substr(0, report.str().size() - 1);
   out.json = line + ",\"summary\":" + summary_text + ",\"report\":" + report_text + "}\n";
   return out;
 }

@@ -74,6 +74,16 @@ def test_records_are_the_same_here_on_a_cluster_and_on_the_command_line(library,
     assert (tmp_path / "again.jsonl").read_bytes() == jsonl.read_bytes()
 
 
+def test_summary_records_leave_the_report_out(library, tmp_path):
+    jsonl = tmp_path / "summary.jsonl"
+    assert cli("compare", "--fonts", str(library), "--sizes", "8", "--records", "summary", "--jsonl", str(jsonl)).returncode == 2
+    records = read_jsonl(jsonl)
+    assert all(r["report"] is None for r in records)
+    assert records == corpus.compare(corpus.fonts(library), sizes=[8], records="summary")
+    assert [r["summary"] for r in records] == [r["summary"] for r in corpus.compare(corpus.fonts(library), sizes=[8])]
+    assert jsonl.stat().st_size < 2000
+
+
 def test_diff_of_two_folders(tmp_path, client):
     old, new = tmp_path / "old", tmp_path / "new"
     old.mkdir(), new.mkdir()

@@ -26,6 +26,7 @@ struct CorpusOptions {
   LintOptions lint;                        // a font fails when lint finds an error
   FontDiffOptions diff;                    // a pair fails when something changed past its thresholds
   bool info_chars = false;                 // info: every mapped character too
+  bool reports = true;                     // each record with its report; false: the summary alone (report null)
 };
 
 // One font, or for diff the old font and the new one (either empty when the pair has only the other).

@@ -48,33 +48,34 @@ def _run(command, jobs, options, client):
 
 
 def compare(paths, sizes=None, *, max_diff=None, mean_diff=None, truth=False, phases=1, flatten="exact", tolerance=0.1, fill=None,
-            hinting="none", freetype_overlap="auto", jobs=1, client=None):
+            hinting="none", freetype_overlap="auto", jobs=1, records="full", client=None):
     """`glyphscan compare --fonts`'s records for `paths`; a font fails when a glyph passes max_diff or mean_diff.
-    jobs: threads within each font's task. client: a distributed.Client, or None to run here."""
+    jobs: threads within each font's task. records="summary": without their reports, as --records summary.
+    client: a distributed.Client, or None to run here."""
     return _run("compare", [(p, "") for p in paths], dict(sizes=sizes, max_diff=max_diff, mean_diff=mean_diff, truth=truth, phases=phases,
                                                          flatten=flatten, tolerance=tolerance, fill=fill, hinting=hinting,
-                                                         freetype_overlap=freetype_overlap, jobs=jobs), client)
+                                                         freetype_overlap=freetype_overlap, jobs=jobs, records=records), client)
 
 
-def lint(paths, *, checks=None, kink_angle=10.0, kink_min=2.0, jobs=1, client=None):
+def lint(paths, *, checks=None, kink_angle=10.0, kink_min=2.0, jobs=1, records="full", client=None):
     """`glyphscan lint --fonts`'s records; a font fails when lint finds an error."""
     if isinstance(checks, str):
         checks = [checks]
-    return _run("lint", [(p, "") for p in paths], dict(checks=checks, kink_angle=kink_angle, kink_min=kink_min, jobs=jobs), client)
+    return _run("lint", [(p, "") for p in paths], dict(checks=checks, kink_angle=kink_angle, kink_min=kink_min, jobs=jobs, records=records), client)
 
 
-def info(paths, *, chars=False, client=None):
+def info(paths, *, chars=False, records="full", client=None):
     """`glyphscan info --fonts`'s records."""
-    return _run("info", [(p, "") for p in paths], dict(chars=chars), client)
+    return _run("info", [(p, "") for p in paths], dict(chars=chars, records=records), client)
 
 
 def diff(font_pairs, sizes=None, *, text=None, word_size=None, max_diff=None, mean_diff=None, hinting="none", old_hinting=None,
-         new_hinting=None, client=None):
+         new_hinting=None, records="full", client=None):
     """`glyphscan diff --fonts OLD --fonts NEW`'s records for (old, new) pairs (corpus.pairs makes them)."""
     if isinstance(text, str):
         text = [text]
     return _run("diff", font_pairs, dict(sizes=sizes, text=text, word_size=word_size, max_diff=max_diff, mean_diff=mean_diff,
-                                         hinting=hinting, old_hinting=old_hinting, new_hinting=new_hinting), client)
+                                         hinting=hinting, old_hinting=old_hinting, new_hinting=new_hinting, records=records), client)
 
 
 def write_jsonl(records, path):
