@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "glyphscan/font/file_io.hpp"
@@ -13,28 +14,30 @@ namespace glyphscan::cli {
 namespace fs = std::filesystem;
 namespace {
 
-// The complete records of an earlier run's file, in order; a last line cut off by an interruption is
-// dropped (and the file rewritten without it).
-std::vector<std::string> earlier_records(const std::string& path) {
-  std::vector<std::string> lines;
+// The heads of an earlier run's complete records (corpus_record_head), in order, read a line at a time (a
+// run's file can hold gigabytes of reports), and their keys into `keys`; a last line cut off by an
+// interruption is cut from the file.
+std::vector<std::string> earlier_records(const std::string& path, std::set<std::string>& keys) {
+  std::vector<std::string> heads;
   std::error_code ec;
-  if (!fs::exists(path, ec)) return lines;
-  const std::vector<std::uint8_t> bytes = read_file(path, "JSON Lines file");
-  std::size_t start = 0, kept = 0;
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    if (bytes[i] != '\n') continue;
-    std::string line(bytes.begin() + static_cast<std::ptrdiff_t>(start), bytes.begin() + static_cast<std::ptrdiff_t>(i) + 1);
-    start = i + 1;
-    if (!corpus_record_key(line)) throw Error("--resume: '" + path + "' line " + std::to_string(lines.size() + 1) + " is not a glyphscan record");
-    kept = start;
-    lines.push_back(std::move(line));
+  if (!fs::exists(path, ec)) return heads;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("--resume: cannot read '" + path + "'");
+  std::uintmax_t kept = 0;
+  for (std::string line; std::getline(in, line) && !in.eof();) {  // eof here: the last line has no end
+    line += '\n';
+    const std::optional<std::string> key = corpus_record_key(line);
+    if (!key) throw Error("--resume: '" + path + "' line " + std::to_string(heads.size() + 1) + " is not a glyphscan record");
+    keys.insert(*key);
+    kept += line.size();
+    heads.push_back(corpus_record_head(line));
   }
-  if (kept != bytes.size()) {
-    std::string text;
-    for (const std::string& l : lines) text += l;
-    write_text_file(path, text);
+  in.close();
+  if (kept != fs::file_size(path, ec)) {
+    fs::resize_file(path, kept, ec);
+    if (ec) throw Error("--resume: cannot cut the unfinished last line of '" + path + "': " + ec.message());
   }
-  return lines;
+  return heads;
 }
 
 // A font's page beside the index: INDEX-fonts/NAME-HASH.html, the hash of the font's key keeping two
@@ -81,9 +84,8 @@ int run_corpus(CorpusCommand command, const Args& args, const CorpusOptions& giv
     check_output_path(*html);
     if (jsonl && same_output(*jsonl, *html)) throw Error("--jsonl and --html name one file");
   }
-  std::vector<std::string> records = resume ? earlier_records(*jsonl) : std::vector<std::string>{};
   std::set<std::string> done;
-  for (const std::string& r : records) done.insert(*corpus_record_key(r));
+  std::vector<std::string> records = resume ? earlier_records(*jsonl, done) : std::vector<std::string>{};
   std::FILE* out = nullptr;
   if (jsonl) {
     out = std::fopen(jsonl->c_str(), resume ? "ab" : "wb");
@@ -117,7 +119,7 @@ int run_corpus(CorpusCommand command, const Args& args, const CorpusOptions& giv
       std::printf("[%zu/%zu] %s: %s\n", k + 1, fonts.size(), printable(label).c_str(),
                   record.error ? "ERROR (see its record)" : record.failed ? "FAILED" : "ok");
       std::fflush(stdout);
-      records.push_back(record.json);
+      records.push_back(corpus_record_head(record.json));  // the report is in the file; the index needs the head
       progress.update(k + 1, fonts.size());
     }
   }

@@ -222,6 +222,12 @@ std::optional<std::string> corpus_record_key(std::string_view line) {
   return std::string(line.substr(kStart.size() - 1, i - kStart.size() + 2));
 }
 
+std::string corpus_record_head(std::string_view line) {
+  if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+  const std::size_t cut = line.find(",\"report\":");  // glyphscan's own key, after the summary
+  return cut == std::string_view::npos ? std::string(line) : std::string(line.substr(0, cut)) + "}";
+}
+
 CorpusStatus corpus_record_status(std::string_view line) {
   // The fields before the summary are glyphscan's own; a quote inside a string is always escaped, so
   // these marks cannot occur inside the font's path.
@@ -232,11 +238,7 @@ CorpusStatus corpus_record_status(std::string_view line) {
 std::string corpus_index_html(CorpusCommand command, const std::vector<std::string>& records, const std::string& command_line) {
   // Each record without its report (the page lists fonts; each font's page has the details).
   std::string list = "[";
-  for (const std::string& r : records) {
-    const std::size_t cut = r.find(",\"report\":");
-    if (cut == std::string::npos) continue;
-    list += (list.size() > 1 ? "," : "") + r.substr(0, cut) + "}";
-  }
+  for (const std::string& r : records) list += (list.size() > 1 ? "," : "") + corpus_record_head(r);
   list += "]";
   const std::string data = "{\"command\":" + json_escape(name_of(kCorpusCommandNames, command)) +
                            ",\"command_line\":" + json_escape(command_line) + ",\"records\":" + list + "}";

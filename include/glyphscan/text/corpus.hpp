@@ -70,7 +70,11 @@ struct CorpusStatus {
 };
 CorpusStatus corpus_record_status(std::string_view line);
 
-// The index page of a run: every record's font, status and summary, worst first, each linking to its page.
+// The record without its report (for the index, and to keep thousands of records in memory): its fields
+// up to the summary, closed.
+std::string corpus_record_head(std::string_view line);
+
+// The index page of a run (its records, or their heads): every record's font, status and summary, worst first, each linking to its page.
 std::string corpus_index_html(CorpusCommand command, const std::vector<std::string>& records, const std::string& command_line);
 
 }  // namespace glyphscan
