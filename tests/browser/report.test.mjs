@@ -228,7 +228,7 @@ try {
   const pictureSizes = await d.page.locator("#cards .card").first().locator("img").evaluateAll((imgs) => imgs.map((i) => [i.naturalWidth, i.naturalHeight]));
   check(pictureSizes.length === 3 && pictureSizes.every((p) => p[0] === pictureSizes[0][0] && p[1] === pictureSizes[0][1] && p[0] > 0),
         "diff: old, new and difference, one canvas each of the same size");
-  await d.page.screenshot({ path: at("report-diff.png") });
+  await d.page.screenshot({ path: at("report-diff.png"), fullPage: true });
   await d.page.uncheck("input[data-filter=kind][value=outline]");
   await d.page.uncheck("input[data-filter=kind][value=render]");
   check(JSON.stringify(await cardNames()) === JSON.stringify(["O"]), "diff: metrics alone leaves the glyph whose advance changed");

@@ -18,7 +18,7 @@ for (const [k, v] of [
   ["code points added", S.added_codepoints], ["code points removed", S.removed_codepoints], ["code points re-mapped", S.remapped_codepoints],
   ["outlines changed", S.outline_changed], ["metrics changed", S.metrics_changed], ["renders changed", S.render_changed],
   ["words changed", S.words_changed + " of " + S.words], ["glyphs that failed to load", S.failed_glyphs],
-]) summary.append(el("tr", {}, el("th", { class: "left" }, k), el("td", {}, String(v))));
+]) summary.append(el("span", { class: v ? "count-item some" : "count-item" }, el("b", {}, String(v)), " " + k));
 const lists = document.getElementById("lists");
 const glyphName = (g) => g.name + (g.codepoints.length ? " (" + g.codepoints.join(" ") + ")" : "");
 for (const [k, items] of [
@@ -59,7 +59,7 @@ function glyphCard(g, i) {
   const size = Number(sizeSelect.value), scale = Number(zoom.value);
   const facts = [];
   if (g.changes.includes("outline"))
-    facts.push(g.moved_points ? g.moved_points + " points moved, up to " + (+g.max_move.toFixed(1)) + " units"
+    facts.push(g.moved_points ? g.moved_points + (g.moved_points === 1 ? " point" : " points") + " moved, up to " + (+g.max_move.toFixed(1)) + " units"
       : g.old.points + " \u2192 " + g.new.points + " points, " + g.old.contours + " \u2192 " + g.new.contours + " contours" +
         (g.old.components.join() !== g.new.components.join() ? ", components " + g.old.components.join("+") + " \u2192 " + g.new.components.join("+") : ""));
   if (g.changes.includes("metrics")) facts.push("advance " + g.old.advance + " \u2192 " + g.new.advance + ", lsb " + g.old.lsb + " \u2192 " + g.new.lsb);
