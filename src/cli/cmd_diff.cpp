@@ -195,6 +195,8 @@ int run_diff(std::span<const std::string> argv) {
       !args.value("--new-hinting"))
     throw Error("one font: compare it with itself at two instances or hinting modes (--old-variations/--new-variations, "
                 "--old-hinting/--new-hinting), or name a second font");
+  const auto json = args.value("--json");
+  const auto html = args.value("--html");
   Font old_font = open_font_spec(args, old_spec), new_font = open_font_spec(args, new_spec);
   apply_variations(args, old_font, "--old-variations");
   apply_variations(args, new_font, "--new-variations");
@@ -205,7 +207,6 @@ int run_diff(std::span<const std::string> argv) {
     Progress progress("diff");
     report = diff_fonts(old_font, new_font, o, [&](std::size_t d, std::size_t t) { progress.update(d, t); });
   }
-  const auto json = args.value("--json");
   if (!json || *json != "-") print_report(report, o, worst);
   OutputBatch outputs;  // the JSON and the page: both or none
   if (json) {
@@ -214,7 +215,7 @@ int run_diff(std::span<const std::string> argv) {
     if (*json == "-") std::fputs(j.str().c_str(), stdout);
     else write_text_file(*json, j.str());
   }
-  if (const auto html = args.value("--html")) write_text_file(*html, font_diff_html(old_font, new_font, o, report, command_line("diff", argv), pictured));
+  if (html) write_text_file(*html, font_diff_html(old_font, new_font, o, report, command_line("diff", argv), pictured));
   report_written("diff", args, outputs.commit());
   return report.changed_past_thresholds() ? 1 : 0;
 }
