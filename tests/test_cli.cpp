@@ -1355,6 +1355,10 @@ TEST_CASE("--fonts: compare, lint and info over a folder, a record per font as i
            {"info --fonts " + tmp.path("lib") + " --resume", "--resume needs --jsonl"},
            {"compare --fonts " + tmp.path("nothing"), "is neither a folder nor a list file"},
            {"info --html " + tmp.path("x.html"), "--html goes with --fonts"},
+           {"compare --mode sdf --fonts " + tmp.path("lib"), "--fonts does not go with --mode sdf"},
+           {"compare --mode lcd --fonts " + tmp.path("lib"), "--fonts does not go with --mode lcd or lcd-v"},
+           {"lint g --fonts " + tmp.path("lib"), "a character goes with one font"},
+           {"info --fonts " + tmp.path("lib") + " --records some", "--records"},
        }) {
     const std::string& args = refusal.first;
     const Run r = run(args);

@@ -95,7 +95,7 @@ constexpr int kMaxWorst = 1000;  // pictures that one command writes, all or non
 // --mode lcd, lcd-v: the sub-pixels of both engines and the truth, a table per size; exit 0.
 int run_compare_lcd(const Args& args) {
   refuse_options(args, {"--truth", "--phases", "--html", "--diff-dir", "--fill", "--freetype-overlap", "--instances", "--max-diff",
-                        "--mean-diff", "--worst", "--spread"}, "--mode lcd or lcd-v");
+                        "--mean-diff", "--worst", "--spread", "--fonts", "--jsonl", "--resume", "--records"}, "--mode lcd or lcd-v");
   LcdCompareOptions o;
   if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);
   o.lcd.vertical = args.value("--mode") == "lcd-v";
@@ -131,7 +131,7 @@ int run_compare_lcd(const Args& args) {
 // --mode sdf: the distance fields, a table per size; exit 0 (a measurement of FreeType, no thresholds).
 int run_compare_sdf(const Args& args, std::span<const std::string> argv) {
   refuse_options(args, {"--truth", "--phases", "--diff-dir", "--flatten", "--tolerance", "--fill", "--freetype-overlap", "--lcd-filter",
-                            "--instances", "--max-diff", "--mean-diff"}, "--mode sdf");
+                            "--instances", "--max-diff", "--mean-diff", "--fonts", "--jsonl", "--resume", "--records"}, "--mode sdf");
   SdfCompareOptions o;
   if (const auto s = args.value("--sizes")) o.sizes = parse_number_list("--sizes", *s, kMinPixelSize, kMaxPixelSize);
   o.spread_px = static_cast<int>(integer_option(args, "--spread", static_cast<long>(kDefaultSpreadPx), static_cast<long>(kMinSpreadPx),
