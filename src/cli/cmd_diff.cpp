@@ -34,6 +34,7 @@ constexpr OptionSpec kOptions[] = {
     {"--fonts", "DIR", "twice: an old folder and a new one, their fonts paired by file name (or give two folders)"},
     {"--jsonl", "FILE", "with --fonts: one JSON record per pair, written as each pair finishes"},
     {"--resume", nullptr, "with --jsonl: skip the pairs already in the file"},
+    {"--records", "WHAT", "with --fonts: full (default: each record with its report) or summary (without it)", "full,summary"},
 };
 
 constexpr CommandSpec kSpec = {
