@@ -325,11 +325,13 @@ FontDiffReport diff_fonts(Font& old_font, Font& new_font, const FontDiffOptions&
       if (!ua || !ub) throw Error("a glyph only one font can load");
       compare_outlines(*ua, *ub, d);
       for (const double px : o.sizes) {
-        if (!renderable(old_font, ga, px, o.old_hinting) && !renderable(new_font, gb, px, o.new_hinting)) {
+        try {
+          renderer.render(old_font, new_font, ga, gb, px, o);
+        } catch (const Error&) {
+          if (renderable(old_font, ga, px, o.old_hinting) || renderable(new_font, gb, px, o.new_hinting)) throw;
           d.renders.emplace_back();  // neither can be drawn at this size: the same nothing
           continue;
         }
-        renderer.render(old_font, new_font, ga, gb, px, o);
         d.renders.push_back(diff_stats(renderer.pictures.old_image, renderer.pictures.new_image));
         d.render_changed |= past_thresholds(d.renders.back(), o);
       }

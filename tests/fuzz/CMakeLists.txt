@@ -1,5 +1,5 @@
 # libFuzzer targets (clang only): configure with -DGLYPHSCAN_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++.
-foreach(target fuzz_font fuzz_outline fuzz_text fuzz_curves fuzz_colr)
+foreach(target fuzz_font fuzz_outline fuzz_text fuzz_curves fuzz_colr fuzz_diff)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE glyphscan_text glyphscan_tools)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -13,3 +13,5 @@ pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # referen
 target_link_libraries(fuzz_outline PRIVATE PkgConfig::POLYCLIPPING)
 # fuzz_colr wraps its input in tests/data/colr-v1.ttf's other tables.
 target_compile_definitions(fuzz_colr PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# fuzz_diff diffs its input against tests/data/diff-old.ttf.
+target_compile_definitions(fuzz_diff PRIVATE GLYPHSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
