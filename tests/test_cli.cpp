@@ -55,6 +55,18 @@ Run run(const std::string& args, const char* exe = GLYPHSCAN_EXE) {
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
+// Each command line (arguments) is refused with exit status 2 and one line holding its message.
+void check_refused(const std::vector<std::pair<std::string, std::string>>& refusals) {
+  for (const auto& refusal : refusals) {
+    const std::string& args = refusal.first;
+    const Run r = run(args);
+    CAPTURE(args);
+    CHECK(r.status == 2);
+    CHECK(lines(r.out) == 1);
+    CHECK(r.out.find(refusal.second) != std::string::npos);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("glyphscan glyph renders with both engines onto the same grid") {
@@ -1313,7 +1325,7 @@ TEST_CASE("diff: exit 0 for a font against itself, 1 for a changed release, 2 fo
   CHECK(run("diff " + old_font + " " + old_font + " --max-diff 255 --mean-diff 10").status == 0);
   // One font with itself: at two hinting modes.
   CHECK(run("diff " + test::font_path(test::kDejaVu) + " --old-hinting none --new-hinting normal --sizes 12 --worst 0").status == 1);
-  for (const auto& refusal : std::vector<std::pair<std::string, std::string>>{
+  check_refused({
            {"diff", "name the old font and the new one"},
            {"diff " + old_font, "one font: compare it with itself"},
            {"diff " + old_font + " " + tmp.path("missing.ttf"), "missing.ttf"},
@@ -1321,14 +1333,7 @@ TEST_CASE("diff: exit 0 for a font against itself, 1 for a changed release, 2 fo
            {"diff " + old_font + " " + new_font + " --jsonl " + tmp.path("x.jsonl"), "--jsonl goes with --fonts"},
            {"diff " + old_font + " " + new_font + " --text ''", "--text: an empty string"},
            {"diff --fonts " + data, "diff pairs two folders"},
-       }) {
-    const std::string& args = refusal.first;
-    const Run r = run(args);
-    CAPTURE(args);
-    CHECK(r.status == 2);
-    CHECK(lines(r.out) == 1);
-    CHECK(r.out.find(refusal.second) != std::string::npos);
-  }
+       });
   CHECK(tmp.entries() == 1);  // d.json alone
 }
 
@@ -1348,7 +1353,7 @@ TEST_CASE("--fonts: compare, lint and info over a folder, a record per font as i
     CHECK(lines(text) == 2);
     CHECK(text.rfind("{\"font\":" + json_escape(tmp.path("lib/a.ttf")) + ",", 0) == 0);
   }
-  for (const auto& refusal : std::vector<std::pair<std::string, std::string>>{
+  check_refused({
            {"compare --fonts " + tmp.path("lib") + " --font x.ttf", "--font does not go with --fonts"},
            {"lint --fonts " + tmp.path("lib") + " --json x.json", "--json does not go with --fonts"},
            {"info --jsonl " + tmp.path("x.jsonl"), "--jsonl goes with --fonts"},
@@ -1359,12 +1364,5 @@ TEST_CASE("--fonts: compare, lint and info over a folder, a record per font as i
            {"compare --mode lcd --fonts " + tmp.path("lib"), "--fonts does not go with --mode lcd or lcd-v"},
            {"lint g --fonts " + tmp.path("lib"), "a character goes with one font"},
            {"info --fonts " + tmp.path("lib") + " --records some", "--records"},
-       }) {
-    const std::string& args = refusal.first;
-    const Run r = run(args);
-    CAPTURE(args);
-    CHECK(r.status == 2);
-    CHECK(lines(r.out) == 1);
-    CHECK(r.out.find(refusal.second) != std::string::npos);
-  }
+       });
 }

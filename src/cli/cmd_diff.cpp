@@ -93,11 +93,7 @@ FontDiffOptions diff_options(const Args& args) {
 
 std::string glyph_label(const DiffGlyphRef& g) {
   std::string s = printable(g.name);
-  for (std::size_t i = 0; i < g.codepoints.size() && i < 3; ++i) {
-    char u[16];
-    std::snprintf(u, sizeof u, "%sU+%04X", i ? " " : " (", static_cast<unsigned>(g.codepoints[i]));
-    s += u;
-  }
+  for (std::size_t i = 0; i < g.codepoints.size() && i < 3; ++i) s += (i ? " " : " (") + codepoint_label(g.codepoints[i]);
   return g.codepoints.empty() ? s : s + ")";
 }
 
@@ -126,13 +122,13 @@ void print_report(const FontDiffReport& r, const FontDiffOptions& o, std::size_t
   auto list_codepoints = [&](const char* what, const std::vector<char32_t>& list) {
     if (list.empty()) return;
     std::printf("%-12s", what);
-    for (std::size_t i = 0; i < std::min(worst, list.size()); ++i) std::printf(" U+%04X", static_cast<unsigned>(list[i]));
+    for (std::size_t i = 0; i < std::min(worst, list.size()); ++i) std::printf(" %s", codepoint_label(list[i]).c_str());
     std::printf(list.size() > worst ? " ... and %zu more\n" : "\n", list.size() - std::min(worst, list.size()));
   };
   list_codepoints("unmapped", r.removed_codepoints);
   list_codepoints("mapped", r.added_codepoints);
   for (std::size_t i = 0; i < std::min(worst, r.remapped.size()); ++i)
-    std::printf("re-mapped    U+%04X %s -> %s\n", static_cast<unsigned>(r.remapped[i].codepoint), printable(r.remapped[i].old_name).c_str(),
+    std::printf("re-mapped    %s %s -> %s\n", codepoint_label(r.remapped[i].codepoint).c_str(), printable(r.remapped[i].old_name).c_str(),
                 printable(r.remapped[i].new_name).c_str());
   if (!r.changed.empty()) std::printf("\nchanged glyphs, most rendered difference first:\n");
   for (std::size_t i = 0; i < std::min(worst, r.changed.size()); ++i) {

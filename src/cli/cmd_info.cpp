@@ -41,12 +41,6 @@ std::string join(const std::vector<std::string>& items, const char* separator) {
   return out.empty() ? "none" : out;
 }
 
-std::string code_point(char32_t c) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "U+%04X", static_cast<unsigned>(c));
-  return buffer;
-}
-
 // What the name IDs below 26 stand for (OpenType's name table).
 const char* name_id_label(int id) {
   static const char* const kNames[] = {"copyright",          "family",           "subfamily",          "unique ID",
@@ -174,7 +168,7 @@ void print_text(const Font& font, const FontInfo& info, bool chars, bool names) 
                   static_cast<unsigned>(n.language), n.text ? printable(*n.text).c_str() : "(an encoding info does not decode)");
   if (chars)
     for (const MappedCharacter& c : mapped_characters(font))
-      std::printf("%-9s glyph %5u  %s\n", code_point(c.code).c_str(), c.glyph, printable(font.glyph_name(c.glyph)).c_str());
+      std::printf("%-9s glyph %5u  %s\n", codepoint_label(c.code).c_str(), c.glyph, printable(font.glyph_name(c.glyph)).c_str());
 }
 
 }  // namespace

@@ -95,6 +95,12 @@ std::string encode_utf8(std::u32string_view text) {
   return out;
 }
 
+std::string codepoint_label(char32_t codepoint) {
+  char s[16];
+  std::snprintf(s, sizeof s, "U+%04X", static_cast<unsigned>(codepoint));
+  return s;
+}
+
 std::string printable(std::string_view bytes) {
   std::string out;
   out.reserve(bytes.size());

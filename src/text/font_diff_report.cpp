@@ -9,12 +9,6 @@
 namespace glyphscan {
 namespace {
 
-std::string codepoint_label(char32_t u) {
-  char s[16];
-  std::snprintf(s, sizeof s, "U+%04X", static_cast<unsigned>(u));
-  return s;
-}
-
 void codepoints_json(JsonWriter& j, const std::vector<char32_t>& codepoints) {
   j.begin_array();
   for (const char32_t u : codepoints) j.value(codepoint_label(u));

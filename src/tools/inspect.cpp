@@ -50,9 +50,7 @@ const char* kind_name(SegmentKind k) { return k == SegmentKind::Line ? "line" : 
 
 std::string unicode_label(std::optional<char32_t> u) {
   if (!u) return "none";
-  char b[16];
-  std::snprintf(b, sizeof b, "U+%04X", static_cast<unsigned>(*u));
-  return b;
+  return codepoint_label(*u);
 }
 
 std::string fmt(const char* f, double v) {

@@ -18,6 +18,8 @@ struct Utf8Result {
 Utf8Result decode_utf8(std::string_view bytes);
 std::string encode_utf8(char32_t codepoint);
 std::string encode_utf8(std::u32string_view text);
+// A code point as Unicode writes it: "U+0041", "U+1F600".
+std::string codepoint_label(char32_t codepoint);
 
 // Text from a font (names, glyph names, versions) made safe for a terminal: C0 and C1 control characters
 // and DEL as \xNN or \uNNNN, the bidi controls that reorder what a terminal shows (U+202A-U+202E,
